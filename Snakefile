@@ -1,0 +1,25 @@
+# Replication of H. Singh & J. A. Hanna, "Pick-up and impact of flexible bodies".
+# Run:  snakemake --cores 2 [--config fidelity=draft|ci|publication]
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/symbolic.smk"
+include: "workflow/rules/folded_chain.smk"
+include: "workflow/rules/book.smk"
+
+
+rule all:
+    input:
+        "results/symbolic/audit.json",
+        "results/folded_chain/summary.csv",
+        "results/benchmarks/folded_chain.json",
+        "results/status/status.json",
+        "results/book/html/index.html",
+    default_target: True

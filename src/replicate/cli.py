@@ -1,0 +1,117 @@
+"""Command line of the workflow's tasks: ``replicate <task> ...``.  Each Snakemake rule calls one
+task; every task reads its parameters as one JSON object (``--params``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def _params(text: str) -> dict:
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise SystemExit(f"--params is not valid JSON: {exc}") from exc
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="replicate", description=__doc__)
+    sub = ap.add_subparsers(dest="task", required=True)
+
+    p = sub.add_parser("audit", help="the sympy audit of every equation")
+    p.add_argument("--paper", required=True)
+    p.add_argument("--json", required=True)
+    p.add_argument("--csv", required=True)
+    p.add_argument("--params", type=_params, default={})
+
+    p = sub.add_parser("folded-chain-solve", help="appendix B for one f")
+    p.add_argument("--f", type=float, required=True)
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--history", required=True)
+    p.add_argument("--summary", required=True)
+
+    p = sub.add_parser("folded-chain-summary", help="collect the per-f summaries")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--curve", required=True)
+    p.add_argument("inputs", nargs="+")
+
+    p = sub.add_parser("folded-chain-pareto", help="error against wall time for every route")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--tolerances", type=_params, required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--choice", required=True)
+
+    p = sub.add_parser("folded-chain-benchmark", help="time the default route")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--out", required=True)
+
+    p = sub.add_parser("folded-chain-figures", help="figures of appendix B from results")
+    p.add_argument("--summary", required=True)
+    p.add_argument("--curve", required=True)
+    p.add_argument("--pareto", required=True)
+    p.add_argument("--choice", required=True)
+    p.add_argument("--outdir", required=True)
+    p.add_argument("histories", nargs="+")
+
+    p = sub.add_parser("status", help="compare headline results with their expected values")
+    p.add_argument("--results", required=True)
+    p.add_argument("--expected", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--params", type=_params, default={})
+
+    p = sub.add_parser("book", help="assemble and build the jupyter-book")
+    p.add_argument("--src", required=True)
+    p.add_argument("--results", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--params", type=_params, default={})
+
+    p = sub.add_parser("check", help="exit non-zero if any headline result drifted")
+    p.add_argument("status")
+
+    a = ap.parse_args(argv)
+    if a.task == "audit":
+        from .scenes.symbolic import run
+
+        s = run(a.paper, a.json, a.csv, a.params)
+        print(json.dumps(s, indent=1))
+    elif a.task == "folded-chain-solve":
+        from .scenes.folded_chain import solve_one
+
+        print(json.dumps(solve_one(a.f, a.params, a.history, a.summary), indent=1))
+    elif a.task == "folded-chain-summary":
+        from .scenes.folded_chain import fall_time_curve, summarize
+
+        summarize(a.inputs, a.params, a.out)
+        fall_time_curve(a.params, a.curve)
+    elif a.task == "folded-chain-pareto":
+        from .scenes.folded_chain import pareto
+
+        print(json.dumps(pareto(a.params, a.tolerances, a.out, a.choice), indent=1))
+    elif a.task == "folded-chain-benchmark":
+        from .scenes.folded_chain import benchmark
+
+        print(json.dumps(benchmark(a.params, a.out), indent=1))
+    elif a.task == "folded-chain-figures":
+        from .plots.folded_chain import plot_all
+
+        for path in plot_all(a.summary, a.curve, a.histories, a.pareto, a.choice, a.outdir):
+            print(path)
+    elif a.task == "status":
+        from .status import run
+
+        run(a.results, a.expected, a.out, a.params)
+    elif a.task == "book":
+        from .book import build
+
+        build(a.src, a.results, a.out, a.params)
+    elif a.task == "check":
+        from .status import check
+
+        return check(a.status)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,389 @@
+"""The replication status: headline results against their expected values, and each claim of
+the paper with its verdict (reproduced, partly, not reproduced) and the measured value."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from .provenance import provenance, read_csv, read_json, write_json
+
+REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
+
+
+# ------------------------------------------------------------------------------------------
+# headline values
+# ------------------------------------------------------------------------------------------
+def extract(results: Path, source: dict):
+    """The value a headline ``source`` names in the results directory."""
+    if "json" in source:
+        node = read_json(results / source["json"])
+        for key in source["path"]:
+            node = node[key]
+        return node
+    cols, _, _ = read_csv(results / source["csv"])
+    values = list(cols[source["column"]])
+    if "where" in source:
+        rows = [
+            i
+            for i in range(len(values))
+            if all(float(cols[k][i]) == float(v) for k, v in source["where"].items())
+        ]
+        if len(rows) != 1:
+            raise KeyError(f"{source}: {len(rows)} rows match")
+        return _num(values[rows[0]])
+    if source.get("reduce") == "max":
+        return max(_num(v) for v in values)
+    raise KeyError(f"{source}: give 'where' or 'reduce'")
+
+
+def _num(v):
+    return float(v) if not isinstance(v, str) else v
+
+
+def compare(value, expected, tolerance: dict | None) -> bool:
+    if tolerance is None:
+        return value == expected
+    v, e = float(value), float(expected)
+    if not math.isfinite(v):
+        return False
+    if "rel" in tolerance:
+        return abs(v - e) <= tolerance["rel"] * abs(e)
+    if "abs" in tolerance:
+        return abs(v - e) <= tolerance["abs"]
+    if "max" in tolerance:
+        return v <= tolerance["max"]
+    raise ValueError(f"unknown tolerance {tolerance}")
+
+
+def headlines(results: Path, expected_yaml: Path) -> list[dict]:
+    out = []
+    for item in yaml.safe_load(Path(expected_yaml).read_text(encoding="utf-8")):
+        try:
+            value = extract(results, item["source"])
+            ok = compare(value, item["expected"], item.get("tolerance"))
+            err = ""
+        except (OSError, KeyError, ValueError, TypeError) as exc:
+            value, ok, err = None, False, f"{type(exc).__name__}: {exc}"
+        out.append(
+            {
+                "id": item["id"],
+                "value": value,
+                "expected": item["expected"],
+                "tolerance": item.get("tolerance"),
+                "ok": ok,
+                "error": err,
+                "description": item.get("description", ""),
+            }
+        )
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# claims of the paper
+# ------------------------------------------------------------------------------------------
+@dataclass
+class Claim:
+    id: str
+    section: str
+    claim: str
+    paper: str
+    measure: Callable[[Path], tuple[str, str]]
+
+
+def _audit(results: Path) -> dict[str, dict]:
+    return {r["label"]: r for r in read_json(results / "symbolic" / "audit.json")["records"]}
+
+
+def _audit_claim(labels: list[str]) -> Callable[[Path], tuple[str, str]]:
+    def measure(results: Path):
+        recs = _audit(results)
+        verdicts = {lab: recs[lab]["verdict"] for lab in labels}
+        fails = [lab for lab, v in verdicts.items() if v == "fails"]
+        text = "; ".join(f"`{lab}`: {v}" for lab, v in verdicts.items())
+        return text, (PARTLY if fails else REPRODUCED)
+
+    return measure
+
+
+def _audit_sections(sections: list[str]) -> Callable[[Path], tuple[str, str]]:
+    def measure(results: Path):
+        recs = [r for r in _audit(results).values() if r["section"] in sections]
+        n = {v: sum(r["verdict"] == v for r in recs) for v in ("holds", "holds-if", "fails", "definition")}
+        text = ", ".join(f"{k} {v}" for k, v in n.items()) + f" of {len(recs)} equations"
+        return text, (PARTLY if n["fails"] else REPRODUCED)
+
+    return measure
+
+
+def _summary(results: Path) -> dict:
+    cols, _, prov = read_csv(results / "folded_chain" / "summary.csv")
+    cols["reference_dps"] = prov["config"]["reference_dps"]
+    return cols
+
+
+def _row(cols, f):
+    idx = [i for i, x in enumerate(cols["f"]) if float(x) == f]
+    return idx[0] if idx else None
+
+
+def _calkin_march(results: Path):
+    cols = _summary(results)
+    i = _row(cols, 0.0)
+    if i is None:
+        return "f = 0 not in the config", NOT
+    e, T = cols["calkin_march_error"][i], cols["fall_time"][i]
+    r = cols["fall_time_freefall_ratio"][i]
+    return (
+        f"max rel. error of v^2: {e:.1e}; fall time {T:.12f} sqrt(l/g) = {r:.10f} of free fall",
+        REPRODUCED if e < 1e-10 else NOT,
+    )
+
+
+def _free_fall(results: Path):
+    cols = _summary(results)
+    i = _row(cols, 1.0)
+    if i is None:
+        return "f = 1 not in the config", NOT
+    e, T = cols["free_fall_error"][i], cols["fall_time"][i]
+    return (
+        f"max error of x and sigma(0): {e:.1e}; fall time {T:.12f} sqrt(l/g)",
+        REPRODUCED if e < 1e-10 else NOT,
+    )
+
+
+def _fall_times(results: Path):
+    cols = _summary(results)
+    e = max(cols["fall_time_rel_error"])
+    q = max(cols["fall_time_quadrature_rel_error"])
+    o = max(cols["ode_fall_time_rel_error"])
+    text = (
+        f"{len(cols['f'])} values of f; worst rel. error {e:.1e} against the closed form at "
+        f"{cols['reference_dps']} digits, "
+        f"closed form against quadrature {q:.1e}, independent ODE route {o:.1e}"
+    )
+    return text, REPRODUCED if max(e, o) < 1e-10 else NOT
+
+
+def _energy(results: Path):
+    cols = _summary(results)
+    r, b = max(cols["energy_residual_max"]), max(cols["energy_budget_residual_max"])
+    return f"pointwise residual {r:.1e}, integrated budget residual {b:.1e}", (
+        REPRODUCED if max(r, b) < 1e-12 else NOT
+    )
+
+
+def _virga(results: Path):
+    return _audit_claim(["falling_chain_sigma", "shock_governing_equation", "falling_chain_dynamic_weight"])(
+        results
+    )
+
+
+def _pending(what: str) -> Callable[[Path], tuple[str, str]]:
+    def measure(results: Path):
+        return f"not yet computed: {what}", NOT
+
+    return measure
+
+
+CLAIMS = [
+    Claim(
+        "jump-conditions",
+        "II",
+        "The kinematic and momentum/energy jump conditions and their "
+        "sum-jump forms follow from the balances across a moving shock.",
+        "eqs. 1-12 (position_compatibility ... momentum_jump_basis)",
+        _audit_sections(["governing"]),
+    ),
+    Claim(
+        "invariant-energy",
+        "III",
+        "The translation-invariant energy injection E and its forms, "
+        "including E = s0'[[sigma]]|[[t]]|^2/4 and the relation to Virga's dissipation.",
+        "eqs. 13-29",
+        _audit_sections(["invariance"]),
+    ),
+    Claim(
+        "compatibility",
+        "IV",
+        "Momentum and energy supplies obey E|{t}|^2 = -s0'(P.{t})|[[t]]|^2/2.",
+        "compatibility_relation (eq. 30)",
+        _audit_claim(["compatibility_relation", "prose:P_orthogonal_without_energy"]),
+    ),
+    Claim(
+        "conserving",
+        "V",
+        "E = 0 requires continuous tension or tangents; [[sigma]] = 0 is "
+        "equivalent to P.{t} = 0; kinks with P = 0 are lariats.",
+        "eqs. 31-35",
+        _audit_claim(
+            [
+                "jump_sigma_zero",
+                "momentum_projection_zero",
+                "prose:jump_sigma_iff_projection",
+                "prose:lariat",
+            ]
+        ),
+    ),
+    Claim(
+        "kinematics",
+        "VI",
+        "Impact: T1 = T2 + V, s0' = -T1; pick-up: T2 = T1 + V, s0' = -T2 "
+        "(and, in the kink-criterion paragraph, s0' = -T2 for impact).",
+        "velocity_constraint, shock_speed",
+        _audit_claim(
+            [
+                "prose:impact_kinematics",
+                "prose:pickup_kinematics",
+                "prose:impact_speed_in_kink_criterion",
+            ]
+        ),
+    ),
+    Claim(
+        "asymmetry",
+        "VI",
+        "On a smooth plane a kink is always admissible at impact and never at pick-up unless P vanishes.",
+        "compatibility_inequality (eq. 36), Figs. 3b and 4b",
+        _audit_claim(
+            [
+                "compatibility_inequality",
+                "prose:impact_always_admissible",
+                "prose:pickup_never_admissible",
+                "prose:smooth_contact_no_force",
+            ]
+        ),
+    ),
+    Claim(
+        "admissibility-maps",
+        "VI",
+        "Admissibility diagrams and maps over tangent angles and speeds.",
+        "Figs. 3b, 4b",
+        _pending("admissibility maps (section VI chapter)"),
+    ),
+    Claim(
+        "catenary",
+        "VI",
+        "Steady axially moving catenary: sigma = mu T^2 - g.n/kappa < mu T^2 on an arch.",
+        "prose of section VI",
+        _audit_claim(["prose:steady_catenary_tension", "prose:catenary_arch_sub_wave_speed"]),
+    ),
+    Claim(
+        "kink-criterion",
+        "VI",
+        "A kink forms at impact iff |s0'| > sqrt(sigma-/mu).",
+        "projection_momentum (eq. 37)",
+        _audit_claim(["projection_momentum", "prose:kink_criterion"]),
+    ),
+    Claim(
+        "clausius-duhem",
+        "A",
+        "E <= 0 follows from the Clausius-Duhem inequality.",
+        "eqs. A1-A3",
+        _audit_sections(["clausius_duhem"]),
+    ),
+    Claim(
+        "folded-chain-virga",
+        "B",
+        "Fold tensions, shock equation and support force agree with Virga (2015) eqs. 6.6-6.7.",
+        "eqs. B1-B7",
+        _virga,
+    ),
+    Claim(
+        "calkin-march",
+        "B",
+        "f = 0 conserves energy and reproduces Calkin & March (1989).",
+        "v^2 = g x (2l - x)/(l - x)",
+        _calkin_march,
+    ),
+    Claim(
+        "free-fall",
+        "B",
+        "f = 1 is free fall, with support force mu g (l + 3x)/2.",
+        "x = g t^2/2",
+        _free_fall,
+    ),
+    Claim(
+        "fall-time",
+        "B",
+        "The fold's motion and the fall time for every f in [0, 1].",
+        "shock_governing_equation (eq. B6)",
+        _fall_times,
+    ),
+    Claim(
+        "energy-balance",
+        "B",
+        "The energy lost is that dissipated at the fold, d(KE + PE)/dt = E.",
+        "energy_prescription_1 (eq. B2)",
+        _energy,
+    ),
+    Claim(
+        "rivlin-kendall",
+        "C",
+        "The quasi-static inextensible limit recovers Rivlin-Kendall, Gamma = (F/b)(1 - cos theta).",
+        "kendall_comparison_equation (eq. C4)",
+        _audit_claim(["kendall_comparison_equation", "prose:peel_force_with_inertia"]),
+    ),
+    Claim(
+        "peeling-numerics",
+        "C",
+        "Peel force with inertia and elasticity, limits and extremes.",
+        "appendix C",
+        _pending("peeling limits (appendix C chapter)"),
+    ),
+    Claim(
+        "discrete-chain",
+        "VI",
+        "A real chain kinks at impact but not at pick-up (the bubble, Fig. 5; Gobat & Grosenbaugh).",
+        "Fig. 5",
+        _pending("discrete chain simulation"),
+    ),
+]
+
+
+def claims(results: Path) -> list[dict]:
+    out = []
+    for c in CLAIMS:
+        try:
+            measured, verdict = c.measure(results)
+        except (OSError, KeyError, ValueError, IndexError) as exc:
+            measured, verdict = f"result missing ({type(exc).__name__}: {exc})", NOT
+        out.append(
+            {
+                "id": c.id,
+                "section": c.section,
+                "claim": c.claim,
+                "paper": c.paper,
+                "measured": measured,
+                "verdict": verdict,
+            }
+        )
+    return out
+
+
+def run(results: str | Path, expected_yaml: str | Path, out_json: str | Path, params: dict) -> dict:
+    start = time.perf_counter()
+    results = Path(results)
+    data = {"headlines": headlines(results, Path(expected_yaml)), "claims": claims(results)}
+    data["all_headlines_ok"] = all(h["ok"] for h in data["headlines"])
+    write_json(out_json, data, provenance(params, time.perf_counter() - start))
+    return data
+
+
+def check(status_json: str | Path) -> int:
+    """Print each headline; return 1 if any drifted or is missing (for CI), else 0."""
+    data = read_json(status_json)
+    bad = 0
+    for h in data["headlines"]:
+        mark = "ok   " if h["ok"] else "DRIFT"
+        bad += not h["ok"]
+        print(
+            f"{mark} {h['id']}: value {h['value']!r}, expected {h['expected']!r}, "
+            f"tolerance {h['tolerance']} {h['error']}"
+        )
+    print(f"headlines: {len(data['headlines']) - bad} ok, {bad} drifted")
+    return 1 if bad else 0

@@ -1,0 +1,83 @@
+"""Bad config is refused with one message naming the key, the value and what is allowed."""
+
+import copy
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from replicate.config import CONFIG, ConfigError, check_config, load_config, scene_settings
+
+ROOT = CONFIG.parents[1]
+
+
+@pytest.fixture()
+def cfg():
+    return load_config()
+
+
+@pytest.mark.parametrize(
+    "edit, key, words",
+    [
+        (
+            lambda c: c["folded_chain"].__setitem__("f_values", [0.0, 1.5]),
+            "folded_chain.f_values[1]",
+            ["1.5", "maximum of 1", "f in [0, 1]"],
+        ),
+        (
+            lambda c: c["folded_chain"].__setitem__("f_values", [-0.2]),
+            "folded_chain.f_values[0]",
+            ["-0.2", "minimum of 0"],
+        ),
+        (lambda c: c["folded_chain"].__setitem__("length", -1.0), "folded_chain.length", ["-1.0", "l > 0"]),
+        (
+            lambda c: c["folded_chain"].__setitem__("gravity", "strong"),
+            "folded_chain.gravity",
+            ["'strong'", "not of type 'number'"],
+        ),
+        (lambda c: c.__setitem__("speed", 3), "<top level>", ["unknown key(s) ['speed']"]),
+        (
+            lambda c: c["fidelities"]["ci"]["folded_chain"].__setitem__("n_output", 3),
+            "fidelities.ci.folded_chain.n_output",
+            ["3", "at least 10"],
+        ),
+        (lambda c: c.__setitem__("fidelity", "fast"), "fidelity", ["'fast'", "draft, ci or publication"]),
+    ],
+)
+def test_bad_values_are_named(cfg, edit, key, words):
+    bad = copy.deepcopy(cfg)
+    edit(bad)
+    with pytest.raises(ConfigError) as err:
+        check_config(bad)
+    msg = str(err.value)
+    assert f"'{key}'" in msg
+    for w in words:
+        assert w in msg
+
+
+def test_the_shipped_config_is_valid_and_presets_merge(cfg):
+    check_config(cfg)
+    for fid in ("draft", "ci", "publication"):
+        s = scene_settings({**cfg, "fidelity": fid}, "folded_chain")
+        assert s["fidelity"] == fid and s["f_values"] == cfg["folded_chain"]["f_values"]
+    assert cfg["fidelity"] == "publication"
+    assert scene_settings(cfg, "folded_chain")["tolerance"] <= 1e-10
+
+
+@pytest.mark.workflow
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
+    bad = yaml.safe_load(CONFIG.read_text())
+    bad["folded_chain"]["f_values"] = [0.0, 2.0]
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(bad))
+    out = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode != 0
+    text = out.stdout + out.stderr
+    assert "folded_chain.f_values[1]" in text and "2.0" in text and "maximum of 1" in text
+    assert "Job stats" not in text

@@ -1,0 +1,123 @@
+"""The DAG: a dry run of rule all, the SLURM profile, lint, and a draft run in a scratch copy."""
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+from html import unescape
+from pathlib import Path
+
+import pytest
+
+from replicate.symbolic.audit import CHECKS
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = (ROOT / ".." / "shared" / "paper" / "singh-hanna-pickup-and-impact.tex").resolve()
+RULES = {
+    "audit",
+    "folded_chain_solve",
+    "folded_chain_summary",
+    "folded_chain_pareto",
+    "folded_chain_benchmark",
+    "folded_chain_figures",
+    "status",
+    "book",
+    "all",
+}
+
+pytestmark = pytest.mark.workflow
+
+
+def snakemake(*args, cwd=ROOT, check=True):
+    out = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, capture_output=True, text=True)
+    if check and out.returncode != 0:
+        raise AssertionError(
+            f"snakemake {' '.join(args)} failed:\n{out.stdout[-4000:]}\n{out.stderr[-4000:]}"
+        )
+    return out.stdout + out.stderr
+
+
+def job_counts(text):
+    block = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
+
+
+def test_dry_run_of_rule_all_is_complete():
+    text = snakemake("-n", "--forceall", "--cores", "2")
+    counts = job_counts(text)
+    assert set(counts) == RULES
+    assert counts["folded_chain_solve"] == 5
+
+
+def test_slurm_profile_dry_run():
+    text = snakemake("-n", "--forceall", "--profile", "workflow/profiles/slurm")
+    assert set(job_counts(text)) == RULES
+
+
+def test_lint_is_clean():
+    assert "Congratulations" in snakemake("--lint")
+
+
+@pytest.fixture(scope="module")
+def scratch(tmp_path_factory):
+    """The workflow run at draft fidelity in a copy of the project."""
+    root = tmp_path_factory.mktemp("project")
+    for name in ("Snakefile", "workflow", "config", "book", "src", "tests"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
+    snakemake("--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=root)
+    return root
+
+
+def test_every_rule_logged(scratch):
+    logs = {p.relative_to(scratch / "logs").as_posix() for p in (scratch / "logs").rglob("*.log")}
+    assert {"symbolic/audit.log", "folded_chain/summary.log", "book/book.log"} <= logs
+
+
+def test_results_carry_provenance(scratch):
+    audit = json.loads((scratch / "results/symbolic/audit.json").read_text())
+    prov = audit["provenance"]
+    assert {"config", "versions", "git_commit", "wall_time_s"} <= set(prov)
+    head = (scratch / "results/folded_chain/summary.csv").read_text().splitlines()[:2]
+    assert head[0].startswith("# units: ") and head[1].startswith("# provenance: ")
+    assert '"fidelity": "draft"' in head[1]
+
+
+def page_text(path):
+    html = path.read_text()
+    return " ".join(unescape(re.sub(r"<[^>]+>", " ", html)).replace("\xa0", " ").split())
+
+
+def test_book_shows_the_audit_table_and_status(scratch):
+    html = (scratch / "results/book/html/audit.html").read_text()
+    text = page_text(scratch / "results/book/html/audit.html")
+    for label in CHECKS:
+        assert label in text, label
+    status = page_text(scratch / "results/book/html/status.html")
+    assert "reproduced" in status and "not reproduced" in status
+    appb = (scratch / "results/book/html/appB_folded_chain.html").read_text()
+    assert "pareto.png" in appb
+    assert "snakemake --cores 2 results/folded_chain/figures/pareto.png" in page_text(
+        scratch / "results/book/html/appB_folded_chain.html"
+    )
+    # MathJax is served from the book itself
+    assert "_static/mathjax/tex-chtml.js" in html
+    assert not re.search(r'<script[^>]+src="https?://', html)
+
+
+def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_path):
+    import yaml
+
+    cfg = yaml.safe_load((scratch / "config/config.yaml").read_text())
+    cfg["folded_chain"]["length"] = 2.5
+    cfg["fidelity"] = "draft"
+    cfg["paper"] = str(PAPER)
+    path = tmp_path / "changed.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    assert "Nothing to be done" in snakemake(
+        "-n", "--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=scratch
+    )
+    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
+    assert "audit" not in counts
+    assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)

@@ -1,0 +1,43 @@
+# Shared set-up: validate the config before any job runs, and helpers for thin rules.
+import json
+import os
+from pathlib import Path
+import sys
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from replicate.config import ConfigError, describe_errors, load_schema, scene_settings
+
+SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+
+try:
+    validate(config, SCHEMA, set_default=False)
+except WorkflowError:
+    raise ConfigError(
+        "invalid configuration:\n  " + "\n  ".join(describe_errors(config, load_schema(SCHEMA)))
+    ) from None
+
+PY = sys.executable  # the interpreter that runs Snakemake runs the library's tasks
+TASK = f"{PY} -m replicate.cli"
+
+
+def scene_params(scene):
+    """A scene's settings at the chosen fidelity, as the JSON its task reads."""
+    return json.dumps(scene_settings(config, scene), sort_keys=True)
+
+
+def code(*modules):
+    """Library modules a rule's results depend on: editing one reruns that scene only."""
+    return [f"src/replicate/{m}" for m in modules]
+
+
+def f_tokens():
+    return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
+
+
+def fidelity_tolerances(scene):
+    return json.dumps(
+        {name: preset[scene]["tolerance"] for name, preset in config["fidelities"].items()},
+        sort_keys=True,
+    )
