@@ -12,6 +12,8 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/symbolic.smk"
 include: "workflow/rules/folded_chain.smk"
+include: "workflow/rules/peeling.smk"
+include: "workflow/rules/admissibility.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -20,6 +22,8 @@ rule all:
         "results/symbolic/audit.json",
         "results/folded_chain/summary.csv",
         "results/benchmarks/folded_chain.json",
+        "results/peeling/checks.json",
+        "results/admissibility/checks.json",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -15,9 +15,40 @@ folded_chain:
   gravity: 1.0                             # |g| (m/s^2)
   mass_per_length: 1.0                     # mu (kg/m)
 
+peeling:
+  stiffness_values: [10.0, 100.0, 1000.0, 10000.0]   # lambda = E d / Gamma for Kendall's elastic law
+  kinetic_values: [0.0, 1.0, 10.0]               # m = rho_A V^2 / Gamma, tape inertia at given Gamma
+  pull_angles: [0.5, 1.5707963267948966, 3.141592653589793]  # theta (rad) for the wave-speed limit
+  gap_angles: [0.1, 0.5, 1.5707963267948966, 3.141592653589793]  # theta (rad) of the Kendall-Rivlin gap
+  stiffness_min: 1.0                             # range of lambda for the gap
+  stiffness_max: 1.0e+12
+  theta_min: 1.0e-8                              # smallest peel angle of the force curves (rad)
+  beta_max: 1.5                                  # peel speed / wave speed, passing 1
+
+admissibility:
+  diagram_angles: [0.3490658503988659, 0.7853981633974483, 1.5707963267948966, 2.356194490192345]
+  speed_ratio_max: 2.0          # |s0'| / sqrt(sigma_free/mu) on the kink map
+  froude_min: 0.1               # T^2/(g a) of the steady arches
+  froude_max: 100.0
+  arch_angle_max_deg: 85.0      # largest contact angle of the arches
+  a_over_h_min: 0.01            # catenary parameter over fairlead height, lowering example
+  a_over_h_max: 100.0
+
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
   draft:
+    peeling:
+      n_theta: 80
+      n_stiffness: 40
+      n_beta: 31
+      reference_dps: 50
+    admissibility:
+      n_angles: 73
+      n_theta: 61
+      n_speed: 41
+      n_froude: 30
+      n_arch_angle: 20
+      n_a_over_h: 30
     folded_chain:
       route: first-integral        # default route of replicate.folded_chain.solve
       tolerance: 1.0e-6            # relative error the preset asks of every result
@@ -31,6 +62,18 @@ fidelities:
       pareto_repeats: 1
       benchmark_repeats: 20
   ci:
+    peeling:
+      n_theta: 200
+      n_stiffness: 100
+      n_beta: 61
+      reference_dps: 50
+    admissibility:
+      n_angles: 121
+      n_theta: 121
+      n_speed: 81
+      n_froude: 60
+      n_arch_angle: 40
+      n_a_over_h: 60
     folded_chain:
       route: first-integral
       tolerance: 1.0e-8
@@ -44,6 +87,18 @@ fidelities:
       pareto_repeats: 3
       benchmark_repeats: 50
   publication:
+    peeling:
+      n_theta: 400
+      n_stiffness: 200
+      n_beta: 151
+      reference_dps: 50
+    admissibility:
+      n_angles: 241
+      n_theta: 241
+      n_speed: 161
+      n_froude: 120
+      n_arch_angle: 80
+      n_a_over_h: 120
     folded_chain:
       route: first-integral
       tolerance: 1.0e-10

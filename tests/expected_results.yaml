@@ -59,3 +59,29 @@
   source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: speed_exponent}
   expected: -0.5
   tolerance: {abs: 1.0e-3}
+- id: peeling-max-rel-error
+  description: peel forces at theta = 1e-8, E d/Gamma = 1e12 and other extremes against 50-digit mpmath
+  source: {json: peeling/checks.json, path: [max_rel_error]}
+  expected: 0.0
+  tolerance: {max: 1.0e-12}
+- id: peeling-small-angle-coefficient
+  source: {json: peeling/checks.json, path: [small_angle_coefficient]}
+  expected: 2.0
+  tolerance: {rel: 1.0e-12}
+- id: peeling-kendall-tends-to-rivlin
+  source: {json: peeling/checks.json, path: [kendall_tends_to_rivlin]}
+  expected: true
+- id: admissibility-impact-fraction
+  source: {json: admissibility/checks.json, path: [kink_map, impact, admissible_fraction_where_reaction]}
+  expected: 1.0
+- id: admissibility-pickup-admissible-points
+  source: {json: admissibility/checks.json, path: [kink_map, pickup, admissible_points]}
+  expected: 0
+- id: catenary-criterion-holds
+  source: {json: admissibility/checks.json, path: [catenary, criterion_holds_everywhere]}
+  expected: true
+- id: lowering-critical-speed-a-over-h-1
+  description: sqrt(3)/2, the critical lowering speed at a/h = 1
+  source: {json: admissibility/checks.json, path: [lowering, critical_speed_at_a_over_h_1]}
+  expected: 0.8660254037844386
+  tolerance: {rel: 1.0e-12}

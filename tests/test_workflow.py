@@ -21,6 +21,10 @@ RULES = {
     "folded_chain_pareto",
     "folded_chain_benchmark",
     "folded_chain_figures",
+    "peeling",
+    "peeling_figures",
+    "admissibility",
+    "admissibility_figures",
     "status",
     "book",
     "all",
@@ -119,5 +123,5 @@ def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_pat
         "-n", "--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=scratch
     )
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
-    assert "audit" not in counts
+    assert not {"audit", "peeling", "admissibility"} & set(counts)
     assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)

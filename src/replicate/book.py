@@ -13,7 +13,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from .plots.admissibility import FIGURES as ADMISSIBILITY_FIGURES
 from .plots.folded_chain import FIGURES as FOLDED_FIGURES
+from .plots.peeling import FIGURES as PEELING_FIGURES
 from .provenance import provenance, read_csv, read_json, write_json
 
 SECTIONS = {
@@ -279,6 +281,123 @@ def folded_chain_tables(results: Path) -> dict[str, str]:
     return out
 
 
+def peeling_tables(results: Path) -> dict[str, str]:
+    ch = read_json(results / "peeling" / "checks.json")
+    dps = ch["provenance"]["config"]["reference_dps"]
+    rows = [
+        [
+            f"{x['theta']:.3g}",
+            "inf (inextensible)" if x["stiffness"] is None else f"{x['stiffness']:g}",
+            f"{x['force']:.17g}",
+            x["reference"],
+            f"{x['rel_error']:.1e}",
+        ]
+        for x in ch["extremes"]
+    ]
+    out = {
+        "peeling_extremes.md": list_table(
+            ["theta (rad)", "E d/Gamma", "F/(b Gamma)", f"mpmath, {dps} digits", "rel. error"], rows
+        )
+    }
+    grow = [
+        [f"{x['theta']:.3g}", f"{x['stiffness']:g}", f"{x['gap']:.6e}", f"{x['rel_error']:.1e}"]
+        for x in ch["gap_against_mpmath"]
+    ]
+    out["peeling_gap_check.md"] = list_table(
+        ["theta (rad)", "E d/Gamma", "gap", "rel. error vs mpmath"], grow
+    )
+    ang = ch["angle_as_adhesion_vanishes"]
+    der = ch["derivation"]
+    out["peeling_limits.md"] = (
+        f"- Worst relative error of every force and gap above against mpmath: {ch['max_rel_error']:.1e}.\n"
+        f"- Small angle: theta^2 F/(b Gamma) at theta = 1e-8 is {ch['small_angle_coefficient']:.15g} "
+        "(the divergence 2 Gamma/theta^2: peeling cannot occur at zero angle).\n"
+        f"- theta = pi: F/(b Gamma) = {ch['force_at_pi']:g}.\n"
+        "- Gamma -> 0 at a given pull: the angle vanishes like sqrt(2/phi), phi = F/(b Gamma): "
+        + "; ".join(
+            f"phi = {a['force_over_adhesion']:g}: theta = {a['theta']:.6g} "
+            f"(sqrt(2/phi) = {a['sqrt_2_over_phi']:.6g})"
+            for a in ang
+        )
+        + ".\n"
+        "- Derived with sympy from `peeling_energy_jump`: sigma+ = "
+        f"{_code(der['sigma_plus_inertial'])}; it equals "
+        f"mu s0'^2 + Gamma/(d(1 - cos theta)): **{ch['derived_equals_law_with_inertia']}**; its quasi-static "
+        f"limit is Rivlin-Kendall: **{ch['quasi_static_equals_rivlin_kendall']}**.\n"
+        f"- Kendall's root {_code(der['kendall_root'])} (a = 1 - cos theta) tends, as E d/Gamma -> oo, to "
+        f"{_code(der['kendall_inextensible_limit'])}: **{ch['kendall_tends_to_rivlin']}**.\n"
+        "- Audit verdicts: " + ", ".join(f"{_code(k)} {v}" for k, v in ch["audit_verdicts"].items()) + ".\n"
+    )
+    return out
+
+
+def admissibility_tables(results: Path) -> dict[str, str]:
+    ch = read_json(results / "admissibility" / "checks.json")
+    kin = ch["kinematics"]
+    km = ch["kink_map"]
+    cat = ch["catenary"]
+    low = ch["lowering"]
+    rows = [
+        [
+            k,
+            str(v["samples"]),
+            f"{v['velocity_compatibility_max']:.1e}",
+            f"{v['velocity_constraint_max']:.1e}",
+            f"{v['shock_speed_max']:.1e}",
+        ]
+        for k, v in kin.items()
+    ]
+    out = {
+        "adm_kinematics.md": list_table(
+            [
+                "kind",
+                "random states",
+                "velocity_compatibility residual",
+                "velocity_constraint residual",
+                "shock_speed residual",
+            ],
+            rows,
+        )
+    }
+    mrows = [
+        [
+            k,
+            str(v["points"]),
+            f"{v['admissible_fraction_where_reaction']:.3f}",
+            str(v["admissible_points"]),
+            str(v["reaction_iff_supersonic"]),
+            f"{v['E_two_ways_max_difference']:.1e}",
+            _fmt(v["jump_sigma_min_where_admissible"], ".2e"),
+        ]
+        for k, v in km.items()
+    ]
+    out["adm_map.md"] = list_table(
+        [
+            "kind",
+            "grid points",
+            "admissible fraction where p > 0",
+            "admissible points",
+            "reaction iff |s0'| > sqrt(sigma_f/mu)",
+            "E: energy_measure_final vs compatibility_relation",
+            "min [[sigma]] where admissible",
+        ],
+        mrows,
+    )
+    ex = "; ".join(
+        f"lowering at {e['speed']:.3g} sqrt(g h): {'kink' if e['kink'] else 'smooth'}"
+        for e in low["examples"]
+    )
+    out["adm_criterion.md"] = (
+        f"- Steady catenary arches: {cat['arches']} (Froude number, contact angle) pairs carry a positive "
+        f"tension; on all of them the criterion holds: **{cat['criterion_holds_everywhere']}** "
+        f"(smallest |s0'|/sqrt(sigma-/mu) = {cat['min_ratio']:.6f}).\n"
+        f"- Transient counter-example, quasi-static lowering of a catenary line: at a/h = 1 the criterion "
+        f"needs a lowering speed above {low['critical_speed_at_a_over_h_1']:.6f} sqrt(g h); {ex}. Over the "
+        f"range computed the critical speed stays below {low['max_critical_speed']:.4f} sqrt(g h).\n"
+    )
+    return out
+
+
 def _provenance_note(prov: dict) -> str:
     c = prov.get("config", {})
     return (
@@ -312,10 +431,14 @@ def assemble(src: Path, results: Path, dest: Path) -> list[str]:
     pages.update(status_tables(read_json(results / "status" / "status.json")))
     pages.update(folded_chain_tables(results))
     pages.update(figure_blocks(FOLDED_FIGURES, "folded_chain_figures", "folded_chain"))
+    pages.update(peeling_tables(results))
+    pages.update(figure_blocks(PEELING_FIGURES, "peeling_figures", "peeling"))
+    pages.update(admissibility_tables(results))
+    pages.update(figure_blocks(ADMISSIBILITY_FIGURES, "admissibility_figures", "admissibility"))
     for name, text in pages.items():
         (gen / name).write_text(text, encoding="utf-8")
-    figdir = results / "folded_chain" / "figures"
-    shutil.copytree(figdir, dest / "figures" / "folded_chain")
+    for scene in ("folded_chain", "peeling", "admissibility"):
+        shutil.copytree(results / scene / "figures", dest / "figures" / scene)
     return sorted(pages)
 
 

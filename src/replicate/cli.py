@@ -55,6 +55,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--outdir", required=True)
     p.add_argument("histories", nargs="+")
 
+    p = sub.add_parser("peeling", help="appendix C: peel laws, limits and extremes")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--audit", required=True)
+    p.add_argument("--outdir", required=True)
+
+    p = sub.add_parser("peeling-figures", help="figures of appendix C from results")
+    p.add_argument("--curves", required=True)
+    p.add_argument("--gap", required=True)
+    p.add_argument("--wave", required=True)
+    p.add_argument("--outdir", required=True)
+
+    p = sub.add_parser("admissibility", help="section VI: admissibility maps and the kink criterion")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--outdir", required=True)
+
+    p = sub.add_parser("admissibility-figures", help="figures of section VI from results")
+    p.add_argument("--diagrams", required=True)
+    p.add_argument("--sign-map", required=True)
+    p.add_argument("--kink-map", required=True)
+    p.add_argument("--catenary", required=True)
+    p.add_argument("--lowering", required=True)
+    p.add_argument("--outdir", required=True)
+
     p = sub.add_parser("status", help="compare headline results with their expected values")
     p.add_argument("--results", required=True)
     p.add_argument("--expected", required=True)
@@ -97,6 +120,25 @@ def main(argv: list[str] | None = None) -> int:
         from .plots.folded_chain import plot_all
 
         for path in plot_all(a.summary, a.curve, a.histories, a.pareto, a.choice, a.outdir):
+            print(path)
+    elif a.task == "peeling":
+        from .scenes.peeling import run
+
+        out = run(a.params, a.audit, a.outdir)
+        print(json.dumps({k: v for k, v in out.items() if k != "derivation"}, indent=1))
+    elif a.task == "peeling-figures":
+        from .plots.peeling import plot_all
+
+        for path in plot_all(a.curves, a.gap, a.wave, a.outdir):
+            print(path)
+    elif a.task == "admissibility":
+        from .scenes.admissibility import run
+
+        print(json.dumps(run(a.params, a.outdir), indent=1))
+    elif a.task == "admissibility-figures":
+        from .plots.admissibility import plot_all
+
+        for path in plot_all(a.diagrams, a.sign_map, a.kink_map, a.catenary, a.lowering, a.outdir):
             print(path)
     elif a.task == "status":
         from .status import run

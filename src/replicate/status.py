@@ -184,6 +184,48 @@ def _virga(results: Path):
     )
 
 
+def _adm(results: Path) -> dict:
+    return read_json(results / "admissibility" / "checks.json")
+
+
+def _maps(results: Path):
+    km = _adm(results)["kink_map"]
+    i, p = km["impact"], km["pickup"]
+    text = (
+        f"impact: admissible at {i['admissible_fraction_where_reaction']:.0%} of the points with a reaction; "
+        f"pick-up: {p['admissible_points']} admissible points of {p['points']}; E two ways agree to "
+        f"{max(i['E_two_ways_max_difference'], p['E_two_ways_max_difference']):.0e}"
+    )
+    ok = i["admissible_fraction_where_reaction"] == 1.0 and p["admissible_points"] == 0
+    return text, REPRODUCED if ok else NOT
+
+
+def _arches(results: Path):
+    c = _adm(results)["catenary"]
+    low = _adm(results)["lowering"]
+    text = (
+        f"holds on all {c['arches']} steady arches (min ratio {c['min_ratio']:.4f}); fails for slow "
+        f"lowering below {low['critical_speed_at_a_over_h_1']:.3f} sqrt(g h) at a/h = 1"
+    )
+    return text, REPRODUCED if c["criterion_holds_everywhere"] else NOT
+
+
+def _peel_numbers(results: Path):
+    ch = read_json(results / "peeling" / "checks.json")
+    text = (
+        f"extremes against mpmath to {ch['max_rel_error']:.0e}; theta^2 F/(b Gamma) -> "
+        f"{ch['small_angle_coefficient']:.12g}; Kendall -> Rivlin: {ch['kendall_tends_to_rivlin']}; "
+        f"inertial law derived: {ch['derived_equals_law_with_inertia']}"
+    )
+    ok = (
+        ch["max_rel_error"] < 1e-12
+        and ch["kendall_tends_to_rivlin"]
+        and ch["derived_equals_law_with_inertia"]
+        and ch["quasi_static_equals_rivlin_kendall"]
+    )
+    return text, REPRODUCED if ok else NOT
+
+
 def _pending(what: str) -> Callable[[Path], tuple[str, str]]:
     def measure(results: Path):
         return f"not yet computed: {what}", NOT

@@ -5,6 +5,8 @@ rule status:
     input:
         "results/symbolic/audit.json",
         "results/folded_chain/summary.csv",
+        "results/peeling/checks.json",
+        "results/admissibility/checks.json",
         expected="tests/expected_results.yaml",
         code=code("status.py"),
     output:
@@ -27,6 +29,10 @@ rule book:
         "results/folded_chain/pareto_choice.json",
         "results/benchmarks/folded_chain.json",
         rules.folded_chain_figures.output.figures,
+        rules.peeling_figures.output.figures,
+        rules.admissibility_figures.output.figures,
+        "results/peeling/checks.json",
+        "results/admissibility/checks.json",
         sources=sorted(str(p) for p in Path("book").rglob("*") if p.is_file()),
         code=code("book.py", "status.py"),
     output:

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [fidelity, paper, folded_chain, fidelities]
+required: [fidelity, paper, folded_chain, peeling, admissibility, fidelities]
 
 $defs:
   tolerance:
@@ -43,12 +43,48 @@ $defs:
         items: {type: number, minimum: 0, maximum: 1, description: "dissipation parameter f in [0, 1]"}
       pareto_repeats: {type: integer, minimum: 1, maximum: 100}
       benchmark_repeats: {type: integer, minimum: 1, maximum: 10000}
+  count:
+    type: integer
+    minimum: 3
+    maximum: 100000
+    description: a number of grid points, 3 to 100000
+  peeling_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_theta, n_stiffness, n_beta, reference_dps]
+    properties:
+      n_theta: {$ref: "#/$defs/count"}
+      n_stiffness: {$ref: "#/$defs/count"}
+      n_beta: {$ref: "#/$defs/count"}
+      reference_dps: {type: integer, minimum: 30, maximum: 200, description: "mpmath digits, 30 to 200"}
+  admissibility_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_angles, n_theta, n_speed, n_froude, n_arch_angle, n_a_over_h]
+    properties:
+      n_angles: {$ref: "#/$defs/count"}
+      n_theta: {$ref: "#/$defs/count"}
+      n_speed: {$ref: "#/$defs/count"}
+      n_froude: {$ref: "#/$defs/count"}
+      n_arch_angle: {$ref: "#/$defs/count"}
+      n_a_over_h: {$ref: "#/$defs/count"}
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [folded_chain]
+    required: [folded_chain, peeling, admissibility]
     properties:
       folded_chain: {$ref: "#/$defs/folded_chain_numerics"}
+      peeling: {$ref: "#/$defs/peeling_numerics"}
+      admissibility: {$ref: "#/$defs/admissibility_numerics"}
+  angle:
+    type: number
+    minimum: 0
+    maximum: 3.141592653589794
+    description: an angle in radians, in [0, pi]
+  positive_number:
+    type: number
+    exclusiveMinimum: 0
+    description: a number > 0
 
 properties:
   fidelity:
@@ -78,6 +114,55 @@ properties:
       length: {type: number, exclusiveMinimum: 0, description: "chain length l > 0"}
       gravity: {type: number, exclusiveMinimum: 0, description: "gravity |g| > 0"}
       mass_per_length: {type: number, exclusiveMinimum: 0, description: "mass per length mu > 0"}
+  peeling:
+    type: object
+    additionalProperties: false
+    required: [stiffness_values, kinetic_values, pull_angles, gap_angles, stiffness_min, stiffness_max,
+               theta_min, beta_max]
+    properties:
+      stiffness_values:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, description: "stiffness E d/Gamma > 0"}
+      kinetic_values:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0, description: "kinetic parameter rho_A V^2/Gamma >= 0"}
+      pull_angles: {type: array, minItems: 1, items: {$ref: "#/$defs/angle"}}
+      gap_angles:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 3.141592653589794, description: "angle in (0, pi]"}
+      stiffness_min: {$ref: "#/$defs/positive_number"}
+      stiffness_max: {$ref: "#/$defs/positive_number"}
+      theta_min:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01
+        description: smallest peel angle in (0, 0.01] rad
+      beta_max:
+        type: number
+        minimum: 1
+        maximum: 10
+        description: largest speed ratio, at least 1 to pass the wave speed
+  admissibility:
+    type: object
+    additionalProperties: false
+    required: [diagram_angles, speed_ratio_max, froude_min, froude_max, arch_angle_max_deg,
+               a_over_h_min, a_over_h_max]
+    properties:
+      diagram_angles:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 3.141592653589793,
+                description: "free-side angle in (0, pi)"}
+      speed_ratio_max: {type: number, exclusiveMinimum: 1, description: "must pass 1, the wave speed"}
+      froude_min: {$ref: "#/$defs/positive_number"}
+      froude_max: {$ref: "#/$defs/positive_number"}
+      arch_angle_max_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90,
+                           description: "contact angle of an arch, in (0, 90) degrees"}
+      a_over_h_min: {$ref: "#/$defs/positive_number"}
+      a_over_h_max: {$ref: "#/$defs/positive_number"}
   fidelities:
     type: object
     additionalProperties: false

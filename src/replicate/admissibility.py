@@ -1,0 +1,179 @@
+"""Pick-up and impact on a smooth rigid plane (section VI): kinematics, admissibility of a kink,
+and the kink criterion.
+
+Geometry (Figs. 3-4 of the paper): the plane has unit normal N = (0, 1), antiparallel to gravity;
+the string is parameterized along its axial flow, so s0' < 0.  At impact the free side is "-"
+and arrives from above at angle theta to the contact side "+", which lies along the plane; at
+pick-up the contact side is "-" and the free side "+" leaves the plane at angle theta.  A smooth,
+frictionless, non-adhesive plane supplies only P = p N with p >= 0.
+
+For given free-side tension sigma_f > 0 and shock speed, `momentum_jump_modified` fixes P and the
+contact-side tension (P has no tangential component); `energy_measure_final` and
+`compatibility_relation` then give E two independent ways.  A kink is admissible when p >= 0 and
+E <= 0 (`compatibility_inequality`, `clausius_duhem_final`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+N = np.array([0.0, 1.0])
+
+#: classes of the admissibility map
+NO_REACTION, ADMISSIBLE, INJECTS_ENERGY, LARIAT = 0, 1, 2, 3
+CLASS_NAMES = {
+    NO_REACTION: "no reaction (would need adhesion, p < 0)",
+    ADMISSIBLE: "kink admissible (p >= 0, E <= 0)",
+    INJECTS_ENERGY: "inadmissible (E > 0)",
+    LARIAT: "P = 0 (sigma = mu s0'^2)",
+}
+
+
+class InadmissibleState(ValueError):
+    """Parameters outside the physical range (negative speeds, compressive tension...)."""
+
+
+def impact_kinematics(T2, V):
+    """Impact: from `velocity_constraint`, T1 = T2 + V; from `shock_speed`, s0' = -T1."""
+    T2, V = _nonneg(T2=T2, V=V)
+    T1 = T2 + V
+    return {"T1": T1, "T2": T2, "V": V, "sdot": -T1}
+
+
+def pickup_kinematics(T1, V):
+    """Pick-up: T2 = T1 + V and s0' = -T2."""
+    T1, V = _nonneg(T1=T1, V=V)
+    T2 = T1 + V
+    return {"T1": T1, "T2": T2, "V": V, "sdot": -T2}
+
+
+def _nonneg(**kw):
+    out = []
+    for name, v in kw.items():
+        v = np.asarray(v, dtype=float)
+        if np.any(~np.isfinite(v)) or np.any(v < 0):
+            raise InadmissibleState(f"{name} must be finite and non-negative (speeds are defined >= 0)")
+        out.append(v)
+    return out
+
+
+def tangents(kind: str, theta):
+    """(t-, t+) as arrays of shape (..., 2) for impact or pick-up at free-side angle theta."""
+    th = np.asarray(theta, dtype=float)
+    c, s = np.cos(th), np.sin(th)
+    flat = np.stack([np.ones_like(th), np.zeros_like(th)], axis=-1)
+    if kind == "impact":
+        return np.stack([c, -s], axis=-1), flat
+    if kind == "pickup":
+        return flat, np.stack([c, s], axis=-1)
+    raise ValueError(f"kind must be 'impact' or 'pickup', got {kind!r}")
+
+
+def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
+    """P, the tensions, [[sigma]] and E (two ways) at a contact point on the plane.
+
+    ``speed_ratio`` is |s0'| / sqrt(sigma_free/mu): the shock's material speed over the
+    transverse wave speed on the free side.  Arrays broadcast.
+    """
+    th = np.asarray(theta, dtype=float)
+    r = np.asarray(speed_ratio, dtype=float)
+    if np.any((th < 0) | (th > np.pi)):
+        raise InadmissibleState("theta must lie in [0, pi]")
+    if np.any(r < 0):
+        raise InadmissibleState("the speed ratio must be >= 0")
+    if np.any(np.asarray(sigma_free) <= 0):
+        raise InadmissibleState("a string carries no compression: the free-side tension must be > 0")
+    th, r = np.broadcast_arrays(th, r)
+    sdot = -r * np.sqrt(sigma_free / mu)
+    m2 = mu * sdot**2
+    t_m, t_p = tangents(kind, th)
+    cos = np.cos(th)
+    # no tangential reaction: the contact-side effective tension is (sigma_f - mu s0'^2) cos theta
+    eff_free = sigma_free - m2
+    eff_contact = eff_free * cos
+    if kind == "impact":
+        eff_m, eff_p = eff_free, eff_contact
+    else:
+        eff_m, eff_p = eff_contact, eff_free
+    sig_m, sig_p = eff_m + m2, eff_p + m2
+    # momentum_jump_modified: P = -[[(sigma - mu s0'^2) t]]
+    P = -(eff_p[..., None] * t_p - eff_m[..., None] * t_m)
+    st, jt = t_p + t_m, t_p - t_m
+    jt2 = np.sum(jt * jt, axis=-1)
+    st2 = np.sum(st * st, axis=-1)
+    P_st = np.sum(P * st, axis=-1)
+    jsig = sig_p - sig_m
+    E_energy = 0.25 * sdot * jsig * jt2  # energy_measure_final
+    with np.errstate(invalid="ignore", divide="ignore"):
+        E_compat = np.where(st2 > 0, -0.5 * sdot * P_st * jt2 / st2, np.nan)  # compatibility_relation
+    return {
+        "theta": th,
+        "speed_ratio": r,
+        "sdot": sdot,
+        "p": P @ N,
+        "P_tangential": P[..., 0],
+        "P_dot_sum": P_st,
+        "sigma_minus": sig_m,
+        "sigma_plus": sig_p,
+        "jump_sigma": jsig,
+        "E": E_energy,
+        "E_compatibility": E_compat,
+    }
+
+
+def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
+    """Class of each point of :func:`supplies`: no reaction, admissible, injects energy, P = 0."""
+    scale = np.maximum(1.0, np.abs(s["sigma_minus"]) + np.abs(s["sigma_plus"]))
+    p, E = s["p"] / scale, s["E"] / scale
+    out = np.full(p.shape, ADMISSIBLE, dtype=int)
+    out[p < -tol] = NO_REACTION
+    out[(p >= -tol) & (E > tol)] = INJECTS_ENERGY
+    out[np.abs(p) <= tol] = LARIAT
+    return out
+
+
+def sign_map(kind: str, n: int = 361):
+    """P.{t}/p for every pair of tangent angles (alpha-, alpha+), and which pairs the geometry
+    allows: contact side along the plane, free side in the half-space above it."""
+    a = np.linspace(0.0, 2.0 * np.pi, n)
+    am, ap = np.meshgrid(a, a, indexing="ij")
+    proj = np.sin(am) + np.sin(ap)  # N.(t+ + t-)
+    along = lambda x: np.isclose(np.sin(x), 0.0, atol=np.pi / n)  # noqa: E731
+    if kind == "impact":  # free side arrives from above: t-.N <= 0
+        allowed = along(ap) & (np.sin(am) <= 1e-15)
+    else:  # free side leaves upward: t+.N >= 0
+        allowed = along(am) & (np.sin(ap) >= -1e-15)
+    return a, proj, allowed
+
+
+# ------------------------------------------------------------------------------------------
+# the kink criterion on steady arches, and a transient counter-example
+# ------------------------------------------------------------------------------------------
+def catenary_arch_criterion(froude, theta):
+    """Kink criterion at the impact point of a steady axially moving catenary arch.
+
+    In the frame of the free piece the arch is a catenary with effective (static) tension
+    tau = sigma - mu T^2 = -mu g a cosh(x/a) < 0 (``prose:steady_catenary_tension`` with the
+    factor mu); at the contact angle theta, cosh = 1/cos(theta), so
+    sigma- = mu T^2 (1 - 1/(Fr cos theta)) with Fr = T^2/(g a).  Returns the ratio
+    |s0'| / sqrt(sigma-/mu) = 1/sqrt(1 - 1/(Fr cos theta)) (> 1: criterion holds), and NaN
+    where sigma- <= 0, where no steady arch of a string exists (it would be compressed).
+    """
+    fr = np.asarray(froude, dtype=float)
+    th = np.asarray(theta, dtype=float)
+    if np.any(fr <= 0) or np.any((th < 0) | (th >= np.pi / 2)):
+        raise InadmissibleState("Froude number > 0 and contact angle in [0, pi/2) are required")
+    frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(frac > 0, 1.0 / np.sqrt(frac), np.nan)
+
+
+def lowering_critical_speed(a_over_h):
+    """Quasi-static lowering of a catenary line (horizontal tension H = mu g a, fairlead height h)
+    onto the floor: the touchdown point moves materially at |s0'| = h' (h + a)/L_s with
+    L_s = sqrt(h^2 + 2 h a), while sigma- = H.  The kink criterion |s0'| > sqrt(H/mu) then holds
+    only above the lowering speed returned here, h'_c / sqrt(g h)."""
+    r = np.asarray(a_over_h, dtype=float)
+    if np.any(r <= 0):
+        raise InadmissibleState("a/h must be > 0")
+    return np.sqrt(r) * np.sqrt(1.0 + 2.0 * r) / (1.0 + r)
