@@ -14,6 +14,7 @@ include: "workflow/rules/symbolic.smk"
 include: "workflow/rules/folded_chain.smk"
 include: "workflow/rules/peeling.smk"
 include: "workflow/rules/admissibility.smk"
+include: "workflow/rules/chain.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -24,6 +25,8 @@ rule all:
         "results/benchmarks/folded_chain.json",
         "results/peeling/checks.json",
         "results/admissibility/checks.json",
+        "results/chain_validation/summary.json",
+        "results/benchmarks/chain.json",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

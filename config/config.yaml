@@ -34,9 +34,37 @@ admissibility:
   a_over_h_min: 0.01            # catenary parameter over fairlead height, lowering example
   a_over_h_max: 100.0
 
+chain:                         # the discrete chain's validation scenes (units L, g, mu)
+  mode_amplitude: 1.0e-4       # amplitude of the hanging-chain mode, fraction of L
+  falling_fraction: 0.8        # the falling chain is followed until about this fraction of its fall time
+  swing_angle_deg: -30.0       # initial angle of the swinging chain (RATTLE energy test)
+  lift_speed: 1.0              # speed U at which the heap is lifted, sqrt(g L)
+  pull_speed: 2.0              # speed of the chain pulled along the floor, sqrt(g L)
+
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
   draft:
+    chain:
+      hanging_n_values: [10, 20, 40, 80]
+      hanging_modes: 2
+      hanging_n_sim: 20
+      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3]
+      falling_n_values: [50, 100, 200]
+      falling_n_fixed: 100
+      falling_dt_fixed: 5.0e-5
+      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      energy_n_links: 20
+      energy_dt: 1.0e-4
+      energy_n_steps: 20000
+      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      energy_t_order: 1.0
+      heap_n_values: [50, 100, 200]
+      heap_n_fixed: 100
+      heap_dt_fixed: 5.0e-5
+      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      bench_n_values: [10, 100, 1000]
+      bench_link_steps: 200000
+      bench_repeats: 2
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -62,6 +90,27 @@ fidelities:
       pareto_repeats: 1
       benchmark_repeats: 20
   ci:
+    chain:
+      hanging_n_values: [10, 20, 40, 80, 160, 320]
+      hanging_modes: 3
+      hanging_n_sim: 40
+      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4]
+      falling_n_values: [50, 100, 200, 400]
+      falling_n_fixed: 100
+      falling_dt_fixed: 2.5e-5
+      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+      energy_n_links: 20
+      energy_dt: 1.0e-4
+      energy_n_steps: 100000
+      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      energy_t_order: 2.0
+      heap_n_values: [50, 100, 200, 400]
+      heap_n_fixed: 100
+      heap_dt_fixed: 2.5e-5
+      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+      bench_n_values: [10, 30, 100, 300, 1000, 3000, 10000]
+      bench_link_steps: 2000000
+      bench_repeats: 3
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -87,6 +136,27 @@ fidelities:
       pareto_repeats: 3
       benchmark_repeats: 50
   publication:
+    chain:
+      hanging_n_values: [10, 20, 40, 80, 160, 320, 640, 1280]
+      hanging_modes: 3
+      hanging_n_sim: 80
+      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4, 2.5e-4]
+      falling_n_values: [50, 100, 200, 400, 800]
+      falling_n_fixed: 200
+      falling_dt_fixed: 1.25e-5
+      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
+      energy_n_links: 20
+      energy_dt: 1.0e-4
+      energy_n_steps: 100000
+      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+      energy_t_order: 2.0
+      heap_n_values: [50, 100, 200, 400, 800]
+      heap_n_fixed: 200
+      heap_dt_fixed: 1.25e-5
+      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
+      bench_n_values: [10, 30, 100, 300, 1000, 3000, 10000]
+      bench_link_steps: 5000000
+      bench_repeats: 5
     peeling:
       n_theta: 400
       n_stiffness: 200

@@ -85,3 +85,33 @@
   source: {json: admissibility/checks.json, path: [lowering, critical_speed_at_a_over_h_1]}
   expected: 0.8660254037844386
   tolerance: {rel: 1.0e-12}
+- id: chain-hanging-order-in-n
+  description: discrete mode frequencies converge to the Bessel values at second order in 1/N
+  source: {json: chain_validation/summary.json, path: [hanging, order_in_n, "1"]}
+  expected: -2.0
+  tolerance: {abs: 0.1}
+- id: chain-hanging-order-in-dt-rattle
+  source: {json: chain_validation/summary.json, path: [hanging, order_in_dt, rattle]}
+  expected: 2.0
+  tolerance: {abs: 0.2}
+- id: chain-falling-force-ratio
+  description: floor force over landed weight tends to 3
+  source: {json: chain_validation/summary.json, path: [falling, force_ratio_finest]}
+  expected: 3.0
+  tolerance: {abs: 0.02}
+- id: chain-falling-order-in-n
+  source: {json: chain_validation/summary.json, path: [falling, order_in_n]}
+  expected: -1.0
+  tolerance: {abs: 0.1}
+- id: chain-rattle-energy-drift
+  source: {json: chain_validation/summary.json, path: [energy, drift]}
+  expected: 0.0
+  tolerance: {max: 1.0e-8}
+- id: chain-heap-order-in-n
+  source: {json: chain_validation/summary.json, path: [driven, order_in_n]}
+  expected: -1.0
+  tolerance: {abs: 0.1}
+- id: chain-worst-length-error
+  source: {json: chain_validation/summary.json, path: [worst_length_error]}
+  expected: 0.0
+  tolerance: {max: 1.0e-12}

@@ -25,6 +25,9 @@ RULES = {
     "peeling_figures",
     "admissibility",
     "admissibility_figures",
+    "chain_validation",
+    "chain_benchmark",
+    "chain_figures",
     "status",
     "book",
     "all",
@@ -123,5 +126,5 @@ def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_pat
         "-n", "--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=scratch
     )
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
-    assert not {"audit", "peeling", "admissibility"} & set(counts)
+    assert not {"audit", "peeling", "admissibility", "chain_validation"} & set(counts)
     assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 from .plots.admissibility import FIGURES as ADMISSIBILITY_FIGURES
+from .plots.chain import FIGURES as CHAIN_FIGURES
 from .plots.folded_chain import FIGURES as FOLDED_FIGURES
 from .plots.peeling import FIGURES as PEELING_FIGURES
 from .provenance import provenance, read_csv, read_json, write_json
@@ -398,6 +399,92 @@ def admissibility_tables(results: Path) -> dict[str, str]:
     return out
 
 
+def chain_tables(results: Path) -> dict[str, str]:
+    s = read_json(results / "chain_validation" / "summary.json")
+    b = read_json(results / "benchmarks" / "chain.json")
+    h, f, en, dr = s["hanging"], s["falling"], s["energy"], s["driven"]
+    rows = [
+        [
+            "hanging chain, mode frequencies vs continuum (j_0,n/2) sqrt(g/L)",
+            "N",
+            ", ".join(f"mode {k}: {v:.2f}" for k, v in h["order_in_n"].items()),
+            ", ".join(f"mode {k}: {v:.1e}" for k, v in h["finest_n_rel_error"].items()),
+        ],
+        [
+            "hanging chain, simulated vs discrete linear frequency",
+            "dt",
+            ", ".join(f"{k}: {v:.2f}" for k, v in h["order_in_dt"].items()),
+            ", ".join(f"{k}: {v:.1e}" for k, v in h["finest_dt_rel_error"].items()),
+        ],
+        ["falling chain, floor impulse vs mu g^2 t^3/2", "N", f"{f['order_in_n']:.2f}", "–"],
+        [
+            "falling chain, floor force / landed weight vs 3",
+            "N",
+            f"{f['order_in_n_force_ratio']:.2f}",
+            f"ratio {f['force_ratio_finest']:.5f}",
+        ],
+        ["falling chain, top vs free fall", "dt", f"{f['order_in_dt']:.2f}", "–"],
+        [
+            "falling chain, floor impulse vs the exact discrete answer",
+            "–",
+            "–",
+            f"{f['impulse_error_vs_discrete_max']:.1e}",
+        ],
+        [
+            "RATTLE, energy error of a swinging chain",
+            "dt",
+            f"{en['order_in_dt']:.2f}",
+            f"{en['max_rel_energy_error']:.1e} max, drift {en['drift']:.1e} over {en['steps']} steps",
+        ],
+        [
+            "heap lift, impulse vs mu U^2 t + mu g U t^2/2",
+            "N",
+            f"{dr['order_in_n']:.2f}",
+            f"{dr['finest_n_rel_error']:.1e}",
+        ],
+        ["heap lift, impulse vs the exact discrete answer", "dt", f"{dr['order_in_dt']:.2f}", "–"],
+    ]
+    out = {
+        "chain_orders.md": list_table(
+            ["case", "in", "measured order", "error at the finest"], rows, [46, 6, 22, 26]
+        )
+    }
+    pull = dr["pulled"]
+    out["chain_notes.md"] = (
+        "- Chain pulled along the floor at constant speed: largest tension "
+        f"{pull['max_tension']:.1e}, largest "
+        f"height above the floor {pull['max_height']:.1e}, speed error {pull['speed_error']:.1e}: it stays "
+        "straight with zero tension.\n"
+        f"- Worst link-length error over every validation run: {s['worst_length_error']:.1e} L.\n"
+        f"- RATTLE run: {en['steps']} steps of dt = {en['dt']:g} with {en['n_links']} links; relative energy "
+        f"drift {en['drift']:.1e} (mean of the second half against the first), largest deviation "
+        f"{en['max_rel_energy_error']:.1e}, link-length error {en['length_error']:.1e} L.\n"
+    )
+    brows = [
+        [
+            str(int(r["n_links"])),
+            "yes" if r["floor"] else "no",
+            str(int(r["steps"])),
+            f"{r['s_per_step'] * 1e6:.3f}",
+            f"{r['ns_per_link_step']:.1f}",
+        ]
+        for r in b["rows"]
+    ]
+    t = b["targets"]
+    out["chain_cost.md"] = list_table(
+        ["links N", "floor", "steps", "us per step", "ns per link per step"], brows
+    ) + (
+        f"\nCost exponent (log-log slope for N >= 100): no floor {b['cost_exponent']['no_floor']:.3f}, floor "
+        f"{b['cost_exponent']['floor']:.3f}. Targets: at most "
+        f"{t['floor_1000_ns_per_link_step_max']:g} ns per link "
+        f"per step at N = 1000 with the floor (measured {b['floor_1000_ns_per_link_step']:.1f}), at most "
+        f"{t['floor_10_us_per_step_max']:g} us per step at N = 10 "
+        f"(measured {b['floor_10_us_per_step']:.2f}); "
+        f"met: **{'yes' if b['meets_targets'] else 'no'}** (machine: {b['provenance']['platform']}).\n"
+    )
+    return out
+
+
 def _provenance_note(prov: dict) -> str:
     c = prov.get("config", {})
     return (
@@ -434,10 +521,12 @@ def assemble(src: Path, results: Path, dest: Path) -> list[str]:
     pages.update(peeling_tables(results))
     pages.update(figure_blocks(PEELING_FIGURES, "peeling_figures", "peeling"))
     pages.update(admissibility_tables(results))
+    pages.update(chain_tables(results))
+    pages.update(figure_blocks(CHAIN_FIGURES, "chain_figures", "chain_validation"))
     pages.update(figure_blocks(ADMISSIBILITY_FIGURES, "admissibility_figures", "admissibility"))
     for name, text in pages.items():
         (gen / name).write_text(text, encoding="utf-8")
-    for scene in ("folded_chain", "peeling", "admissibility"):
+    for scene in ("folded_chain", "peeling", "admissibility", "chain_validation"):
         shutil.copytree(results / scene / "figures", dest / "figures" / scene)
     return sorted(pages)
 

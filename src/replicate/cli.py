@@ -78,6 +78,20 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--lowering", required=True)
     p.add_argument("--outdir", required=True)
 
+    p = sub.add_parser("chain-validation", help="the discrete chain against exact answers")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--outdir", required=True)
+
+    p = sub.add_parser("chain-benchmark", help="cost per step of the discrete chain")
+    p.add_argument("--params", type=_params, required=True)
+    p.add_argument("--csv", required=True)
+    p.add_argument("--json", required=True)
+
+    p = sub.add_parser("chain-figures", help="figures of the discrete chain from results")
+    p.add_argument("--validation", required=True)
+    p.add_argument("--benchmark", required=True)
+    p.add_argument("--outdir", required=True)
+
     p = sub.add_parser("status", help="compare headline results with their expected values")
     p.add_argument("--results", required=True)
     p.add_argument("--expected", required=True)
@@ -139,6 +153,19 @@ def main(argv: list[str] | None = None) -> int:
         from .plots.admissibility import plot_all
 
         for path in plot_all(a.diagrams, a.sign_map, a.kink_map, a.catenary, a.lowering, a.outdir):
+            print(path)
+    elif a.task == "chain-validation":
+        from .scenes.chain import validate
+
+        print(json.dumps(validate(a.params, a.outdir), indent=1))
+    elif a.task == "chain-benchmark":
+        from .scenes.chain import benchmark
+
+        print(json.dumps(benchmark(a.params, a.csv, a.json), indent=1))
+    elif a.task == "chain-figures":
+        from .plots.chain import plot_all
+
+        for path in plot_all(a.validation, a.benchmark, a.outdir):
             print(path)
     elif a.task == "status":
         from .status import run

@@ -226,11 +226,14 @@ def _peel_numbers(results: Path):
     return text, REPRODUCED if ok else NOT
 
 
-def _pending(what: str) -> Callable[[Path], tuple[str, str]]:
-    def measure(results: Path):
-        return f"not yet computed: {what}", NOT
-
-    return measure
+def _chain_engine(results: Path):
+    s = read_json(results / "chain_validation" / "summary.json")
+    text = (
+        f"not yet simulated: the bubble and lowering scenes. The discrete chain engine they need is "
+        f"validated (falling-chain floor force / landed weight {s['falling']['force_ratio_finest']:.4f} "
+        f"against 3; worst link-length error {s['worst_length_error']:.0e} L)"
+    )
+    return text, NOT
 
 
 CLAIMS = [
@@ -305,7 +308,7 @@ CLAIMS = [
         "VI",
         "Admissibility diagrams and maps over tangent angles and speeds.",
         "Figs. 3b, 4b",
-        _pending("admissibility maps (section VI chapter)"),
+        _maps,
     ),
     Claim(
         "catenary",
@@ -320,6 +323,14 @@ CLAIMS = [
         "A kink forms at impact iff |s0'| > sqrt(sigma-/mu).",
         "projection_momentum (eq. 37)",
         _audit_claim(["projection_momentum", "prose:kink_criterion"]),
+    ),
+    Claim(
+        "kink-criterion-arches",
+        "VI",
+        "The criterion always holds for a steady concave-down catenary arch, but need not hold for "
+        "transient configurations.",
+        "prose of section VI",
+        _arches,
     ),
     Claim(
         "clausius-duhem",
@@ -375,14 +386,14 @@ CLAIMS = [
         "C",
         "Peel force with inertia and elasticity, limits and extremes.",
         "appendix C",
-        _pending("peeling limits (appendix C chapter)"),
+        _peel_numbers,
     ),
     Claim(
         "discrete-chain",
         "VI",
         "A real chain kinks at impact but not at pick-up (the bubble, Fig. 5; Gobat & Grosenbaugh).",
         "Fig. 5",
-        _pending("discrete chain simulation"),
+        _chain_engine,
     ),
 ]
 

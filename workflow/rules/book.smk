@@ -7,6 +7,8 @@ rule status:
         "results/folded_chain/summary.csv",
         "results/peeling/checks.json",
         "results/admissibility/checks.json",
+        "results/chain_validation/summary.json",
+        "results/benchmarks/chain.json",
         expected="tests/expected_results.yaml",
         code=code("status.py"),
     output:
@@ -31,6 +33,8 @@ rule book:
         rules.folded_chain_figures.output.figures,
         rules.peeling_figures.output.figures,
         rules.admissibility_figures.output.figures,
+        rules.chain_figures.output.figures,
+        "results/benchmarks/chain.json",
         "results/peeling/checks.json",
         "results/admissibility/checks.json",
         sources=sorted(str(p) for p in Path("book").rglob("*") if p.is_file()),

@@ -63,6 +63,7 @@ rule folded_chain_pareto:
 
 
 rule folded_chain_benchmark:
+    threads: workflow.cores  # alone on the machine: the timings are not shared with other jobs
     input:
         code=code("folded_chain.py", "scenes/folded_chain.py"),
     output:

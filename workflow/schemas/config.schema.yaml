@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [fidelity, paper, folded_chain, peeling, admissibility, fidelities]
+required: [fidelity, paper, folded_chain, peeling, admissibility, chain, fidelities]
 
 $defs:
   tolerance:
@@ -68,11 +68,50 @@ $defs:
       n_froude: {$ref: "#/$defs/count"}
       n_arch_angle: {$ref: "#/$defs/count"}
       n_a_over_h: {$ref: "#/$defs/count"}
+  link_counts:
+    type: array
+    minItems: 2
+    items: {type: integer, minimum: 1, maximum: 1000000, description: "numbers of links N >= 1"}
+  time_steps:
+    type: array
+    minItems: 2
+    items: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time steps dt in (0, 0.1]"}
+  time_step: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "a time step dt in (0, 0.1]"}
+  links: {type: integer, minimum: 1, maximum: 1000000, description: "a number of links N >= 1"}
+  chain_numerics:
+    type: object
+    additionalProperties: false
+    required: [hanging_n_values, hanging_modes, hanging_n_sim, hanging_dt_values, falling_n_values,
+               falling_n_fixed, falling_dt_fixed, falling_dt_values, energy_n_links, energy_dt,
+               energy_n_steps, energy_dt_values, energy_t_order, heap_n_values, heap_n_fixed,
+               heap_dt_fixed, heap_dt_values, bench_n_values, bench_link_steps, bench_repeats]
+    properties:
+      hanging_n_values: {$ref: "#/$defs/link_counts"}
+      hanging_modes: {type: integer, minimum: 1, maximum: 10}
+      hanging_n_sim: {$ref: "#/$defs/links"}
+      hanging_dt_values: {$ref: "#/$defs/time_steps"}
+      falling_n_values: {$ref: "#/$defs/link_counts"}
+      falling_n_fixed: {$ref: "#/$defs/links"}
+      falling_dt_fixed: {$ref: "#/$defs/time_step"}
+      falling_dt_values: {$ref: "#/$defs/time_steps"}
+      energy_n_links: {$ref: "#/$defs/links"}
+      energy_dt: {$ref: "#/$defs/time_step"}
+      energy_n_steps: {type: integer, minimum: 100, maximum: 100000000}
+      energy_dt_values: {$ref: "#/$defs/time_steps"}
+      energy_t_order: {type: number, exclusiveMinimum: 0}
+      heap_n_values: {$ref: "#/$defs/link_counts"}
+      heap_n_fixed: {$ref: "#/$defs/links"}
+      heap_dt_fixed: {$ref: "#/$defs/time_step"}
+      heap_dt_values: {$ref: "#/$defs/time_steps"}
+      bench_n_values: {$ref: "#/$defs/link_counts"}
+      bench_link_steps: {type: integer, minimum: 1000}
+      bench_repeats: {type: integer, minimum: 1, maximum: 100}
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [folded_chain, peeling, admissibility]
+    required: [chain, folded_chain, peeling, admissibility]
     properties:
+      chain: {$ref: "#/$defs/chain_numerics"}
       folded_chain: {$ref: "#/$defs/folded_chain_numerics"}
       peeling: {$ref: "#/$defs/peeling_numerics"}
       admissibility: {$ref: "#/$defs/admissibility_numerics"}
@@ -163,6 +202,18 @@ properties:
                            description: "contact angle of an arch, in (0, 90) degrees"}
       a_over_h_min: {$ref: "#/$defs/positive_number"}
       a_over_h_max: {$ref: "#/$defs/positive_number"}
+  chain:
+    type: object
+    additionalProperties: false
+    required: [mode_amplitude, falling_fraction, swing_angle_deg, lift_speed, pull_speed]
+    properties:
+      mode_amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.01,
+                       description: "small-oscillation amplitude, fraction of L in (0, 0.01]"}
+      falling_fraction: {type: number, exclusiveMinimum: 0.1, exclusiveMaximum: 1,
+                         description: "fraction of the fall time, in (0.1, 1)"}
+      swing_angle_deg: {type: number, minimum: -90, maximum: 90}
+      lift_speed: {type: number, exclusiveMinimum: 0, description: "lift speed U > 0"}
+      pull_speed: {type: number, exclusiveMinimum: 0, description: "pull speed > 0"}
   fidelities:
     type: object
     additionalProperties: false

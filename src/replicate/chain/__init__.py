@@ -1,0 +1,289 @@
+"""A discrete inextensible chain in a vertical plane, with unilateral contacts, O(N) per step.
+
+N + 1 point masses (lumped: mu L/N inside, half that at the ends) joined by N massless links
+of length L/N, under gravity (-y).  A scene adds only the parts it needs:
+
+- :meth:`Chain.add_floor`: a smooth rigid floor y = height (restitution e, default 0);
+- :meth:`Chain.pin`: a pinned end; :meth:`Chain.drive`: an end moved along a trajectory;
+- :meth:`Chain.add_obstacle`: a rigid disc (a blade tip) on a trajectory, present for a time window.
+
+Links are either ``"string"`` (inextensible, tension only: a link may go slack, as a chain does)
+or ``"rigid"`` (bilateral).  :meth:`Chain.simulate` steps with ``method="moreau"``
+(Moreau-Jean impulse time stepping, exact links, active-set contacts, projection back onto the
+links after every step) or ``method="rattle"`` (symplectic RATTLE, rigid links, pinned ends, no
+contacts).  The stepping loops are compiled (numba): Python is not in the hot path.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+
+import numpy as np
+from scipy.optimize import OptimizeResult
+
+from . import _kernels as K
+
+_STATUS = {
+    K.ACTIVE_SET_FAILED: "the contact/slack active set did not settle",
+    K.PROJECTION_FAILED: "the projection onto the links did not converge",
+    K.NONFINITE: "the state became non-finite",
+}
+
+
+class ChainError(ValueError):
+    """Bad input, or a step that failed (with the step and the time)."""
+
+
+class ChainResult(OptimizeResult):
+    """Result of :meth:`Chain.simulate` (scipy ``OdeResult`` style).
+
+    Arrays at the recorded times ``t``: ``x``, ``v`` (n_rec, N+1, 2), ``tension`` (n_rec, N),
+    ``contact_impulse`` (n_rec, N+1, impulse since the previous record), ``kinetic_energy``,
+    ``potential_energy``, ``impact_loss`` (energy removed by impulses so far),
+    ``length_error`` (worst link-length error over L), ``active_set_iterations`` (most in any
+    step since the previous record).  Scalars: ``success``, ``message``,
+    ``steps``, ``wall_time_s``, ``ns_per_link_step``.
+    """
+
+
+def _positive(name, value):
+    if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
+        raise ChainError(f"{name} must be a positive finite number, got {value!r}")
+    return float(value)
+
+
+class Chain:
+    """A chain of ``n_links`` links, total length ``length``, mass per length ``mass_per_length``."""
+
+    def __init__(
+        self,
+        n_links: int,
+        length: float = 1.0,
+        mass_per_length: float = 1.0,
+        gravity: float = 1.0,
+        links: str = "string",
+    ):
+        if not isinstance(n_links, (int, np.integer)) or n_links < 1:
+            raise ChainError(f"the number of links N must be an integer >= 1, got {n_links!r}")
+        self.n = int(n_links)
+        self.length = _positive("length L", length)
+        self.mu = _positive("mass per length mu", mass_per_length)
+        if not (math.isfinite(gravity) and gravity >= 0):
+            raise ChainError(f"gravity must be finite and >= 0, got {gravity!r}")
+        self.gravity = float(gravity)
+        if links not in ("string", "rigid"):
+            raise ChainError(f"links must be 'string' (tension only) or 'rigid', got {links!r}")
+        self.links = links
+        self.h = self.length / self.n
+        m = np.full(self.n + 1, self.mu * self.h)
+        m[[0, -1]] *= 0.5
+        self.mass = m
+        self.pinned: dict[int, np.ndarray] = {}
+        self.driven: tuple[int, Callable] | None = None
+        self.floor: tuple[float, float] | None = None
+        self.obstacles: list[dict] = []
+        self.x: np.ndarray | None = None
+        self.v: np.ndarray | None = None
+
+    # parts --------------------------------------------------------------------------------
+    def _end(self, end) -> int:
+        if end in (0, "first"):
+            return 0
+        if end in (-1, self.n, "last"):
+            return self.n
+        raise ChainError(f"end must be 0/'first' or -1/'last', got {end!r}")
+
+    def add_floor(self, height: float = 0.0, restitution: float = 0.0) -> Chain:
+        if not (0.0 <= restitution <= 1.0):
+            raise ChainError(f"restitution e must lie in [0, 1], got {restitution}")
+        self.floor = (float(height), float(restitution))
+        return self
+
+    def pin(self, end=0) -> Chain:
+        self.pinned[self._end(end)] = None
+        return self
+
+    def drive(self, trajectory: Callable[[np.ndarray], np.ndarray], end=0) -> Chain:
+        """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t)."""
+        self.driven = (self._end(end), trajectory)
+        return self
+
+    def add_obstacle(
+        self,
+        radius: float,
+        center: Callable[[np.ndarray], np.ndarray] | tuple,
+        t_on: float = 0.0,
+        t_off: float = math.inf,
+    ) -> Chain:
+        """A rigid disc of ``radius`` at ``center`` (a point, or a trajectory t -> (x, y)),
+        present for t_on <= t < t_off.  Contact is with the nodes: take radius >= L/N."""
+        _positive("obstacle radius", radius)
+        if t_off <= t_on:
+            raise ChainError("an obstacle must appear before it is withdrawn (t_on < t_off)")
+        self.obstacles.append({"radius": float(radius), "center": center, "t_on": t_on, "t_off": t_off})
+        return self
+
+    # state --------------------------------------------------------------------------------
+    def set_state(self, x, v=None, tol: float = 1e-9) -> Chain:
+        """Positions (N+1, 2) and velocities; refused if a link's length or the floor is violated."""
+        x = np.array(x, dtype=float)
+        v = np.zeros_like(x) if v is None else np.array(v, dtype=float)
+        if x.shape != (self.n + 1, 2) or v.shape != x.shape:
+            raise ChainError(f"positions and velocities must have shape ({self.n + 1}, 2)")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
+            raise ChainError("the initial state must be finite")
+        ell = np.hypot(*np.diff(x, axis=0).T)
+        excess = (ell - self.h) / self.length
+        bad = excess > tol if self.links == "string" else np.abs(excess) > tol
+        if np.any(bad):
+            k = int(np.argmax(np.abs(excess)))
+            raise ChainError(
+                f"the initial state violates link {k}: length {ell[k]:.6g}, rest length {self.h:.6g}"
+            )
+        if self.floor is not None and np.any(x[:, 1] < self.floor[0] - tol * self.length):
+            i = int(np.argmin(x[:, 1]))
+            raise ChainError(f"the initial state penetrates the floor at node {i} (y = {x[i, 1]:.6g})")
+        for ob in self.obstacles:
+            if ob["t_on"] <= 0.0:
+                c = np.asarray(ob["center"](np.array([0.0]))[0] if callable(ob["center"]) else ob["center"])
+                if np.any(np.hypot(*(x - c).T) < ob["radius"] * (1 - tol)):
+                    raise ChainError("the initial state penetrates an obstacle")
+        self.x, self.v = x, v
+        return self
+
+    def straight(self, start, angle: float, speed=(0.0, 0.0)) -> Chain:
+        """A straight chain from ``start`` at ``angle`` (radians from +x), uniform velocity."""
+        s = np.arange(self.n + 1) * self.h
+        x = np.asarray(start, float) + s[:, None] * np.array([math.cos(angle), math.sin(angle)])
+        return self.set_state(x, np.tile(np.asarray(speed, float), (self.n + 1, 1)))
+
+    # energy -------------------------------------------------------------------------------
+    def energies(self, x, v):
+        ke = 0.5 * np.einsum("i,...ij,...ij->...", self.mass, v, v)
+        pe = self.gravity * np.einsum("i,...i->...", self.mass, x[..., 1])
+        return ke, pe
+
+    # stepping -----------------------------------------------------------------------------
+    def simulate(self, t_end: float, dt: float, method: str = "moreau", record_every: int = 1) -> ChainResult:
+        """Step from the current state to ``t_end`` with step ``dt``; record every few steps."""
+        if self.x is None:
+            raise ChainError("set an initial state first (set_state or straight)")
+        dt = _positive("time step dt", dt)
+        t_end = _positive("end time", t_end)
+        n_steps = int(round(t_end / dt))
+        if n_steps < 1 or abs(n_steps * dt - t_end) > 1e-9 * t_end:
+            raise ChainError(f"t_end = {t_end} must be a whole number of steps dt = {dt}")
+        record_every = int(record_every)
+        if record_every < 1:
+            raise ChainError("record_every must be >= 1")
+        minv = 1.0 / self.mass
+        for i in self.pinned:
+            minv[i] = 0.0
+        times = np.arange(n_steps + 1) * dt
+        drive_index, drive_pos = -1, np.zeros((1, 2))
+        if self.driven is not None:
+            drive_index, traj = self.driven
+            minv[drive_index] = 0.0
+            drive_pos = np.ascontiguousarray(np.asarray(traj(times), float).reshape(n_steps + 1, 2))
+            if not np.all(np.isfinite(drive_pos)):
+                raise ChainError("the drive trajectory is not finite")
+        n_rec = n_steps // record_every
+        x, v = self.x.copy(), self.v.copy()
+        rec_x = np.empty((n_rec, self.n + 1, 2))
+        rec_v = np.empty_like(rec_x)
+        rec_t = np.empty((n_rec, self.n))
+        rec_status = np.zeros(1, dtype=np.int64)
+        start = time.perf_counter()
+        if method == "rattle":
+            if self.links != "rigid" or self.floor or self.obstacles or self.driven:
+                raise ChainError("RATTLE is the conservative variant: rigid links, pinned ends, no contacts")
+            status, step = K.rattle_run(
+                x,
+                v,
+                minv,
+                self.mass,
+                self.h,
+                self.gravity,
+                dt,
+                n_steps,
+                record_every,
+                rec_x,
+                rec_v,
+                rec_t,
+                rec_status,
+            )
+            rec_imp = np.zeros((n_rec, self.n + 1))
+            rec_loss = np.zeros(n_rec)
+            rec_iters = np.ones(n_rec, dtype=np.int64)
+        elif method == "moreau":
+            nobs = len(self.obstacles)
+            obs_c = np.zeros((nobs, n_steps + 1, 2))
+            obs_on = np.zeros((nobs, n_steps + 1), dtype=np.bool_)
+            obs_r = np.array([ob["radius"] for ob in self.obstacles], dtype=float)
+            for j, ob in enumerate(self.obstacles):
+                c = ob["center"]
+                obs_c[j] = np.asarray(c(times), float).reshape(-1, 2) if callable(c) else np.asarray(c, float)
+                obs_on[j] = (times >= ob["t_on"]) & (times < ob["t_off"])
+            has_floor = self.floor is not None
+            floor_y, e = self.floor if has_floor else (0.0, 0.0)
+            rec_imp = np.empty((n_rec, self.n + 1))
+            rec_loss = np.empty(n_rec)
+            rec_iters = np.zeros(n_rec, dtype=np.int64)
+            status, step = K.moreau_run(
+                x,
+                v,
+                minv,
+                self.mass,
+                self.h,
+                self.gravity,
+                dt,
+                n_steps,
+                record_every,
+                self.links == "string",
+                has_floor,
+                floor_y,
+                e,
+                drive_index,
+                drive_pos,
+                obs_c,
+                obs_r,
+                obs_on,
+                rec_x,
+                rec_v,
+                rec_t,
+                rec_imp,
+                rec_loss,
+                rec_iters,
+                rec_status,
+            )
+        else:
+            raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
+        wall = time.perf_counter() - start
+        if status != K.OK:
+            raise ChainError(f"step {step} (t = {step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt")
+        t = (np.arange(1, n_rec + 1) * record_every) * dt
+        ke, pe = self.energies(rec_x, rec_v)
+        ell = np.hypot(rec_x[:, 1:, 0] - rec_x[:, :-1, 0], rec_x[:, 1:, 1] - rec_x[:, :-1, 1])
+        dev = (ell - self.h) / self.length
+        err = np.maximum(dev, 0.0) if self.links == "string" else np.abs(dev)
+        self.x, self.v = x, v
+        return ChainResult(
+            t=t,
+            x=rec_x,
+            v=rec_v,
+            tension=rec_t,
+            contact_impulse=rec_imp,
+            kinetic_energy=ke,
+            potential_energy=pe,
+            impact_loss=rec_loss,
+            length_error=err.max(axis=1),
+            success=True,
+            active_set_iterations=rec_iters,
+            message="ok",
+            steps=n_steps,
+            wall_time_s=wall,
+            method=method,
+            ns_per_link_step=wall / n_steps / self.n * 1e9,
+        )

@@ -1,0 +1,696 @@
+"""Compiled kernels of the discrete chain: O(N) per step, no Python in the hot loop.
+
+Nodes i = 0..N carry inverse masses ``minv`` (0 for a pinned or driven node); link k joins nodes
+k and k+1 and has rest length ``h``.  Link impulses lam_k >= 0 (tension) act as +lam_k e_k on node
+k and -lam_k e_k on node k+1.  A node in contact with the floor or an obstacle has its velocity
+fixed along each active contact normal; its generalized inverse mass is then the projector
+W_i = minv_i (I - n n^T) (zero with two normals), so the link impulses always solve one
+symmetric tridiagonal system, with an active-set iteration over contacts and slack links.
+
+Status codes returned by the stepping loops: 0 ok, 1 active set did not settle, 2 position
+projection did not converge, 3 non-finite state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+OK, ACTIVE_SET_FAILED, PROJECTION_FAILED, NONFINITE = 0, 1, 2, 3
+MAX_ACTIVE_SET = 100
+MAX_PROJECTION = 60
+
+
+@njit(cache=True)
+def thomas(lower, diag, upper, rhs, out, cp, dp):
+    """Solve the tridiagonal system (lower[k] x[k-1] + diag[k] x[k] + upper[k] x[k+1] = rhs[k])."""
+    n = diag.size
+    cp[0] = upper[0] / diag[0]
+    dp[0] = rhs[0] / diag[0]
+    for k in range(1, n):
+        den = diag[k] - lower[k] * cp[k - 1]
+        cp[k] = upper[k] / den
+        dp[k] = (rhs[k] - lower[k] * dp[k - 1]) / den
+    out[n - 1] = dp[n - 1]
+    for k in range(n - 2, -1, -1):
+        out[k] = dp[k] - cp[k] * out[k + 1]
+
+
+@njit(cache=True)
+def node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base):
+    """W_i and the base velocity b_i (the velocity with the contact targets met, before links)."""
+    for i in range(minv.size):
+        m = minv[i]
+        if m == 0.0:
+            W[i, 0] = W[i, 1] = W[i, 2] = 0.0
+            base[i, 0] = vstar[i, 0]
+            base[i, 1] = vstar[i, 1]
+            continue
+        c = ncount[i]
+        if c == 0:
+            W[i, 0] = m
+            W[i, 1] = 0.0
+            W[i, 2] = m
+            base[i, 0] = vstar[i, 0]
+            base[i, 1] = vstar[i, 1]
+        elif c == 1:
+            nx, ny = n1[i, 0], n1[i, 1]
+            W[i, 0] = m * (1.0 - nx * nx)
+            W[i, 1] = -m * nx * ny
+            W[i, 2] = m * (1.0 - ny * ny)
+            s = nx * vstar[i, 0] + ny * vstar[i, 1] - t1[i]
+            base[i, 0] = vstar[i, 0] - nx * s
+            base[i, 1] = vstar[i, 1] - ny * s
+        else:
+            W[i, 0] = W[i, 1] = W[i, 2] = 0.0
+            det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
+            if abs(det) < 1e-12:  # squeezed between opposite surfaces: meet the first, stop along it
+                s = n1[i, 0] * vstar[i, 0] + n1[i, 1] * vstar[i, 1] - t1[i]
+                base[i, 0] = vstar[i, 0] - n1[i, 0] * s
+                base[i, 1] = vstar[i, 1] - n1[i, 1] * s
+            else:
+                base[i, 0] = (t1[i] * n2[i, 1] - t2[i] * n1[i, 1]) / det
+                base[i, 1] = (n1[i, 0] * t2[i] - n2[i, 0] * t1[i]) / det
+
+
+@njit(cache=True)
+def _wdot(W, i, ax, ay, bx, by):
+    """a^T W_i b."""
+    return ax * (W[i, 0] * bx + W[i, 1] * by) + ay * (W[i, 1] * bx + W[i, 2] * by)
+
+
+@njit(cache=True)
+def assemble(e, W, active, lower, diag, upper, degen):
+    """The link operator A (symmetric tridiagonal): A_kk = e_k.(W_k + W_k+1) e_k,
+    A_k,k+1 = -e_k.W_k+1 e_k+1; rows of inactive links are the identity."""
+    n = e.shape[0]
+    for k in range(n):
+        degen[k] = False
+        if not active[k]:
+            lower[k] = 0.0
+            upper[k] = 0.0
+            diag[k] = 1.0
+            continue
+        ex, ey = e[k, 0], e[k, 1]
+        diag[k] = _wdot(W, k, ex, ey, ex, ey) + _wdot(W, k + 1, ex, ey, ex, ey)
+        lower[k] = -_wdot(W, k, ex, ey, e[k - 1, 0], e[k - 1, 1]) if k > 0 and active[k - 1] else 0.0
+        upper[k] = -_wdot(W, k + 1, ex, ey, e[k + 1, 0], e[k + 1, 1]) if k < n - 1 and active[k + 1] else 0.0
+        if (
+            diag[k]
+            <= 1e-14
+            * (
+                _wdot(W, k, 1.0, 0.0, 1.0, 0.0)
+                + _wdot(W, k + 1, 1.0, 0.0, 1.0, 0.0)
+                + _wdot(W, k, 0.0, 1.0, 0.0, 1.0)
+                + _wdot(W, k + 1, 0.0, 1.0, 0.0, 1.0)
+            )
+            + 1e-300
+        ):
+            # both ends immobile along the link (pinned, driven or held by contacts): the link's
+            # impulse is not determined here; flag it so the contacts holding it can be reviewed
+            diag[k] = 1.0
+            lower[k] = 0.0
+            upper[k] = 0.0
+            degen[k] = True
+
+
+@njit(cache=True)
+def solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen):
+    """Link impulses on the active links so that each has extension rate ``target``.
+
+    A relative compliance of 1e-10 on the diagonal keeps the solve defined when a run of
+    collinear links is clamped between immobile nodes; the huge impulses it then returns make
+    the contacts that clamp it release in the active-set iteration."""
+    assemble(e, W, active, lower, diag, upper, degen)
+    for k in range(e.shape[0]):
+        diag[k] *= 1.0 + 1e-10
+    for k in range(e.shape[0]):
+        if active[k] and not degen[k]:
+            rhs[k] = (
+                e[k, 0] * (base[k + 1, 0] - base[k, 0]) + e[k, 1] * (base[k + 1, 1] - base[k, 1]) - target[k]
+            )
+        else:
+            rhs[k] = 0.0
+    thomas(lower, diag, upper, rhs, lam, cp, dp)
+
+
+@njit(cache=True)
+def link_forces(e, lam, f):
+    """Net link impulse on each node: f_i = lam_i e_i - lam_{i-1} e_{i-1}."""
+    f[:, :] = 0.0
+    for k in range(e.shape[0]):
+        f[k, 0] += lam[k] * e[k, 0]
+        f[k, 1] += lam[k] * e[k, 1]
+        f[k + 1, 0] -= lam[k] * e[k, 0]
+        f[k + 1, 1] -= lam[k] * e[k, 1]
+
+
+@njit(cache=True)
+def unit_links(x, e, length):
+    for k in range(e.shape[0]):
+        dx = x[k + 1, 0] - x[k, 0]
+        dy = x[k + 1, 1] - x[k, 1]
+        r = np.sqrt(dx * dx + dy * dy)
+        length[k] = r
+        if r > 0.0:
+            e[k, 0] = dx / r
+            e[k, 1] = dy / r
+        else:
+            e[k, 0] = 0.0
+            e[k, 1] = -1.0
+
+
+@njit(cache=True)
+def project_positions(
+    x,
+    minv,
+    h,
+    taut_only,
+    on_floor,
+    floor_y,
+    has_floor,
+    obs_c,
+    obs_r,
+    obs_on,
+    nobs,
+    tol,
+    e,
+    length,
+    W,
+    lam,
+    lower,
+    diag,
+    upper,
+    rhs,
+    cp,
+    dp,
+    active,
+    keep,
+    degen,
+):
+    """Newton projection of the positions onto the links, keeping nodes in contact on their surfaces.
+
+    Rigid links, and string links that were engaged in the step (``keep``), are brought to
+    |d| = h; other string links only if they become over-length.  Returns the number of
+    iterations, or -1 if the projection did not converge."""
+    n = e.shape[0]
+    for k in range(n):
+        active[k] = keep[k] or not taut_only
+    for it in range(MAX_PROJECTION):
+        # contact surfaces: clamp, and freeze motion along their normals
+        for i in range(minv.size):
+            m = minv[i]
+            nx = 0.0
+            ny = 0.0
+            cnt = 0
+            if has_floor and (on_floor[i] or x[i, 1] < floor_y):
+                if x[i, 1] < floor_y:
+                    x[i, 1] = floor_y
+                ny = 1.0
+                cnt = 1
+            for j in range(nobs):
+                if obs_on[j]:
+                    dx = x[i, 0] - obs_c[j, 0]
+                    dy = x[i, 1] - obs_c[j, 1]
+                    r = np.sqrt(dx * dx + dy * dy)
+                    if r < obs_r[j] * (1.0 + 1e-12) and r > 0.0:
+                        x[i, 0] = obs_c[j, 0] + dx / r * obs_r[j]
+                        x[i, 1] = obs_c[j, 1] + dy / r * obs_r[j]
+                        if cnt == 0:
+                            nx, ny = dx / r, dy / r
+                        cnt += 1
+            if m == 0.0 or cnt >= 2:
+                W[i, 0] = W[i, 1] = W[i, 2] = 0.0
+            elif cnt == 1:
+                W[i, 0] = m * (1.0 - nx * nx)
+                W[i, 1] = -m * nx * ny
+                W[i, 2] = m * (1.0 - ny * ny)
+            else:
+                W[i, 0] = m
+                W[i, 1] = 0.0
+                W[i, 2] = m
+        unit_links(x, e, length)
+        worst = 0.0
+        for k in range(n):
+            err = length[k] - h
+            if taut_only and not active[k]:
+                # a slack link joins once over-stretched, and then stays for the projection
+                active[k] = err > 0.01 * tol
+                err = max(err, 0.0)
+            else:
+                err = abs(err)
+            worst = max(worst, err)
+        if worst <= tol:
+            return it
+        # Newton step: shifting node k by +a_k W_k e_k and node k+1 by -a_k W_k+1 e_k changes the
+        # link lengths by -A a, so A a = |d| - h
+        assemble(e, W, active, lower, diag, upper, degen)
+        for k in range(n):
+            rhs[k] = length[k] - h if active[k] and not degen[k] else 0.0
+        thomas(lower, diag, upper, rhs, lam, cp, dp)
+        for k in range(n):
+            if not active[k] or degen[k]:
+                continue
+            ex, ey = e[k, 0], e[k, 1]
+            a = lam[k]
+            x[k, 0] += a * (W[k, 0] * ex + W[k, 1] * ey)
+            x[k, 1] += a * (W[k, 1] * ex + W[k, 2] * ey)
+            x[k + 1, 0] -= a * (W[k + 1, 0] * ex + W[k + 1, 1] * ey)
+            x[k + 1, 1] -= a * (W[k + 1, 1] * ex + W[k + 1, 2] * ey)
+    return -1
+
+
+@njit(cache=True)
+def _gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2):
+    """The active contact normals of each node, from its candidates and their flags."""
+    for i in range(ccount.size):
+        c = 0
+        if ccount[i] >= 1 and on1[i]:
+            n1[i, 0], n1[i, 1], t1[i] = cn1[i, 0], cn1[i, 1], ct1[i]
+            c = 1
+        if ccount[i] >= 2 and on2[i]:
+            if c == 0:
+                n1[i, 0], n1[i, 1], t1[i] = cn2[i, 0], cn2[i, 1], ct2[i]
+            else:
+                n2[i, 0], n2[i, 1], t2[i] = cn2[i, 0], cn2[i, 1], ct2[i]
+            c += 1
+        ncount[i] = c
+
+
+@njit(cache=True)
+def moreau_run(
+    x,
+    v,
+    minv,
+    mass,
+    h,
+    gravity,
+    dt,
+    n_steps,
+    record_every,
+    taut_only,
+    has_floor,
+    floor_y,
+    restitution,
+    drive_index,
+    drive_pos,
+    obs_c,
+    obs_r,
+    obs_on,
+    rec_x,
+    rec_v,
+    rec_tension,
+    rec_impulse,
+    rec_loss,
+    rec_iters,
+    rec_status,
+):
+    """Moreau-Jean time stepping (theta = 1) with exact links, unilateral contacts and projection.
+
+    Each step: free velocities; candidate contacts (predicted to touch) and the taut links; then
+    a primal-dual active-set iteration on the
+    symmetric tridiagonal link system: contacts with a pulling impulse are released and contacts
+    that would be penetrated are engaged, and only once the contacts have settled are links
+    with a compressive impulse released and over-stretched slack links engaged.  A contact starts
+    released at a node whose link has just gone taut (a jerk lifts it), engaged otherwise.
+    Records every ``record_every`` steps: positions, velocities, link tensions of the last step,
+    contact impulse per node accumulated since the previous record, the energy removed by the
+    impulses so far and the most active-set iterations of any step.  Returns (status, step).
+    """
+    N1 = x.shape[0]
+    n = N1 - 1
+    nobs = obs_r.size
+    contacts = has_floor or nobs > 0
+    vstar = np.empty_like(v)
+    base = np.empty_like(v)
+    f = np.empty_like(v)
+    W = np.empty((N1, 3))
+    e = np.empty((n, 2))
+    length = np.empty(n)
+    lam = np.zeros(n)
+    lower = np.empty(n)
+    diag = np.empty(n)
+    upper = np.empty(n)
+    rhs = np.empty(n)
+    cp = np.empty(n)
+    dp = np.empty(n)
+    lam_p = np.zeros(n)
+    active_p = np.ones(n, dtype=np.bool_)
+    target = np.zeros(n)
+    active = np.ones(n, dtype=np.bool_)
+    was_taut = np.ones(n, dtype=np.bool_)
+    degen = np.zeros(n, dtype=np.bool_)
+    ccount = np.zeros(N1, dtype=np.int64)
+    cn1 = np.zeros((N1, 2))
+    cn2 = np.zeros((N1, 2))
+    ct1 = np.zeros(N1)
+    ct2 = np.zeros(N1)
+    ckind1 = np.zeros(N1, dtype=np.int64)  # -1 floor, j >= 0 obstacle j
+    ckind2 = np.zeros(N1, dtype=np.int64)
+    on1 = np.zeros(N1, dtype=np.bool_)
+    on2 = np.zeros(N1, dtype=np.bool_)
+    ncount = np.zeros(N1, dtype=np.int64)
+    n1 = np.zeros((N1, 2))
+    n2 = np.zeros((N1, 2))
+    t1 = np.zeros(N1)
+    t2 = np.zeros(N1)
+    on_floor = np.zeros(N1, dtype=np.bool_)
+    impulse = np.zeros(N1)
+    obs_v = np.zeros((max(nobs, 1), 2))
+    loss = 0.0
+    r = 0
+    iters = 0
+    ltol = 1e-11 * h * n  # lengths are resolved to roundoff of the coordinates, ~1e-16 L
+    for step in range(n_steps):
+        # free velocities; the driven node follows its trajectory
+        for i in range(N1):
+            if minv[i] > 0.0:
+                vstar[i, 0] = v[i, 0]
+                vstar[i, 1] = v[i, 1] - dt * gravity
+            else:
+                vstar[i, 0] = 0.0
+                vstar[i, 1] = 0.0
+        if drive_index >= 0:
+            vstar[drive_index, 0] = (drive_pos[step + 1, 0] - drive_pos[step, 0]) / dt
+            vstar[drive_index, 1] = (drive_pos[step + 1, 1] - drive_pos[step, 1]) / dt
+        for j in range(nobs):
+            obs_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+            obs_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+        unit_links(x, e, length)
+        # links start engaged if taut; a slack link is engaged in the iteration only if it would
+        # over-stretch within the step (its extension rate is then limited to close the gap)
+        for k in range(n):
+            gap = h - length[k]
+            if taut_only:
+                active[k] = gap <= ltol
+                target[k] = max(gap, 0.0) / dt
+            else:
+                active[k] = True
+                target[k] = 0.0
+        # candidate contacts: predicted to touch within the step
+        for i in range(N1):
+            ccount[i] = 0
+            on_floor[i] = False
+        if contacts:
+            for i in range(N1):
+                if minv[i] == 0.0:
+                    continue
+                if has_floor:
+                    gap = x[i, 1] - floor_y
+                    if gap + dt * vstar[i, 1] <= ltol:
+                        # inelastic: land exactly on the floor; elastic: Newton's law v+ = -e v-
+                        if restitution == 0.0:
+                            tg = -gap / dt if gap > ltol else 0.0
+                        else:
+                            tg = -restitution * min(v[i, 1], 0.0)
+                        cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = 0.0, 1.0, tg, -1
+                        ccount[i] = 1
+                for j in range(nobs):
+                    if not (obs_on[j, step] and obs_on[j, step + 1]) or ccount[i] >= 2:
+                        continue
+                    dx = x[i, 0] - obs_c[j, step, 0]
+                    dy = x[i, 1] - obs_c[j, step, 1]
+                    rr = np.sqrt(dx * dx + dy * dy)
+                    if rr == 0.0:
+                        continue
+                    nx, ny = dx / rr, dy / rr
+                    gap = rr - obs_r[j]
+                    vn = nx * (vstar[i, 0] - obs_v[j, 0]) + ny * (vstar[i, 1] - obs_v[j, 1])
+                    if gap + dt * vn <= ltol:
+                        tg = nx * obs_v[j, 0] + ny * obs_v[j, 1] - max(gap, 0.0) / dt
+                        if ccount[i] == 0:
+                            cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
+                            ccount[i] = 1
+                        elif (
+                            abs(cn1[i, 0] * ny - cn1[i, 1] * nx) < 1e-9
+                            and cn1[i, 0] * nx + cn1[i, 1] * ny > 0
+                        ):
+                            # the same direction as the first contact: keep the stricter of the two
+                            if tg > ct1[i]:
+                                cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
+                        else:
+                            cn2[i, 0], cn2[i, 1], ct2[i], ckind2[i] = nx, ny, tg, j
+                            ccount[i] = 2
+            # contacts start engaged, except at a node whose link has just gone taut
+            for i in range(N1):
+                jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (
+                    i < n and active[i] and not was_taut[i]
+                )
+                on1[i] = ccount[i] >= 1 and not jerk
+                on2[i] = ccount[i] >= 2 and not jerk
+        # active-set iteration
+        settled = False
+        for it in range(MAX_ACTIVE_SET):
+            _gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
+            node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
+            solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
+            link_forces(e, lam, f)
+            changed = False
+            # thresholds relative to the impulses at hand: roundoff of the O(N^2)-conditioned
+            # tridiagonal solve must not flip a constraint
+            scale = mass[1] * dt * max(gravity, 1e-3 * h / (dt * dt))  # a weight impulse at least
+            for k in range(n):
+                scale = max(scale, abs(lam[k]))
+            if contacts:
+                for k in range(n):  # a link held at both ends by contacts it would stretch
+                    if active[k] and degen[k]:
+                        ext = e[k, 0] * (base[k + 1, 0] - base[k, 0]) + e[k, 1] * (
+                            base[k + 1, 1] - base[k, 1]
+                        )
+                        if ext > target[k] + 1e-12:
+                            for i in (k, k + 1):
+                                if minv[i] > 0.0 and (on1[i] or on2[i]):
+                                    on1[i] = False
+                                    on2[i] = False
+                                    changed = True
+                for i in range(N1):
+                    if ccount[i] == 0:
+                        continue
+                    ux = vstar[i, 0] + minv[i] * f[i, 0]
+                    uy = vstar[i, 1] + minv[i] * f[i, 1]
+                    ptol = 1e-10 * scale
+                    if ncount[i] == 0:  # released: engage a candidate that would be penetrated
+                        if ct1[i] - (cn1[i, 0] * ux + cn1[i, 1] * uy) > ptol * minv[i]:
+                            on1[i] = True
+                            changed = True
+                        if ccount[i] >= 2 and ct2[i] - (cn2[i, 0] * ux + cn2[i, 1] * uy) > ptol * minv[i]:
+                            on2[i] = True
+                            changed = True
+                        continue
+                    # impulses along the active normals: b - u = minv (p1 n1 + p2 n2)
+                    bx = (base[i, 0] - ux) / minv[i]
+                    by = (base[i, 1] - uy) / minv[i]
+                    if ncount[i] == 1:
+                        p1 = bx * n1[i, 0] + by * n1[i, 1]
+                        p2 = 0.0
+                    else:
+                        det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
+                        if abs(det) < 1e-12:
+                            p1 = bx * n1[i, 0] + by * n1[i, 1]
+                            p2 = 0.0
+                        else:
+                            p1 = (bx * n2[i, 1] - by * n2[i, 0]) / det
+                            p2 = (n1[i, 0] * by - n1[i, 1] * bx) / det
+                    # which candidate is which active normal
+                    first_is_1 = on1[i]
+                    if p1 < -ptol:
+                        if first_is_1:
+                            on1[i] = False
+                        else:
+                            on2[i] = False
+                        changed = True
+                    if ncount[i] == 2 and p2 < -ptol:
+                        on2[i] = False
+                        changed = True
+                    if ncount[i] == 1 and ccount[i] == 2:  # the other candidate penetrated?
+                        vx = base[i, 0] + _wdot(W, i, 1.0, 0.0, f[i, 0], f[i, 1])
+                        vy = base[i, 1] + _wdot(W, i, 0.0, 1.0, f[i, 0], f[i, 1])
+                        if first_is_1 and ct2[i] - (cn2[i, 0] * vx + cn2[i, 1] * vy) > ptol * minv[i]:
+                            on2[i] = True
+                            changed = True
+                        elif not first_is_1 and ct1[i] - (cn1[i, 0] * vx + cn1[i, 1] * vy) > ptol * minv[i]:
+                            on1[i] = True
+                            changed = True
+            if taut_only and not changed:
+                for k in range(n):
+                    # a taut link at zero tension stays engaged: only a clearly compressive impulse
+                    # (beyond roundoff of the solve) lets it go slack
+                    if active[k] and lam[k] < -1e-8 * scale:
+                        active[k] = False
+                        changed = True
+                    elif not active[k]:
+                        vx1 = base[k + 1, 0] + _wdot(W, k + 1, 1.0, 0.0, f[k + 1, 0], f[k + 1, 1])
+                        vy1 = base[k + 1, 1] + _wdot(W, k + 1, 0.0, 1.0, f[k + 1, 0], f[k + 1, 1])
+                        vx0 = base[k, 0] + _wdot(W, k, 1.0, 0.0, f[k, 0], f[k, 1])
+                        vy0 = base[k, 1] + _wdot(W, k, 0.0, 1.0, f[k, 0], f[k, 1])
+                        ext = e[k, 0] * (vx1 - vx0) + e[k, 1] * (vy1 - vy0)
+                        if h - length[k] - dt * ext < -ltol:
+                            active[k] = True
+                            changed = True
+            if not changed:
+                settled = True
+                iters = max(iters, it + 1)
+                break
+        if not settled:
+            return ACTIVE_SET_FAILED, step
+        for k in range(n):
+            was_taut[k] = active[k]
+        # new velocities, energy removed by the impulses, contact impulses
+        de = 0.0
+        for i in range(N1):
+            vx = base[i, 0] + _wdot(W, i, 1.0, 0.0, f[i, 0], f[i, 1])
+            vy = base[i, 1] + _wdot(W, i, 0.0, 1.0, f[i, 0], f[i, 1])
+            if minv[i] > 0.0:
+                de += 0.5 * mass[i] * (vstar[i, 0] ** 2 + vstar[i, 1] ** 2 - vx * vx - vy * vy)
+                if ncount[i] > 0:
+                    ux = vstar[i, 0] + minv[i] * f[i, 0]
+                    uy = vstar[i, 1] + minv[i] * f[i, 1]
+                    impulse[i] += mass[i] * np.sqrt((vx - ux) ** 2 + (vy - uy) ** 2)
+                    if (on1[i] and ckind1[i] == -1) or (on2[i] and ccount[i] == 2 and ckind2[i] == -1):
+                        on_floor[i] = True
+            v[i, 0] = vx
+            v[i, 1] = vy
+        loss += de
+        for i in range(N1):
+            x[i, 0] += dt * v[i, 0]
+            x[i, 1] += dt * v[i, 1]
+        if drive_index >= 0:
+            x[drive_index, 0] = drive_pos[step + 1, 0]
+            x[drive_index, 1] = drive_pos[step + 1, 1]
+        it = project_positions(
+            x,
+            minv,
+            h,
+            taut_only,
+            on_floor,
+            floor_y,
+            has_floor,
+            obs_c[:, step + 1, :],
+            obs_r,
+            obs_on[:, step + 1],
+            nobs,
+            1e-13 * h * n,
+            e,
+            length,
+            W,
+            lam_p,
+            lower,
+            diag,
+            upper,
+            rhs,
+            cp,
+            dp,
+            active_p,
+            active,
+            degen,
+        )
+        if it < 0:
+            return PROJECTION_FAILED, step
+        if (step + 1) % record_every == 0:
+            for i in range(N1):
+                if not (np.isfinite(x[i, 0]) and np.isfinite(x[i, 1])):
+                    return NONFINITE, step
+            rec_x[r] = x
+            rec_v[r] = v
+            for k in range(n):
+                rec_tension[r, k] = lam[k] / dt
+            rec_impulse[r] = impulse
+            impulse[:] = 0.0
+            rec_loss[r] = loss
+            rec_iters[r] = iters
+            iters = 0
+            r += 1
+    rec_status[0] = r
+    return OK, n_steps
+
+
+@njit(cache=True)
+def rattle_run(
+    x, v, minv, mass, h, gravity, dt, n_steps, record_every, rec_x, rec_v, rec_tension, rec_status
+):
+    """RATTLE (symplectic, second order) for bilateral links with pinned ends and no contacts."""
+    N1 = x.shape[0]
+    n = N1 - 1
+    d0 = np.empty((n, 2))
+    e = np.empty((n, 2))
+    length = np.empty(n)
+    W = np.zeros((N1, 3))
+    for i in range(N1):
+        W[i, 0] = minv[i]
+        W[i, 2] = minv[i]
+    lam = np.zeros(n)
+    mu = np.zeros(n)
+    lower = np.empty(n)
+    diag = np.empty(n)
+    upper = np.empty(n)
+    rhs = np.empty(n)
+    cp = np.empty(n)
+    dp = np.empty(n)
+    xn = np.empty_like(x)
+    total = np.zeros(n)
+    r = 0
+    for step in range(n_steps):
+        for k in range(n):
+            d0[k, 0] = x[k + 1, 0] - x[k, 0]
+            d0[k, 1] = x[k + 1, 1] - x[k, 1]
+        # unconstrained drift with a half kick
+        for i in range(N1):
+            vy = v[i, 1] - 0.5 * dt * gravity * (minv[i] > 0.0)
+            xn[i, 0] = x[i, 0] + dt * v[i, 0] * (minv[i] > 0.0)
+            xn[i, 1] = x[i, 1] + dt * vy * (minv[i] > 0.0)
+        total[:] = 0.0
+        converged = False
+        for _ in range(MAX_PROJECTION):
+            worst = 0.0
+            for k in range(n):
+                dx = xn[k + 1, 0] - xn[k, 0]
+                dy = xn[k + 1, 1] - xn[k, 1]
+                g = 0.5 * (dx * dx + dy * dy - h * h)
+                rhs[k] = g
+                worst = max(worst, abs(g))
+                # dg_k/dLam_j with x_new += W G(q_n)^T Lam, G rows built from d0 (SHAKE)
+                diag[k] = (dx * d0[k, 0] + dy * d0[k, 1]) * (minv[k] + minv[k + 1])
+                lower[k] = -(dx * d0[k - 1, 0] + dy * d0[k - 1, 1]) * minv[k] if k > 0 else 0.0
+                upper[k] = -(dx * d0[k + 1, 0] + dy * d0[k + 1, 1]) * minv[k + 1] if k < n - 1 else 0.0
+            if worst <= 1e-14 * h * h * n:  # link-length error below 1e-14 L
+                converged = True
+                break
+            thomas(lower, diag, upper, rhs, lam, cp, dp)
+            for k in range(n):
+                a = lam[k]
+                total[k] += a
+                xn[k, 0] += a * minv[k] * d0[k, 0]
+                xn[k, 1] += a * minv[k] * d0[k, 1]
+                xn[k + 1, 0] -= a * minv[k + 1] * d0[k, 0]
+                xn[k + 1, 1] -= a * minv[k + 1] * d0[k, 1]
+        if not converged:
+            return PROJECTION_FAILED, step
+        for i in range(N1):
+            v[i, 0] = (xn[i, 0] - x[i, 0]) / dt
+            v[i, 1] = (xn[i, 1] - x[i, 1]) / dt - 0.5 * dt * gravity * (minv[i] > 0.0)
+            x[i, 0] = xn[i, 0]
+            x[i, 1] = xn[i, 1]
+        # velocity constraint at the new positions: e_k.(v_{k+1} - v_k) = 0
+        unit_links(x, e, length)
+        for k in range(n):
+            ex, ey = e[k, 0], e[k, 1]
+            diag[k] = minv[k] + minv[k + 1]
+            lower[k] = -minv[k] * (ex * e[k - 1, 0] + ey * e[k - 1, 1]) if k > 0 else 0.0
+            upper[k] = -minv[k + 1] * (ex * e[k + 1, 0] + ey * e[k + 1, 1]) if k < n - 1 else 0.0
+            rhs[k] = ex * (v[k + 1, 0] - v[k, 0]) + ey * (v[k + 1, 1] - v[k, 1])
+        thomas(lower, diag, upper, rhs, mu, cp, dp)
+        for k in range(n):
+            a = mu[k]
+            v[k, 0] += a * minv[k] * e[k, 0]
+            v[k, 1] += a * minv[k] * e[k, 1]
+            v[k + 1, 0] -= a * minv[k + 1] * e[k, 0]
+            v[k + 1, 1] -= a * minv[k + 1] * e[k, 1]
+        if (step + 1) % record_every == 0:
+            rec_x[r] = x
+            rec_v[r] = v
+            for k in range(n):
+                # impulse over the step: position stage Lam |d0| / dt plus velocity stage mu
+                rec_tension[r, k] = (total[k] * h / dt + mu[k]) / dt
+            r += 1
+    rec_status[0] = r
+    return OK, n_steps

@@ -1,0 +1,309 @@
+"""Validation of the discrete chain against exact answers, with measured orders of convergence.
+
+1. Small oscillations of a hanging chain: the discrete linear modes (a tridiagonal eigenproblem)
+   tend to the continuum ones, omega_n = (j_0,n / 2) sqrt(g/L) with j_0,n the zeros of J0; the
+   simulated frequency tends to the discrete one as dt -> 0.
+2. A straight vertical chain falling onto the floor: the part still falling is in free fall and
+   the floor force tends to 3 times the weight already landed (cumulative impulse mu g^2 t^3 / 2).
+3. The conservative variant (RATTLE): energy drift of a swinging chain and link-length error.
+4. Floor and a driven end: a chain lifted at constant speed U from a heap on the floor needs the
+   force mu U^2 + mu g U t (cumulative impulse mu U^2 t + mu g U t^2/2); a chain pulled along the
+   floor at constant speed stays straight with zero tension.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.linalg import eigh_tridiagonal
+from scipy.special import jn_zeros
+
+from . import Chain
+
+
+def order(xs, errs) -> float:
+    """Least-squares slope of log(error) against log(x): the order of convergence."""
+    xs, errs = np.asarray(xs, float), np.asarray(errs, float)
+    m = errs > 0
+    return float(np.polyfit(np.log(xs[m]), np.log(errs[m]), 1)[0])
+
+
+# ------------------------------------------------------------------------------------------
+# 1. hanging chain
+# ------------------------------------------------------------------------------------------
+def continuum_frequencies(n_modes: int, length=1.0, gravity=1.0) -> np.ndarray:
+    return jn_zeros(0, n_modes) / 2.0 * math.sqrt(gravity / length)
+
+
+def discrete_modes(n_links: int, n_modes: int, length=1.0, gravity=1.0):
+    """Linear transverse modes of the lumped chain pinned at its top: frequencies and shapes u_i."""
+    c = Chain(n_links, length, 1.0, gravity)
+    h, m = c.h, c.mass[1:]  # nodes 1..N move
+    T = gravity * np.cumsum(m[::-1])[::-1]  # tension of link k (k = 0..N-1) carries the mass below
+    # m_i u_i'' = T_i (u_{i+1} - u_i)/h - T_{i-1} (u_i - u_{i-1})/h, i = 1..N, u_0 = 0, T_N = 0
+    Tp = np.append(T[1:], 0.0)
+    kd = (T + Tp) / h
+    ko = -T[1:] / h
+    s = 1.0 / np.sqrt(m)
+    w2, vec = eigh_tridiagonal(kd * s * s, ko * s[:-1] * s[1:], select="i", select_range=(0, n_modes - 1))
+    return np.sqrt(w2), vec * s[:, None]
+
+
+def _chain_from_shape(c: Chain, u: np.ndarray, amplitude: float) -> np.ndarray:
+    """Exact-length positions from a small transverse shape u (nodes 1..N), hanging down."""
+    u = np.concatenate([[0.0], u / np.max(np.abs(u)) * amplitude * c.length])
+    phi = np.arcsin(np.clip(np.diff(u) / c.h, -1, 1))
+    steps = c.h * np.column_stack([np.sin(phi), -np.cos(phi)])
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+def measured_frequency(t, signal) -> float:
+    """Frequency from the mean spacing of interpolated upward zero crossings."""
+    s = np.asarray(signal)
+    idx = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
+    if idx.size < 3:
+        raise ValueError("fewer than three periods recorded")
+    tc = t[idx] - s[idx] * (t[idx + 1] - t[idx]) / (s[idx + 1] - s[idx])
+    return 2.0 * math.pi / float(np.mean(np.diff(tc)))
+
+
+def simulate_mode(
+    n_links: int,
+    dt: float,
+    mode: int = 0,
+    method: str = "rattle",
+    periods: float = 4.0,
+    amplitude: float = 1e-4,
+) -> dict:
+    w, shapes = discrete_modes(n_links, mode + 1)
+    c = Chain(n_links, links="rigid" if method == "rattle" else "string").pin(0)
+    c.set_state(_chain_from_shape(c, shapes[:, mode], amplitude))
+    t_end = periods * 2 * math.pi / w[mode]
+    steps = int(math.ceil(t_end / dt))
+    r = c.simulate(steps * dt, dt, method=method)
+    t = np.concatenate([[0.0], r.t])
+    xs = np.concatenate([[c_x := _chain_from_shape(c, shapes[:, mode], amplitude)[-1, 0]], r.x[:, -1, 0]])
+    del c_x
+    # signal: horizontal position of the lowest node; it starts at a maximum
+    return {
+        "omega_sim": measured_frequency(t, xs),
+        "omega_discrete": float(w[mode]),
+        "length_error": float(r.length_error.max()),
+        "wall_time_s": r.wall_time_s,
+        "steps": steps,
+    }
+
+
+def hanging_chain(p: dict) -> dict:
+    amp = p.get("mode_amplitude", 1e-4)
+    rows_n, rows_dt = [], []
+    cont = continuum_frequencies(p["n_modes"])
+    for N in p["n_values"]:
+        w, _ = discrete_modes(N, p["n_modes"])
+        for k in range(p["n_modes"]):
+            rows_n.append(
+                {
+                    "n_links": N,
+                    "mode": k + 1,
+                    "omega_discrete": float(w[k]),
+                    "omega_continuum": float(cont[k]),
+                    "rel_error": float(abs(w[k] - cont[k]) / cont[k]),
+                }
+            )
+    for method in ("rattle", "moreau"):
+        for dt in p["dt_values"]:
+            s = simulate_mode(p["n_sim"], dt, 0, method, amplitude=amp)
+            rows_dt.append(
+                {
+                    "method": method,
+                    "dt": dt,
+                    **s,
+                    "rel_error": abs(s["omega_sim"] - s["omega_discrete"]) / s["omega_discrete"],
+                }
+            )
+    orders_n = {
+        k + 1: order(
+            [r["n_links"] for r in rows_n if r["mode"] == k + 1],
+            [r["rel_error"] for r in rows_n if r["mode"] == k + 1],
+        )
+        for k in range(p["n_modes"])
+    }
+    orders_dt = {
+        m: order(
+            [r["dt"] for r in rows_dt if r["method"] == m],
+            [r["rel_error"] for r in rows_dt if r["method"] == m],
+        )
+        for m in ("rattle", "moreau")
+    }
+    return {"by_n": rows_n, "by_dt": rows_dt, "order_in_n": orders_n, "order_in_dt": orders_dt}
+
+
+# ------------------------------------------------------------------------------------------
+# 2. vertical chain falling onto the floor
+# ------------------------------------------------------------------------------------------
+def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
+    """Chain standing vertically on the floor, released from rest (string links, e = 0)."""
+    c = Chain(n_links).add_floor().straight((0.0, 0.0), math.pi / 2)
+    # end half-way between two landings (node i lands at sqrt(2 i h / g)), near the fraction asked
+    k = round(fraction**2 * n_links)
+    steps = int(round(math.sqrt(2.0 * (k + 0.5) * c.h) / dt))
+    r = c.simulate(steps * dt, dt)
+    t = r.t
+    J = np.cumsum(r.contact_impulse.sum(axis=1))
+    J_exact = 0.5 * t**3  # mu g^2 t^3 / 2
+    # the discrete chain exactly: node i lands at sqrt(2 i h / g) and from then on has received
+    # the impulse m_i g t (its landing momentum plus its weight since)
+    heights = np.arange(n_links + 1) * c.h
+    landed = heights[None, :] <= 0.5 * t[:, None] ** 2
+    J_discrete = t * (landed * c.mass[None, :]).sum(axis=1)
+    top = r.x[:, -1, 1]
+    top_exact = 1.0 - 0.5 * t**2
+    T = t[-1]
+    late = t >= 0.5 * T
+    # mean floor force over [T/2, T] over the mean landed weight there: 3 for the continuum
+    i0 = int(np.argmax(late))
+    landed_weight = (T**3 - t[i0] ** 3) / 6.0  # int mu g (g t^2 / 2) dt
+    ratio = (J[-1] - J[i0]) / landed_weight
+    # the floor force over the landed weight, averaged over windows of 1/20 of the run (figure)
+    w = max(1, steps // 20)
+    Jw, tw = J[w - 1 :: w], t[w - 1 :: w]
+    tm = 0.5 * (tw[1:] + tw[:-1])
+    series = np.diff(Jw) / np.diff(tw) / (0.5 * tm**2)
+    return {
+        "n_links": n_links,
+        "dt": dt,
+        "impulse_rel_error": float(np.max(np.abs(J - J_exact)[late]) / J_exact[-1]),
+        "impulse_error_vs_discrete": float(abs(J[-1] - J_discrete[-1]) / J_exact[-1]),
+        "top_free_fall_error": float(np.max(np.abs(top - top_exact))),
+        "force_ratio": float(ratio),
+        "force_ratio_error": float(abs(ratio - 3.0) / 3.0),
+        "force_ratio_series": series.tolist(),
+        "force_times": tm.tolist(),
+        "length_error": float(r.length_error.max()),
+        "wall_time_s": r.wall_time_s,
+    }
+
+
+def falling(p: dict) -> dict:
+    fr = p.get("fraction", 0.8)
+    by_n = [falling_onto_floor(N, p["dt_fixed"], fr) for N in p["n_values"]]
+    by_dt = [falling_onto_floor(p["n_fixed"], dt, fr) for dt in p["dt_values"]]
+    return {
+        "by_n": by_n,
+        "by_dt": by_dt,
+        "order_in_n": order([r["n_links"] for r in by_n], [r["impulse_rel_error"] for r in by_n]),
+        "order_in_n_force_ratio": order([r["n_links"] for r in by_n], [r["force_ratio_error"] for r in by_n]),
+        "order_in_dt": order([r["dt"] for r in by_dt], [r["top_free_fall_error"] for r in by_dt]),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# 3. energy of the conservative variant
+# ------------------------------------------------------------------------------------------
+def swinging_energy(n_links: int, dt: float, n_steps: int, angle: float = -math.pi / 6) -> dict:
+    c = Chain(n_links, links="rigid").pin(0).straight((0.0, 0.0), angle)
+    ke0, pe0 = c.energies(c.x, c.v)
+    E0 = ke0 + pe0
+    r = c.simulate(n_steps * dt, dt, method="rattle", record_every=max(1, n_steps // 2000))
+    E = r.kinetic_energy + r.potential_energy
+    dev = (E - E0) / abs(E0)
+    half = len(dev) // 2
+    return {
+        "n_links": n_links,
+        "dt": dt,
+        "steps": n_steps,
+        "max_rel_energy_error": float(np.max(np.abs(dev))),
+        "drift": float(abs(np.mean(dev[half:]) - np.mean(dev[:half]))),
+        "length_error": float(r.length_error.max()),
+        "wall_time_s": r.wall_time_s,
+        "t": r.t.tolist(),
+        "rel_energy_error": dev.tolist(),
+    }
+
+
+def energy(p: dict) -> dict:
+    ang = math.radians(p.get("angle_deg", -30.0))
+    main = swinging_energy(p["n_links"], p["dt"], p["n_steps"], ang)
+    by_dt = [swinging_energy(p["n_links"], dt, int(round(p["t_order"] / dt)), ang) for dt in p["dt_values"]]
+    for r in by_dt:
+        del r["t"], r["rel_energy_error"]
+    return {
+        "run": main,
+        "by_dt": by_dt,
+        "order_in_dt": order([r["dt"] for r in by_dt], [r["max_rel_energy_error"] for r in by_dt]),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# 4. floor and driven end
+# ------------------------------------------------------------------------------------------
+def heap_lift(n_links: int, dt: float, speed: float = 1.0, fraction: float = 0.8) -> dict:
+    """Lift a chain from a heap at one point of the floor by one end at constant speed."""
+    c = Chain(n_links).add_floor()
+    c.set_state(np.zeros((n_links + 1, 2)))
+    c.drive(lambda t: np.column_stack([np.zeros_like(t), speed * t]), end=0)
+    # end half-way between two jerks (node k is jerked at k h / U), near the fraction asked
+    steps = int(round((round(fraction * n_links) + 0.5) * c.h / speed / dt))
+    r = c.simulate(steps * dt, dt)
+    I_num = np.cumsum(r.tension[:, 0]) * dt  # impulse delivered through the first link
+    t = r.t
+    I_exact = speed**2 * t + 0.5 * speed * t**2  # mu U^2 t + mu g U t^2 / 2
+    # the discrete chain exactly: node k is jerked to speed U at t_k = k h / U, then carried
+    tk = np.arange(1, n_links + 1) * c.h / speed
+    mk = c.mass[1:]
+    T = t[-1]
+    up = tk <= T + 1e-12
+    I_discrete = float(np.sum(mk[up] * (speed + (T - tk[up]))))
+    return {
+        "n_links": n_links,
+        "dt": dt,
+        "impulse_rel_error": float(abs(I_num[-1] - I_exact[-1]) / I_exact[-1]),
+        "impulse_error_vs_discrete": float(abs(I_num[-1] - I_discrete) / I_exact[-1]),
+        "length_error": float(r.length_error.max()),
+        "wall_time_s": r.wall_time_s,
+    }
+
+
+def pulled_along_floor(n_links: int, dt: float, speed: float = 2.0, t_end: float = 1.0) -> dict:
+    c = Chain(n_links).add_floor().straight((0.0, 0.0), 0.0, speed=(-speed, 0.0))
+    c.drive(lambda t: np.column_stack([-speed * t, np.zeros_like(t)]), end=0)
+    r = c.simulate(t_end, dt, record_every=max(1, int(round(t_end / dt)) // 100))
+    straight = float(np.max(np.abs(r.x[:, :, 1])))
+    return {
+        "n_links": n_links,
+        "dt": dt,
+        "max_tension": float(np.max(np.abs(r.tension))),
+        "max_height": straight,
+        "speed_error": float(np.max(np.abs(r.v[:, :, 0] + speed))),
+        "length_error": float(r.length_error.max()),
+    }
+
+
+def driven(p: dict) -> dict:
+    U = p.get("lift_speed", 1.0)
+    by_n = [heap_lift(N, p["dt_fixed"], U) for N in p["n_values"]]
+    by_dt = [heap_lift(p["n_fixed"], dt, U) for dt in p["dt_values"]]
+    return {
+        "heap_by_n": by_n,
+        "heap_by_dt": by_dt,
+        "order_in_n": order([r["n_links"] for r in by_n], [r["impulse_rel_error"] for r in by_n]),
+        "order_in_dt": order([r["dt"] for r in by_dt], [r["impulse_error_vs_discrete"] for r in by_dt]),
+        "pulled": pulled_along_floor(p["n_fixed"], p["dt_fixed"], p.get("pull_speed", 2.0)),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+def cost_per_step(n_links: int, floor: bool, steps: int, repeats: int = 3) -> float:
+    """Best wall time per step (s): a chain resting on the floor (every node in contact), or
+    hanging from a pin and swinging (no floor, no contact work)."""
+    best = math.inf
+    for _ in range(repeats):
+        c = Chain(n_links)
+        if floor:
+            c.add_floor().straight((0.0, 0.0), 0.0)
+        else:
+            c.pin(0).straight((0.0, 0.0), -math.pi / 2 + 0.3)
+        r = c.simulate(steps * 1e-4, 1e-4, record_every=steps)
+        best = min(best, r.wall_time_s / steps)
+    return best
