@@ -270,12 +270,34 @@ def _first_integral(f, n_output, n_end, y_min, t_eval, **_):
     return fields, T, 0, "closed form and betaincinv with Newton polish"
 
 
+def _acceleration(f, y, u):
+    """s0'' from shock_governing_equation (units l = g = 1, s0' = u >= 0, y = 1 - s0)."""
+    return 0.5 + (1.0 - f) * u * u / (2.0 * y)
+
+
 def _rhs_t(f):
     def rhs(t, s):
         y, u, _ = s
-        return [-u, 0.5 + (1.0 - f) * u * u / (2.0 * y), -2.0 * f * u**3]
+        return [-u, _acceleration(f, y, u), -2.0 * f * u**3]
 
     return rhs
+
+
+def _fall_in_t(f, method, rtol, atol, y_stop, route):
+    """solve_ivp in t for (y, u, W) from rest until the falling length is y_stop."""
+    sol = solve_ivp(
+        _rhs_t(f),
+        (0.0, 10.0 * _time_scale(f)),
+        [Y0, 0.0, 0.0],
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        events=_event_y(y_stop),
+        dense_output=True,
+    )
+    if sol.status != 1:
+        raise FoldedChainError(f"{route} ({method}) did not reach y = {y_stop}: {sol.message}")
+    return sol
 
 
 def _event_y(y_stop):
@@ -298,25 +320,14 @@ def _tail(f: float, y: float, u: float) -> float:
 def _ivp(method):
     def route(f, n_output, n_end, y_min, t_eval, rtol, atol, **_):
         y_stop = max(y_min, IVP_Y_STOP)
-        sol = solve_ivp(
-            _rhs_t(f),
-            (0.0, 10.0 * _time_scale(f)),
-            [Y0, 0.0, 0.0],
-            method=method,
-            rtol=rtol,
-            atol=atol,
-            events=_event_y(y_stop),
-            dense_output=True,
-        )
-        if sol.status != 1:
-            raise FoldedChainError(f"solve_ivp({method}) did not reach y = {y_stop}: {sol.message}")
+        sol = _fall_in_t(f, method, rtol, atol, y_stop, "solve_ivp in t")
         t_stop = float(sol.t_events[0][0])
         T = t_stop + _tail(f, y_stop, float(sol.y_events[0][0][1]))
         t_out = np.linspace(0.0, t_stop, n_output) if t_eval is None else np.asarray(t_eval)
         t_out = t_out[t_out <= t_stop]
         y, u, W = sol.sol(t_out)
         y = np.maximum(y, y_stop)
-        du = 0.5 + (1.0 - f) * u * u / (2.0 * y)
+        du = _acceleration(f, y, u)
         fields = _fields(f, t_out, T - t_out, y, 1.0 - y, 1.0 - 2.0 * y, u, du, W)
         return fields, T, sol.nfev, sol.message
 
@@ -327,18 +338,7 @@ def _regularized(method):
     def route(f, n_output, n_end, y_min, t_eval, rtol, atol, **_):
         # phase 1: in t from rest until half the falling length has gone
         y_switch = Y0 / 2
-        p1 = solve_ivp(
-            _rhs_t(f),
-            (0.0, 10.0),
-            [Y0, 0.0, 0.0],
-            method=method,
-            rtol=rtol,
-            atol=atol,
-            events=_event_y(y_switch),
-            dense_output=True,
-        )
-        if p1.status != 1:
-            raise FoldedChainError(f"regularized route, phase 1 ({method}) failed: {p1.message}")
+        p1 = _fall_in_t(f, method, rtol, atol, y_switch, "regularized route, phase 1")
         t1 = float(p1.t_events[0][0])
         _, u1, W1 = p1.y_events[0][0]
         # phase 2: lambda = ln(y0/y); w = u^2 y^(1-f) is regular as y -> 0
@@ -385,7 +385,7 @@ def _regularized(method):
         t_all = np.concatenate([t_out, t_b])
         y = np.concatenate([y_a, y_b])
         u = np.concatenate([u_a, u_b])
-        du = 0.5 + (1.0 - f) * u * u / (2.0 * y)
+        du = _acceleration(f, y, u)
         fields = _fields(f, t_all, T - t_all, y, 1.0 - y, 1.0 - 2.0 * y, u, du, np.concatenate([W_a, W_b]))
         return fields, T, p1.nfev + p2.nfev, f"{p1.message} / {p2.message}"
 
