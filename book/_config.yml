@@ -21,6 +21,8 @@ sphinx:
   config:
     mathjax_path: mathjax/tex-chtml.js
     html_show_sourcelink: false
+    html_static_path: [_static]
+    html_css_files: [wide.css]
     myst_heading_anchors: 2
     mathjax3_config:
       tex:

@@ -78,9 +78,9 @@ def audit_tables(audit: dict) -> dict[str, str]:
     header = [
         "eq.",
         "label",
+        "verdict",
         "equation / statement",
         "kind",
-        "verdict",
         "residual",
         "conditions",
         "derived from",
@@ -91,9 +91,9 @@ def audit_tables(audit: dict) -> dict[str, str]:
             [
                 r["number"] or "prose",
                 _code(r["label"]),
+                _verdict_badge(r["verdict"]),
                 _math(r["latex"]) if r["latex"] else r["statement"],
                 r["kind"],
-                _verdict_badge(r["verdict"]),
                 _code(r["residual"]),
                 r["conditions"],
                 ", ".join(_code(d) for d in r["derived_from"]),
@@ -101,13 +101,20 @@ def audit_tables(audit: dict) -> dict[str, str]:
             for r in rs
         ]
 
-    widths = [5, 14, 30, 8, 8, 10, 15, 10]
+    widths = [5, 14, 8, 30, 8, 10, 15, 10]
     out = {"audit_table.md": list_table(header, rows(recs), widths)}
     prose = [r for r in recs if r["label"].startswith("prose:")]
     out["audit_prose.md"] = list_table(header, rows(prose), widths)
+    short = ["eq.", "label", "verdict", "equation", "conditions"]
     for key in SECTIONS:
         rs = [r for r in recs if r["section"] == key]
-        out[f"audit_{key}.md"] = list_table(header, rows(rs), widths) if rs else "No displayed equations.\n"
+        srows = [[r[0], r[1], r[2], r[3], r[6]] for r in rows(rs)]
+        out[f"audit_{key}.md"] = (
+            list_table(short, srows, [5, 20, 10, 45, 20])
+            + "\nResiduals and derivations: the [audit](audit.md).\n"
+            if rs
+            else "No displayed equations.\n"
+        )
     s = audit["summary"]
     prov = audit["provenance"]
     v = s["verdicts"]
@@ -141,12 +148,12 @@ def audit_tables(audit: dict) -> dict[str, str]:
 
 def status_tables(status: dict) -> dict[str, str]:
     claims = list_table(
-        ["section", "claim of the paper", "paper", "measured here", "verdict"],
+        ["section", "verdict", "claim of the paper", "paper", "measured here"],
         [
-            [c["section"], c["claim"], c["paper"], c["measured"], _verdict_badge(c["verdict"])]
+            [c["section"], _verdict_badge(c["verdict"]), c["claim"], c["paper"], c["measured"]]
             for c in status["claims"]
         ],
-        [6, 34, 18, 30, 12],
+        [6, 12, 34, 18, 30],
     )
     heads = list_table(
         ["headline", "value", "expected", "tolerance", "ok"],
