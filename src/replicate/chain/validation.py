@@ -78,13 +78,13 @@ def simulate_mode(
 ) -> dict:
     w, shapes = discrete_modes(n_links, mode + 1)
     c = Chain(n_links, links="rigid" if method == "rattle" else "string").pin(0)
-    c.set_state(_chain_from_shape(c, shapes[:, mode], amplitude))
+    x0 = _chain_from_shape(c, shapes[:, mode], amplitude)
+    c.set_state(x0)
     t_end = periods * 2 * math.pi / w[mode]
     steps = int(math.ceil(t_end / dt))
     r = c.simulate(steps * dt, dt, method=method)
     t = np.concatenate([[0.0], r.t])
-    xs = np.concatenate([[c_x := _chain_from_shape(c, shapes[:, mode], amplitude)[-1, 0]], r.x[:, -1, 0]])
-    del c_x
+    xs = np.concatenate([[x0[-1, 0]], r.x[:, -1, 0]])
     # signal: horizontal position of the lowest node; it starts at a maximum
     return {
         "omega_sim": measured_frequency(t, xs),
