@@ -376,6 +376,9 @@ def moreau_run(
         for j in range(nobs):
             obs_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
             obs_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+        vmax = 0.0
+        for i in range(N1):
+            vmax = max(vmax, abs(vstar[i, 0]) + abs(vstar[i, 1]))
         unit_links(x, e, length)
         # links start engaged if taut; a slack link is engaged in the iteration only if it would
         # over-stretch within the step (its extension rate is then limited to close the gap)
@@ -448,7 +451,9 @@ def moreau_run(
             changed = False
             # thresholds relative to the impulses at hand: roundoff of the O(N^2)-conditioned
             # tridiagonal solve must not flip a constraint
-            scale = mass[1] * dt * max(gravity, 1e-3 * h / (dt * dt))  # a weight impulse at least
+            # at least the momentum of a node: a link goes slack only under a compressive impulse
+            # that is not roundoff against the motion at hand
+            scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
             for k in range(n):
                 scale = max(scale, abs(lam[k]))
             if contacts:
