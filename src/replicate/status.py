@@ -201,8 +201,8 @@ def _maps(results: Path):
 
 
 def _arches(results: Path):
-    c = _adm(results)["catenary"]
-    low = _adm(results)["lowering"]
+    checks = _adm(results)
+    c, low = checks["catenary"], checks["lowering"]
     text = (
         f"holds on all {c['arches']} steady arches (min ratio {c['min_ratio']:.4f}); fails for slow "
         f"lowering below {low['critical_speed_at_a_over_h_1']:.3f} sqrt(g h) at a/h = 1"

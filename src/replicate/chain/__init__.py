@@ -194,7 +194,6 @@ class Chain:
         rec_x = np.empty((n_rec, self.n + 1, 2))
         rec_v = np.empty_like(rec_x)
         rec_t = np.empty((n_rec, self.n))
-        rec_status = np.zeros(1, dtype=np.int64)
         start = time.perf_counter()
         if method == "rattle":
             if self.links != "rigid" or self.floor or self.obstacles or self.driven:
@@ -212,7 +211,6 @@ class Chain:
                 rec_x,
                 rec_v,
                 rec_t,
-                rec_status,
             )
             rec_imp = np.zeros((n_rec, self.n + 1))
             rec_loss = np.zeros(n_rec)
@@ -256,7 +254,6 @@ class Chain:
                 rec_imp,
                 rec_loss,
                 rec_iters,
-                rec_status,
             )
         else:
             raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")

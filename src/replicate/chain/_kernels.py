@@ -37,32 +37,34 @@ def thomas(lower, diag, upper, rhs, out, cp, dp):
 
 
 @njit(cache=True)
+def _set_projector(W, i, m, count, nx, ny):
+    """W_i = m (I - n n^T) for one contact normal n, m I for none, 0 for two (or m = 0)."""
+    if m == 0.0 or count >= 2:
+        W[i, 0] = W[i, 1] = W[i, 2] = 0.0
+    elif count == 1:
+        W[i, 0] = m * (1.0 - nx * nx)
+        W[i, 1] = -m * nx * ny
+        W[i, 2] = m * (1.0 - ny * ny)
+    else:
+        W[i, 0] = m
+        W[i, 1] = 0.0
+        W[i, 2] = m
+
+
+@njit(cache=True)
 def node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base):
     """W_i and the base velocity b_i (the velocity with the contact targets met, before links)."""
     for i in range(minv.size):
-        m = minv[i]
-        if m == 0.0:
-            W[i, 0] = W[i, 1] = W[i, 2] = 0.0
-            base[i, 0] = vstar[i, 0]
-            base[i, 1] = vstar[i, 1]
-            continue
-        c = ncount[i]
+        c = ncount[i] if minv[i] > 0.0 else 0
+        _set_projector(W, i, minv[i], c, n1[i, 0], n1[i, 1])
         if c == 0:
-            W[i, 0] = m
-            W[i, 1] = 0.0
-            W[i, 2] = m
             base[i, 0] = vstar[i, 0]
             base[i, 1] = vstar[i, 1]
         elif c == 1:
-            nx, ny = n1[i, 0], n1[i, 1]
-            W[i, 0] = m * (1.0 - nx * nx)
-            W[i, 1] = -m * nx * ny
-            W[i, 2] = m * (1.0 - ny * ny)
-            s = nx * vstar[i, 0] + ny * vstar[i, 1] - t1[i]
-            base[i, 0] = vstar[i, 0] - nx * s
-            base[i, 1] = vstar[i, 1] - ny * s
+            s = n1[i, 0] * vstar[i, 0] + n1[i, 1] * vstar[i, 1] - t1[i]
+            base[i, 0] = vstar[i, 0] - n1[i, 0] * s
+            base[i, 1] = vstar[i, 1] - n1[i, 1] * s
         else:
-            W[i, 0] = W[i, 1] = W[i, 2] = 0.0
             det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
             if abs(det) < 1e-12:  # squeezed between opposite surfaces: meet the first, stop along it
                 s = n1[i, 0] * vstar[i, 0] + n1[i, 1] * vstar[i, 1] - t1[i]
@@ -77,6 +79,15 @@ def node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base):
 def _wdot(W, i, ax, ay, bx, by):
     """a^T W_i b."""
     return ax * (W[i, 0] * bx + W[i, 1] * by) + ay * (W[i, 1] * bx + W[i, 2] * by)
+
+
+@njit(cache=True)
+def _velocity(W, base, f, i):
+    """Velocity of node i after the link impulses f: b_i + W_i f_i."""
+    return (
+        base[i, 0] + W[i, 0] * f[i, 0] + W[i, 1] * f[i, 1],
+        base[i, 1] + W[i, 1] * f[i, 0] + W[i, 2] * f[i, 1],
+    )
 
 
 @njit(cache=True)
@@ -95,17 +106,7 @@ def assemble(e, W, active, lower, diag, upper, degen):
         diag[k] = _wdot(W, k, ex, ey, ex, ey) + _wdot(W, k + 1, ex, ey, ex, ey)
         lower[k] = -_wdot(W, k, ex, ey, e[k - 1, 0], e[k - 1, 1]) if k > 0 and active[k - 1] else 0.0
         upper[k] = -_wdot(W, k + 1, ex, ey, e[k + 1, 0], e[k + 1, 1]) if k < n - 1 and active[k + 1] else 0.0
-        if (
-            diag[k]
-            <= 1e-14
-            * (
-                _wdot(W, k, 1.0, 0.0, 1.0, 0.0)
-                + _wdot(W, k + 1, 1.0, 0.0, 1.0, 0.0)
-                + _wdot(W, k, 0.0, 1.0, 0.0, 1.0)
-                + _wdot(W, k + 1, 0.0, 1.0, 0.0, 1.0)
-            )
-            + 1e-300
-        ):
+        if diag[k] <= 1e-14 * (W[k, 0] + W[k, 2] + W[k + 1, 0] + W[k + 1, 2]) + 1e-300:
             # both ends immobile along the link (pinned, driven or held by contacts): the link's
             # impulse is not determined here; flag it so the contacts holding it can be reviewed
             diag[k] = 1.0
@@ -219,16 +220,7 @@ def project_positions(
                         if cnt == 0:
                             nx, ny = dx / r, dy / r
                         cnt += 1
-            if m == 0.0 or cnt >= 2:
-                W[i, 0] = W[i, 1] = W[i, 2] = 0.0
-            elif cnt == 1:
-                W[i, 0] = m * (1.0 - nx * nx)
-                W[i, 1] = -m * nx * ny
-                W[i, 2] = m * (1.0 - ny * ny)
-            else:
-                W[i, 0] = m
-                W[i, 1] = 0.0
-                W[i, 2] = m
+            _set_projector(W, i, m, cnt, nx, ny)
         unit_links(x, e, length)
         worst = 0.0
         for k in range(n):
@@ -303,7 +295,6 @@ def moreau_run(
     rec_impulse,
     rec_loss,
     rec_iters,
-    rec_status,
 ):
     """Moreau-Jean time stepping (theta = 1) with exact links, unilateral contacts and projection.
 
@@ -508,8 +499,7 @@ def moreau_run(
                         on2[i] = False
                         changed = True
                     if ncount[i] == 1 and ccount[i] == 2:  # the other candidate penetrated?
-                        vx = base[i, 0] + _wdot(W, i, 1.0, 0.0, f[i, 0], f[i, 1])
-                        vy = base[i, 1] + _wdot(W, i, 0.0, 1.0, f[i, 0], f[i, 1])
+                        vx, vy = _velocity(W, base, f, i)
                         if first_is_1 and ct2[i] - (cn2[i, 0] * vx + cn2[i, 1] * vy) > ptol * minv[i]:
                             on2[i] = True
                             changed = True
@@ -524,10 +514,8 @@ def moreau_run(
                         active[k] = False
                         changed = True
                     elif not active[k]:
-                        vx1 = base[k + 1, 0] + _wdot(W, k + 1, 1.0, 0.0, f[k + 1, 0], f[k + 1, 1])
-                        vy1 = base[k + 1, 1] + _wdot(W, k + 1, 0.0, 1.0, f[k + 1, 0], f[k + 1, 1])
-                        vx0 = base[k, 0] + _wdot(W, k, 1.0, 0.0, f[k, 0], f[k, 1])
-                        vy0 = base[k, 1] + _wdot(W, k, 0.0, 1.0, f[k, 0], f[k, 1])
+                        vx1, vy1 = _velocity(W, base, f, k + 1)
+                        vx0, vy0 = _velocity(W, base, f, k)
                         ext = e[k, 0] * (vx1 - vx0) + e[k, 1] * (vy1 - vy0)
                         if h - length[k] - dt * ext < -ltol:
                             active[k] = True
@@ -543,8 +531,7 @@ def moreau_run(
         # new velocities, energy removed by the impulses, contact impulses
         de = 0.0
         for i in range(N1):
-            vx = base[i, 0] + _wdot(W, i, 1.0, 0.0, f[i, 0], f[i, 1])
-            vy = base[i, 1] + _wdot(W, i, 0.0, 1.0, f[i, 0], f[i, 1])
+            vx, vy = _velocity(W, base, f, i)
             if minv[i] > 0.0:
                 de += 0.5 * mass[i] * (vstar[i, 0] ** 2 + vstar[i, 1] ** 2 - vx * vx - vy * vy)
                 if ncount[i] > 0:
@@ -605,14 +592,11 @@ def moreau_run(
             rec_iters[r] = iters
             iters = 0
             r += 1
-    rec_status[0] = r
     return OK, n_steps
 
 
 @njit(cache=True)
-def rattle_run(
-    x, v, minv, mass, h, gravity, dt, n_steps, record_every, rec_x, rec_v, rec_tension, rec_status
-):
+def rattle_run(x, v, minv, mass, h, gravity, dt, n_steps, record_every, rec_x, rec_v, rec_tension):
     """RATTLE (symplectic, second order) for bilateral links with pinned ends and no contacts."""
     N1 = x.shape[0]
     n = N1 - 1
@@ -697,5 +681,4 @@ def rattle_run(
                 # impulse over the step: position stage Lam |d0| / dt plus velocity stage mu
                 rec_tension[r, k] = (total[k] * h / dt + mu[k]) / dt
             r += 1
-    rec_status[0] = r
     return OK, n_steps

@@ -98,10 +98,10 @@ def simulate_mode(
 def hanging_chain(p: dict) -> dict:
     amp = p.get("mode_amplitude", 1e-4)
     rows_n, rows_dt = [], []
-    cont = continuum_frequencies(p["n_modes"])
+    cont = continuum_frequencies(p["modes"])
     for N in p["n_values"]:
-        w, _ = discrete_modes(N, p["n_modes"])
-        for k in range(p["n_modes"]):
+        w, _ = discrete_modes(N, p["modes"])
+        for k in range(p["modes"]):
             rows_n.append(
                 {
                     "n_links": N,
@@ -127,7 +127,7 @@ def hanging_chain(p: dict) -> dict:
             [r["n_links"] for r in rows_n if r["mode"] == k + 1],
             [r["rel_error"] for r in rows_n if r["mode"] == k + 1],
         )
-        for k in range(p["n_modes"])
+        for k in range(p["modes"])
     }
     orders_dt = {
         m: order(

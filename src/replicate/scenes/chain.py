@@ -27,15 +27,7 @@ def validate(p: dict, out_dir) -> dict:
         k: {kk[len(k) + 1 :]: vv for kk, vv in p.items() if kk.startswith(k + "_")}
         for k in ("hanging", "falling", "energy", "heap")
     }
-    hang = V.hanging_chain(
-        {
-            "n_values": sub["hanging"]["n_values"],
-            "n_modes": sub["hanging"]["modes"],
-            "n_sim": sub["hanging"]["n_sim"],
-            "dt_values": sub["hanging"]["dt_values"],
-            "mode_amplitude": p["mode_amplitude"],
-        }
-    )
+    hang = V.hanging_chain({**sub["hanging"], "mode_amplitude": p["mode_amplitude"]})
     fall = V.falling({**sub["falling"], "fraction": p["falling_fraction"]})
     energy = V.energy({**sub["energy"], "angle_deg": p["swing_angle_deg"]})
     driven = V.driven({**sub["heap"], "lift_speed": p["lift_speed"], "pull_speed": p["pull_speed"]})
