@@ -21,6 +21,7 @@ include: "workflow/rules/book.smk"
 rule all:
     input:
         "results/symbolic/audit.json",
+        "results/symbolic/mutations.csv",
         "results/folded_chain/summary.csv",
         "results/benchmarks/folded_chain.json",
         "results/peeling/checks.json",

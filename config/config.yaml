@@ -4,8 +4,9 @@
 
 fidelity: publication
 
-# The paper's LaTeX source, relative to the project root.
-paper: ../shared/paper/singh-hanna-pickup-and-impact.tex
+# The paper's LaTeX, relative to the project root: the project's extract (equations, structure
+# and the inline formulas the audit checks), or a full source; both give the same audit.
+paper: paper/singh-hanna-pickup-and-impact.extract.tex
 
 # Physical parameters, by scene.  Results are nondimensional (units of l, g, mu); these set the
 # dimensional scale of the histories written to results/.
@@ -44,6 +45,8 @@ chain:                         # the discrete chain's validation scenes (units L
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
   draft:
+    symbolic:
+      mutations_per_formula: 2      # typos planted in each derivable formula (mutation study)
     chain:
       hanging_n_values: [10, 20, 40, 80]
       hanging_modes: 2
@@ -90,6 +93,8 @@ fidelities:
       pareto_repeats: 1
       benchmark_repeats: 20
   ci:
+    symbolic:
+      mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)
     chain:
       hanging_n_values: [10, 20, 40, 80, 160, 320]
       hanging_modes: 3
@@ -136,6 +141,8 @@ fidelities:
       pareto_repeats: 3
       benchmark_repeats: 50
   publication:
+    symbolic:
+      mutations_per_formula: 6      # typos planted in each derivable formula (mutation study)
     chain:
       hanging_n_values: [10, 20, 40, 80, 160, 320, 640, 1280]
       hanging_modes: 3

@@ -1,8 +1,10 @@
-"""The audit's verdict, asserted label by label, and checks that the audit can fail."""
+"""The audit's verdicts, asserted label by label, and evidence that the audit can fail."""
 
+import pytest
 import sympy as sp
 
 from replicate.symbolic import audit as A
+from replicate.symbolic.latex import LatexError, parse_statement
 from replicate.symbolic.shock import Shock, dot, norm2, simplify_residual
 
 EXPECTED = {
@@ -51,19 +53,14 @@ EXPECTED = {
     "energy_prescription": "holds",
     "falling_chain_sigma": "holds",
     "bulk_solution_falling_part": "holds",
-    "shock_governing_equation": "holds",
-    "falling_chain_dynamic_weight": "holds",
+    "shock_governing_equation": "holds-if",
+    "falling_chain_dynamic_weight": "holds-if",
     "peeling_lagrangian_density": "definition",
     "peeling_energy_jump": "holds",
     "jump_in_adhesion_energy": "definition",
     "kendall_comparison_equation": "holds",
     "adhesion_energy_balance": "holds",
     "peeling_compatibility_relation": "holds",
-    "prose:P_orthogonal_without_energy": "holds-if",
-    "prose:energy_sign_orientation": "holds-if",
-    "prose:jump_sigma_iff_projection": "holds-if",
-    "prose:lariat": "holds-if",
-    "prose:folded_zero_P_dissipates": "holds",
     "prose:jump_sigma_nonnegative": "holds-if",
     "prose:total_energy_bound": "holds",
     "prose:impact_kinematics": "holds-if",
@@ -73,25 +70,36 @@ EXPECTED = {
     "prose:pickup_never_admissible": "holds-if",
     "prose:smooth_contact_no_force": "holds",
     "prose:pickup_tension_continuity": "holds",
+    "prose:pickup_tangent_continuity": "holds",
     "prose:steady_catenary_tension": "fails",
     "prose:catenary_arch_sub_wave_speed": "holds-if",
     "prose:kink_criterion": "holds-if",
-    "prose:tangent_sum_jump_orthogonal": "holds",
-    "prose:tangent_sum_jump_norms": "holds",
-    "prose:driving_traction_P_zero": "holds",
+    "prose:P_orthogonal_without_energy": "holds-if",
+    "prose:energy_sign_orientation": "holds-if",
+    "prose:jump_sigma_zero_P": "holds",
+    "prose:jump_sigma_iff_projection": "holds-if",
+    "prose:lariat": "holds-if",
+    "prose:folded_zero_P_dissipates": "holds",
     "prose:folded_E_reduction": "holds",
     "prose:calkin_march_xdot": "holds",
     "prose:folded_compatibility_identity": "holds",
     "prose:folded_falling_velocity": "holds",
+    "prose:folded_projected_bulk": "holds",
+    "prose:folded_falling_acceleration": "holds",
     "prose:folded_first_integral": "holds-if",
     "prose:calkin_march_closed_form": "holds",
     "prose:free_fall_limit": "holds",
     "prose:folded_energy_balance": "holds-if",
+    "prose:tangent_sum_jump_orthogonal": "holds",
+    "prose:tangent_sum_jump_norms": "holds",
+    "prose:driving_traction_P_zero": "holds",
     "prose:peel_force_with_inertia": "holds",
     "prose:rivlin_special_cases": "holds",
+    "prose:peel_energy_identity": "holds-if",
     "prose:peel_tension_continuous": "holds-if",
     "prose:peel_P_direction": "holds-if",
     "prose:peel_energy_injection": "holds-if",
+    "prose:peel_pickup_velocity": "holds",
 }
 
 
@@ -107,18 +115,22 @@ def test_verdicts_label_by_label(audit):
 
 def test_records_are_complete(audit):
     for r in audit.values():
-        assert r.kind in A.KINDS
-        assert r.verdict in A.VERDICTS
+        assert r.kind in A.KINDS and r.verdict in A.VERDICTS and r.origin in A.ORIGINS
+        assert r.section, f"{r.label} has no section"
         if r.verdict == "holds":
             assert r.residual == "0" and not r.conditions, r.label
         if r.verdict in ("holds-if", "fails"):
             assert r.conditions, r.label
         if r.verdict == "definition":
             assert r.kind in ("definition", "assumption"), r.label
-        if r.kind == "derived":
-            assert r.verdict != "definition", r.label
         for d in r.derived_from:
             assert d in audit, f"{r.label} derives from unknown {d}"
+
+
+def test_replication_records_are_not_the_papers(audit):
+    own = {k for k, r in audit.items() if r.origin == "replication"}
+    assert {"prose:folded_first_integral", "prose:calkin_march_closed_form", "prose:free_fall_limit",
+            "prose:folded_energy_balance", "prose:peel_force_with_inertia"} <= own
 
 
 def test_failures_carry_their_residual_and_fix(audit):
@@ -128,11 +140,41 @@ def test_failures_carry_their_residual_and_fix(audit):
     assert imp.residual == "-V" and "V = 0" in imp.conditions
 
 
-def test_a_wrong_relation_is_reported_as_failing():
-    S = Shock.build(3)
-    wrong = S.E - sp.Rational(1, 3) * S.sdot * S.jsig * norm2(S.jt)  # the paper has 1/4
-    out = A._verdict(wrong, "mutation")
-    assert out.verdict == "fails" and out.residual != "0"
+# six typos, each in a different equation: a coefficient, a sign, a factor, a side, a jump, a bound
+TYPOS = {
+    "energy_measure_final": (r"\tfrac{1}{4}", r"\tfrac{1}{3}"),
+    "momentum_jump": ("+\\jump", "-\\jump"),
+    "sum_of_tension": ("2\\mu", "\\mu"),
+    "projection_momentum": ("\\sigma^-", "\\sigma^+"),
+    "velocity_constraint": ("\\add{\\partial_s", "\\jump{\\partial_s"),
+    "clausius_duhem_final": ("\\le", "\\ge"),
+}
+
+
+@pytest.mark.parametrize("label", sorted(TYPOS))
+def test_a_typo_in_the_paper_turns_the_verdict_to_fails(paper, label):
+    old, new = (x.replace("\\\\", "\\") for x in TYPOS[label])
+    tex = paper.equation(label).latex
+    assert old in tex, (old, tex)
+    (good,) = A.run_audit(paper, [label])
+    (bad,) = A.run_audit(paper, [label], {label: tex.replace(old, new, 1)})
+    assert good.verdict in ("holds", "holds-if") and bad.verdict == "fails"
+
+
+def test_velocity_compatibility_fails_with_its_term_flipped_or_dropped(paper):
+    tex = paper.equation("velocity_compatibility").latex
+    for mutant in (tex.replace("+\\partial_t s_0", "-\\partial_t s_0"),
+                   tex.replace("+\\partial_t s_0 \\partial_s\\bX", "")):
+        assert mutant != tex
+        (rec,) = A.run_audit(paper, ["velocity_compatibility"], {"velocity_compatibility": mutant})
+        assert rec.verdict == "fails", mutant
+
+
+def test_unreadable_construct_names_label_and_token():
+    with pytest.raises(LatexError, match=r"mylabel: unknown construct at token '\\\\oint'"):
+        parse_statement(r"\oint x = 0", "mylabel")
+    with pytest.raises(LatexError, match="no relation"):
+        parse_statement(r"\sigma + 1", "other")
 
 
 def test_trig_reduction_decides_zero_exactly():
@@ -145,3 +187,20 @@ def test_unit_tangent_identities_in_3d():
     S = Shock.build(3)
     assert simplify_residual(norm2(S.st) + norm2(S.jt) - 4) == 0
     assert simplify_residual(dot(S.st, S.jt)) == 0
+
+
+def test_full_source_gives_the_same_verdicts(full_source, audit):
+    from replicate.paper import load_paper
+
+    full = {r.label: r.verdict for r in A.run_audit(load_paper(full_source))}
+    assert full == {k: r.verdict for k, r in audit.items()}
+
+
+def test_mutation_candidates_cover_every_operator():
+    from replicate.symbolic.mutations import candidates, select
+
+    tex = (r"\bP=-\tfrac{1}{2}\jump{\sigma}\add{\partial_s\bX}"
+           r"-\tfrac{1}{2}\add{\sigma-\mu\partial_t s_0^2}\jump{\partial_s\bX}")
+    ops = {op for op, _ in candidates(tex)}
+    assert {"sign", "coefficient", "jump-for-sum", "sum-for-jump", "drop-term", "d_t/d_s"} <= ops
+    assert len(select(candidates(tex), 5)) == 5

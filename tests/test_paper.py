@@ -1,3 +1,5 @@
+import pytest
+
 from replicate.paper import displayed_equations
 
 
@@ -36,3 +38,48 @@ def test_parser_skips_comments_and_unnumbered_lines():
         ("three", "A1", "first"),
     ]
     assert eqs[0].latex == "a = b"
+
+
+def test_extract_is_what_the_full_source_gives(full_source, paper_path):
+    from replicate.paper import check_extract
+
+    assert check_extract(paper_path.read_text(), full_source.read_text()) == []
+
+
+def test_extract_and_full_source_read_the_same(full_source, paper):
+    from replicate.paper import load_paper
+
+    full = load_paper(full_source)
+    assert full.equations == paper.equations
+    assert full.prose == paper.prose
+
+
+def test_extract_names_the_paper_and_keeps_no_prose(paper_path):
+    text = paper_path.read_text()
+    assert "Singh and J. A. Hanna" in text and "arXiv:1611.03332" in text
+    assert "Picking up" not in text and "surprising" not in text
+    assert len(text) < 20000
+
+
+def test_every_prose_formula_is_found(paper):
+    from replicate.paper import PROSE_ANCHORS
+
+    assert set(paper.prose) == set(PROSE_ANCHORS)
+    assert paper.formula("prose:steady_catenary_tension").startswith(r"\sigma = \mu T_2^2")
+
+
+def test_multiline_align_keeps_the_leading_member(paper):
+    assert paper.equation("energy_rewritten_2").lead == "0"
+    assert paper.equation("kinetic_energy_change_final").lead == r"\Delta\tilde{T}"
+    assert paper.equation("momentum_jump").lead == ""
+
+
+def test_missing_source_and_missing_formula_are_errors(tmp_path):
+    from replicate.paper import PaperError, load_paper
+
+    with pytest.raises(PaperError, match="not found"):
+        load_paper(tmp_path / "nope.tex")
+    bad = tmp_path / "bad.tex"
+    bad.write_text("\\begin{document}\\begin{equation}a=b\\label{x}\\end{equation}\\end{document}")
+    with pytest.raises(PaperError, match="followed by a formula is not in the source"):
+        load_paper(bad)

@@ -13,9 +13,9 @@ import pytest
 from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]
-PAPER = (ROOT / ".." / "shared" / "paper" / "singh-hanna-pickup-and-impact.tex").resolve()
 RULES = {
     "audit",
+    "audit_mutations",
     "folded_chain_solve",
     "folded_chain_summary",
     "folded_chain_pareto",
@@ -70,10 +70,10 @@ def test_lint_is_clean():
 def scratch(tmp_path_factory):
     """The workflow run at draft fidelity in a copy of the project."""
     root = tmp_path_factory.mktemp("project")
-    for name in ("Snakefile", "workflow", "config", "book", "src", "tests"):
+    for name in ("Snakefile", "workflow", "config", "book", "src", "tests", "paper"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
-    snakemake("--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=root)
+    snakemake("--cores", "2", "--config", "fidelity=draft", cwd=root)
     return root
 
 
@@ -119,11 +119,10 @@ def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_pat
     cfg = yaml.safe_load((scratch / "config/config.yaml").read_text())
     cfg["folded_chain"]["length"] = 2.5
     cfg["fidelity"] = "draft"
-    cfg["paper"] = str(PAPER)
     path = tmp_path / "changed.yaml"
     path.write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in snakemake(
-        "-n", "--cores", "2", "--config", "fidelity=draft", f"paper={PAPER}", cwd=scratch
+        "-n", "--cores", "2", "--config", "fidelity=draft", cwd=scratch
     )
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
     assert not {"audit", "peeling", "admissibility", "chain_validation"} & set(counts)

@@ -73,6 +73,27 @@ def _verdict_badge(v: str) -> str:
     }.get(v, v)
 
 
+def mutation_tables(study: dict) -> dict[str, str]:
+    """The mutation study's kill rate, by operator, and its survivors."""
+    ops = study["per_operator"]
+    rows = [[_code(op), str(v["n"]), str(v["killed"])] for op, v in ops.items()]
+    survivors = [[_code(r["formula"]), _code(r["operator"]), _math(r["mutant"])] for r in study["survivors"]]
+    prov = study["provenance"]
+    return {
+        "audit_mutations_summary.md": (
+            f"**{study['n_killed']} of {study['n_mutants']} mutants killed "
+            f"({100 * study['kill_rate']:.1f} %)**, over {study['n_formulas']} formulas; "
+            f"{study['n_errors']} of the killed mutants were refused as unreadable (a vector set equal to a "
+            f"number, a derivative of $s_0$ in $s$). Wall time {prov['wall_time_s']:.0f} s.\n"
+        ),
+        "audit_mutations_operators.md": list_table(["operator", "mutants", "killed"], rows, [40, 30, 30]),
+        "audit_mutations_survivors.md": (
+            list_table(["formula", "operator", "mutant"], survivors, [25, 15, 60]) if survivors
+            else "No mutant survived.\n"
+        ),
+    }
+
+
 def audit_tables(audit: dict) -> dict[str, str]:
     recs = audit["records"]
     header = [
@@ -522,6 +543,7 @@ def assemble(src: Path, results: Path, dest: Path) -> list[str]:
     gen.mkdir()
     pages: dict[str, str] = {}
     pages.update(audit_tables(read_json(results / "symbolic" / "audit.json")))
+    pages.update(mutation_tables(read_json(results / "symbolic" / "mutations.json")))
     pages.update(status_tables(read_json(results / "status" / "status.json")))
     pages.update(folded_chain_tables(results))
     pages.update(figure_blocks(FOLDED_FIGURES, "folded_chain_figures", "folded_chain"))

@@ -19,11 +19,21 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="replicate", description=__doc__)
     sub = ap.add_subparsers(dest="task", required=True)
 
+    p = sub.add_parser("paper-extract", help="the project's extract of the paper's full LaTeX source")
+    p.add_argument("source")
+    p.add_argument("out")
+
     p = sub.add_parser("audit", help="the sympy audit of every equation")
     p.add_argument("--paper", required=True)
     p.add_argument("--json", required=True)
     p.add_argument("--csv", required=True)
     p.add_argument("--params", type=_params, default={})
+
+    p = sub.add_parser("audit-mutations", help="typos planted in every derivable formula, audited")
+    p.add_argument("--paper", required=True)
+    p.add_argument("--csv", required=True)
+    p.add_argument("--json", required=True)
+    p.add_argument("--params", type=_params, required=True)
 
     p = sub.add_parser("folded-chain-solve", help="appendix B for one f")
     p.add_argument("--f", type=float, required=True)
@@ -108,11 +118,23 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("status")
 
     a = ap.parse_args(argv)
-    if a.task == "audit":
+    if a.task == "paper-extract":
+        from pathlib import Path
+
+        from .paper import extract
+
+        Path(a.out).write_text(extract(Path(a.source).read_text(encoding="utf-8")), encoding="utf-8")
+        print(a.out)
+    elif a.task == "audit":
         from .scenes.symbolic import run
 
         s = run(a.paper, a.json, a.csv, a.params)
         print(json.dumps(s, indent=1))
+    elif a.task == "audit-mutations":
+        from .scenes.symbolic import mutations
+
+        s = mutations(a.paper, a.csv, a.json, a.params)
+        print(json.dumps({k: v for k, v in s.items() if k != "survivors"}, indent=1))
     elif a.task == "folded-chain-solve":
         from .scenes.folded_chain import solve_one
 

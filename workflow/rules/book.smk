@@ -26,6 +26,7 @@ rule status:
 rule book:
     input:
         "results/symbolic/audit.json",
+        "results/symbolic/mutations.json",
         "results/status/status.json",
         "results/folded_chain/summary.csv",
         "results/folded_chain/pareto_choice.json",

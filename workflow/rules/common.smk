@@ -28,8 +28,13 @@ def scene_params(scene):
 
 
 def code(*modules):
-    """Library modules a rule's results depend on: editing one reruns that scene only."""
-    return [f"src/replicate/{m}" for m in modules]
+    """Library modules a rule's results depend on (a package counts with all its modules):
+    editing one reruns that scene only."""
+    out = []
+    for m in modules:
+        path = Path("src/replicate") / m
+        out += sorted(str(p) for p in path.rglob("*.py")) if path.is_dir() else [str(path)]
+    return out
 
 
 def f_tokens():

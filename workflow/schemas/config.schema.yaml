@@ -106,11 +106,22 @@ $defs:
       bench_n_values: {$ref: "#/$defs/link_counts"}
       bench_link_steps: {type: integer, minimum: 1000}
       bench_repeats: {type: integer, minimum: 1, maximum: 100}
+  symbolic_numerics:
+    type: object
+    additionalProperties: false
+    required: [mutations_per_formula]
+    properties:
+      mutations_per_formula:
+        type: integer
+        minimum: 1
+        maximum: 50
+        description: typos planted in each derivable formula by the mutation study, 1 to 50
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [chain, folded_chain, peeling, admissibility]
+    required: [symbolic, chain, folded_chain, peeling, admissibility]
     properties:
+      symbolic: {$ref: "#/$defs/symbolic_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_chain: {$ref: "#/$defs/folded_chain_numerics"}
       peeling: {$ref: "#/$defs/peeling_numerics"}
@@ -133,7 +144,7 @@ properties:
   paper:
     type: string
     minLength: 1
-    description: path of the paper's LaTeX source, relative to the project root
+    description: path of the paper's LaTeX (the project's extract or a full source), relative to the project root
   folded_chain:
     type: object
     additionalProperties: false

@@ -1,4 +1,4 @@
-"""Workflow task: the symbolic audit, written to ``results/symbolic/audit.{json,csv}``."""
+"""Workflow tasks: the symbolic audit, and the mutation study of the audit."""
 
 from __future__ import annotations
 
@@ -6,15 +6,17 @@ import time
 from collections import Counter
 from pathlib import Path
 
-from ..paper import load_equations
+from ..paper import load_paper
 from ..provenance import provenance, write_csv, write_json
 from ..symbolic.audit import run_audit
+from ..symbolic.mutations import MUTATION_FIELDS, run_mutations
 
 CSV_FIELDS = (
     "label",
     "number",
     "section",
     "kind",
+    "origin",
     "verdict",
     "conditions",
     "residual",
@@ -27,14 +29,15 @@ CSV_FIELDS = (
 
 def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: dict) -> dict:
     start = time.perf_counter()
-    equations = load_equations(paper)
-    records = [r.as_dict() for r in run_audit(equations)]
+    doc = load_paper(paper)
+    records = [r.as_dict() for r in run_audit(doc)]
     wall = time.perf_counter() - start
-    labels = {e.label for e in equations}
+    labels = {e.label for e in doc.equations}
     summary = {
         "n_records": len(records),
         "n_equations": len(labels),
         "n_prose": sum(r["label"].startswith("prose:") for r in records),
+        "n_replication": sum(r["origin"] == "replication" for r in records),
         "equations_covered": sum(r["label"] in labels for r in records),
         "verdicts": dict(Counter(r["verdict"] for r in records)),
         "fails": [r["label"] for r in records if r["verdict"] == "fails"],
@@ -44,4 +47,17 @@ def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: di
     columns = {k: [("; ".join(r[k]) if k == "derived_from" else r[k]) for r in records] for k in CSV_FIELDS}
     units = {k: ("s" if k == "seconds" else "") for k in CSV_FIELDS}
     write_csv(out_csv, columns, units, prov)
+    return summary
+
+
+def mutations(paper: str | Path, out_csv: str | Path, out_json: str | Path, params: dict) -> dict:
+    """Plant typos in every derivable formula, rerun its checks, and record the verdicts."""
+    start = time.perf_counter()
+    rows, summary = run_mutations(load_paper(paper), per_label=int(params["mutations_per_formula"]),
+                                  processes=int(params.get("processes", 1)))
+    wall = time.perf_counter() - start
+    prov = provenance(params, wall, paper=str(paper))
+    columns = {k: [r[k] for r in rows] for k in MUTATION_FIELDS}
+    write_csv(out_csv, columns, {k: ("s" if k == "seconds" else "") for k in MUTATION_FIELDS}, prov)
+    write_json(out_json, summary, prov)
     return summary

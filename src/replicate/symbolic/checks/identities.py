@@ -1,0 +1,44 @@
+"""Audit checks: identities the text uses (sections II and III)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ..evaluate import dot
+from .common import folded_view, shock_model, view
+from .registry import HALF, Outcome, _all_hold, _verdict, check, equalities_hold
+
+SECTION = "governing"
+
+
+@check("prose:tangent_sum_jump_orthogonal", "derived", [], "[[t]].{t} = 0 for unit tangents",
+       section="governing")
+def check_prose_tangent_sum_jump_orthogonal(src):
+    return equalities_hold(src.relations("prose:tangent_sum_jump_orthogonal", shock_model(src, 3)),
+                           "3-D unit tangents")
+
+
+@check("prose:tangent_sum_jump_norms", "derived", [], "|{t}|^2 + |[[t]]|^2 = 4 for unit tangents",
+       section="invariance")
+def check_prose_tangent_sum_jump_norms(src):
+    return equalities_hold(src.relations("prose:tangent_sum_jump_norms", shock_model(src, 3)),
+                           "3-D unit tangents")
+
+
+def _traction(S):
+    return HALF * dot(S.sig_p * S.t_p + S.sig_m * S.t_m, S.jt)
+
+
+@check("prose:driving_traction_P_zero", "derived", ["momentum_jump_modified", "identity"],
+       "when P = 0 the driving traction {sigma t}.[[t]]/2 equals [[sigma]] (footnote)",
+       section="invariance")
+def check_prose_driving_traction_P_zero(src):
+    outs = []
+    for name, S in (("kinked", view(src, 2)), ("folded", folded_view(src))):
+        unknowns = [S.sig_p, S.sig_m] if name == "kinked" else [S.sig_p]
+        sol = sp.solve(list(S.P), unknowns, dict=True)
+        if len(sol) != 1:
+            return Outcome("fails", str(sol), f"{name}: P = 0 does not fix the tensions", "")
+        outs.append(_verdict((_traction(S) - S.jsig).subs(sol[0]),
+                             f"{name} shock with the tensions that make P = 0"))
+    return _all_hold(*outs)
