@@ -127,6 +127,14 @@ def test_records_are_complete(audit):
             assert d in audit, f"{r.label} derives from unknown {d}"
 
 
+def test_every_derivable_formula_is_read_by_its_own_check(paper, audit):
+    """A check that does not read its formula cannot be failed by a typo in it."""
+    for label, r in audit.items():
+        own = label in paper.prose or any(e.label == label for e in paper.equations)
+        if own and r.verdict != "definition":
+            assert label in r.reads, f"{label} is judged without reading its formula"
+
+
 def test_replication_records_are_not_the_papers(audit):
     own = {k for k, r in audit.items() if r.origin == "replication"}
     assert {"prose:folded_first_integral", "prose:calkin_march_closed_form", "prose:free_fall_limit",

@@ -83,8 +83,8 @@ def mutation_tables(study: dict) -> dict[str, str]:
         "audit_mutations_summary.md": (
             f"**{study['n_killed']} of {study['n_mutants']} mutants killed "
             f"({100 * study['kill_rate']:.1f} %)**, over {study['n_formulas']} formulas; "
-            f"{study['n_errors']} of the killed mutants were refused as unreadable (a vector set equal to a "
-            f"number, a derivative of $s_0$ in $s$). Wall time {prov['wall_time_s']:.0f} s.\n"
+            f"{study['n_errors']} of the killed mutants were refused as unreadable. "
+            f"Wall time {prov['wall_time_s']:.0f} s.\n"
         ),
         "audit_mutations_operators.md": list_table(["operator", "mutants", "killed"], rows, [40, 30, 30]),
         "audit_mutations_survivors.md": (

@@ -31,6 +31,7 @@ def main(argv: list[str] | None = None) -> int:
 
     p = sub.add_parser("audit-mutations", help="typos planted in every derivable formula, audited")
     p.add_argument("--paper", required=True)
+    p.add_argument("--audit", required=True)
     p.add_argument("--csv", required=True)
     p.add_argument("--json", required=True)
     p.add_argument("--params", type=_params, required=True)
@@ -133,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
     elif a.task == "audit-mutations":
         from .scenes.symbolic import mutations
 
-        s = mutations(a.paper, a.csv, a.json, a.params)
+        s = mutations(a.paper, a.audit, a.csv, a.json, a.params)
         print(json.dumps({k: v for k, v in s.items() if k != "survivors"}, indent=1))
     elif a.task == "folded-chain-solve":
         from .scenes.folded_chain import solve_one

@@ -119,7 +119,6 @@ class Paper:
 
     equations: list[Equation]
     prose: dict[str, str] = field(default_factory=dict)
-    sections: dict[str, str] = field(default_factory=dict)
 
     def equation(self, label: str) -> Equation:
         for e in self.equations:
@@ -168,7 +167,6 @@ def parse(tex: str) -> Paper:
     tex = strip_comments(tex)
     equations: list[Equation] = []
     prose: dict[str, str] = {}
-    sections: dict[str, str] = {}
     counter, prefix, appendix_index = 0, "", -1
     in_appendix, section = False, ""
     for m in _TOKEN_RE.finditer(_body(tex)):
@@ -178,7 +176,6 @@ def parse(tex: str) -> Paper:
         if m.group("kind"):
             if m.group("kind") == "section" and not m.group("sstar"):
                 section = m.group("slabel") or m.group("title")
-                sections[section] = m.group("title")
                 if in_appendix:
                     appendix_index += 1
                     prefix, counter = chr(ord("A") + appendix_index), 0
@@ -193,18 +190,16 @@ def parse(tex: str) -> Paper:
             if not raw.strip():
                 continue
             line = _clean_line(raw)
-            if _RELATION_START.match(line):
-                pass
-            elif line:
+            continued = bool(_RELATION_START.match(line))  # a line of the chain begun above
+            if line and not continued:
                 lead = _first_member(line)
             if re.search(r"\\(nonumber|notag)\b", raw):
                 continue
             counter += 1
             labels = _LABEL_RE.findall(raw)
             if labels:
-                starts = bool(_RELATION_START.match(line))
-                equations.append(Equation(labels[0], f"{prefix}{counter}", section, line, lead if starts else ""))
-    return Paper(equations, prose, sections)
+                equations.append(Equation(labels[0], f"{prefix}{counter}", section, line, lead if continued else ""))
+    return Paper(equations, prose)
 
 
 def displayed_equations(tex: str) -> list[Equation]:
@@ -231,7 +226,11 @@ def prose_formulas(tex: str) -> dict[str, str]:
 def _prose_matches(body: str) -> dict[str, tuple[int, str]]:
     out = {}
     for label, anchor in PROSE_ANCHORS.items():
-        pos = body.index(_PROSE_AFTER[label]) if label in _PROSE_AFTER and _PROSE_AFTER[label] in body else 0
+        pos = 0
+        if label in _PROSE_AFTER:
+            pos = body.find(_PROSE_AFTER[label])
+            if pos < 0:
+                raise PaperError(f"{label}: the text {_PROSE_AFTER[label]!r} is not in the source")
         occurrence = _PROSE_OCCURRENCE.get(label, 0)
         pattern = re.compile(re.escape(anchor) + r"\s*\$")
         m = None
@@ -273,9 +272,8 @@ def load_equations(path: str | Path) -> list[Equation]:
 
 def extract(tex: str) -> str:
     """The project's extract of a full source: macros, structure, displayed equations, formulas."""
-    pre, _, _ = tex.partition("\\begin{document}")
-    macros = [ln.strip() for ln in strip_comments(pre).splitlines() if ln.strip().startswith("\\newcommand")]
-    body = _body(strip_comments(tex))
+    pre, _, body = strip_comments(tex).partition("\\begin{document}")
+    macros = [ln.strip() for ln in pre.splitlines() if ln.strip().startswith("\\newcommand")]
     matches = _prose_matches(body)  # each formula where it occurs, in the paper's order
     items: list[tuple[int, str]] = []
     for m in re.finditer(r"\\appendix\b|" + _SECTION_RE.pattern + "|" + _ENV_RE.pattern, body, re.S):

@@ -25,6 +25,7 @@ rule audit:
 rule audit_mutations:
     input:
         paper=config["paper"],
+        audit="results/symbolic/audit.json",
         code=code("paper.py", "symbolic"),
     output:
         csv="results/symbolic/mutations.csv",
@@ -42,5 +43,5 @@ rule audit_mutations:
     conda:
         "../envs/replicate.yaml"
     shell:
-        "{params.task} audit-mutations --paper {input.paper:q} --csv {output.csv} --json {output.json} "
+        "{params.task} audit-mutations --paper {input.paper:q} --audit {input.audit:q} --csv {output.csv} --json {output.json} "
         "--params {params.cfg:q} > {log} 2>&1"

@@ -7,7 +7,7 @@ from collections import Counter
 from pathlib import Path
 
 from ..paper import load_paper
-from ..provenance import provenance, write_csv, write_json
+from ..provenance import provenance, read_json, write_csv, write_json
 from ..symbolic.audit import run_audit
 from ..symbolic.mutations import MUTATION_FIELDS, run_mutations
 
@@ -21,6 +21,7 @@ CSV_FIELDS = (
     "conditions",
     "residual",
     "derived_from",
+    "reads",
     "statement",
     "method",
     "seconds",
@@ -44,16 +45,19 @@ def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: di
     }
     prov = provenance(params, wall, paper=str(paper))
     write_json(out_json, {"summary": summary, "records": records}, prov)
-    columns = {k: [("; ".join(r[k]) if k == "derived_from" else r[k]) for r in records] for k in CSV_FIELDS}
+    columns = {k: [("; ".join(r[k]) if isinstance(r[k], list) else r[k]) for r in records] for k in CSV_FIELDS}
     units = {k: ("s" if k == "seconds" else "") for k in CSV_FIELDS}
     write_csv(out_csv, columns, units, prov)
     return summary
 
 
-def mutations(paper: str | Path, out_csv: str | Path, out_json: str | Path, params: dict) -> dict:
-    """Plant typos in every derivable formula, rerun its checks, and record the verdicts."""
+def mutations(paper: str | Path, audit_json: str | Path, out_csv: str | Path, out_json: str | Path,
+              params: dict) -> dict:
+    """Plant typos in every derivable formula, rerun the checks that read it (as the audit's
+    records say), and record the verdicts."""
     start = time.perf_counter()
-    rows, summary = run_mutations(load_paper(paper), per_label=int(params["mutations_per_formula"]),
+    records = read_json(audit_json)["records"]
+    rows, summary = run_mutations(load_paper(paper), records, per_label=int(params["mutations_per_formula"]),
                                   processes=int(params.get("processes", 1)))
     wall = time.perf_counter() - start
     prov = provenance(params, wall, paper=str(paper))

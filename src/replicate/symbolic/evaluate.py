@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .latex import LatexError, Node, Statement, parse_expression, parse_statement
+from .shock import dot
 
 SIDES = ("+", "-")
 
@@ -25,10 +26,6 @@ def is_vector(x) -> bool:
     return isinstance(x, sp.MatrixBase)
 
 
-def dot(a, b):
-    return (a.T * b)[0, 0]
-
-
 @dataclass
 class Model:
     """Values of the paper's quantities in one setting (a shock, a folded chain, a peel front).
@@ -38,14 +35,13 @@ class Model:
     as the parser writes them: ``d1_t(X)`` is the velocity, ``d1_s(X)`` the tangent,
     ``d1_t(s_0)`` the shock speed.  A derivative of anything else is taken with sympy with
     respect to ``variables['s']`` or ``variables['t']``.  ``calls[name]`` maps a field to a
-    function of its argument (``\\sigma(s)``); ``sums`` gives the range of a ``\\sum`` index.
+    function of its argument (``\\sigma(s)``).
     """
 
     name: str
     values: dict = field(default_factory=dict)
     variables: dict = field(default_factory=dict)
     calls: dict = field(default_factory=dict)
-    sums: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)  # the model's own symbols and derived values, by name
 
     def set(self, name: str, value, side: str | None = None) -> Model:
@@ -70,7 +66,7 @@ class Model:
 
     def copy(self, name: str | None = None) -> Model:
         return Model(name or self.name, dict(self.values), dict(self.variables), dict(self.calls),
-                     dict(self.sums), dict(self.extra))
+                     dict(self.extra))
 
 
 def _key(node: Node) -> tuple[str, str | None] | None:
@@ -91,6 +87,17 @@ class _Evaluator:
         self.m, self.branch, self.lead = model, branch, lead
         self.index: dict[str, int] = {}
 
+    def reading(self, mark: str) -> str:
+        """The side a mark stands for: ``pm`` is + in the upper reading, ``mp`` the other."""
+        if mark not in ("pm", "mp"):
+            return mark
+        return "+" if (self.branch > 0) == (mark == "pm") else "-"
+
+    def variable(self, var: str):
+        if var not in self.m.variables:
+            raise EvaluationError(f"the model {self.m.name!r} has no variable {var} to differentiate by")
+        return self.m.variables[var]
+
     def name(self, name: str) -> str:
         for j, k in self.index.items():
             if name.endswith(f"_{j}"):
@@ -110,10 +117,7 @@ class _Evaluator:
         if kind == "paren":
             return self.ev(a[0], side)
         if kind == "side":
-            mark = a[1]
-            if mark in ("pm", "mp"):
-                upper = (self.branch > 0) == (mark == "pm")
-                mark = "+" if upper else "-"
+            mark = self.reading(a[1])
             if side is not None and side != mark:
                 raise EvaluationError(f"side {mark} inside a bracket already on side {side}")
             return self.ev(a[0], mark)
@@ -132,10 +136,7 @@ class _Evaluator:
             total = None
             for sign, term in a:
                 val = self.ev(term, side)
-                if sign in ("\\pm", "\\mp"):
-                    s = self.branch if sign == "\\pm" else -self.branch
-                else:
-                    s = -1 if sign == "-" else 1
+                s = -1 if self.reading(sign) == "-" else 1
                 total = s * val if total is None else total + s * val
             return total
         if kind == "product":
@@ -158,9 +159,8 @@ class _Evaluator:
             return getattr(sp, a[0])(self.ev(a[1], side))
         if kind == "d":
             var, order, operand = a
-            if operand.kind == "side" and operand.args[1] in ("pm", "mp"):
-                upper = (self.branch > 0) == (operand.args[1] == "pm")
-                operand = Node("side", (operand.args[0], "+" if upper else "-"))
+            if operand.kind == "side":  # fix the reading of a +- mark before naming the operand
+                operand = Node("side", (operand.args[0], self.reading(operand.args[1])))
                 node = Node("d", (var, order, operand))
             key = _key(node)
             if key is not None:
@@ -172,13 +172,11 @@ class _Evaluator:
                 except EvaluationError:
                     if var not in self.m.variables:
                         raise
-            if var not in self.m.variables:
-                raise EvaluationError(f"the model {self.m.name!r} has no variable {var} to differentiate by")
+            x = self.variable(var)
             val = self.ev(operand, side)
-            x = self.m.variables[var]
             return val.diff(x, order) if is_vector(val) else sp.diff(val, x, order)
         if kind == "ddt":
-            return sp.diff(self.ev(a[0], side), self.m.variables["t"])
+            return sp.diff(self.ev(a[0], side), self.variable("t"))
         if kind == "call":
             field_name = a[0].args[0]
             if field_name not in self.m.calls:
@@ -186,9 +184,7 @@ class _Evaluator:
             return self.m.calls[field_name](self.ev(a[1], side), side)
         if kind == "sumover":
             j, lo, hi, body = a
-            lo_v, hi_v = self.ev(lo, side), self.m.sums.get(j, None)
-            if hi_v is None:
-                hi_v = self.ev(hi, side)
+            lo_v, hi_v = self.ev(lo, side), self.ev(hi, side)
             total = 0
             for k in range(int(lo_v), int(hi_v) + 1):
                 self.index[j] = k
@@ -226,7 +222,7 @@ def _has_pm(node) -> bool:
     if isinstance(node, Node):
         if node.kind == "side" and node.args[1] in ("pm", "mp"):
             return True
-        if node.kind == "sum" and any(s in ("\\pm", "\\mp") for s, _ in node.args):
+        if node.kind == "sum" and any(s in ("pm", "mp") for s, _ in node.args):
             return True
         return any(_has_pm(x) for x in node.args)
     if isinstance(node, tuple):

@@ -14,7 +14,7 @@ raises :class:`LatexError`, which names the token and where it stands.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy as sp
 
@@ -34,6 +34,8 @@ _GREEK = {"alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "e
 # the paper's bold macros (and {\bf x}): vectors
 _BOLD = {"\\bX": "X", "\\bP": "P", "\\bF": "F", "\\bv": "v", "\\bA": "A", "\\bB": "B", "\\bg": "g",
          "\\bI": "I"}
+# signs and side marks, as the tree writes them: "+", "-", "pm" (upper +), "mp" (upper -)
+_MARKS = {"+": "+", "-": "-", "\\pm": "pm", "\\mp": "mp"}
 _RELATIONS = {"=": "=", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=", "\\ne": "!=",
               "\\neq": "!=", "<": "<", ">": ">"}
 
@@ -57,12 +59,6 @@ class Statement:
     relations: list[str]
     condition: Statement | None = None
     disjunct: bool = False
-    source: str = ""
-    extra: dict = field(default_factory=dict)
-
-    def pairs(self):
-        """Each relation of the chain as (left, op, right)."""
-        return [(self.members[i], op, self.members[i + 1]) for i, op in enumerate(self.relations)]
 
 
 def tokenize(tex: str) -> list[str]:
@@ -131,28 +127,26 @@ class _Parser:
         while self.peek() in _RELATIONS:
             relations.append(_RELATIONS[self.take()])
             members.append(self.expression())
-        st = Statement(members, relations, source=self.tex)
+        if not relations:
+            raise self.error("no relation (=, \\le, ...) in the formula")
+        st = Statement(members, relations)
         self.skip_punct()
         if self.peek() == "\\text":
-            word = "".join(self.group_after("\\text"))
+            self.take()
+            word = "".join(self.group())
             if word not in ("if", "for"):
                 raise self.error(f"unknown connective \\text{{{word}}}")
-            cond = self.statement()
-            st.condition = cond
+            st.condition = self.statement()
+            # a trailing "or" closes the whole statement, not its condition
+            st.disjunct, st.condition.disjunct = st.condition.disjunct, False
         self.skip_punct()
         if self.peek() == "\\mathrm" and self.toks[self.i + 1 : self.i + 4] == ["{", "o", "r"]:
             self.take()
             self.group()
             st.disjunct = True
-        if self.peek() is not None and self.peek() not in ("\\text",):
+        if self.peek() is not None:
             raise self.error("unexpected token after the relation")
-        if not relations:
-            raise self.error("no relation (=, \\le, ...) in the formula")
         return st
-
-    def group_after(self, cmd: str) -> list[str]:
-        self.take(cmd)
-        return self.group()
 
     def skip_punct(self):
         while self.peek() in (",", "."):
@@ -161,11 +155,11 @@ class _Parser:
     def expression(self) -> Node:
         terms = []
         sign = "+"
-        if self.peek() in ("+", "-", "\\pm", "\\mp"):
-            sign = self.take()
+        if self.peek() in _MARKS:
+            sign = _MARKS[self.take()]
         terms.append((sign, self.term()))
-        while self.peek() in ("+", "-", "\\pm", "\\mp"):
-            sign = self.take()
+        while self.peek() in _MARKS:
+            sign = _MARKS[self.take()]
             terms.append((sign, self.term()))
         if len(terms) == 1 and terms[0][0] == "+":
             return terms[0][1]
@@ -191,16 +185,16 @@ class _Parser:
         return factors[0][1] if len(factors) == 1 else Node("product", tuple(factors))
 
     def starts_factor(self, tok: str) -> bool:
-        return not (tok in _RELATIONS or tok in ("+", "-", "\\pm", "\\mp", ")", "]", "}", ",", ".",
-                                                  "\\cdot", "/", "\\text", "\\mathrm", "^", "_"))
+        return not (tok in _RELATIONS or tok in _MARKS
+                    or tok in (")", "]", "}", ",", ".", "\\cdot", "/", "\\text", "\\mathrm", "^", "_"))
 
     def factor(self) -> Node:
         node = self.atom()
         while self.peek() == "^":
             self.take()
             sup = self.group()
-            if sup in (["\\pm"], ["\\mp"], ["+"], ["-"]):
-                node = Node("side", (node, {"\\pm": "pm", "\\mp": "mp"}.get(sup[0], sup[0])))
+            if len(sup) == 1 and sup[0] in _MARKS:
+                node = Node("side", (node, _MARKS[sup[0]]))
             else:
                 node = Node("pow", (node, self.sub_parse(sup)))
         return node
@@ -214,17 +208,15 @@ class _Parser:
         return base
 
     def side_mark(self, node: Node) -> Node:
-        if self.peek() == "^" and self.peek(1) in ("\\pm", "\\mp", "+", "-"):
-            self.take()
-            mark = self.take()
-            return Node("side", (node, {"\\pm": "pm", "\\mp": "mp"}.get(mark, mark)))
-        if self.peek() == "^" and self.peek(1) == "{" and self.peek(2) in ("\\pm", "\\mp", "+", "-") \
-                and self.peek(3) == "}":
-            self.take()
-            self.take()
-            mark = self.take()
-            self.take()
-            return Node("side", (node, {"\\pm": "pm", "\\mp": "mp"}.get(mark, mark)))
+        """A side mark ``^\\pm``, ``^{+}``, ... after ``node``; a power is left for :meth:`factor`."""
+        if self.peek() != "^":
+            return node
+        start = self.i
+        self.take()
+        sup = self.group()
+        if len(sup) == 1 and sup[0] in _MARKS:
+            return Node("side", (node, _MARKS[sup[0]]))
+        self.i = start
         return node
 
     def operand(self) -> Node:

@@ -16,7 +16,8 @@ from functools import cache
 
 import sympy as sp
 
-from .evaluate import Model, dot, formula, value
+from .evaluate import Model, formula, value
+from .shock import dot, unit_tangent
 
 HALF = sp.Rational(1, 2)
 
@@ -24,15 +25,6 @@ HALF = sp.Rational(1, 2)
 class ModelError(RuntimeError):
     """A derivation that a model rests on did not come out (a bug, or a paper's definition that
     does not define what it should)."""
-
-
-def unit_vector(name: str, dim: int) -> tuple[sp.Matrix, tuple[sp.Symbol, ...]]:
-    """A unit vector from angles: (cos a, sin a) in the plane, spherical angles in 3-D."""
-    if dim == 2:
-        a = sp.Symbol(f"alpha_{name}", real=True)
-        return sp.Matrix([sp.cos(a), sp.sin(a)]), (a,)
-    th, ph = sp.symbols(f"theta_{name} phi_{name}", real=True)
-    return sp.Matrix([sp.sin(th) * sp.cos(ph), sp.sin(th) * sp.sin(ph), sp.cos(th)]), (th, ph)
 
 
 def vector(name: str, dim: int) -> sp.Matrix:
@@ -105,20 +97,30 @@ def lagrangian_currents(latex: str, label: str, dim: int):
     return dict(v=v, q=q, sigma=sig, mu=mu, epsilon=eps, p=p, n=n, h=h, j=j)
 
 
+def compatibility_residual(v_p, v_m, t_p, t_m, sdot) -> sp.Matrix:
+    """What velocity compatibility, as derived in :func:`derived_velocity_compatibility`, says
+    must vanish for these velocities, tangents and shock speed."""
+    rate, syms, sd = derived_velocity_compatibility(len(t_p))
+    (vp, qp), (vm, qm) = syms["p"], syms["m"]
+    sub = {sd: sdot}
+    for names, vals in ((vp, v_p), (vm, v_m), (qp, t_p), (qm, t_m)):
+        sub.update(zip(names, vals, strict=True))
+    return rate.xreplace(sub)
+
+
 def _on_side(expr, cur, v, q, sig, eps):
     sub = {**dict(zip(cur["v"], v, strict=True)), **dict(zip(cur["q"], q, strict=True)),
            cur["sigma"]: sig, cur["epsilon"]: eps}
-    return expr.xreplace(sub) if not isinstance(expr, sp.MatrixBase) else expr.xreplace(sub)
+    return expr.xreplace(sub)
 
 
 def shock(source, dim: int = 3, *, lagrangian: str = "lagrangian_density",
-          free_velocities: bool = False, tangents=None, velocity_minus=None, sdot=None,
-          constrain=True) -> Model:
+          free_velocities: bool = False, tangents=None, velocity_minus=None, sdot=None) -> Model:
     """The general shock: unit tangents, velocities compatible by the derived condition, tensions,
     and the supplies P, E~ of the Lagrangian's balance laws; E by its definition."""
     if tangents is None:
-        t_p, ap = unit_vector("p", dim)
-        t_m, am = unit_vector("m", dim)
+        t_p, ap = unit_tangent("p", dim)
+        t_m, am = unit_tangent("m", dim)
         angles = ap + am
     else:
         t_p, t_m, angles = tangents
@@ -126,14 +128,10 @@ def shock(source, dim: int = 3, *, lagrangian: str = "lagrangian_density",
     v_m = vector("v", dim) if velocity_minus is None else velocity_minus
     v_p = vector("w", dim)
     if not free_velocities:
-        rate, syms, sd = derived_velocity_compatibility(dim)
-        (vp_s, qp_s), (vm_s, qm_s) = syms["p"], syms["m"]
-        sub = {**dict(zip(vm_s, v_m, strict=True)), **dict(zip(qp_s, t_p, strict=True)),
-               **dict(zip(qm_s, t_m, strict=True)), sd: sdot}
-        sol = sp.solve(list(rate.xreplace(sub)), list(vp_s), dict=True)
+        sol = sp.solve(list(compatibility_residual(v_p, v_m, t_p, t_m, sdot)), list(v_p), dict=True)
         if len(sol) != 1:
             raise ModelError("velocity compatibility does not fix the velocity on the + side")
-        v_p = sp.Matrix([sp.simplify(sol[0][x]) for x in vp_s])
+        v_p = sp.Matrix([sp.simplify(sol[0][x]) for x in v_p])
     sig_p, sig_m = sp.symbols("sigma_p sigma_m", real=True)
     eps_p, eps_m = sp.symbols("epsilon_p epsilon_m", real=True)
     mu = sp.Symbol("mu", positive=True)
@@ -158,9 +156,9 @@ def shock(source, dim: int = 3, *, lagrangian: str = "lagrangian_density",
     # the residuals' trigonometric reduction removes it)
     m.set("P", P).set("tilde_E", Et)
     m.set("v_0", v_p + sdot * t_p)  # d/dt X(s0(t), t): the chain rule, from the + side
-    m.extra.update(P=P, Et=m.lookup("tilde_E", None))
-    m.set("E", value(_definition_rhs(source, "energy_invariant_definition"), m, "energy_invariant_definition"))
-    m.extra["E"] = m.lookup("E", None)
+    E = value(_definition_rhs(source, "energy_invariant_definition"), m, "energy_invariant_definition")
+    m.set("E", E)
+    m.extra.update(P=P, Et=Et, E=E)
     return m
 
 
@@ -171,8 +169,3 @@ def _definition_rhs(source, label: str) -> str:
     if not rhs:
         raise ModelError(f"{label}: not a definition of the form NAME = ...")
     return rhs
-
-
-def planar(alpha_p, alpha_m):
-    """Planar unit tangents from two angles."""
-    return sp.Matrix([sp.cos(alpha_p), sp.sin(alpha_p)]), sp.Matrix([sp.cos(alpha_m), sp.sin(alpha_m)])

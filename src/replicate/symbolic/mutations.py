@@ -109,39 +109,19 @@ def select(cands: list[tuple[str, str]], n: int) -> list[tuple[str, str]]:
     return picked
 
 
-class _Tracking(Source):
-    def __init__(self, paper):
-        super().__init__(paper)
-        self.read: set[str] = set()
-
-    def latex(self, label):
-        self.read.add(label)
-        return super().latex(label)
-
-
-def readers(paper: Paper) -> dict[str, list[str]]:
-    """For each formula, the checks that read it (found by running each check once)."""
+def readers(records) -> dict[str, list[str]]:
+    """For each formula, the audit's checks that read it (the ``reads`` of the audit's records)."""
     out: dict[str, list[str]] = {}
-    for label, c in CHECKS.items():
-        src = _Tracking(paper)
-        c.run(src)
-        for key in src.read:
-            out.setdefault(key, []).append(label)
+    for r in records:
+        for key in r["reads"]:
+            out.setdefault(key, []).append(r["label"])
     return out
 
 
 def derivable(paper: Paper) -> list[str]:
     """The formulas the study mutates: every equation and quoted formula that a check derives."""
     keys = [e.label for e in paper.equations] + sorted(paper.prose)
-    out = []
-    for k in keys:
-        if k in INPUTS:
-            continue
-        own = CHECKS.get(k)
-        if own is not None and own.kind in ("definition", "assumption") and own.func.__name__ == "func":
-            continue  # a definition or posited law: nothing to derive
-        out.append(k)
-    return out
+    return [k for k in keys if k not in INPUTS and not (k in CHECKS and CHECKS[k].posited)]
 
 
 def _one(args):
@@ -159,11 +139,12 @@ def _one(args):
             "seconds": time.perf_counter() - start}
 
 
-def run_mutations(paper: Paper, per_label: int = 4, processes: int = 1):
-    """Mutate every derivable formula ``per_label`` times; returns (rows, summary)."""
+def run_mutations(paper: Paper, records, per_label: int = 4, processes: int = 1):
+    """Mutate every derivable formula ``per_label`` times and rerun the checks that read it, as
+    the audit's ``records`` say; returns (rows, summary)."""
     if per_label < 1:
         raise ValueError(f"per_label must be at least 1, got {per_label}")
-    users = readers(paper)
+    users = readers(records)
     jobs = []
     for key in derivable(paper):
         records = sorted(users.get(key, []))

@@ -6,6 +6,7 @@ import sympy as sp
 
 from .. import models
 from ..evaluate import Model, dot, value
+from ..shock import unit_tangent
 from .common import NOT_FOLDED, shock_model, sign_on_samples, view
 from .registry import HALF, Outcome, _all_hold, _verdict, _verdict_with, check
 
@@ -49,9 +50,8 @@ def check_compatibility_inequality(src):
         return Outcome("fails", rel.op, "not an inequality", "")
     expr = expr.subs(e["sdot"], -c)
     ranges = {**{a.name: ANGLES[a.name] for a in e["angles"]}, "E_val": (-5, 0), "c": (0.05, 5),
-              "sigma_m": (-5, 5), "mu": (0.1, 3)}
-    syms = {s.name: s for s in expr.free_symbols}
-    return _sign_check(expr, {syms[k]: v for k, v in ranges.items() if k in syms}, "<=0",
+              "sigma_m": (-5, 5), "mu": (0.1, 3), "v_1": (-5, 5), "v_2": (-5, 5)}  # any velocity
+    return _sign_check(expr, ranges, "<=0",
                        "P.{t} of the model at E <= 0, s0' = -c < 0", "[[t]] != 0 (a kink); E <= 0; s0' < 0")
 
 
@@ -70,9 +70,7 @@ def check_prose_jump_sigma_nonnegative(src):
     expr = _as_nonpositive(rel)
     if expr is None:
         return Outcome("fails", rel.op, "not an inequality", "")
-    syms = {s.name: s for s in expr.free_symbols}
-    ranges = {"p": (0, 5), "sigma_m": (-5, 5), **ANGLES}
-    return _sign_check(expr, {syms[k]: v for k, v in ranges.items() if k in syms}, "<=0",
+    return _sign_check(expr, {"p": (0, 5), "sigma_m": (-5, 5), **ANGLES}, "<=0",
                        "[[sigma]] of the model at P.{t} = -p <= 0", NOT_FOLDED)
 
 
@@ -96,18 +94,15 @@ def _kinematics(src, kind: str):
     velocity compatibility; the printed T relation and shock speed must follow."""
     T1, T2, V = sp.symbols("T_1 T_2 V", nonnegative=True)
     sdot = sp.Symbol("sdot", real=True)
-    a_p, a_m = sp.symbols("alpha_p alpha_m", real=True)
-    t_p, t_m = models.planar(a_p, a_m)
+    t_p, _ = unit_tangent("p", 2)
+    t_m, _ = unit_tangent("m", 2)
     m = Model(kind)
     m.set_sides("d1_s(X)", t_p, t_m).set("T_1", T1).set("T_2", T2).set("V", V).set("d1_t(s_0)", sdot)
     v_m = value(src.latex(f"prose:{kind}_velocity_minus").partition("=")[2], m)
     v_p = value(src.latex(f"prose:{kind}_velocity_plus").partition("=")[2], m)
-    rate, syms, sd = models.derived_velocity_compatibility(2)
-    (vp, qp), (vm, qm) = syms["p"], syms["m"]
-    sub = {**dict(zip(vp, v_p, strict=True)), **dict(zip(vm, v_m, strict=True)),
-           **dict(zip(qp, t_p, strict=True)), **dict(zip(qm, t_m, strict=True)), sd: sdot}
+    residual = models.compatibility_residual(v_p, v_m, t_p, t_m, sdot)
     unknown = T1 if kind == "impact" else T2
-    sol = sp.solve(list(rate.xreplace(sub)), [unknown, sdot], dict=True)
+    sol = sp.solve(list(residual), [unknown, sdot], dict=True)
     if len(sol) != 1:
         return Outcome("fails", str(sol), "compatibility does not fix the speeds", "")
     outs = []
@@ -252,6 +247,14 @@ def _catenary():
     return s, mu, T, g, phi, kappa, gvec, nrm, sigma_normal
 
 
+def _catenary_model():
+    """The steady catenary as the paper's symbols see it: sigma, mu, T_2, g, n and kappa."""
+    s, mu, T, g, phi, kappa, gvec, nrm, sigma_normal = _catenary()
+    m = Model("steady catenary").set("sigma", sigma_normal).set("mu", mu).set("T_2", T)
+    m.set("g", gvec).set("hat_n", nrm).set("kappa", kappa)
+    return m, (s, mu, T, g, phi)
+
+
 @check(
     "prose:steady_catenary_tension",
     "derived",
@@ -259,15 +262,11 @@ def _catenary():
     "steady axially moving catenary: sigma = mu T^2 - g.n/kappa (as printed)",
 )
 def check_prose_steady_catenary_tension(src):
-    s, mu, T, g, phi, kappa, gvec, nrm, sigma_normal = _catenary()
-    m = Model("steady catenary").set("sigma", sigma_normal).set("mu", mu).set("T_2", T)
-    m.set("g", gvec).set("hat_n", nrm).set("kappa", kappa)
+    m, (_, mu, _, _, _) = _catenary_model()
     (rel,) = src.relations("prose:steady_catenary_tension", m)
     o = _verdict(rel.residual, "normal projection of the bulk equation with gravity, steady axial flow")
     if o.verdict == "fails":
-        m.set("sigma", sigma_normal.subs(mu, 1))
-        fixed = _verdict(src.relations("prose:steady_catenary_tension", m)[0].residual.subs(mu, 1), "")
-        if fixed.verdict == "holds":
+        if _verdict(rel.residual.subs(mu, 1), "").verdict == "holds":
             o.conditions = ("holds as sigma = mu T^2 - mu g.n/kappa (the gravity term needs the factor mu), "
                             "or if mu = 1 / tension per unit mass")
     return o
@@ -280,8 +279,7 @@ def check_prose_steady_catenary_tension(src):
     "on a concave-down arch sigma < mu T^2, so the kink criterion holds for such a steady state",
 )
 def check_prose_catenary_arch_sub_wave_speed(src):
-    s, mu, T, g, phi, kappa, gvec, nrm, sigma_normal = _catenary()
-    m = Model("steady catenary").set("sigma", sigma_normal).set("mu", mu).set("T_2", T)
+    m, (s, mu, T, g, phi) = _catenary_model()
     (rel,) = src.relations("prose:catenary_arch_sub_wave_speed", m)
     expr = _as_nonpositive(rel)
     if expr is None:

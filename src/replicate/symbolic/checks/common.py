@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
-from functools import cache, lru_cache
+from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 
 from .. import models
+from ..evaluate import Model
 from ..shock import Shock
+from .registry import Outcome, _verdict
 
 KINK = "[[t]] != 0 (a kink, theta != 0), for the division by |[[t]]|^2"
 MOVING = "s0' != 0 (a moving shock)"
@@ -27,6 +30,16 @@ class _Texts:
 _MODEL_INPUTS = ("lagrangian_density", "peeling_lagrangian_density", "energy_invariant_definition")
 
 
+def model_inputs(source) -> tuple[tuple[str, str], ...]:
+    """The formulas every model is built from, as read from ``source`` (the cache key)."""
+    return tuple((k, source.latex(k)) for k in _MODEL_INPUTS)
+
+
+def inputs_source(source) -> _Texts:
+    """A stand-in for ``source`` holding just the formulas the models read."""
+    return _Texts(model_inputs(source))
+
+
 @lru_cache(maxsize=64)
 def _shock_cached(dim: int, texts, lagrangian: str, free: bool):
     return models.shock(_Texts(texts), dim, lagrangian=lagrangian, free_velocities=free)
@@ -34,52 +47,63 @@ def _shock_cached(dim: int, texts, lagrangian: str, free: bool):
 
 def shock_model(source, dim: int = 3, lagrangian: str = "lagrangian_density", free: bool = False):
     """The general shock model of :func:`replicate.symbolic.models.shock` for this source."""
-    texts = tuple((k, source.latex(k)) for k in _MODEL_INPUTS)
-    return _shock_cached(dim, texts, lagrangian, free).copy()
+    return _shock_cached(dim, model_inputs(source), lagrangian, free).copy()
 
 
-@cache
-def shock(dim: int = 2) -> Shock:
-    """The explicit shock of :mod:`replicate.symbolic.shock`, for the prose relations."""
-    return Shock.build(dim)
+def sign_on_samples(expr, ranges: dict, n: int = 400):
+    """(min, max) of ``expr`` at ``n`` deterministic, low-discrepancy sample points.
 
-
-def sign_on_samples(expr, symbols_ranges: dict, n: int = 400, seed: int = 7):
-    """Signs of ``expr`` at ``n`` deterministic sample points (low-discrepancy) of the given
-    ranges: returns (min, max) of the sampled values."""
-    syms = list(symbols_ranges)
+    ``ranges`` maps symbol names (or symbols) to intervals; the expression's free symbols are
+    sampled over theirs, and a free symbol without a range is an error that names it.
+    """
+    by_name = {str(k): v for k, v in ranges.items()}
+    free = {str(x): x for x in expr.free_symbols}
+    missing = sorted(set(free) - set(by_name))
+    if missing:
+        raise ValueError(f"no sampling range for {missing} in {expr}")
+    syms = [free[name] for name in by_name if name in free]  # in the order the ranges are given
     f = sp.lambdify(syms, expr, "math")
     lo, hi = float("inf"), float("-inf")
     golden = [((k + 1) * 0.6180339887498949 + 0.1 * (k + 1)) % 1 for k in range(len(syms))]
     for i in range(1, n + 1):
         point = []
-        for k, s in enumerate(syms):
-            a, b = symbols_ranges[s]
-            u = (0.5 + i * golden[k] + seed * 0.013 * (k + 1)) % 1
+        for k, x in enumerate(syms):
+            a, b = by_name[str(x)]
+            u = (0.5 + i * golden[k] + 0.091 * (k + 1)) % 1
             point.append(a + (b - a) * u)
         val = float(f(*point))
         lo, hi = min(lo, val), max(hi, val)
     return lo, hi
 
 
-class ShockView:
-    """The derived shock model seen through the attributes of :class:`Shock` (t_p, P, E, ...),
-    for checks written against those names; P, E~ and E are the model's derived values."""
+@dataclass
+class ShockView(Shock):
+    """The derived shock model through the attributes of :class:`Shock` (tangents, velocities,
+    their sums and jumps); P, E~ and E are the model's derived values, not Shock's own."""
 
-    def __init__(self, model):
+    model: Model | None = None
+
+    @classmethod
+    def of(cls, model: Model) -> ShockView:
         e = model.extra
-        self.model, self.dim = model, e["dim"]
-        self.t_p, self.t_m, self.v_p, self.v_m = e["t_p"], e["t_m"], e["v_p"], e["v_m"]
-        self.sig_p, self.sig_m, self.mu, self.sdot = e["sig_p"], e["sig_m"], e["mu"], e["sdot"]
-        self.angles, self.P, self.Et, self.E = e["angles"], e["P"], e["Et"], e["E"]
-        self.jt, self.st = self.t_p - self.t_m, self.t_p + self.t_m
-        self.jv, self.sv = self.v_p - self.v_m, self.v_p + self.v_m
-        self.jsig, self.ssig = self.sig_p - self.sig_m, self.sig_p + self.sig_m
-        self.cos_theta = (self.t_p.T * self.t_m)[0, 0]
+        return cls(e["dim"], e["t_p"], e["t_m"], e["v_p"], e["v_m"], e["sig_p"], e["sig_m"], e["mu"],
+                   e["sdot"], e["angles"], model)
+
+    @property
+    def P(self):
+        return self.model.extra["P"]
+
+    @property
+    def Et(self):
+        return self.model.extra["Et"]
+
+    @property
+    def E(self):
+        return self.model.extra["E"]
 
 
 def view(source, dim: int = 2) -> ShockView:
-    return ShockView(shock_model(source, dim))
+    return ShockView.of(shock_model(source, dim))
 
 
 @lru_cache(maxsize=16)
@@ -92,18 +116,14 @@ def _folded_cached(texts):
 
 def folded_view(source) -> ShockView:
     """The folded shock: t+ = -t-, the fixed side (-) at rest, s0' = u > 0 (the fold descends)."""
-    texts = tuple((k, source.latex(k)) for k in _MODEL_INPUTS)
-    return ShockView(_folded_cached(texts).copy())
+    return ShockView.of(_folded_cached(model_inputs(source)).copy())
 
 
 def proportional(numerator, denominator, method: str, conditions: str):
     """``numerator`` is a nonzero constant times ``denominator``: the two vanish together."""
-    from .registry import Outcome, _verdict
-
     c = sp.simplify(numerator / denominator)
     # a constant: no field, no derivative, and nonzero by the symbols' assumptions (1/mu is)
     constant = not c.has(sp.Derivative) and not c.atoms(sp.core.function.AppliedUndef) and c.is_zero is False
     if not constant or not (c.is_number or all(s.is_positive for s in c.free_symbols)):
         return Outcome("fails", str(c), "the printed alternatives are not where the relation vanishes", method)
-    out = _verdict(numerator - c * denominator, f"{method} (ratio {c})", conditions)
-    return out
+    return _verdict(numerator - c * denominator, f"{method} (ratio {c})", conditions)

@@ -6,15 +6,14 @@ import sympy as sp
 
 from ..evaluate import dot
 from .common import KINK, MOVING, NOT_FOLDED, shock_model, view
-from .registry import _verdict, check, equalities_hold
+from .registry import _verdict, check, equality
 
 SECTION = "compatibility"
 
 
-@check("compatibility_relation", "derived", ["momentum_jump_basis", "energy_measure_final"],
-       "E |{t}|^2 = -s0' (P.{t}) |[[t]]|^2 / 2")
-def check_compatibility_relation(src):
-    return equalities_hold(src.relations("compatibility_relation", shock_model(src, 3)), "3-D")
+equality("compatibility_relation", ["momentum_jump_basis", "energy_measure_final"],
+         "E |{t}|^2 = -s0' (P.{t}) |[[t]]|^2 / 2",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
 
 @check("prose:P_orthogonal_without_energy", "derived", ["compatibility_relation"],

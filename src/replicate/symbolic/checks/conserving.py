@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..evaluate import dot, is_vector
+from ..evaluate import dot, evaluate, is_vector
+from ..latex import parse_statement
 from ..shock import simplify_residual
 from .common import MOVING, NOT_FOLDED, folded_view, proportional, shock_model, view
 from .registry import Outcome, _all_hold, _verdict, check
@@ -60,9 +61,6 @@ def _supply_alternatives(src):
 
 def _condition(src, label, model, expected, method):
     """The printed side condition (``\\text{if} ... \\ne 0``) says ``expected != 0``."""
-    from ..evaluate import evaluate
-    from ..latex import parse_statement
-
     st = parse_statement(src.latex(label), label)
     if st.condition is None:
         return Outcome("fails", "", "the side condition is missing", method)
@@ -111,12 +109,10 @@ def check_prose_jump_sigma_zero_P(src):
     m = shock_model(src, 2)
     e = m.extra
     sig = sp.Symbol("sigma", real=True)
-    m.set_sides("sigma", sig, sig)  # continuous tension
-    m.set("sigma", sig)
-    cont = m.copy()
-    cont.set("P", e["P"].subs({e["sig_p"]: sig, e["sig_m"]: sig}))
+    m.set_sides("sigma", sig, sig).set("sigma", sig)  # continuous tension, with or without a side
+    m.set("P", e["P"].subs({e["sig_p"]: sig, e["sig_m"]: sig}))
     return _all_hold(*(_verdict(r.residual, "P of the model with sigma+ = sigma- = sigma")
-                       for r in src.relations("prose:jump_sigma_zero_P", cont)))
+                       for r in src.relations("prose:jump_sigma_zero_P", m)))
 
 
 @check("prose:jump_sigma_iff_projection", "derived", ["momentum_jump_modified", "momentum_jump_basis"],

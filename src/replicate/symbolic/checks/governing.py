@@ -9,7 +9,7 @@ from .. import models
 from ..evaluate import Model
 from ..shock import simplify_residual
 from .common import shock_model
-from .registry import Outcome, _all_hold, _verdict, check, definition, equalities_hold
+from .registry import Outcome, _all_hold, _verdict, check, definition, equality
 
 SECTION = "governing"
 
@@ -18,7 +18,7 @@ definition("position_compatibility", "assumption", "the curve is continuous acro
 
 def _equivalent_constraints(paper_expr, derived_expr, unknowns, method: str) -> Outcome:
     """Two linear constraints on ``unknowns`` are the same: each vanishes where the other does."""
-    paper_eqs = [e for e in (list(paper_expr) if isinstance(paper_expr, sp.MatrixBase) else [paper_expr])]
+    paper_eqs = list(paper_expr) if isinstance(paper_expr, sp.MatrixBase) else [paper_expr]
     derived_eqs = list(derived_expr) if isinstance(derived_expr, sp.MatrixBase) else [derived_expr]
     sol_d = sp.solve(derived_eqs, unknowns, dict=True)
     sol_p = sp.solve(paper_eqs, unknowns, dict=True)
@@ -36,35 +36,22 @@ def _equivalent_constraints(paper_expr, derived_expr, unknowns, method: str) -> 
 def check_velocity_compatibility(src):
     m = shock_model(src, 3, free=True)
     (rel,) = src.relations("velocity_compatibility", m)
-    rate, syms, sd = models.derived_velocity_compatibility(3)
     e = m.extra
-    (vp, qp), (vm, qm) = syms["p"], syms["m"]
-    sub = {**dict(zip(vm, e["v_m"], strict=True)), **dict(zip(qp, e["t_p"], strict=True)),
-           **dict(zip(qm, e["t_m"], strict=True)), sd: e["sdot"]}
-    w = list(e["v_p"])
-    derived = rate.xreplace(sub).xreplace(dict(zip(vp, w, strict=True)))
+    derived = models.compatibility_residual(e["v_p"], e["v_m"], e["t_p"], e["t_m"], e["sdot"])
     return _equivalent_constraints(
-        rel.residual, derived, w,
+        rel.residual, derived, list(e["v_p"]),
         "d/dt [[X(s0(t),t)]] of general trajectories (sympy), against the printed condition",
     )
 
+equality("velocity_constraint", ["velocity_compatibility"],
+         "[[v]].{t} = 0, projection of velocity compatibility on the sum of tangents",
+         lambda src: shock_model(src, 3), "3-D unit tangents, velocities by the derived compatibility", section=SECTION)
 
-@check("velocity_constraint", "derived", ["velocity_compatibility"],
-       "[[v]].{t} = 0, projection of velocity compatibility on the sum of tangents")
-def check_velocity_constraint(src):
-    return equalities_hold(src.relations("velocity_constraint", shock_model(src, 3)),
-                           "3-D unit tangents, velocities by the derived compatibility")
+equality("shock_speed", ["velocity_compatibility"], "[[v]].[[t]] = -s0' |[[t]]|^2",
+         lambda src: shock_model(src, 3), "3-D unit tangents, velocities by the derived compatibility", section=SECTION)
 
-
-@check("shock_speed", "derived", ["velocity_compatibility"], "[[v]].[[t]] = -s0' |[[t]]|^2")
-def check_shock_speed(src):
-    return equalities_hold(src.relations("shock_speed", shock_model(src, 3)),
-                           "3-D unit tangents, velocities by the derived compatibility")
-
-
-@check("identity", "derived", [], "2[[A.B]] = [[A]].{B} + {A}.[[B]] for any vectors")
-def check_identity(src):
-    return equalities_hold(src.relations("identity", shock_model(src, 3)), "general 3-vectors")
+equality("identity", [], "2[[A.B]] = [[A]].{B} + {A}.[[B]] for any vectors",
+         lambda src: shock_model(src, 3), "general 3-vectors", section=SECTION)
 
 
 definition("action", "definition", "action with a time-dependent boundary s0(t), one per side",
@@ -106,26 +93,16 @@ def check_bulk_momentum_equation(src):
     ))
 
 
-@check("momentum_jump", "derived", ["bulk_momentum_equation"], "P + [[sigma t + mu s0' v]] = 0")
-def check_momentum_jump(src):
-    return equalities_hold(src.relations("momentum_jump", shock_model(src, 3)),
-                           "P = -[[n + s0' p]] from the Lagrangian's momentum density and flux, Leibniz rule")
+equality("momentum_jump", ["bulk_momentum_equation"], "P + [[sigma t + mu s0' v]] = 0",
+         lambda src: shock_model(src, 3),
+         "P = -[[n + s0' p]] from the Lagrangian's momentum density and flux, Leibniz rule", section=SECTION)
 
+equality("energy_jump", ["bulk_momentum_equation"], "E~ + [[sigma t.v + mu s0' v.v/2]] = 0",
+         lambda src: shock_model(src, 3),
+         "E~ = -[[j + s0' h]] from the Lagrangian's energy density and flux, Leibniz rule", section=SECTION)
 
-@check("energy_jump", "derived", ["bulk_momentum_equation"], "E~ + [[sigma t.v + mu s0' v.v/2]] = 0")
-def check_energy_jump(src):
-    return equalities_hold(src.relations("energy_jump", shock_model(src, 3)),
-                           "E~ = -[[j + s0' h]] from the Lagrangian's energy density and flux, Leibniz rule")
+equality("momentum_jump_modified", ["momentum_jump", "velocity_compatibility"], "P = -[[(sigma - mu s0'^2) t]]",
+         lambda src: shock_model(src, 3), "3-D, compatible velocities", section=SECTION)
 
-
-@check("momentum_jump_modified", "derived", ["momentum_jump", "velocity_compatibility"],
-       "P = -[[(sigma - mu s0'^2) t]]")
-def check_momentum_jump_modified(src):
-    return equalities_hold(src.relations("momentum_jump_modified", shock_model(src, 3)),
-                           "3-D, compatible velocities")
-
-
-@check("momentum_jump_basis", "derived", ["momentum_jump_modified", "identity"],
-       "P in the sum-jump basis of the tangents")
-def check_momentum_jump_basis(src):
-    return equalities_hold(src.relations("momentum_jump_basis", shock_model(src, 3)), "3-D")
+equality("momentum_jump_basis", ["momentum_jump_modified", "identity"], "P in the sum-jump basis of the tangents",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)

@@ -6,23 +6,15 @@ import sympy as sp
 
 from ..evaluate import dot
 from .common import folded_view, shock_model, view
-from .registry import HALF, Outcome, _all_hold, _verdict, check, equalities_hold
+from .registry import HALF, Outcome, _all_hold, _verdict, check, equality
 
 SECTION = "governing"
 
 
-@check("prose:tangent_sum_jump_orthogonal", "derived", [], "[[t]].{t} = 0 for unit tangents",
-       section="governing")
-def check_prose_tangent_sum_jump_orthogonal(src):
-    return equalities_hold(src.relations("prose:tangent_sum_jump_orthogonal", shock_model(src, 3)),
-                           "3-D unit tangents")
-
-
-@check("prose:tangent_sum_jump_norms", "derived", [], "|{t}|^2 + |[[t]]|^2 = 4 for unit tangents",
-       section="invariance")
-def check_prose_tangent_sum_jump_norms(src):
-    return equalities_hold(src.relations("prose:tangent_sum_jump_norms", shock_model(src, 3)),
-                           "3-D unit tangents")
+equality("prose:tangent_sum_jump_orthogonal", [], "[[t]].{t} = 0 for unit tangents",
+         lambda src: shock_model(src, 3), "3-D unit tangents", section="governing")
+equality("prose:tangent_sum_jump_norms", [], "|{t}|^2 + |[[t]]|^2 = 4 for unit tangents",
+         lambda src: shock_model(src, 3), "3-D unit tangents", section="invariance")
 
 
 def _traction(S):

@@ -6,21 +6,16 @@ import sympy as sp
 
 from ..evaluate import Model, dot, value
 from .common import KINK, MOVING, shock_model
-from .registry import HALF, check, definition, equalities_hold
+from .registry import HALF, check, definition, equalities_hold, equality
 
 SECTION = "invariance"
 
 
-@check("energy_rewritten_1", "derived", ["energy_jump", "identity"],
-       "energy jump in terms of sum and jump of velocities")
-def check_energy_rewritten_1(src):
-    return equalities_hold(src.relations("energy_rewritten_1", shock_model(src, 3)), "3-D")
+equality("energy_rewritten_1", ["energy_jump", "identity"], "energy jump in terms of sum and jump of velocities",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
-
-@check("energy_rewritten_2", "derived", ["energy_rewritten_1", "momentum_jump"],
-       "0 = E~ - P.{v}/2 + {sigma t}.[[v]]/2")
-def check_energy_rewritten_2(src):
-    return equalities_hold(src.relations("energy_rewritten_2", shock_model(src, 3)), "3-D")
+equality("energy_rewritten_2", ["energy_rewritten_1", "momentum_jump"], "0 = E~ - P.{v}/2 + {sigma t}.[[v]]/2",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
 
 definition("energy_invariant_definition", "definition",
@@ -33,7 +28,7 @@ def particles(moving: bool) -> Model:
     """Three particles in the plane: masses, velocities (functions of t if ``moving``), the
     centre-of-mass velocity, the kinetic energy, and the external force M d v_com/dt."""
     t = sp.Symbol("t", real=True)
-    m = Model("particles", variables={"t": t}, sums={"j": N_PARTICLES})
+    m = Model("particles", variables={"t": t}).set("N", N_PARTICLES)
     masses = sp.symbols(f"m1:{N_PARTICLES + 1}", positive=True)
     if moving:
         vel = [sp.Matrix([sp.Function(f"v{j}{c}")(t) for c in "xy"]) for j in range(1, N_PARTICLES + 1)]
@@ -50,18 +45,11 @@ def particles(moving: bool) -> Model:
     return m
 
 
-@check("kinetic_energy_split", "derived", [],
-       "kinetic energy about the centre of mass plus that of the centre of mass")
-def check_kinetic_energy_split(src):
-    return equalities_hold(src.relations("kinetic_energy_split", particles(False)),
-                           "three particles in the plane")
+equality("kinetic_energy_split", [], "kinetic energy about the centre of mass plus that of the centre of mass",
+         lambda src: particles(False), "three particles in the plane", section=SECTION)
 
-
-@check("kinetic_energy_analogy_final", "derived", ["kinetic_energy_split"],
-       "dT/dt = dT~/dt - F_ext.v_com")
-def check_kinetic_energy_analogy_final(src):
-    return equalities_hold(src.relations("kinetic_energy_analogy_final", particles(True)),
-                           "three particles, Newton's law for the centre of mass")
+equality("kinetic_energy_analogy_final", ["kinetic_energy_split"], "dT/dt = dT~/dt - F_ext.v_com",
+         lambda src: particles(True), "three particles, Newton's law for the centre of mass", section=SECTION)
 
 
 definition("kinetic energy change", "definition", "change of kinetic energy in a two-particle collision",
@@ -83,34 +71,22 @@ def collision(src) -> Model:
     return m
 
 
-@check("kinetic_energy_change_2", "derived", ["kinetic energy change"], "difference of squares")
-def check_kinetic_energy_change_2(src):
-    return equalities_hold(src.relations("kinetic_energy_change_2", collision(src)), "planar")
+equality("kinetic_energy_change_2", ["kinetic energy change"], "difference of squares",
+         lambda src: collision(src), "planar", section=SECTION)
 
+equality("kinetic_energy_change_final", ["kinetic_energy_change_2"],
+         "Delta T~ = I.(v_app + v_sep)/2, with I the impulse on particle 2",
+         lambda src: collision(src), "planar, impulses equal and opposite", section=SECTION)
 
-@check("kinetic_energy_change_final", "derived", ["kinetic_energy_change_2"],
-       "Delta T~ = I.(v_app + v_sep)/2, with I the impulse on particle 2")
-def check_kinetic_energy_change_final(src):
-    return equalities_hold(src.relations("kinetic_energy_change_final", collision(src)),
-                           "planar, impulses equal and opposite")
+equality("energy_invariant_raw", ["energy_rewritten_2", "energy_invariant_definition"], "E = -{sigma t}.[[v]]/2",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
+equality("energy_measure_velocity_substituted", ["energy_invariant_raw", "velocity_compatibility"],
+         "E = s0' {sigma t}.[[t]]/2 (the driving traction times the shock speed)",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
-@check("energy_invariant_raw", "derived", ["energy_rewritten_2", "energy_invariant_definition"],
-       "E = -{sigma t}.[[v]]/2")
-def check_energy_invariant_raw(src):
-    return equalities_hold(src.relations("energy_invariant_raw", shock_model(src, 3)), "3-D")
-
-
-@check("energy_measure_velocity_substituted", "derived", ["energy_invariant_raw", "velocity_compatibility"],
-       "E = s0' {sigma t}.[[t]]/2 (the driving traction times the shock speed)")
-def check_energy_measure_velocity_substituted(src):
-    return equalities_hold(src.relations("energy_measure_velocity_substituted", shock_model(src, 3)), "3-D")
-
-
-@check("energy_measure_final", "derived", ["energy_measure_velocity_substituted", "identity"],
-       "E = s0' [[sigma]] |[[t]]|^2 / 4")
-def check_energy_measure_final(src):
-    return equalities_hold(src.relations("energy_measure_final", shock_model(src, 3)), "3-D unit tangents")
+equality("energy_measure_final", ["energy_measure_velocity_substituted", "identity"], "E = s0' [[sigma]] |[[t]]|^2 / 4",
+         lambda src: shock_model(src, 3), "3-D unit tangents", section=SECTION)
 
 
 @check("spatial_velocity", "derived", ["velocity_compatibility"],
@@ -126,24 +102,15 @@ def check_spatial_velocity(src):
 def check_virga_1(src):
     return equalities_hold(src.relations("virga_1", shock_model(src, 3)), "3-D")
 
+equality("virga_3", ["virga_1", "momentum_jump_basis", "prose:tangent_sum_jump_norms"],
+         "0 = E~ - P.v0 - s0'[[sigma]] (Virga's eq. 2.25, O'Reilly's eq. 34)",
+         lambda src: shock_model(src, 3), "3-D", section=SECTION)
 
-@check("virga_3", "derived", ["virga_1", "momentum_jump_basis", "prose:tangent_sum_jump_norms"],
-       "0 = E~ - P.v0 - s0'[[sigma]] (Virga's eq. 2.25, O'Reilly's eq. 34)")
-def check_virga_3(src):
-    return equalities_hold(src.relations("virga_3", shock_model(src, 3)), "3-D")
+equality("sum_of_tension", ["momentum_jump_basis"], "{sigma} from P projected on [[t]]",
+         lambda src: shock_model(src, 2), "planar", KINK, section=SECTION)
 
+equality("jump_in_tension", ["energy_measure_final"], "[[sigma]] = 4E/(s0' |[[t]]|^2)",
+         lambda src: shock_model(src, 2), "planar", f"{KINK}; {MOVING}", section=SECTION)
 
-@check("sum_of_tension", "derived", ["momentum_jump_basis"], "{sigma} from P projected on [[t]]")
-def check_sum_of_tension(src):
-    return equalities_hold(src.relations("sum_of_tension", shock_model(src, 2)), "planar", KINK)
-
-
-@check("jump_in_tension", "derived", ["energy_measure_final"], "[[sigma]] = 4E/(s0' |[[t]]|^2)")
-def check_jump_in_tension(src):
-    return equalities_hold(src.relations("jump_in_tension", shock_model(src, 2)), "planar", f"{KINK}; {MOVING}")
-
-
-@check("sigma", "derived", ["sum_of_tension", "jump_in_tension"], "the tensions either side of the shock")
-def check_sigma(src):
-    return equalities_hold(src.relations("sigma", shock_model(src, 2)), "planar, both readings of +-",
-                           f"{KINK}; {MOVING}")
+equality("sigma", ["sum_of_tension", "jump_in_tension"], "the tensions either side of the shock",
+         lambda src: shock_model(src, 2), "planar, both readings of +-", f"{KINK}; {MOVING}", section=SECTION)

@@ -6,8 +6,8 @@ import sympy as sp
 
 from .. import models
 from ..evaluate import dot
-from .common import _MODEL_INPUTS, KINK, MOVING, _Texts, proportional, shock_model, sign_on_samples
-from .registry import Outcome, _verdict, _verdict_with, check, definition, equalities_hold
+from .common import KINK, MOVING, inputs_source, proportional, shock_model, sign_on_samples
+from .registry import Outcome, _verdict, _verdict_with, check, definition, equalities_hold, equality
 
 SECTION = "peel"
 PEEL = "peeling_lagrangian_density"
@@ -16,12 +16,9 @@ definition(PEEL, "definition", "Lagrangian density with internal energy density 
 definition("jump_in_adhesion_energy", "definition", "[[epsilon]] = Gamma/d: peeled 0, adhered -Gamma/d",
            section=SECTION)
 
-
-@check("peeling_energy_jump", "derived", [PEEL, "energy_jump"],
-       "E~ + [[sigma t.v + s0'(mu v.v/2 + epsilon)]] = 0")
-def check_peeling_energy_jump(src):
-    return equalities_hold(src.relations("peeling_energy_jump", shock_model(src, 3, PEEL)),
-                           "E~ = -[[j + s0' h]] of the peeling Lagrangian, Leibniz rule")
+equality("peeling_energy_jump", [PEEL, "energy_jump"], "E~ + [[sigma t.v + s0'(mu v.v/2 + epsilon)]] = 0",
+         lambda src: shock_model(src, 3, PEEL), "E~ = -[[j + s0' h]] of the peeling Lagrangian, Leibniz rule",
+         section=SECTION)
 
 
 def _peel_front(src, mu=None):
@@ -29,8 +26,7 @@ def _peel_front(src, mu=None):
     energies of jump_in_adhesion_energy (peeled 0, adhered -Gamma/d)."""
     th = sp.Symbol("theta", real=True)
     t_m, t_p = sp.Matrix([1, 0]), sp.Matrix([sp.cos(th), sp.sin(th)])
-    texts = _Texts(tuple((k, src.latex(k)) for k in _MODEL_INPUTS))
-    m = models.shock(texts, 2, lagrangian=PEEL, tangents=(t_p, t_m, (th,)), velocity_minus=sp.zeros(2, 1))
+    m = models.shock(inputs_source(src), 2, lagrangian=PEEL, tangents=(t_p, t_m, (th,)), velocity_minus=sp.zeros(2, 1))
     e = m.extra
     Gam, d = sp.symbols("Gamma d", positive=True)
     sub = {e["eps_p"]: 0, e["eps_m"]: -Gam / d}
@@ -88,12 +84,9 @@ def check_prose_rivlin_special_cases(src):
     return Outcome("holds" if ok else "fails", "0" if ok else str(law.subs(th, 0)), "",
                    f"the printed law at theta = 0, and its roots {roots} (mod 2 pi)")
 
-
-@check("adhesion_energy_balance", "derived", ["peeling_energy_jump", "energy_invariant_definition", "identity"],
-       "E + s0'[[epsilon]] = s0'[[sigma]]|[[t]]|^2/4")
-def check_adhesion_energy_balance(src):
-    return equalities_hold(src.relations("adhesion_energy_balance", shock_model(src, 3, PEEL)),
-                           "E of the definition with the peeling E~, 3-D")
+equality("adhesion_energy_balance", ["peeling_energy_jump", "energy_invariant_definition", "identity"],
+         "E + s0'[[epsilon]] = s0'[[sigma]]|[[t]]|^2/4",
+         lambda src: shock_model(src, 3, PEEL), "E of the definition with the peeling E~, 3-D", section=SECTION)
 
 
 @check("prose:peel_energy_identity", "derived", ["adhesion_energy_balance"],
@@ -141,20 +134,17 @@ def check_prose_peel_energy_injection(src):
     c = sp.Symbol("c", positive=True)
     # continuous tension (prose:peel_tension_continuous), material entering the peeled side: s0' = -c
     E = e["E"].subs(e["sig_p"], e["sig_m"]).subs(e["sdot"], -c)
-    syms = {s.name: s for s in E.free_symbols}
     ranges = {"theta": (0.01, 3.1), "Gamma": (0.01, 5), "d": (0.01, 2), "c": (0.01, 5),
               "sigma_m": (-5, 5), "mu": (0.1, 3)}
-    lo, _ = sign_on_samples(E, {syms[k]: v for k, v in ranges.items() if k in syms})
+    lo, _ = sign_on_samples(E, ranges)
     ok = lo > 0
     return Outcome("holds-if" if ok else "fails", "0" if ok else f"min {lo:.3g}",
                    "s0' < 0 (material passes from the adhered to the peeled side), [[sigma]] = 0",
                    "E of the peel front model, sign on sampled states")
 
-
-@check("peeling_compatibility_relation", "derived", ["adhesion_energy_balance", "momentum_jump_basis"],
-       "(E + s0'[[epsilon]])|{t}|^2 = -s0'(P.{t})|[[t]]|^2/2")
-def check_peeling_compatibility_relation(src):
-    return equalities_hold(src.relations("peeling_compatibility_relation", shock_model(src, 3, PEEL)), "3-D")
+equality("peeling_compatibility_relation", ["adhesion_energy_balance", "momentum_jump_basis"],
+         "(E + s0'[[epsilon]])|{t}|^2 = -s0'(P.{t})|[[t]]|^2/2",
+         lambda src: shock_model(src, 3, PEEL), "3-D", section=SECTION)
 
 
 @check("prose:peel_pickup_velocity", "derived", ["velocity_compatibility"],

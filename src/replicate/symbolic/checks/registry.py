@@ -59,6 +59,7 @@ class Record:
     number: str = ""
     section: str = ""
     latex: str = ""
+    reads: list[str] = field(default_factory=list)  # the formulas of the paper its check read
     seconds: float = 0.0
 
     def as_dict(self) -> dict:
@@ -74,11 +75,10 @@ class Check:
     section: str
     origin: str = "paper"
     func: Callable | None = field(default=None, repr=False)
+    posited: bool = False  # a definition or posited law: nothing to derive
 
     def run(self, source: Source) -> Outcome:
-        if len(inspect.signature(self.func).parameters) == 1:
-            return self.func(source)
-        return self.func()
+        return self.func(source)
 
 
 CHECKS: dict[str, Check] = {}
@@ -101,10 +101,22 @@ def check(label: str, kind: str, derived_from=(), statement: str = "", *, sectio
 
 
 def definition(label: str, kind: str, statement: str, derived_from=(), *, section: str):
-    def func():
+    def posited(_source):
         return Outcome("definition", residual="", method="posited by the paper")
 
-    CHECKS[label] = Check(label, kind, tuple(derived_from), statement, section, "paper", func)
+    CHECKS[label] = Check(label, kind, tuple(derived_from), statement, section, "paper", posited, posited=True)
+
+
+def equality(label: str, derived_from, statement: str, model: Callable, method: str, conditions: str = "",
+             *, section: str) -> None:
+    """Register a check that the printed formula of ``label`` is an equality that holds in
+    ``model(source)``: the common case, one line per equation."""
+
+    def run(src):
+        return equalities_hold(src.relations(label, model(src)), method, conditions)
+
+    run.__name__ = run.__qualname__ = "check_" + label.replace("prose:", "prose_").replace(" ", "_")
+    check(label, "derived", derived_from, statement, section=section)(run)
 
 
 class Source:
@@ -113,8 +125,10 @@ class Source:
     def __init__(self, paper: Paper, overrides: dict[str, str] | None = None):
         self.paper = paper
         self.overrides = dict(overrides or {})
+        self.read: set[str] = set()  # the labels read since the last reset
 
     def latex(self, label: str) -> str:
+        self.read.add(label)
         if label in self.overrides:
             return self.overrides[label]
         if label.startswith("prose:"):
@@ -188,7 +202,9 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
     for label in order:
         c = CHECKS[label]
         start = time.perf_counter()
+        source.read = set()
         out = c.run(source)
+        reads = sorted(source.read)
         if out.verdict not in VERDICTS:
             raise AuditError(f"{label}: bad verdict {out.verdict!r}")
         eq = by_label.get(label)
@@ -207,6 +223,7 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
                 number=eq.number if eq else "",
                 section=eq.section if eq else c.section,
                 latex=latex,
+                reads=reads,
                 seconds=time.perf_counter() - start,
             )
         )
