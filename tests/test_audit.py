@@ -212,3 +212,15 @@ def test_mutation_candidates_cover_every_operator():
     ops = {op for op, _ in candidates(tex)}
     assert {"sign", "coefficient", "jump-for-sum", "sum-for-jump", "drop-term", "d_t/d_s"} <= ops
     assert len(select(candidates(tex), 5)) == 5
+
+
+def test_sign_sampling_fills_the_box():
+    """The inequality checks sample a box of states; the samples must reach its corners, not a
+    curve through it: [[sigma]] = p/(1 + cos(a - b)) falls below 1 for small p."""
+    from replicate.symbolic.checks.common import sign_on_samples
+
+    p, a, b = sp.symbols("p alpha_p alpha_m", real=True)
+    lo, hi = sign_on_samples(p / (sp.cos(a - b) + 1), {"p": (0, 5), "alpha_p": (-3.1, 3.1), "alpha_m": (-3.1, 3.1)})
+    assert lo < 0.1 and hi > 100
+    with pytest.raises(ValueError, match=r"no sampling range for \['q'\]"):
+        sign_on_samples(p + sp.Symbol("q"), {"p": (0, 1)})

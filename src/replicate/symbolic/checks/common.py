@@ -5,7 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
 import sympy as sp
+from scipy.stats import qmc
 
 from .. import models
 from ..evaluate import Model
@@ -51,7 +53,8 @@ def shock_model(source, dim: int = 3, lagrangian: str = "lagrangian_density", fr
 
 
 def sign_on_samples(expr, ranges: dict, n: int = 400):
-    """(min, max) of ``expr`` at ``n`` deterministic, low-discrepancy sample points.
+    """(min, max) of ``expr`` at ``n`` points of a scrambled Halton sequence (fixed seed, so the
+    same points every run) filling the box of ``ranges``.
 
     ``ranges`` maps symbol names (or symbols) to intervals; the expression's free symbols are
     sampled over theirs, and a free symbol without a range is an error that names it.
@@ -62,18 +65,16 @@ def sign_on_samples(expr, ranges: dict, n: int = 400):
     if missing:
         raise ValueError(f"no sampling range for {missing} in {expr}")
     syms = [free[name] for name in by_name if name in free]  # in the order the ranges are given
-    f = sp.lambdify(syms, expr, "math")
-    lo, hi = float("inf"), float("-inf")
-    golden = [((k + 1) * 0.6180339887498949 + 0.1 * (k + 1)) % 1 for k in range(len(syms))]
-    for i in range(1, n + 1):
-        point = []
-        for k, x in enumerate(syms):
-            a, b = by_name[str(x)]
-            u = (0.5 + i * golden[k] + 0.091 * (k + 1)) % 1
-            point.append(a + (b - a) * u)
-        val = float(f(*point))
-        lo, hi = min(lo, val), max(hi, val)
-    return lo, hi
+    f = sp.lambdify(syms, expr, "numpy")
+    if not syms:
+        val = float(f())
+        return val, val
+    lo_b, hi_b = np.array([by_name[str(x)] for x in syms], dtype=float).T
+    points = qmc.scale(qmc.Halton(d=len(syms), scramble=True, seed=7).random(n), lo_b, hi_b)
+    vals = np.asarray(f(*points.T), dtype=float) * np.ones(n)
+    if not np.all(np.isfinite(vals)):
+        raise ValueError(f"{expr} is not finite at some sampled points")
+    return float(vals.min()), float(vals.max())
 
 
 @dataclass
