@@ -29,11 +29,14 @@ peeling:
 admissibility:
   diagram_angles: [0.3490658503988659, 0.7853981633974483, 1.5707963267948966, 2.356194490192345]
   speed_ratio_max: 2.0          # |s0'| / sqrt(sigma_free/mu) on the kink map
-  froude_min: 0.1               # T^2/(g a) of the steady arches
-  froude_max: 100.0
-  arch_angle_max_deg: 85.0      # largest contact angle of the arches
+  arch_height_min: 0.01         # apex height of the steady arches, in units of their span w
+  arch_height_max: 3.0
+  arch_speed_min: 0.3           # flow speed of the steady arches, sqrt(g w); slow ones carry no string arch
+  arch_speed_max: 30.0
   a_over_h_min: 0.01            # catenary parameter over fairlead height, lowering example
   a_over_h_max: 100.0
+  lowering_a_over_h: [0.1, 1.0, 10.0]          # lowering examples: a/h of the line ...
+  lowering_speeds: [0.1, 0.3, 0.6, 1.0, 2.0]   # ... and lowering speeds, sqrt(g h)
 
 chain:                         # the discrete chain's validation scenes (units L, g, mu)
   mode_amplitude: 1.0e-4       # amplitude of the hanging-chain mode, fraction of L
@@ -77,8 +80,9 @@ fidelities:
       n_angles: 73
       n_theta: 61
       n_speed: 41
-      n_froude: 30
-      n_arch_angle: 20
+      n_arch_height: 8
+      n_arch_speed: 20
+      arch_tol: 1.0e-6
       n_a_over_h: 30
     folded_chain:
       route: first-integral        # default route of replicate.folded_chain.solve
@@ -125,8 +129,9 @@ fidelities:
       n_angles: 121
       n_theta: 121
       n_speed: 81
-      n_froude: 60
-      n_arch_angle: 40
+      n_arch_height: 16
+      n_arch_speed: 40
+      arch_tol: 1.0e-8
       n_a_over_h: 60
     folded_chain:
       route: first-integral
@@ -173,8 +178,9 @@ fidelities:
       n_angles: 241
       n_theta: 241
       n_speed: 161
-      n_froude: 120
-      n_arch_angle: 80
+      n_arch_height: 32
+      n_arch_speed: 80
+      arch_tol: 1.0e-10
       n_a_over_h: 120
     folded_chain:
       route: first-integral

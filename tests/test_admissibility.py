@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from replicate import admissibility as ad
+from replicate import steady_arch
 from replicate.scenes.admissibility import kinematics_check
 
 
@@ -69,24 +70,76 @@ def test_kink_criterion_matches_projection_momentum():
         assert np.all((s["p"] > 0) == (r > 1))
 
 
-def test_criterion_holds_on_every_steady_arch():
-    fr, th = np.meshgrid(np.geomspace(0.1, 1e3, 200), np.linspace(0, 1.5, 100), indexing="ij")
-    ratio = ad.catenary_arch_criterion(fr, th)
-    exists = np.isfinite(ratio)
-    assert exists.any() and (~exists).any()
-    assert np.all(ratio[exists] > 1)
-    # no arch of a string where sigma- would be compressive
-    assert np.all(fr[~exists] * np.cos(th[~exists]) <= 1 + 1e-12)
+def test_closed_form_criterion_on_arches_and_its_domain():
+    fr, th = np.meshgrid(np.geomspace(1.01, 1e3, 50), np.linspace(0, 1.5, 20), indexing="ij")
+    ok = fr * np.cos(th) > 1
+    ratio = ad.catenary_arch_criterion(fr[ok], th[ok])
+    assert np.all(ratio > 1)
+    # no arch of a string where sigma- would be compressive: refused, not NaN
+    with pytest.raises(ad.InadmissibleState, match="no steady arch"):
+        ad.catenary_arch_criterion(0.5, 0.0)
+    for bad in ((float("nan"), 0.1), (2.0, float("nan")), (2.0, 1.6), (-1.0, 0.1)):
+        with pytest.raises(ad.InadmissibleState, match="froude"):
+            ad.catenary_arch_criterion(*bad)
 
 
-def test_transient_counter_example():
+@pytest.mark.parametrize("height", [0.003, 0.1, 0.5, 2.0])
+def test_steady_arch_from_the_bulk_equation(height):
+    arch = steady_arch.solve_arch(height, tol=1e-10)
+    a = steady_arch.catenary_parameter(height)
+    # the boundary-value solution is the catenary, without having been told so
+    assert arch.catenary_error < 1e-9
+    assert arch.tau_minus == pytest.approx(-(a + height), rel=1e-9)
+    assert np.tan(arch.contact_angle) == pytest.approx(np.sinh(0.5 / a), rel=1e-8)
+    # at every flow speed with a string arch the criterion holds at the touchdown, and it agrees
+    # with the closed form of catenary_arch_criterion
+    c_min = steady_arch.minimum_flow_speed(arch)
+    for c in c_min * np.array([1.0001, 1.1, 2.0, 30.0]):
+        ratio = steady_arch.criterion_ratio(arch, c)
+        assert ratio > 1
+        assert ratio == pytest.approx(float(ad.catenary_arch_criterion(c * c / a, arch.contact_angle)), rel=1e-7)
+    with pytest.raises(steady_arch.ArchError, match="tensile"):
+        steady_arch.criterion_ratio(arch, 0.999 * c_min)
+
+
+def test_steady_arch_fails_when_the_bulk_equation_is_broken(monkeypatch):
+    # flip the sign of gravity in the tangential balance: the solve no longer gives the catenary
+    real = steady_arch.solve_bvp
+
+    def flipped(rhs, bc, x, y, p, **kw):
+        kw["max_nodes"] = 5000
+        return real(lambda xi, st, pp: rhs(xi, st, pp) * np.array([[1], [-1], [1], [1]]), bc, x, y, p=p, **kw)
+
+    monkeypatch.setattr(steady_arch, "solve_bvp", flipped)
+    try:
+        arch = steady_arch.solve_arch(0.5)
+    except steady_arch.ArchError:
+        return
+    assert arch.catenary_error > 1e-3
+
+
+@pytest.mark.parametrize(
+    ("kw", "name"),
+    [({"height": 0.0}, "height"), ({"height": float("nan")}, "height"), ({"height": True}, "height"),
+     ({"height": 0.5, "tol": -1.0}, "tol"), ({"height": 0.5, "nodes": 2.5}, "nodes")],
+)
+def test_steady_arch_bad_input(kw, name):
+    with pytest.raises(steady_arch.ArchError, match=name):
+        steady_arch.solve_arch(**kw)
+
+
+def test_lowering_outcome_is_computed_not_chosen():
+    from replicate.scenes.admissibility import lowering
+
     c = ad.lowering_critical_speed(1.0)
     assert c == pytest.approx(np.sqrt(3) / 2, rel=1e-15)
-    # slow lowering: |s0'| = h'(h + a)/L_s below sqrt(H/mu): the criterion fails
-    h, a = 1.0, 1.0
-    Ls = np.sqrt(h * h + 2 * h * a)
-    slow = 0.5 * c
-    assert slow * (h + a) / Ls < np.sqrt(a)
+    p = {"a_over_h_min": 0.1, "a_over_h_max": 10.0, "n_a_over_h": 5, "lowering_a_over_h": [1.0],
+         "lowering_speeds": [0.5, 0.86, 0.87, 1.5]}
+    _, low = lowering(p)
+    assert [e["kink"] for e in low["examples"]] == [False, False, True, True]
+    assert low["closed_form_vs_geometry_rel_error_max"] < 1e-8
+    with pytest.raises(ad.InadmissibleState, match="a_over_h"):
+        ad.lowering_critical_speed(float("nan"))
 
 
 def test_bad_states_are_refused():

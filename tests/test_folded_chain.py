@@ -44,8 +44,50 @@ def test_history_matches_the_first_integral_everywhere(f, solutions):
     assert np.all(np.isfinite(np.column_stack([res[k] for k in fc.UNITS])))
 
 
-def test_history_against_mpmath_reference(solutions):
-    assert fc.history_error(solutions[0.5], dps=30) < 1e-12
+def _closed_form_mp(f, y, dps=30):
+    """t(y) = C B(a, 1/2) I_{1-q}(1/2, a) and u(y) in mpmath: the printed closed form."""
+    with mp.workdps(dps):
+        fm, y0 = mp.mpf(f), mp.mpf(1) / 2
+        a = (3 - fm) / (2 * (2 - fm))
+        scale = mp.sqrt(y0 / (2 - fm)) * mp.beta(a, mp.mpf(1) / 2)
+        t, u = [], []
+        for yi in y:
+            q = (mp.mpf(float(yi)) / y0) ** (2 - fm)
+            t.append(float(scale * mp.betainc(mp.mpf(1) / 2, a, 0, 1 - q, regularized=True)))
+            u.append(float(mp.sqrt((y0 ** (2 - fm) * mp.mpf(float(yi)) ** (fm - 1) - yi) / (2 - fm))))
+    return np.array(t), np.array(u)
+
+
+@pytest.mark.parametrize("f", [0.0, 0.3, 1.0])
+def test_quadrature_of_dt_dy_over_u_matches_the_closed_form_in_mpmath(f):
+    y = np.concatenate([[0.5, 0.4999999], np.linspace(0.49, 1e-3, 40), np.geomspace(1e-3, 1e-12, 20)])
+    t_mp, u_mp = _closed_form_mp(f, y)
+    assert np.max(np.abs(fc.elapsed_time_quadrature(f, y) - t_mp)) < 2e-15
+    assert np.allclose(fc.speed_first_integral(f, y), u_mp, rtol=1e-14, atol=1e-15)
+
+
+def test_history_error_sees_a_shifted_time(monkeypatch, solutions):
+    assert fc.history_error(solutions[0.5]) < 1e-12
+    real = fc._invert_time
+    cap = 0.99 * fc.fall_time_exact(0.5)
+    monkeypatch.setattr(fc, "_invert_time", lambda f, t, newton=2: real(f, np.minimum(1.1 * t, cap), newton))
+    assert fc.history_error(fc.solve(0.5)) == pytest.approx(0.09, rel=1e-6)
+    monkeypatch.setattr(fc, "_invert_time", lambda f, t, newton=2: real(f, t * (1 + 1e-9), newton))
+    assert fc.history_error(fc.solve(0.5)) > 5e-10
+
+
+@pytest.mark.parametrize("route", ["first-integral", "ivp:DOP853"])
+def test_the_history_is_at_the_requested_times(route):
+    res = fc.solve(0.5, route=route, n_output=7, n_end=0)
+    T = res.fall_time if route == "first-integral" else res.t[-1]
+    grid = np.linspace(0.0, T, 7, endpoint=route != "first-integral")
+    assert res.t.size == 7 and np.array_equal(res.t, grid)
+    t_eval = [0.0, 0.3, 0.31, 1.1]
+    res = fc.solve(0.5, route=route, t_eval=t_eval, rtol=1e-10)
+    assert np.array_equal(res.t, t_eval)
+    assert fc.history_error(res) < (1e-12 if route == "first-integral" else 1e-8)
+    res = fc.solve(0.5, length=4.0, gravity=20.0, t_eval=t_eval[:3])  # t_eval is in the units of res.t
+    assert np.array_equal(res.t, t_eval[:3])
 
 
 def test_calkin_march_and_free_fall(solutions):
@@ -143,11 +185,40 @@ def test_inadmissible_f_is_refused_with_the_reason(f, why):
         {"route": "euler"},
         {"n_output": 1},
         {"y_min": 0.5},
+        {"length": True},
+        {"n_output": 2.9},
+        {"n_output": True},
+        {"n_end": -1},
+        {"y_min": float("nan")},
+        {"route": "ivp:RK45", "rtol": 10.0},
+        {"route": "ivp:RK45", "rtol": float("nan")},
+        {"t_eval": []},
+        {"t_eval": [0.1, float("nan")]},
+        {"t_eval": [-0.1]},
+        {"t_eval": [2.0]},
+        {"t_eval": [[0.1]]},
+        {"t_eval": "soon"},
+        {"route": "regularized:RK45", "t_eval": [0.1]},
     ],
 )
-def test_bad_arguments_are_refused(kw):
-    with pytest.raises(fc.FoldedChainError):
+def test_bad_arguments_are_refused_naming_them(kw):
+    name = "rtol" if "rtol" in kw else next((k for k in kw if k != "route"), "route")
+    with pytest.raises(fc.FoldedChainError, match=name):
         fc.solve(0.5, **kw)
+
+
+def test_bad_arguments_of_the_references_are_refused():
+    with pytest.raises(fc.FoldedChainError, match="dps"):
+        fc.fall_time_quadrature(0.5, dps=0)
+    with pytest.raises(fc.FoldedChainError, match="dps"):
+        fc.fall_time_beta_mp(0.5, dps=-5)
+    with pytest.raises(fc.FoldedChainError, match="f must be a number"):
+        fc.fall_time_exact(True)
+    for y in ([float("nan")], [0.0], [0.6], [[0.1]], "y"):
+        with pytest.raises(fc.FoldedChainError, match="falling length"):
+            fc.exact_at_falling_length(0.5, y)
+        with pytest.raises(fc.FoldedChainError, match="falling length"):
+            fc.elapsed_time_quadrature(0.5, y)
 
 
 def test_failed_solve_is_reported_not_returned(monkeypatch):

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from replicate.status import VERDICTS, load_expected
 from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,9 +92,12 @@ def test_results_carry_provenance(scratch):
     assert '"fidelity": "draft"' in head[1]
 
 
-def page_text(path):
-    html = path.read_text()
+def page_text_of(html):
     return " ".join(unescape(re.sub(r"<[^>]+>", " ", html)).replace("\xa0", " ").split())
+
+
+def page_text(path):
+    return page_text_of(path.read_text())
 
 
 def test_book_shows_the_audit_table_and_status(scratch):
@@ -101,8 +105,20 @@ def test_book_shows_the_audit_table_and_status(scratch):
     text = page_text(scratch / "results/book/html/audit.html")
     for label in CHECKS:
         assert label in text, label
-    status = page_text(scratch / "results/book/html/status.html")
-    assert "reproduced" in status and "not reproduced" in status
+    # the status page, claim by claim: each row shows the verdict that status.json records, and
+    # that verdict is no lower than the one the project expects
+    page = (scratch / "results/book/html/status.html").read_text()
+    rows = [
+        [page_text_of(cell) for cell in re.findall(r"<td[^>]*>(.*?)</td>", row, re.S)]
+        for row in re.findall(r"<tr[^>]*>(.*?)</tr>", page, re.S)
+    ]
+    data = json.loads((scratch / "results/status/status.json").read_text())
+    expected = load_expected(scratch / "config/expected_results.yaml")["claims"]
+    for claim in data["claims"]:
+        shown = [r for r in rows if len(r) == 5 and r[2] == claim["claim"]]
+        assert len(shown) == 1, claim["id"]
+        assert shown[0][1] == claim["verdict"], claim["id"]
+        assert VERDICTS.index(claim["verdict"]) >= VERDICTS.index(expected[claim["id"]]), claim["id"]
     appb = (scratch / "results/book/html/appB_folded_chain.html").read_text()
     assert "pareto.png" in appb
     assert "snakemake --cores 2 results/folded_chain/figures/pareto.png" in page_text(

@@ -156,16 +156,17 @@ def catenary_arch_criterion(froude, theta):
     tau = sigma - mu T^2 = -mu g a cosh(x/a) < 0 (``prose:steady_catenary_tension`` with the
     factor mu); at the contact angle theta, cosh = 1/cos(theta), so
     sigma- = mu T^2 (1 - 1/(Fr cos theta)) with Fr = T^2/(g a).  Returns the ratio
-    |s0'| / sqrt(sigma-/mu) = 1/sqrt(1 - 1/(Fr cos theta)) (> 1: criterion holds), and NaN
-    where sigma- <= 0, where no steady arch of a string exists (it would be compressed).
+    |s0'| / sqrt(sigma-/mu) = 1/sqrt(1 - 1/(Fr cos theta)) (> 1: criterion holds).  Raises
+    :class:`InadmissibleState` where sigma- <= 0: no steady arch of a string exists there.
     """
     fr = np.asarray(froude, dtype=float)
     th = np.asarray(theta, dtype=float)
-    if np.any(fr <= 0) or np.any((th < 0) | (th >= np.pi / 2)):
-        raise InadmissibleState("Froude number > 0 and contact angle in [0, pi/2) are required")
+    if not np.all(fr > 0) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
+        raise InadmissibleState("froude > 0 and a contact angle theta in [0, pi/2) are required")
     frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(frac > 0, 1.0 / np.sqrt(frac), np.nan)
+    if not np.all(frac > 0):
+        raise InadmissibleState("froude * cos(theta) <= 1: sigma- <= 0, no steady arch of a string")
+    return 1.0 / np.sqrt(frac)
 
 
 def lowering_critical_speed(a_over_h):
@@ -174,6 +175,6 @@ def lowering_critical_speed(a_over_h):
     L_s = sqrt(h^2 + 2 h a), while sigma- = H.  The kink criterion |s0'| > sqrt(H/mu) then holds
     only above the lowering speed returned here, h'_c / sqrt(g h)."""
     r = np.asarray(a_over_h, dtype=float)
-    if np.any(r <= 0):
-        raise InadmissibleState("a/h must be > 0")
+    if not np.all((r > 0) & np.isfinite(r)):
+        raise InadmissibleState(f"a_over_h must be positive and finite, got {a_over_h!r}")
     return np.sqrt(r) * np.sqrt(1.0 + 2.0 * r) / (1.0 + r)

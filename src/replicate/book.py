@@ -413,18 +413,28 @@ def admissibility_tables(results: Path) -> dict[str, str]:
         mrows,
     )
     ex = "; ".join(
-        f"lowering at {e['speed']:.3g} sqrt(g h): {'kink' if e['kink'] else 'smooth'}"
+        f"a/h = {e['a_over_h']:g} at {e['speed']:g} sqrt(g h): {'kink' if e['kink'] else 'smooth'}"
         for e in low["examples"]
     )
     out["adm_criterion.md"] = (
-        f"- Steady catenary arches: {cat['arches']} (Froude number, contact angle) pairs carry a positive "
-        f"tension; on all of them the criterion holds: **{cat['criterion_holds_everywhere']}** "
-        f"(smallest |s0'|/sqrt(sigma-/mu) = {cat['min_ratio']:.6f}).\n"
-        f"- Transient counter-example, quasi-static lowering of a catenary line: at a/h = 1 the criterion "
-        f"needs a lowering speed above {low['critical_speed_at_a_over_h_1']:.6f} sqrt(g h); {ex}. Over the "
-        f"range computed the critical speed stays below {low['max_critical_speed']:.4f} sqrt(g h).\n"
+        f"- Steady arches solved from the bulk equation: {cat['arches']} (height, flow speed) pairs of "
+        f"{cat['heights'] * cat['flow_speeds']} carry a string arch (contact angles "
+        f"{cat['contact_angle_range_deg'][0]:.1f} to {cat['contact_angle_range_deg'][1]:.1f} degrees); the "
+        f"criterion holds on all of them: **{cat['criterion_holds_everywhere']}** (smallest "
+        f"|s0'|/sqrt(sigma-/mu) = {cat['min_ratio']:.6f}). The solutions are catenaries to "
+        f"{cat['catenary_error_max']:.1e} and match the closed form of the criterion to "
+        f"{cat['closed_form_ratio_rel_error_max']:.1e}, in {cat['wall_time_s']:.2f} s.\n"
+        f"- Transient counter-example, quasi-static lowering of a catenary line, at the configured speeds: "
+        f"{ex}. At a/h = 1 the criterion needs a lowering speed above "
+        f"{low['critical_speed_at_a_over_h_1']:.6f} sqrt(g h) (closed form and geometry agree to "
+        f"{low['closed_form_vs_geometry_rel_error_max']:.0e}); over the range computed the critical speed "
+        f"stays below {low['max_critical_speed']:.4f} sqrt(g h).\n"
     )
     return out
+
+
+def _order(v) -> str:
+    return "none measured (local order not stable)" if v is None else f"{v:.2f}"
 
 
 def chain_tables(results: Path) -> dict[str, str]:
@@ -435,23 +445,24 @@ def chain_tables(results: Path) -> dict[str, str]:
         [
             "hanging chain, mode frequencies vs continuum (j_0,n/2) sqrt(g/L)",
             "N",
-            ", ".join(f"mode {k}: {v:.2f}" for k, v in h["order_in_n"].items()),
+            ", ".join(f"mode {k}: {_order(v)}" for k, v in h["order_in_n"].items()),
             ", ".join(f"mode {k}: {v:.1e}" for k, v in h["finest_n_rel_error"].items()),
         ],
         [
             "hanging chain, simulated vs discrete linear frequency",
             "dt",
-            ", ".join(f"{k}: {v:.2f}" for k, v in h["order_in_dt"].items()),
+            ", ".join(f"{k}: {_order(v)}" for k, v in h["order_in_dt"].items()),
             ", ".join(f"{k}: {v:.1e}" for k, v in h["finest_dt_rel_error"].items()),
         ],
-        ["falling chain, floor impulse vs mu g^2 t^3/2", "N", f"{f['order_in_n']:.2f}", "–"],
+        ["falling chain, floor impulse vs mu g^2 t^3/2", "N", _order(f['order_in_n']), "–"],
         [
             "falling chain, floor force / landed weight vs 3",
             "N",
-            f"{f['order_in_n_force_ratio']:.2f}",
-            f"ratio {f['force_ratio_finest']:.5f}",
+            _order(f['order_in_n_force_ratio']),
+            f"ratio {f['force_ratio_finest']:.5f}; extrapolated in N {f['force_ratio_extrapolated']:.7f} "
+            f"(estimated error {f['force_ratio_extrapolation_error']:.0e})",
         ],
-        ["falling chain, top vs free fall", "dt", f"{f['order_in_dt']:.2f}", "–"],
+        ["falling chain, top vs free fall", "dt", _order(f['order_in_dt']), "–"],
         [
             "falling chain, floor impulse vs the exact discrete answer",
             "–",
@@ -461,16 +472,16 @@ def chain_tables(results: Path) -> dict[str, str]:
         [
             "RATTLE, energy error of a swinging chain",
             "dt",
-            f"{en['order_in_dt']:.2f}",
+            _order(en['order_in_dt']),
             f"{en['max_rel_energy_error']:.1e} max, drift {en['drift']:.1e} over {en['steps']} steps",
         ],
         [
             "heap lift, impulse vs mu U^2 t + mu g U t^2/2",
             "N",
-            f"{dr['order_in_n']:.2f}",
+            _order(dr['order_in_n']),
             f"{dr['finest_n_rel_error']:.1e}",
         ],
-        ["heap lift, impulse vs the exact discrete answer", "dt", f"{dr['order_in_dt']:.2f}", "–"],
+        ["heap lift, impulse vs the exact discrete answer", "dt", _order(dr['order_in_dt']), "–"],
     ]
     out = {
         "chain_orders.md": list_table(

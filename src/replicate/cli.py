@@ -115,8 +115,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", required=True)
     p.add_argument("--params", type=_params, default={})
 
-    p = sub.add_parser("check", help="exit non-zero if any headline result drifted")
-    p.add_argument("status")
+    p = sub.add_parser("check", help="exit 1 if a headline drifted or a claim fell below its verdict, 2 if unreadable")
+    p.add_argument("--status", required=True)
+    p.add_argument("--expected", required=True)
+    p.add_argument("--results", required=True)
 
     a = ap.parse_args(argv)
     if a.task == "paper-extract":
@@ -201,7 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     elif a.task == "check":
         from .status import check
 
-        return check(a.status)
+        return check(a.status, a.expected, a.results)
     return 0
 
 

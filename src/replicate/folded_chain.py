@@ -77,6 +77,8 @@ class FoldedChainResult(OptimizeResult):
 
 def check_f(f: float) -> float:
     """Return f as a float if it is an admissible dissipation parameter, else raise."""
+    if isinstance(f, bool):
+        raise FoldedChainError(f"dissipation parameter f must be a number, got the bool {f!r}")
     try:
         f = float(f)
     except (TypeError, ValueError) as exc:
@@ -99,8 +101,21 @@ def check_f(f: float) -> float:
 
 def _check_positive(**kw):
     for name, v in kw.items():
-        if not (isinstance(v, (int, float, np.floating)) and math.isfinite(v) and v > 0):
+        ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+        if not (ok and math.isfinite(v) and v > 0):
             raise FoldedChainError(f"{name} must be a positive finite number, got {v!r}")
+
+
+def _check_count(name: str, v, least: int) -> int:
+    """An integer count of at least ``least`` (a float such as 2.9 or a bool is refused)."""
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < least:
+        raise FoldedChainError(f"{name} must be an integer >= {least}, got {v!r}")
+    return int(v)
+
+
+def _check_dps(dps) -> int:
+    """Working digits of an mpmath reference: at least double precision."""
+    return _check_count("dps", dps, 16)
 
 
 # ------------------------------------------------------------------------------------------
@@ -126,7 +141,7 @@ def fall_time_exact(f: float, length: float = 1.0, gravity: float = 1.0) -> floa
 def fall_time_quadrature(f: float, dps: int = 40) -> mp.mpf:
     """Independent check: the fall time in units sqrt(l/g) as mpmath tanh-sinh quadrature of
     int_0^y0 dy / u(y) with u from the first integral, at ``dps`` digits."""
-    f = check_f(f)
+    f, dps = check_f(f), _check_dps(dps)
     with mp.workdps(dps):
         fm = mp.mpf(f)
         y0 = mp.mpf(1) / 2
@@ -139,7 +154,7 @@ def fall_time_quadrature(f: float, dps: int = 40) -> mp.mpf:
 
 def fall_time_beta_mp(f: float, dps: int = 40) -> mp.mpf:
     """The closed form evaluated in mpmath at ``dps`` digits (units sqrt(l/g))."""
-    f = check_f(f)
+    f, dps = check_f(f), _check_dps(dps)
     with mp.workdps(dps):
         fm = mp.mpf(f)
         a = (3 - fm) / (2 * (2 - fm))
@@ -166,8 +181,9 @@ def _state_from_q(f: float, q: np.ndarray, omq: np.ndarray) -> dict[str, np.ndar
     # u' = (1 + (1 - f) r^(f-2)) / (2 (2 - f)): the exact time derivative of u(t)
     du = (1.0 + (1.0 - f) * np.exp((f - 2.0) * ln_r)) / (2.0 * two_f)
     scale = _time_scale(f)
-    t = scale * special.betainc(0.5, beta_parameter(f), omq)
     tau = scale * special.betainc(beta_parameter(f), 0.5, q)
+    # each of t and tau from the incomplete Beta function whose argument is small
+    t = np.where(q > 0.5, scale * special.betainc(0.5, beta_parameter(f), omq), scale - tau)
     if f == 0.0:
         dissipated = np.zeros_like(y)
     else:
@@ -210,11 +226,19 @@ def _fields(f, t, tau, y, s0, x, u, du, dissipated) -> dict[str, np.ndarray]:
 def exact_at_falling_length(f: float, y: np.ndarray) -> dict[str, np.ndarray]:
     """The exact state (nondimensional) where the falling length is y, 0 < y <= l/2."""
     f = check_f(f)
-    y = np.asarray(y, dtype=float)
-    if np.any((y <= 0) | (y > Y0)):
-        raise FoldedChainError("falling length y must lie in (0, l/2]")
+    y = _check_falling_length(y)
     ln_q = (2.0 - f) * np.log(y / Y0)
     return _state_from_q(f, np.exp(ln_q), -np.expm1(ln_q))
+
+
+def _check_falling_length(y) -> np.ndarray:
+    try:
+        y = np.asarray(y, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise FoldedChainError(f"falling length y must be numbers, got {y!r}") from exc
+    if y.ndim > 1 or not np.all((y > 0) & (y <= Y0)):  # NaN fails the comparison too
+        raise FoldedChainError(f"falling length y must be a 1-D array in (0, l/2], got {y!r}")
+    return y
 
 
 def _invert_time(f: float, t: np.ndarray, newton: int = 2) -> tuple[np.ndarray, np.ndarray]:
@@ -258,9 +282,10 @@ def output_falling_lengths(n_end: int, y_min: float) -> np.ndarray:
 # ------------------------------------------------------------------------------------------
 def _first_integral(f, n_output, n_end, y_min, t_eval, **_):
     T = _time_scale(f)
-    t = np.linspace(0.0, T, n_output) if t_eval is None else np.asarray(t_eval, float)
-    q, omq = _invert_time(f, t[t < T])
+    t = np.linspace(0.0, T, n_output, endpoint=False) if t_eval is None else t_eval
+    q, omq = _invert_time(f, t)
     fields = _state_from_q(f, q, omq)
+    fields["t"], fields["time_to_end"] = t, T - t  # the requested times, not t(y) recomputed
     y_end = output_falling_lengths(n_end, y_min) if t_eval is None else np.empty(0)
     if y_end.size:
         tail = exact_at_falling_length(f, y_end)
@@ -323,8 +348,12 @@ def _ivp(method):
         sol = _fall_in_t(f, method, rtol, atol, y_stop, "solve_ivp in t")
         t_stop = float(sol.t_events[0][0])
         T = t_stop + _tail(f, y_stop, float(sol.y_events[0][0][1]))
-        t_out = np.linspace(0.0, t_stop, n_output) if t_eval is None else np.asarray(t_eval)
-        t_out = t_out[t_out <= t_stop]
+        t_out = np.linspace(0.0, t_stop, n_output) if t_eval is None else t_eval
+        if t_out.size and t_out.max() > t_stop:
+            raise FoldedChainError(
+                f"t_eval reaches {t_out.max():.17g} sqrt(l/g), beyond the last time this route resolves "
+                f"({t_stop:.17g}, where the falling length is {y_stop:g} l); use route='first-integral'"
+            )
         y, u, W = sol.sol(t_out)
         y = np.maximum(y, y_stop)
         du = _acceleration(f, y, u)
@@ -399,6 +428,20 @@ for _m in IVP_METHODS:
     ROUTES[f"regularized:{_m}"] = _regularized(_m)
 
 
+def _check_t_eval(t_eval, route: str, fall_time: float) -> np.ndarray:
+    if route.startswith("regularized"):
+        raise FoldedChainError(f"t_eval is not available on route {route}, which outputs at falling lengths")
+    try:
+        t = np.asarray(t_eval, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise FoldedChainError(f"t_eval must be an array of times, got {t_eval!r}") from exc
+    if t.ndim != 1 or t.size == 0:
+        raise FoldedChainError(f"t_eval must be a non-empty 1-D array, got shape {t.shape}")
+    if not np.all((t >= 0) & (t < fall_time)):  # NaN fails too
+        raise FoldedChainError(f"every t_eval must lie in [0, T) with fall time T = {fall_time:.17g}, got {t_eval!r}")
+    return t
+
+
 def _scale(fields: dict, length: float, gravity: float, mass_per_length: float) -> dict:
     T, L, V = math.sqrt(length / gravity), length, math.sqrt(gravity * length)
     F, En = mass_per_length * gravity * length, mass_per_length * gravity * length**2
@@ -439,27 +482,36 @@ def solve(
 ) -> FoldedChainResult:
     """Solve the falling folded chain for dissipation parameter ``f`` in [0, 1].
 
-    Returns a :class:`FoldedChainResult` with the history at ``n_output`` uniform times from
-    release to the fall time, plus ``n_end`` points geometric in the falling length down to
-    ``y_min * length`` (set ``n_end=0`` for uniform times only; ``t_eval`` overrides both,
-    in units of sqrt(l/g)).  ``fall_time`` is the time for the tip to fall the whole length.
-    Raises :class:`FoldedChainError` for an inadmissible f or a failed solve.
+    Returns a :class:`FoldedChainResult` with the history at ``n_output`` uniform times in
+    [0, T) (T the fall time), plus ``n_end`` points geometric in the falling length down to
+    ``y_min * length`` (set ``n_end=0`` for uniform times only).  ``t_eval`` (seconds, in the
+    units of ``res.t``, each in [0, T)) replaces both on the ``first-integral`` and ``ivp:`` routes;
+    ``res.t`` is then exactly ``t_eval``.  ``rtol`` and ``atol`` apply to the ODE routes
+    (100 eps <= rtol <= 1e-3).  ``fall_time`` is the time for the tip to fall the whole length.
+    Raises :class:`FoldedChainError`, naming the argument, for an inadmissible input or a
+    failed solve.
     """
     f = check_f(f)
     _check_positive(length=length, gravity=gravity, mass_per_length=mass_per_length, rtol=rtol, atol=atol)
-    if route not in ROUTES:
+    if not isinstance(route, str) or route not in ROUTES:
         raise FoldedChainError(f"unknown route {route!r}; choose one of {sorted(ROUTES)}")
-    if int(n_output) < 2:
-        raise FoldedChainError(f"n_output must be at least 2, got {n_output}")
-    if not (0.0 < y_min < 1e-2):
+    n_output, n_end = _check_count("n_output", n_output, 2), _check_count("n_end", n_end, 0)
+    _check_positive(y_min=y_min)
+    if not y_min < 1e-2:
         raise FoldedChainError(f"y_min must lie in (0, 1e-2) (a fraction of l), got {y_min}")
+    if route != "first-integral" and not (100 * np.finfo(float).eps <= rtol <= 1e-3):
+        raise FoldedChainError(f"rtol must lie in [100 eps, 1e-3] for route {route}, got {rtol}")
+    if t_eval is not None:
+        t_eval = _check_t_eval(t_eval, route, _time_scale(f) * math.sqrt(length / gravity)) / math.sqrt(
+            length / gravity
+        )
     start = time.perf_counter()
     with np.errstate(over="raise", invalid="raise"):
         try:
             fields, T, nfev, message = ROUTES[route](
                 f,
-                n_output=int(n_output),
-                n_end=int(n_end),
+                n_output=n_output,
+                n_end=n_end,
                 y_min=y_min,
                 t_eval=t_eval,
                 rtol=rtol,
@@ -496,12 +548,56 @@ def solve(
 # ------------------------------------------------------------------------------------------
 # independent checks
 # ------------------------------------------------------------------------------------------
-def history_error(res: FoldedChainResult, dps: int | None = None) -> float:
-    """Largest error of a history against the exact solution at the same falling lengths.
+def speed_first_integral(f: float, y: np.ndarray) -> np.ndarray:
+    """u = s0' at falling length y from the first integral, written as
+    u^2 = y expm1((2 - f) ln(y0/y)) / (2 - f), accurate as y -> y0 (units l = g = 1)."""
+    f, y = check_f(f), _check_falling_length(y)
+    lam = np.where(y > Y0 / 2, -np.log1p(-(Y0 - y) / Y0), np.log(Y0 / y))  # y0 - y is exact near y0
+    return _speed(f, y, lam)
 
-    At each output point, compares the tip speed with the exact one at that falling length
-    (relative, or absolute below sqrt(g l)) and the elapsed time with t(y) relative to the fall
-    time.  ``dps`` evaluates the reference in mpmath at that many digits; otherwise in floats.
+
+def _speed(f, y, lam):
+    return np.sqrt(y * np.expm1((2.0 - f) * lam) / (2.0 - f))
+
+
+def elapsed_time_quadrature(f: float, y: np.ndarray, nodes: int = 20) -> np.ndarray:
+    """Independent route to t(y): Gauss-Legendre quadrature of dt = dy/u from the release.
+
+    On [y0/2, y0] in z = sqrt(y0 - y) (the integrand 2z/u is regular at the release), on
+    (0, y0/2] in lambda = ln(y0/y) (y/u is regular as y -> 0); panels end at every y asked
+    for and are at most 0.05 in z and 0.25 in lambda wide, so the sum is exact to rounding.
+    Units l = g = 1; no Beta function is used.
+    """
+    f, y = check_f(f), _check_falling_length(y)
+    x, w = special.roots_legendre(_check_count("nodes", nodes, 2))
+    near = y >= Y0 / 2
+    z_out, lam_out = np.sqrt(Y0 - y[near]), np.log(Y0 / y[~near])
+    z_half, lam_half = math.sqrt(Y0 / 2), math.log(2.0)
+
+    def panels(edges):
+        a, b = edges[:-1, None], edges[1:, None]
+        return 0.5 * (b - a) * x + 0.5 * (b + a), 0.5 * (b - a)[:, 0]
+
+    zb = np.unique(np.concatenate([np.linspace(0.0, z_half, 16), z_out]))
+    zz, hz = panels(zb)
+    t_z = np.concatenate([[0.0], np.cumsum(hz * ((2.0 * zz / _speed(f, Y0 - zz**2, -np.log1p(-(zz**2) / Y0))) @ w))])
+    lam_top = max(lam_half, float(lam_out.max(initial=lam_half)))
+    lb = np.unique(np.concatenate([[lam_half, lam_top], np.arange(lam_half, lam_top, 0.25), lam_out]))
+    ll, hl = panels(lb)
+    yy = Y0 * np.exp(-ll)
+    t_l = t_z[-1] + np.concatenate([[0.0], np.cumsum(hl * ((yy / _speed(f, yy, ll)) @ w))])
+    t = np.empty_like(y)
+    t[near] = t_z[np.searchsorted(zb, z_out)]
+    t[~near] = t_l[np.searchsorted(lb, lam_out)]
+    return t
+
+
+def history_error(res: FoldedChainResult) -> float:
+    """Largest error of a history against routes that share none of its code.
+
+    At each output point compares the elapsed time with :func:`elapsed_time_quadrature` at
+    that falling length (relative to the fall time), and the tip speed with
+    :func:`speed_first_integral` (relative, or absolute below sqrt(g l)).
     """
     L, G = res.length, res.gravity
     y = res.falling_length / L
@@ -509,30 +605,10 @@ def history_error(res: FoldedChainResult, dps: int | None = None) -> float:
     y = y[inside]
     v = res.tip_speed[inside] / math.sqrt(G * L)
     t = res.t[inside] / math.sqrt(L / G)
-    if dps is None:
-        ref = exact_at_falling_length(res.f, y)
-        t_ref, v_ref = ref["t"], ref["tip_speed"]
-    else:
-        t_ref, v_ref = _exact_mp(res.f, y, dps)
-    T = _time_scale(res.f)
+    t_ref, v_ref = elapsed_time_quadrature(res.f, y), 2.0 * speed_first_integral(res.f, y)
     ev = np.abs(v - v_ref) / np.maximum(np.abs(v_ref), 1.0)
-    et = np.abs(t - t_ref) / T
+    et = np.abs(t - t_ref) / _time_scale(res.f)
     return float(max(ev.max(initial=0.0), et.max(initial=0.0)))
-
-
-def _exact_mp(f: float, y: np.ndarray, dps: int) -> tuple[np.ndarray, np.ndarray]:
-    """t(y) and the tip speed 2u(y) in mpmath (units of l, g)."""
-    t_out, v_out = np.empty(y.size), np.empty(y.size)
-    with mp.workdps(dps):
-        fm, y0 = mp.mpf(f), mp.mpf(1) / 2
-        a = (3 - fm) / (2 * (2 - fm))
-        scale = mp.sqrt(y0 / (2 - fm)) * mp.beta(a, mp.mpf(1) / 2)
-        for i, yi in enumerate(y):
-            ym = mp.mpf(float(yi))
-            q = (ym / y0) ** (2 - fm)
-            t_out[i] = float(scale * mp.betainc(mp.mpf(1) / 2, a, 0, 1 - q, regularized=True))
-            v_out[i] = float(2 * mp.sqrt((y0 ** (2 - fm) * ym ** (fm - 1) - ym) / (2 - fm)))
-    return t_out, v_out
 
 
 def calkin_march_error(res: FoldedChainResult) -> float:

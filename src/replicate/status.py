@@ -16,17 +16,65 @@ from .provenance import provenance, read_csv, read_json, write_json
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
 
 
+class StatusError(ValueError):
+    """A malformed expectations file, or a headline whose value cannot be read."""
+
+
+VERDICTS = (NOT, PARTLY, REPRODUCED)  # in rising order: a claim may not fall below its expected verdict
+TOLERANCE_KEYS = {"rel", "abs", "max", "min"}
+
+
+# ------------------------------------------------------------------------------------------
+# expectations
+# ------------------------------------------------------------------------------------------
+def load_expected(path: str | Path) -> dict:
+    """The expected headline values and claim verdicts, validated.
+
+    ``headlines``: a list of ``{id, source, expected, tolerance?}``; a tolerance is ``{rel: x}``,
+    ``{abs: x}``, or a range ``{min: a, max: b}`` (a bound without its other side is refused, so
+    that a negative error or a sign flip cannot pass); no tolerance means exact equality.
+    ``claims``: ``{claim id: lowest acceptable verdict}``.
+    """
+    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or set(data) != {"headlines", "claims"}:
+        raise StatusError(f"{path}: expected the two keys 'headlines' and 'claims'")
+    seen = set()
+    for h in data["headlines"]:
+        hid = h.get("id")
+        if hid in seen or not isinstance(hid, str):
+            raise StatusError(f"{path}: headline id {hid!r} is missing or repeated")
+        seen.add(hid)
+        if not {"source", "expected"} <= set(h):
+            raise StatusError(f"{path}: headline {hid} needs 'source' and 'expected'")
+        src = h["source"]
+        if not (("json" in src and "path" in src) or ("csv" in src and "column" in src)):
+            raise StatusError(f"{path}: headline {hid}: a source names json + path or csv + column")
+        if "csv" in src and ("where" in src) == (src.get("reduce") == "max"):
+            raise StatusError(f"{path}: headline {hid}: a csv source takes either 'where' or 'reduce: max'")
+        tol = h.get("tolerance")
+        if tol is not None:
+            keys = set(tol)
+            if not keys or not keys <= TOLERANCE_KEYS or (keys & {"min", "max"} and keys != {"min", "max"}):
+                raise StatusError(f"{path}: headline {hid}: tolerance {tol} is not rel, abs or min + max")
+            if keys == {"min", "max"} and not tol["min"] <= tol["max"]:
+                raise StatusError(f"{path}: headline {hid}: min {tol['min']} above max {tol['max']}")
+    for cid, verdict in data["claims"].items():
+        if verdict not in VERDICTS:
+            raise StatusError(f"{path}: claim {cid}: verdict {verdict!r} is not one of {VERDICTS}")
+    return data
+
+
 # ------------------------------------------------------------------------------------------
 # headline values
 # ------------------------------------------------------------------------------------------
 def extract(results: Path, source: dict):
-    """The value a headline ``source`` names in the results directory."""
+    """The value a headline ``source`` names, relative to the results directory."""
     if "json" in source:
-        node = read_json(results / source["json"])
+        node = read_json(Path(results) / source["json"])
         for key in source["path"]:
             node = node[key]
         return node
-    cols, _, _ = read_csv(results / source["csv"])
+    cols, _, _ = read_csv(Path(results) / source["csv"])
     values = list(cols[source["column"]])
     if "where" in source:
         rows = [
@@ -35,11 +83,12 @@ def extract(results: Path, source: dict):
             if all(float(cols[k][i]) == float(v) for k, v in source["where"].items())
         ]
         if len(rows) != 1:
-            raise KeyError(f"{source}: {len(rows)} rows match")
+            raise StatusError(f"{source}: {len(rows)} rows match")
         return _num(values[rows[0]])
-    if source.get("reduce") == "max":
-        return max(_num(v) for v in values)
-    raise KeyError(f"{source}: give 'where' or 'reduce'")
+    nums = [_num(v) for v in values]
+    if not nums or any(not isinstance(v, float) or not math.isfinite(v) for v in nums):
+        raise StatusError(f"{source}: the column is empty or holds a value that is not a finite number")
+    return max(nums)
 
 
 def _num(v):
@@ -47,8 +96,13 @@ def _num(v):
 
 
 def compare(value, expected, tolerance: dict | None) -> bool:
+    """True if ``value`` meets ``expected`` within ``tolerance`` (see :func:`load_expected`)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return False
     if tolerance is None:
         return value == expected
+    if isinstance(value, (bool, str, list, dict)) or value is None:
+        return False
     v, e = float(value), float(expected)
     if not math.isfinite(v):
         return False
@@ -56,19 +110,18 @@ def compare(value, expected, tolerance: dict | None) -> bool:
         return abs(v - e) <= tolerance["rel"] * abs(e)
     if "abs" in tolerance:
         return abs(v - e) <= tolerance["abs"]
-    if "max" in tolerance:
-        return v <= tolerance["max"]
-    raise ValueError(f"unknown tolerance {tolerance}")
+    return tolerance["min"] <= v <= tolerance["max"]
 
 
-def headlines(results: Path, expected_yaml: Path) -> list[dict]:
+def headlines(results: Path, expected: dict) -> list[dict]:
+    """Each expected headline with the value read now from ``results`` and its verdict."""
     out = []
-    for item in yaml.safe_load(Path(expected_yaml).read_text(encoding="utf-8")):
+    for item in expected["headlines"]:
         try:
             value = extract(results, item["source"])
             ok = compare(value, item["expected"], item.get("tolerance"))
             err = ""
-        except (OSError, KeyError, ValueError, TypeError) as exc:
+        except (OSError, KeyError, ValueError, TypeError, IndexError) as exc:
             value, ok, err = None, False, f"{type(exc).__name__}: {exc}"
         out.append(
             {
@@ -204,10 +257,14 @@ def _arches(results: Path):
     checks = _adm(results)
     c, low = checks["catenary"], checks["lowering"]
     text = (
-        f"holds on all {c['arches']} steady arches (min ratio {c['min_ratio']:.4f}); fails for slow "
-        f"lowering below {low['critical_speed_at_a_over_h_1']:.3f} sqrt(g h) at a/h = 1"
+        f"{c['arches']} steady arches solved from the bulk equation ({c['heights']} heights x "
+        f"{c['flow_speeds']} flow speeds; closed form matched to {c['closed_form_ratio_rel_error_max']:.0e}): "
+        f"criterion holds on all: {c['criterion_holds_everywhere']} (min ratio {c['min_ratio']:.4f}); "
+        f"quasi-static lowering: {low['smooth_touchdowns']} of {len(low['examples'])} configured lowerings "
+        f"touch down smoothly, below {low['critical_speed_at_a_over_h_1']:.3f} sqrt(g h) at a/h = 1"
     )
-    return text, REPRODUCED if c["criterion_holds_everywhere"] else NOT
+    ok = c["criterion_holds_everywhere"] and low["criterion_can_fail"]
+    return text, REPRODUCED if ok else NOT
 
 
 def _peel_numbers(results: Path):
@@ -403,7 +460,7 @@ def claims(results: Path) -> list[dict]:
     for c in CLAIMS:
         try:
             measured, verdict = c.measure(results)
-        except (OSError, KeyError, ValueError, IndexError) as exc:
+        except (OSError, KeyError, ValueError, IndexError, TypeError) as exc:
             measured, verdict = f"result missing ({type(exc).__name__}: {exc})", NOT
         out.append(
             {
@@ -419,24 +476,59 @@ def claims(results: Path) -> list[dict]:
 
 
 def run(results: str | Path, expected_yaml: str | Path, out_json: str | Path, params: dict) -> dict:
+    """Headlines and claims, each with its verdict against the expectations, to ``out_json``."""
     start = time.perf_counter()
-    results = Path(results)
-    data = {"headlines": headlines(results, Path(expected_yaml)), "claims": claims(results)}
+    results, expected = Path(results), load_expected(expected_yaml)
+    data = {"headlines": headlines(results, expected), "claims": claims(results)}
+    for c in data["claims"]:
+        c["expected"] = expected["claims"].get(c["id"])
+        c["ok"] = c["expected"] is not None and VERDICTS.index(c["verdict"]) >= VERDICTS.index(c["expected"])
     data["all_headlines_ok"] = all(h["ok"] for h in data["headlines"])
+    data["all_claims_ok"] = all(c["ok"] for c in data["claims"])
     write_json(out_json, data, provenance(params, time.perf_counter() - start))
     return data
 
 
-def check(status_json: str | Path) -> int:
-    """Print each headline; return 1 if any drifted or is missing (for CI), else 0."""
-    data = read_json(status_json)
-    bad = 0
-    for h in data["headlines"]:
-        mark = "ok   " if h["ok"] else "DRIFT"
-        bad += not h["ok"]
-        print(
-            f"{mark} {h['id']}: value {h['value']!r}, expected {h['expected']!r}, "
-            f"tolerance {h['tolerance']} {h['error']}"
-        )
-    print(f"headlines: {len(data['headlines']) - bad} ok, {bad} drifted")
-    return 1 if bad else 0
+def check(status_json: str | Path, expected_yaml: str | Path, results: str | Path) -> int:
+    """The CI gate.  Re-reads every headline from ``results`` and re-measures every claim,
+    compares them with the expectations and with what ``status_json`` recorded; prints one
+    line per item and returns 0 if all pass, 1 if any failed, 2 if a file cannot be read."""
+    try:
+        expected = load_expected(expected_yaml)
+        stored = read_json(status_json)
+    except (OSError, ValueError) as exc:
+        print(f"cannot check: {exc}")
+        return 2
+    problems = []
+    stored_heads = {h["id"]: h for h in stored.get("headlines", [])}
+    for h in headlines(Path(results), expected):
+        old = stored_heads.pop(h["id"], None)
+        why = []
+        if not h["ok"]:
+            why.append(f"value {h['value']!r} misses expected {h['expected']!r} within {h['tolerance']} {h['error']}")
+        if old is None:
+            why.append("missing from the status page")
+        elif old["value"] != h["value"]:
+            why.append(f"the status page holds {old['value']!r}: it is stale")
+        problems += [f"{h['id']}: {w}" for w in why]
+        print(f"{'FAIL ' if why else 'ok   '} headline {h['id']}: {h['value']!r}")
+    problems += [f"{hid}: on the status page but not expected" for hid in stored_heads]
+    stored_claims = {c["id"]: c for c in stored.get("claims", [])}
+    for c in claims(Path(results)):
+        want, old = expected["claims"].get(c["id"]), stored_claims.pop(c["id"], None)
+        why = []
+        if want is None:
+            why.append("has no expected verdict")
+        elif VERDICTS.index(c["verdict"]) < VERDICTS.index(want):
+            why.append(f"verdict {c['verdict']!r} is below the expected {want!r}")
+        if old is None or old["verdict"] != c["verdict"]:
+            why.append(f"the status page says {None if old is None else old['verdict']!r}")
+        problems += [f"claim {c['id']}: {w}" for w in why]
+        print(f"{'FAIL ' if why else 'ok   '} claim {c['id']}: {c['verdict']}")
+    missing = set(expected["claims"]) - {c.id for c in CLAIMS}
+    problems += [f"claim {cid}: expected but not measured" for cid in sorted(missing)]
+    problems += [f"claim {cid}: on the status page but not measured" for cid in stored_claims]
+    for p in problems:
+        print(f"FAIL {p}")
+    print(f"{len(problems)} problems")
+    return 1 if problems else 0

@@ -3,7 +3,7 @@
 
 rule admissibility:
     input:
-        code=code("admissibility.py", "scenes/admissibility.py"),
+        code=code("admissibility.py", "steady_arch.py", "scenes/admissibility.py"),
     output:
         diagrams="results/admissibility/diagrams.csv",
         sign_map="results/admissibility/sign_map.csv",

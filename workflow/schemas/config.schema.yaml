@@ -60,13 +60,15 @@ $defs:
   admissibility_numerics:
     type: object
     additionalProperties: false
-    required: [n_angles, n_theta, n_speed, n_froude, n_arch_angle, n_a_over_h]
+    required: [n_angles, n_theta, n_speed, n_arch_height, n_arch_speed, arch_tol, n_a_over_h]
     properties:
       n_angles: {$ref: "#/$defs/count"}
       n_theta: {$ref: "#/$defs/count"}
       n_speed: {$ref: "#/$defs/count"}
-      n_froude: {$ref: "#/$defs/count"}
-      n_arch_angle: {$ref: "#/$defs/count"}
+      n_arch_height: {$ref: "#/$defs/count"}
+      n_arch_speed: {$ref: "#/$defs/count"}
+      arch_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3,
+                 description: "tolerance of solve_bvp on the steady arches"}
       n_a_over_h: {$ref: "#/$defs/count"}
   link_counts:
     type: array
@@ -198,8 +200,8 @@ properties:
   admissibility:
     type: object
     additionalProperties: false
-    required: [diagram_angles, speed_ratio_max, froude_min, froude_max, arch_angle_max_deg,
-               a_over_h_min, a_over_h_max]
+    required: [diagram_angles, speed_ratio_max, arch_height_min, arch_height_max, arch_speed_min,
+               arch_speed_max, a_over_h_min, a_over_h_max, lowering_a_over_h, lowering_speeds]
     properties:
       diagram_angles:
         type: array
@@ -207,10 +209,19 @@ properties:
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 3.141592653589793,
                 description: "free-side angle in (0, pi)"}
       speed_ratio_max: {type: number, exclusiveMinimum: 1, description: "must pass 1, the wave speed"}
-      froude_min: {$ref: "#/$defs/positive_number"}
-      froude_max: {$ref: "#/$defs/positive_number"}
-      arch_angle_max_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90,
-                           description: "contact angle of an arch, in (0, 90) degrees"}
+      arch_height_min: {$ref: "#/$defs/positive_number"}
+      arch_height_max: {type: number, exclusiveMinimum: 0, maximum: 10,
+                        description: "apex height over span; taller arches need many collocation nodes"}
+      arch_speed_min: {$ref: "#/$defs/positive_number"}
+      arch_speed_max: {$ref: "#/$defs/positive_number"}
+      lowering_a_over_h:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive_number"}
+      lowering_speeds:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive_number"}
       a_over_h_min: {$ref: "#/$defs/positive_number"}
       a_over_h_max: {$ref: "#/$defs/positive_number"}
   chain:

@@ -22,11 +22,48 @@ from scipy.special import jn_zeros
 from . import Chain
 
 
-def order(xs, errs) -> float:
-    """Least-squares slope of log(error) against log(x): the order of convergence."""
+def order(xs, errs, spread: float = 0.15) -> float | None:
+    """The order of convergence, measured only where it is stable; None where it is not.
+
+    The local orders log(e_i+1/e_i)/log(x_i+1/x_i) of consecutive pairs are read from the
+    finest pair back while they stay within ``spread`` of the finest one; with at least two
+    such pairs (three points), the order is the least-squares slope of log e against log x
+    over that range.  A pre-asymptotic coarse point or a single pair gives no order.
+    """
     xs, errs = np.asarray(xs, float), np.asarray(errs, float)
-    m = errs > 0
-    return float(np.polyfit(np.log(xs[m]), np.log(errs[m]), 1)[0])
+    if xs.size < 3 or not np.all(errs > 0) or not np.all(np.isfinite(errs)):
+        return None
+    local = np.diff(np.log(errs)) / np.diff(np.log(xs))
+    k = local.size - 1
+    while k > 0 and abs(local[k - 1] - local[-1]) <= spread:
+        k -= 1
+    if local.size - k < 2:
+        return None
+    return float(np.polyfit(np.log(xs[k:]), np.log(errs[k:]), 1)[0])
+
+
+def richardson(ns, values) -> dict:
+    """Extrapolate ``values`` measured at resolutions ``ns`` (rising) to N -> infinity.
+
+    The order p comes from the three finest values, p = log(d1/d2)/log(r) with d the successive
+    differences and r the (constant) refinement ratio, so the limit is not assumed; the error
+    estimate is the change of the extrapolate when the triple is moved one step coarser.
+    """
+    ns, v = np.asarray(ns, float), np.asarray(values, float)
+    if ns.size < 3:
+        return {"value": None, "order": None, "error_estimate": None}
+
+    def extrapolate(a, b, c, na, nb, nc):
+        r = nc / nb
+        if not math.isclose(nb / na, r, rel_tol=1e-9) or (b - a) * (c - b) <= 0:
+            return None, None
+        p = math.log((b - a) / (c - b)) / math.log(r)
+        return float(c + (c - b) / (r**p - 1.0)), float(p)
+
+    value, p = extrapolate(*v[-3:], *ns[-3:])
+    prev = extrapolate(*v[-4:-1], *ns[-4:-1])[0] if ns.size >= 4 else None
+    err = None if value is None or prev is None else float(abs(value - prev))
+    return {"value": value, "order": p, "error_estimate": err}
 
 
 # ------------------------------------------------------------------------------------------
@@ -195,6 +232,7 @@ def falling(p: dict) -> dict:
         "order_in_n": order([r["n_links"] for r in by_n], [r["impulse_rel_error"] for r in by_n]),
         "order_in_n_force_ratio": order([r["n_links"] for r in by_n], [r["force_ratio_error"] for r in by_n]),
         "order_in_dt": order([r["dt"] for r in by_dt], [r["top_free_fall_error"] for r in by_dt]),
+        "force_ratio_richardson": richardson([r["n_links"] for r in by_n], [r["force_ratio"] for r in by_n]),
     }
 
 

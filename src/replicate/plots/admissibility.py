@@ -24,9 +24,10 @@ FIGURES = {
     "sigma_f^(3/2)/mu^(1/2)): at impact a kink is admissible "
     "wherever a reaction exists (|s0'| > sqrt(sigma_f/mu)); at pick-up a reaction always "
     "injects energy, and only P = 0 (sigma = mu s0'^2) is left.",
-    "catenary_criterion": "Kink criterion at the impact point of steady axially moving catenary arches: "
-    "|s0'| / sqrt(sigma-/mu) over Froude number T^2/(g a) and contact angle; it "
-    "exceeds 1 wherever such an arch exists (white: sigma- <= 0, no arch of a string).",
+    "catenary_criterion": "Kink criterion at the impact point of steady arches of a string flowing along "
+    "itself, solved from the bulk equation as a boundary-value problem: |s0'| / sqrt(sigma-/mu) over the "
+    "arch's height and flow speed; it exceeds 1 wherever such an arch exists (white: the string would be "
+    "compressed, no arch).",
     "lowering": "A transient counter-example: a catenary line lowered quasi-statically onto the floor. "
     "Below the critical lowering speed the kink criterion fails and touchdown is smooth; "
     "above it a kink forms (compare Gobat & Grosenbaugh's observations).",
@@ -123,11 +124,11 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
 
     c, _, _ = read_csv(cat_csv)
     fig, ax = plt.subplots(figsize=(5, 3.6))
-    nf = len(set(c["froude"]))
-    FR, TH, RA = (np.asarray(a, dtype=float).reshape(nf, -1) for a in (c["froude"], c["theta"], c["ratio"]))
-    pc = ax.pcolormesh(FR, np.degrees(TH), np.log10(RA), shading="nearest", cmap="viridis")
+    nh = len(set(c["height"]))
+    H, C, RA = (np.asarray(a, dtype=float).reshape(nh, -1) for a in (c["height"], c["flow_speed"], c["ratio"]))
+    pc = ax.pcolormesh(H, C, np.log10(RA), shading="nearest", cmap="viridis")
     fig.colorbar(pc, ax=ax, label=r"$\log_{10}\,|\partial_t s_0| / \sqrt{\sigma^-/\mu}$")
-    ax.set(xscale="log", xlabel=r"Froude number $T^2/(g a)$", ylabel="contact angle (deg)")
+    ax.set(xscale="log", yscale="log", xlabel=r"apex height / span", ylabel=r"flow speed $c/\sqrt{g w}$")
     made.append(save(fig, outdir / "catenary_criterion.png"))
 
     lo, _, _ = read_csv(low_csv)

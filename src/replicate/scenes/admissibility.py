@@ -3,12 +3,15 @@ criterion on steady catenary arches and in a transient counter-example."""
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import brentq
 
 from .. import admissibility as ad
+from .. import steady_arch
 from ..provenance import provenance, write_csv, write_json
 
 
@@ -119,34 +122,84 @@ def kink_map(p: dict) -> tuple[dict[str, list], dict]:
 
 
 def catenary(p: dict) -> tuple[dict[str, list], dict]:
-    fr = np.geomspace(p["froude_min"], p["froude_max"], p["n_froude"])
-    th = np.linspace(0.0, np.deg2rad(p["arch_angle_max_deg"]), p["n_arch_angle"])
-    FR, TH = np.meshgrid(fr, th, indexing="ij")
-    ratio = ad.catenary_arch_criterion(FR, TH)
-    exists = np.isfinite(ratio)
-    rows = {
-        "froude": list(FR.ravel()),
-        "theta": list(TH.ravel()),
-        "ratio": [float(x) if np.isfinite(x) else None for x in ratio.ravel()],
-        "arch_exists": list(exists.ravel()),
-    }
+    """Steady arches solved from the bulk equation (replicate.steady_arch) over heights and flow
+    speeds; the kink criterion read at each touchdown, and compared with the closed form."""
+    start = time.perf_counter()
+    heights = np.geomspace(p["arch_height_min"], p["arch_height_max"], p["n_arch_height"])
+    speeds = np.geomspace(p["arch_speed_min"], p["arch_speed_max"], p["n_arch_speed"])
+    rows = {k: [] for k in ("height", "flow_speed", "contact_angle", "arch_exists", "ratio", "ratio_closed_form")}
+    arches, cat_err, closed_err = [], 0.0, 0.0
+    for H in heights:
+        arch = steady_arch.solve_arch(float(H), tol=p["arch_tol"])
+        arches.append(arch)
+        cat_err = max(cat_err, arch.catenary_error)
+        a = steady_arch.catenary_parameter(float(H))
+        for c in speeds:
+            try:
+                ratio = steady_arch.criterion_ratio(arch, float(c))
+            except steady_arch.ArchError:  # compressive: no string arch at this speed
+                ratio = None
+            closed = None
+            if ratio is not None:
+                closed = float(ad.catenary_arch_criterion(c * c / a, arch.contact_angle))
+                closed_err = max(closed_err, abs(ratio - closed) / closed)
+            for k, v in zip(rows, (H, c, arch.contact_angle, ratio is not None, ratio, closed), strict=True):
+                rows[k].append(v)
+    exists = [r for r in rows["ratio"] if r is not None]
     summary = {
-        "arches": int(exists.sum()),
-        "min_ratio": float(np.min(ratio[exists])),
-        "criterion_holds_everywhere": bool(np.all(ratio[exists] > 1.0)),
+        "heights": len(heights),
+        "flow_speeds": len(speeds),
+        "arches": len(exists),
+        "pairs_without_a_string_arch": len(rows["ratio"]) - len(exists),
+        "min_ratio": min(exists) if exists else None,
+        "criterion_holds_everywhere": bool(exists) and all(r > 1.0 for r in exists),
+        "tau_minus_max": max(x.tau_minus for x in arches),
+        "contact_angle_range_deg": [float(np.degrees(min(x.contact_angle for x in arches))),
+                                    float(np.degrees(max(x.contact_angle for x in arches)))],
+        "catenary_error_max": cat_err,
+        "closed_form_ratio_rel_error_max": closed_err,
+        "closed_form_ratio_error_over_tol": closed_err / p["arch_tol"],
+        "collocation_nodes_max": max(x.nfev for x in arches),
+        "wall_time_s": time.perf_counter() - start,
     }
     return rows, summary
 
 
+def _touchdown_speed(a: float, h: float, rate: float, step: float = 1e-4) -> float:
+    """|s0'| of the touchdown point of a catenary line of parameter a whose top is lowered at
+    ``rate``, from the catenary itself rather than from the closed form of
+    `lowering_critical_speed`: the suspended length L_s(h) = a sinh(x_h/a), a cosh(x_h/a) = a + h,
+    differentiated in h by a five-point stencil."""
+
+    def suspended(hh):
+        return a * math.sinh(math.acosh(1.0 + hh / a))
+
+    d = step * h
+    dL = (-suspended(h + 2 * d) + 8 * suspended(h + d) - 8 * suspended(h - d) + suspended(h - 2 * d)) / (12 * d)
+    return rate * dL
+
+
 def lowering(p: dict) -> tuple[dict[str, list], dict]:
+    """Quasi-static lowering at the configured speeds: a kink at touchdown iff |s0'| > sqrt(H/mu),
+    with H = mu g a the tension at the touchdown; |s0'| from the geometry of the line."""
     r = np.geomspace(p["a_over_h_min"], p["a_over_h_max"], p["n_a_over_h"])
     crit = ad.lowering_critical_speed(r)
-    rows = {"a_over_h": list(r), "critical_speed": list(crit)}
-    # one slow and one fast lowering at a/h = 1: the criterion fails, then holds
-    c1 = float(ad.lowering_critical_speed(1.0))
+    # the critical speed again, as the root of the criterion with |s0'| from the geometry
+    numeric = [brentq(lambda v, x=x: _touchdown_speed(x, 1.0, v) ** 2 - x, 1e-9, 10.0, xtol=1e-15) for x in r]
+    rows = {"a_over_h": list(r), "critical_speed": list(crit), "critical_speed_from_geometry": numeric}
+    examples = []
+    for x in p["lowering_a_over_h"]:
+        for v in p["lowering_speeds"]:
+            s0 = _touchdown_speed(x, 1.0, v)
+            examples.append({"a_over_h": x, "speed": v, "touchdown_speed": s0, "wave_speed": math.sqrt(x),
+                             "kink": bool(s0 > math.sqrt(x))})
     summary = {
-        "critical_speed_at_a_over_h_1": c1,
-        "examples": [{"a_over_h": 1.0, "speed": s, "kink": bool(s > c1)} for s in (0.1 * c1, 2 * c1)],
+        "critical_speed_at_a_over_h_1": float(ad.lowering_critical_speed(1.0)),
+        "closed_form_vs_geometry_rel_error_max": float(np.max(np.abs(np.asarray(numeric) - crit) / crit)),
+        "examples": examples,
+        "smooth_touchdowns": sum(not e["kink"] for e in examples),
+        "kinked_touchdowns": sum(e["kink"] for e in examples),
+        "criterion_can_fail": any(not e["kink"] for e in examples),
         "max_critical_speed": float(crit.max()),
     }
     return rows, summary
@@ -192,9 +245,21 @@ def run(p: dict, out_dir) -> dict:
     write_csv(
         out_dir / "catenary_criterion.csv",
         cat_rows,
-        {"froude": "1 (T^2/(g a))", "theta": "rad", "ratio": "1 (|s0'|/sqrt(sigma-/mu))", "arch_exists": ""},
+        {
+            "height": "span",
+            "flow_speed": "sqrt(g span)",
+            "contact_angle": "rad",
+            "arch_exists": "",
+            "ratio": "1 (|s0'|/sqrt(sigma-/mu))",
+            "ratio_closed_form": "1",
+        },
         prov,
     )
-    write_csv(out_dir / "lowering.csv", low_rows, {"a_over_h": "1", "critical_speed": "sqrt(g h)"}, prov)
+    write_csv(
+        out_dir / "lowering.csv",
+        low_rows,
+        {"a_over_h": "1", "critical_speed": "sqrt(g h)", "critical_speed_from_geometry": "sqrt(g h)"},
+        prov,
+    )
     write_json(out_dir / "checks.json", data, prov)
     return data

@@ -94,6 +94,9 @@ def validate(p: dict, out_dir) -> dict:
             "order_in_n_force_ratio": fall["order_in_n_force_ratio"],
             "order_in_dt": fall["order_in_dt"],
             "force_ratio_finest": fall["by_n"][-1]["force_ratio"],
+            "force_ratio_extrapolated": fall["force_ratio_richardson"]["value"],
+            "force_ratio_extrapolation_order": fall["force_ratio_richardson"]["order"],
+            "force_ratio_extrapolation_error": fall["force_ratio_richardson"]["error_estimate"],
             "impulse_error_vs_discrete_max": max(
                 r["impulse_error_vs_discrete"] for r in fall["by_n"] + fall["by_dt"]
             ),

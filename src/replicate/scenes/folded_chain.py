@@ -68,7 +68,7 @@ def solve_one(f: float, params: dict, history_csv: str | Path, summary_json: str
         "fall_time_rel_error": float(abs(mp.mpf(T) - T_beta) / T_beta),
         "fall_time_quadrature_rel_error": float(abs(T_quad - T_beta) / T_beta),
         "fall_time_freefall_ratio": T / math.sqrt(2.0),
-        "history_error": fc.history_error(res, dps=dps),
+        "history_error": fc.history_error(res),
         "ode_route": CROSS_CHECK_ROUTE,
         "ode_fall_time_rel_error": float(abs(mp.mpf(ode.fall_time / scale) - T_beta) / T_beta),
         "ode_history_error": fc.history_error(ode),
@@ -237,7 +237,7 @@ def benchmark(params: dict, out_json: str | Path) -> dict:
                 "n_output": int(res.t.size),
                 "best_s": min(times),
                 "median_s": statistics.median(times),
-                "history_error": fc.history_error(res, dps=params["reference_dps"]),
+                "history_error": fc.history_error(res),
             }
         )
     target = {"max_time_s": 0.05, "max_error": 1e-10, "min_outputs": 1000}

@@ -1,7 +1,10 @@
-# Headline results and their expected values, checked by `replicate check` in CI.
-# A result that drifts outside its tolerance fails CI.  Values are exact where an exact answer
-# exists (closed forms), otherwise the value this replication measured when it was accepted.
-# tolerance: {rel: x} relative, {abs: x} absolute, {max: x} an upper bound, or omitted (exact).
+# What the replication must show, checked by `replicate check` in CI (see replicate.status).
+# headlines: values read from results/ and compared with an exact value where one exists, else with
+#   a bound.  tolerance: {rel: x} relative, {abs: x} absolute, {min: a, max: b} a range (both sides
+#   always: an error below zero or a sign flip must not pass), omitted: exact equality.
+# claims: the lowest acceptable verdict of each claim of the status page (not reproduced < partly
+#   < reproduced).  A claim that falls below it fails CI; one that rises is reported as it is.
+headlines:
 - id: audit-equations-covered
   source: {json: symbolic/audit.json, path: [summary, equations_covered]}
   expected: 53
@@ -25,45 +28,53 @@
 - id: fall-time-error-max
   source: {csv: folded_chain/summary.csv, column: fall_time_rel_error, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-10}
+  tolerance: {min: 0.0, max: 1.0e-10}
 - id: fall-time-quadrature-check-max
   source: {csv: folded_chain/summary.csv, column: fall_time_quadrature_rel_error, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: history-error-max
+  description: every output of every f against quadrature of dt = dy/u, an independent route (measured 7e-14)
   source: {csv: folded_chain/summary.csv, column: history_error, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-10}
+  tolerance: {min: 0.0, max: 1.0e-12}
+- id: ode-history-error-max
+  description: the regularized ODE route's history against the same quadrature (measured 2e-12)
+  source: {csv: folded_chain/summary.csv, column: ode_history_error, reduce: max}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 1.0e-10}
 - id: ode-cross-check-fall-time-max
   source: {csv: folded_chain/summary.csv, column: ode_fall_time_rel_error, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-10}
+  tolerance: {min: 0.0, max: 1.0e-10}
 - id: calkin-march-error
   source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: calkin_march_error}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: free-fall-error
   source: {csv: folded_chain/summary.csv, where: {f: 1.0}, column: free_fall_error}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: energy-residual-max
   source: {csv: folded_chain/summary.csv, column: energy_residual_max, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: energy-budget-residual-max
   source: {csv: folded_chain/summary.csv, column: energy_budget_residual_max, reduce: max}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: speed-exponent-f0
-  description: tip speed ~ (l - x)^((f - 1)/2) at the end of the fall
+  description: >-
+    tip speed ~ (l - x)^((f - 1)/2) at the end of the fall, fitted over y < 1e-4 l; the next term of
+    u(y) biases the local slope by -4 y^2/(1 - 4 y^2), at most 4e-8 there (measured 1.8e-10)
   source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: speed_exponent}
   expected: -0.5
-  tolerance: {abs: 1.0e-3}
+  tolerance: {abs: 4.0e-8}
 - id: peeling-max-rel-error
   description: peel forces at theta = 1e-8, E d/Gamma = 1e12 and other extremes against 50-digit mpmath
   source: {json: peeling/checks.json, path: [max_rel_error]}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
 - id: peeling-small-angle-coefficient
   source: {json: peeling/checks.json, path: [small_angle_coefficient]}
   expected: 2.0
@@ -80,6 +91,21 @@
 - id: catenary-criterion-holds
   source: {json: admissibility/checks.json, path: [catenary, criterion_holds_everywhere]}
   expected: true
+- id: catenary-bvp-against-closed-form
+  description: >-
+    the criterion ratio on the solved arches against the closed form, over the solve_bvp tolerance
+    (measured 1.2 at draft, 0.55 at ci, 0.08 at publication)
+  source: {json: admissibility/checks.json, path: [catenary, closed_form_ratio_error_over_tol]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 10.0}
+- id: lowering-criterion-can-fail
+  description: some configured quasi-static lowering touches down smoothly (criterion computed, speeds fixed in the config)
+  source: {json: admissibility/checks.json, path: [lowering, criterion_can_fail]}
+  expected: true
+- id: lowering-closed-form-against-geometry
+  source: {json: admissibility/checks.json, path: [lowering, closed_form_vs_geometry_rel_error_max]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 1.0e-8}
 - id: lowering-critical-speed-a-over-h-1
   description: sqrt(3)/2, the critical lowering speed at a/h = 1
   source: {json: admissibility/checks.json, path: [lowering, critical_speed_at_a_over_h_1]}
@@ -95,10 +121,12 @@
   expected: 2.0
   tolerance: {abs: 0.2}
 - id: chain-falling-force-ratio
-  description: floor force over landed weight tends to 3
-  source: {json: chain_validation/summary.json, path: [falling, force_ratio_finest]}
+  description: >-
+    floor force over landed weight, Richardson-extrapolated in N from the three finest chains
+    (order measured, not assumed), tends to 3 (measured 3 + 5e-6 with an estimated error 2e-5 at ci)
+  source: {json: chain_validation/summary.json, path: [falling, force_ratio_extrapolated]}
   expected: 3.0
-  tolerance: {abs: 0.02}
+  tolerance: {abs: 1.0e-4}
 - id: chain-falling-order-in-n
   source: {json: chain_validation/summary.json, path: [falling, order_in_n]}
   expected: -1.0
@@ -106,7 +134,7 @@
 - id: chain-rattle-energy-drift
   source: {json: chain_validation/summary.json, path: [energy, drift]}
   expected: 0.0
-  tolerance: {max: 1.0e-8}
+  tolerance: {min: 0.0, max: 1.0e-8}
 - id: chain-heap-order-in-n
   source: {json: chain_validation/summary.json, path: [driven, order_in_n]}
   expected: -1.0
@@ -114,4 +142,24 @@
 - id: chain-worst-length-error
   source: {json: chain_validation/summary.json, path: [worst_length_error]}
   expected: 0.0
-  tolerance: {max: 1.0e-12}
+  tolerance: {min: 0.0, max: 1.0e-12}
+claims:
+  jump-conditions: reproduced
+  invariant-energy: reproduced
+  compatibility: reproduced
+  conserving: reproduced
+  kinematics: partly               # prose:impact_speed_in_kink_criterion fails as printed
+  asymmetry: reproduced
+  admissibility-maps: reproduced
+  catenary: partly                 # prose:steady_catenary_tension fails as printed
+  kink-criterion: reproduced
+  kink-criterion-arches: reproduced
+  clausius-duhem: reproduced
+  folded-chain-virga: reproduced
+  calkin-march: reproduced
+  free-fall: reproduced
+  fall-time: reproduced
+  energy-balance: reproduced
+  rivlin-kendall: reproduced
+  peeling-numerics: reproduced
+  discrete-chain: not reproduced   # the scenes of issue 10 are not simulated yet
