@@ -7,7 +7,15 @@ import sys
 import pytest
 import yaml
 
-from replicate.config import CONFIG, ConfigError, check_config, load_config, scene_settings
+from replicate.config import (
+    CONFIG,
+    ConfigError,
+    check_config,
+    describe_errors,
+    load_config,
+    load_schema,
+    scene_settings,
+)
 
 ROOT = CONFIG.parents[1]
 
@@ -81,3 +89,45 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
     text = out.stdout + out.stderr
     assert "folded_chain.f_values[1]" in text and "2.0" in text and "maximum of 1" in text
     assert "Job stats" not in text
+
+
+EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
+
+
+@pytest.mark.parametrize(
+    "edit, key, words",
+    [
+        (lambda c: c["admissibility"].__setitem__("a_over_h_min", 200.0), "admissibility.a_over_h_min", ["below"]),
+        (lambda c: c["folded_chain"].__setitem__("f_values", [0.25, 0.5, 1.0]), "folded_chain.f_values", ["f = 0.0"]),
+        (
+            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("bench_n_values", [10, 100]),
+            "fidelities.ci.chain.bench_n_values",
+            ["1000", "benchmark target"],
+        ),
+        (
+            lambda c: c["fidelities"]["draft"]["chain"].__setitem__("falling_n_values", [50, 100]),
+            "fidelities.draft.chain.falling_n_values",
+            ["three values"],
+        ),
+        (
+            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("falling_n_values", [50, 100, 300]),
+            "fidelities.ci.chain.falling_n_values",
+            ["constant ratio"],
+        ),
+        (
+            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("heap_dt_values", [1e-4, 2e-4, 4e-4]),
+            "fidelities.ci.chain.heap_dt_values",
+            ["must fall"],
+        ),
+    ],
+)
+def test_cross_key_constraints_are_named(cfg, edit, key, words):
+    bad = copy.deepcopy(cfg)
+    edit(bad)
+    assert describe_errors(bad, load_schema()) == []  # the schema alone accepts it
+    with pytest.raises(ConfigError) as err:
+        check_config(bad, expected=EXPECTED)
+    msg = str(err.value)
+    assert f"'{key}'" in msg
+    for w in words:
+        assert w in msg

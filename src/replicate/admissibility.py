@@ -15,7 +15,11 @@ E <= 0 (`compatibility_inequality`, `clausius_duhem_final`).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from .validate import numbers
 
 N = np.array([0.0, 1.0])
 
@@ -47,43 +51,76 @@ def pickup_kinematics(T1, V):
     return {"T1": T1, "T2": T2, "V": V, "sdot": -T2}
 
 
+def _numbers(name: str, v) -> np.ndarray:
+    return numbers(name, v, InadmissibleState)
+
+
 def _nonneg(**kw):
     out = []
     for name, v in kw.items():
-        v = np.asarray(v, dtype=float)
-        if np.any(~np.isfinite(v)) or np.any(v < 0):
+        v = _numbers(name, v)
+        if not np.all(np.isfinite(v) & (v >= 0)):
             raise InadmissibleState(f"{name} must be finite and non-negative (speeds are defined >= 0)")
         out.append(v)
     return out
 
 
+def _kind(kind) -> str:
+    if kind not in ("impact", "pickup"):
+        raise InadmissibleState(f"kind must be 'impact' or 'pickup', got {kind!r}")
+    return kind
+
+
+THETA_MIN = 1e-60  # a smaller nonzero kink angle: E ~ theta^4 underflows
+
+
+def _angle(theta) -> np.ndarray:
+    th = _numbers("theta", theta)
+    if not np.all((th >= 0) & (th < np.pi)):  # NaN fails too
+        raise InadmissibleState(
+            "theta must lie in [0, pi): at pi the free side lies back along the plane, {t} = 0, "
+            "and compatibility_relation no longer determines E"
+        )
+    if np.any((th > 0) & (th < THETA_MIN)):
+        raise InadmissibleState(f"theta must be 0 or at least {THETA_MIN:g} rad: a smaller kink is not resolved")
+    return th
+
+
 def tangents(kind: str, theta):
-    """(t-, t+) as arrays of shape (..., 2) for impact or pick-up at free-side angle theta."""
-    th = np.asarray(theta, dtype=float)
+    """(t-, t+) as arrays of shape (..., 2) for impact or pick-up at free-side angle theta in [0, pi)."""
+    kind, th = _kind(kind), _angle(theta)
     c, s = np.cos(th), np.sin(th)
     flat = np.stack([np.ones_like(th), np.zeros_like(th)], axis=-1)
     if kind == "impact":
         return np.stack([c, -s], axis=-1), flat
-    if kind == "pickup":
-        return flat, np.stack([c, s], axis=-1)
-    raise ValueError(f"kind must be 'impact' or 'pickup', got {kind!r}")
+    return flat, np.stack([c, s], axis=-1)
 
 
 def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
     """P, the tensions, [[sigma]] and E (two ways) at a contact point on the plane.
 
-    ``speed_ratio`` is |s0'| / sqrt(sigma_free/mu): the shock's material speed over the
-    transverse wave speed on the free side.  Arrays broadcast.
+    ``theta`` in [0, pi) is the free-side angle; ``speed_ratio`` >= 0 is |s0'| / sqrt(sigma_free/mu),
+    the shock's material speed over the transverse wave speed on the free side; ``sigma_free``
+    and ``mu`` are positive.  Arrays broadcast; every value returned is finite.  Raises
+    :class:`InadmissibleState` naming the argument otherwise.
     """
-    th = np.asarray(theta, dtype=float)
-    r = np.asarray(speed_ratio, dtype=float)
-    if np.any((th < 0) | (th > np.pi)):
-        raise InadmissibleState("theta must lie in [0, pi]")
-    if np.any(r < 0):
-        raise InadmissibleState("the speed ratio must be >= 0")
-    if np.any(np.asarray(sigma_free) <= 0):
-        raise InadmissibleState("a string carries no compression: the free-side tension must be > 0")
+    kind, th = _kind(kind), _angle(theta)
+    r = _numbers("speed_ratio", speed_ratio)
+    if not np.all(np.isfinite(r) & (r >= 0)):
+        raise InadmissibleState("the speed_ratio must be finite and >= 0")
+    sigma_free, mu = _numbers("sigma_free", sigma_free), _numbers("mu", mu)
+    if not np.all(np.isfinite(sigma_free) & (sigma_free > 0)):
+        raise InadmissibleState(
+            "sigma_free must be finite and > 0: a string carries no compression (the free-side tension)"
+        )
+    if not np.all(np.isfinite(mu) & (mu > 0)):
+        raise InadmissibleState("mu, the mass per length, must be finite and > 0")
     th, r = np.broadcast_arrays(th, r)
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below
+        return _supplies(kind, th, r, sigma_free, mu)
+
+
+def _supplies(kind, th, r, sigma_free, mu):
     sdot = -r * np.sqrt(sigma_free / mu)
     m2 = mu * sdot**2
     t_m, t_p = tangents(kind, th)
@@ -96,17 +133,18 @@ def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
     else:
         eff_m, eff_p = eff_contact, eff_free
     sig_m, sig_p = eff_m + m2, eff_p + m2
+    half = np.sin(0.5 * th) ** 2  # 1 - cos theta = 2 half, exact at small angles
     # momentum_jump_modified: P = -[[(sigma - mu s0'^2) t]]
     P = -(eff_p[..., None] * t_p - eff_m[..., None] * t_m)
-    st, jt = t_p + t_m, t_p - t_m
-    jt2 = np.sum(jt * jt, axis=-1)
-    st2 = np.sum(st * st, axis=-1)
+    st = t_p + t_m
+    jt2 = 4.0 * half  # |t+ - t-|^2
+    st2 = np.sum(st * st, axis=-1)  # = 2 (1 + cos theta) > 0 on [0, pi)
     P_st = np.sum(P * st, axis=-1)
-    jsig = sig_p - sig_m
+    # [[sigma]] = sigma+ - sigma- = -/+ (sigma_f - mu s0'^2)(1 - cos theta), without cancellation
+    jsig = (-1.0 if kind == "impact" else 1.0) * eff_free * 2.0 * half
     E_energy = 0.25 * sdot * jsig * jt2  # energy_measure_final
-    with np.errstate(invalid="ignore", divide="ignore"):
-        E_compat = np.where(st2 > 0, -0.5 * sdot * P_st * jt2 / st2, np.nan)  # compatibility_relation
-    return {
+    E_compat = -0.5 * sdot * P_st * jt2 / st2  # compatibility_relation
+    out = {
         "theta": th,
         "speed_ratio": r,
         "sdot": sdot,
@@ -118,13 +156,35 @@ def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
         "jump_sigma": jsig,
         "E": E_energy,
         "E_compatibility": E_compat,
+        "mu_sdot_squared": m2,
     }
+    bad = [k for k, v in out.items() if not np.all(np.isfinite(v))]
+    if bad:  # an overflow of a huge but finite input
+        raise InadmissibleState(f"the supplies overflowed in {bad}: scale speed_ratio, sigma_free or mu down")
+    return out
 
 
 def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
-    """Class of each point of :func:`supplies`: no reaction, admissible, injects energy, P = 0."""
-    scale = np.maximum(1.0, np.abs(s["sigma_minus"]) + np.abs(s["sigma_plus"]))
-    p, E = s["p"] / scale, s["E"] / scale
+    """Class of each point of :func:`supplies`: no reaction, admissible, injects energy, P = 0.
+
+    p and E are compared with zero relative to their own scales, F sin(theta) and
+    |s0'| F sin^4(theta/2) with F = |sigma-| + |sigma+| + mu s0'^2 (E ~ theta^4 as theta -> 0,
+    since [[sigma]] and |[[t]]|^2 both vanish like theta^2), so that the class depends neither
+    on the units nor on how small the kink angle is; ``tol`` (>= 0) is the relative size below
+    which they count as zero.
+    """
+    tol_arr = _numbers("tol", tol)
+    if tol_arr.ndim != 0 or not (math.isfinite(tol_arr) and tol_arr >= 0):
+        raise InadmissibleState(f"tol must be a finite number >= 0, got {tol!r}")
+    tol = float(tol_arr)
+    keys = ("theta", "sdot", "p", "E", "sigma_minus", "sigma_plus", "mu_sdot_squared")
+    if not all(k in s and np.all(np.isfinite(s[k])) for k in keys):
+        raise InadmissibleState("classify takes the finite output of supplies()")
+    force = np.abs(s["sigma_minus"]) + np.abs(s["sigma_plus"]) + s["mu_sdot_squared"]
+    half = np.sin(0.5 * s["theta"]) ** 2
+    tiny = np.finfo(float).tiny
+    p = s["p"] / np.maximum(force * np.sin(s["theta"]), tiny)
+    E = s["E"] / np.maximum(np.abs(s["sdot"]) * force * half * half, tiny)
     out = np.full(p.shape, ADMISSIBLE, dtype=int)
     out[p < -tol] = NO_REACTION
     out[(p >= -tol) & (E > tol)] = INJECTS_ENERGY
@@ -159,11 +219,11 @@ def catenary_arch_criterion(froude, theta):
     |s0'| / sqrt(sigma-/mu) = 1/sqrt(1 - 1/(Fr cos theta)) (> 1: criterion holds).  Raises
     :class:`InadmissibleState` where sigma- <= 0: no steady arch of a string exists there.
     """
-    fr = np.asarray(froude, dtype=float)
-    th = np.asarray(theta, dtype=float)
+    fr, th = _numbers("froude", froude), _numbers("theta", theta)
     if not np.all(fr > 0) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
         raise InadmissibleState("froude > 0 and a contact angle theta in [0, pi/2) are required")
-    frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
+    with np.errstate(divide="ignore", over="ignore"):
+        frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
     if not np.all(frac > 0):
         raise InadmissibleState("froude * cos(theta) <= 1: sigma- <= 0, no steady arch of a string")
     return 1.0 / np.sqrt(frac)
@@ -174,7 +234,8 @@ def lowering_critical_speed(a_over_h):
     onto the floor: the touchdown point moves materially at |s0'| = h' (h + a)/L_s with
     L_s = sqrt(h^2 + 2 h a), while sigma- = H.  The kink criterion |s0'| > sqrt(H/mu) then holds
     only above the lowering speed returned here, h'_c / sqrt(g h)."""
-    r = np.asarray(a_over_h, dtype=float)
+    r = _numbers("a_over_h", a_over_h)
     if not np.all((r > 0) & np.isfinite(r)):
         raise InadmissibleState(f"a_over_h must be positive and finite, got {a_over_h!r}")
-    return np.sqrt(r) * np.sqrt(1.0 + 2.0 * r) / (1.0 + r)
+    q = r / (1.0 + r)  # sqrt(r (1 + 2r)) / (1 + r) = sqrt(q (1 + q)), without overflow at large a/h
+    return np.sqrt(q * (1.0 + q))

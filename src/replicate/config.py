@@ -16,6 +16,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 CONFIG = ROOT / "config" / "config.yaml"
+EXPECTED = ROOT / "config" / "expected_results.yaml"
 
 
 class ConfigError(ValueError):
@@ -69,18 +70,86 @@ def load_schema(path: str | Path = SCHEMA) -> dict:
     return yaml.safe_load(Path(path).read_text(encoding="utf-8"))
 
 
-def check_config(config: Mapping, schema: Mapping | None = None) -> None:
+#: values that a headline of config/expected_results.yaml or a benchmark target reads
+BENCHMARK_N_VALUES = (10, 1000)  # replicate.scenes.chain.benchmark: its two targets
+
+
+def _ranges(node: Mapping, where: str) -> list[str]:
+    msgs = []
+    for key, value in node.items():
+        here = f"{where}.{key}" if where else key
+        if isinstance(value, Mapping):
+            msgs += _ranges(value, here)
+        elif key.endswith("_min") and key[:-4] + "_max" in node:
+            top = node[key[:-4] + "_max"]
+            if not value < top:
+                msgs.append(f"config key '{here}' = {value!r} must lie below '{key[:-4]}_max' = {top!r}")
+    return msgs
+
+
+def _series(preset: str, settings: Mapping) -> list[str]:
+    """Refinement series: at least three values (an order needs a stable range), N rising with a
+    constant ratio (Richardson extrapolation), dt falling."""
+    msgs = []
+    for scene, values in settings.items():
+        if not isinstance(values, Mapping):
+            continue
+        for key, seq in values.items():
+            here = f"fidelities.{preset}.{scene}.{key}"
+            if not (key.endswith("_n_values") or key.endswith("_dt_values")) or key.startswith("bench"):
+                continue
+            if len(seq) < 3:
+                msgs.append(f"config key '{here}' = {seq!r} needs at least three values to measure an order")
+            elif key.endswith("_n_values") and not all(b > a for a, b in zip(seq, seq[1:], strict=False)):
+                msgs.append(f"config key '{here}' = {seq!r} must rise")
+            elif key.endswith("_dt_values") and not all(b < a for a, b in zip(seq, seq[1:], strict=False)):
+                msgs.append(f"config key '{here}' = {seq!r} must fall")
+            elif key == "falling_n_values" and len({round(b / a, 9) for a, b in zip(seq, seq[1:], strict=False)}) != 1:
+                msgs.append(f"config key '{here}' = {seq!r} needs a constant ratio (Richardson extrapolation)")
+    return msgs
+
+
+def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[str]:
+    """Constraints between keys that a JSON Schema cannot state: each ``*_min`` below its
+    ``*_max``; refinement series that can measure an order; and every value that a headline
+    (``expected``, as loaded from config/expected_results.yaml) or a benchmark target reads."""
+    msgs = _ranges(config, "")
+    for preset, settings in config.get("fidelities", {}).items():
+        msgs += _series(preset, settings)
+        bench = settings.get("chain", {}).get("bench_n_values", [])
+        for n in BENCHMARK_N_VALUES:
+            if n not in bench:
+                msgs.append(
+                    f"config key 'fidelities.{preset}.chain.bench_n_values' = {bench!r} must hold {n}: "
+                    "a benchmark target reads it"
+                )
+    f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
+    for h in (expected or {}).get("headlines", []):
+        src = h["source"]
+        if src.get("csv") == "folded_chain/summary.csv" and "f" in src.get("where", {}):
+            if float(src["where"]["f"]) not in f_values:
+                msgs.append(
+                    f"config key 'folded_chain.f_values' = {f_values!r} must hold f = {src['where']['f']}: "
+                    f"headline {h['id']} reads it"
+                )
+    return msgs
+
+
+def check_config(config: Mapping, schema: Mapping | None = None, expected: Mapping | None = None) -> None:
     """Raise :class:`ConfigError` listing every violation; return None if the config is valid."""
     msgs = describe_errors(config, schema or load_schema())
+    if not msgs:
+        msgs = cross_key_errors(config, expected)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
 
 
-def load_config(path: str | Path = CONFIG, **overrides) -> dict:
+def load_config(path: str | Path = CONFIG, expected: str | Path | None = EXPECTED, **overrides) -> dict:
     """Load and validate a config file (as the workflow does), with top-level overrides."""
     cfg = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     cfg.update(overrides)
-    check_config(cfg)
+    exp = yaml.safe_load(Path(expected).read_text(encoding="utf-8")) if expected else None
+    check_config(cfg, expected=exp)
     return cfg
 
 

@@ -39,7 +39,10 @@ from scipy import special
 from scipy.integrate import solve_ivp
 from scipy.optimize import OptimizeResult
 
+from .validate import count, positive
+
 Y0 = 0.5  # initial falling length / l (released folded in the middle)
+Y_FLOOR = 1e-100  # smallest falling length / l resolved: the tip speed ~ y^((f-1)/2), its cube overflows far below
 
 UNITS = {
     "t": "sqrt(l/g)",
@@ -101,16 +104,21 @@ def check_f(f: float) -> float:
 
 def _check_positive(**kw):
     for name, v in kw.items():
-        ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
-        if not (ok and math.isfinite(v) and v > 0):
-            raise FoldedChainError(f"{name} must be a positive finite number, got {v!r}")
+        positive(name, v, FoldedChainError)
+
+
+SCALE_RANGE = (1e-50, 1e50)  # of length, gravity and mass per length: every derived unit stays representable
+
+
+def _check_scales(**kw):
+    for name, v in kw.items():
+        if not SCALE_RANGE[0] <= positive(name, v, FoldedChainError) <= SCALE_RANGE[1]:
+            raise FoldedChainError(f"{name} must lie in [{SCALE_RANGE[0]:g}, {SCALE_RANGE[1]:g}], got {v!r}")
 
 
 def _check_count(name: str, v, least: int) -> int:
     """An integer count of at least ``least`` (a float such as 2.9 or a bool is refused)."""
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < least:
-        raise FoldedChainError(f"{name} must be an integer >= {least}, got {v!r}")
-    return int(v)
+    return count(name, v, least, FoldedChainError)
 
 
 def _check_dps(dps) -> int:
@@ -134,7 +142,7 @@ def _time_scale(f: float) -> float:
 def fall_time_exact(f: float, length: float = 1.0, gravity: float = 1.0) -> float:
     """Closed-form fall time sqrt(y0/(g(2-f))) B(a, 1/2), with y0 = l/2."""
     f = check_f(f)
-    _check_positive(length=length, gravity=gravity)
+    _check_scales(length=length, gravity=gravity)
     return _time_scale(f) * math.sqrt(length / gravity)
 
 
@@ -224,7 +232,7 @@ def _fields(f, t, tau, y, s0, x, u, du, dissipated) -> dict[str, np.ndarray]:
 
 
 def exact_at_falling_length(f: float, y: np.ndarray) -> dict[str, np.ndarray]:
-    """The exact state (nondimensional) where the falling length is y, 0 < y <= l/2."""
+    """The exact state (nondimensional) where the falling length is y, 1e-100 <= y/l <= 1/2."""
     f = check_f(f)
     y = _check_falling_length(y)
     ln_q = (2.0 - f) * np.log(y / Y0)
@@ -236,8 +244,8 @@ def _check_falling_length(y) -> np.ndarray:
         y = np.asarray(y, dtype=float)
     except (TypeError, ValueError) as exc:
         raise FoldedChainError(f"falling length y must be numbers, got {y!r}") from exc
-    if y.ndim > 1 or not np.all((y > 0) & (y <= Y0)):  # NaN fails the comparison too
-        raise FoldedChainError(f"falling length y must be a 1-D array in (0, l/2], got {y!r}")
+    if y.ndim > 1 or not np.all((y >= Y_FLOOR) & (y <= Y0)):  # NaN fails the comparison too
+        raise FoldedChainError(f"falling length y must be a 1-D array in [{Y_FLOOR:g}, l/2], got {y!r}")
     return y
 
 
@@ -487,20 +495,28 @@ def solve(
     ``y_min * length`` (set ``n_end=0`` for uniform times only).  ``t_eval`` (seconds, in the
     units of ``res.t``, each in [0, T)) replaces both on the ``first-integral`` and ``ivp:`` routes;
     ``res.t`` is then exactly ``t_eval``.  ``rtol`` and ``atol`` apply to the ODE routes
-    (100 eps <= rtol <= 1e-3).  ``fall_time`` is the time for the tip to fall the whole length.
+    (100 eps <= rtol <= 1e-3, 1e-30 <= atol <= 1e-3).  ``length``, ``gravity`` and
+    ``mass_per_length`` each lie in [1e-50, 1e50]; ``y_min`` in [1e-100, 1e-2).  ``fall_time``
+    is the time for the tip to fall the whole length.
     Raises :class:`FoldedChainError`, naming the argument, for an inadmissible input or a
     failed solve.
     """
     f = check_f(f)
-    _check_positive(length=length, gravity=gravity, mass_per_length=mass_per_length, rtol=rtol, atol=atol)
+    _check_scales(length=length, gravity=gravity, mass_per_length=mass_per_length)
+    _check_positive(rtol=rtol, atol=atol)
     if not isinstance(route, str) or route not in ROUTES:
         raise FoldedChainError(f"unknown route {route!r}; choose one of {sorted(ROUTES)}")
     n_output, n_end = _check_count("n_output", n_output, 2), _check_count("n_end", n_end, 0)
     _check_positive(y_min=y_min)
-    if not y_min < 1e-2:
-        raise FoldedChainError(f"y_min must lie in (0, 1e-2) (a fraction of l), got {y_min}")
+    if not Y_FLOOR <= y_min < 1e-2:
+        raise FoldedChainError(
+            f"y_min must lie in [{Y_FLOOR:g}, 1e-2) (a fraction of l; the tip speed diverges like y^((f-1)/2) "
+            f"and its cube would overflow far below), got {y_min}"
+        )
     if route != "first-integral" and not (100 * np.finfo(float).eps <= rtol <= 1e-3):
         raise FoldedChainError(f"rtol must lie in [100 eps, 1e-3] for route {route}, got {rtol}")
+    if route != "first-integral" and not (1e-30 <= atol <= 1e-3):
+        raise FoldedChainError(f"atol must lie in [1e-30, 1e-3] for route {route} (units l, sqrt(g l)), got {atol}")
     if t_eval is not None:
         t_eval = _check_t_eval(t_eval, route, _time_scale(f) * math.sqrt(length / gravity)) / math.sqrt(
             length / gravity
@@ -552,7 +568,10 @@ def speed_first_integral(f: float, y: np.ndarray) -> np.ndarray:
     """u = s0' at falling length y from the first integral, written as
     u^2 = y expm1((2 - f) ln(y0/y)) / (2 - f), accurate as y -> y0 (units l = g = 1)."""
     f, y = check_f(f), _check_falling_length(y)
-    lam = np.where(y > Y0 / 2, -np.log1p(-(Y0 - y) / Y0), np.log(Y0 / y))  # y0 - y is exact near y0
+    near = y > Y0 / 2
+    lam = np.empty_like(y)
+    lam[near] = -np.log1p(-(Y0 - y[near]) / Y0)  # y0 - y is exact near y0
+    lam[~near] = np.log(Y0 / y[~near])
     return _speed(f, y, lam)
 
 

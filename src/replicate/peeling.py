@@ -25,15 +25,28 @@ import math
 import numpy as np
 import sympy as sp
 
+from .validate import count, numbers
+
 
 class InadmissiblePeel(ValueError):
     """A peel that cannot occur: zero angle without elasticity, speed at or beyond the wave
     speed, an adhesion energy the pull cannot overcome, or a parameter out of range."""
 
 
+def _num(name, v) -> np.ndarray:
+    return numbers(name, v, InadmissiblePeel)
+
+
+def _finite_out(value, what: str):
+    """A result that overflowed (an angle so small that 1 - cos theta underflows) is refused."""
+    if not np.all(np.isfinite(value)):
+        raise InadmissiblePeel(f"{what}: the result is not representable in floating point")
+    return value
+
+
 def _angles(theta, allow_zero: bool):
-    th = np.asarray(theta, dtype=float)
-    if not np.all(np.isfinite(th)) or np.any(th < 0) or np.any(th > np.pi):
+    th = _num("theta", theta)
+    if not np.all((th >= 0) & (th <= np.pi)):  # NaN fails too
         raise InadmissiblePeel("the peel angle theta must lie in [0, pi]")
     if not allow_zero and np.any(th == 0):
         raise InadmissiblePeel(
@@ -44,22 +57,24 @@ def _angles(theta, allow_zero: bool):
 
 
 def one_minus_cos(theta):
-    """1 - cos(theta) = 2 sin^2(theta/2), without cancellation at small angles."""
-    return 2.0 * np.sin(0.5 * np.asarray(theta, dtype=float)) ** 2
+    """1 - cos(theta) = 2 sin^2(theta/2) for theta in [0, pi], without cancellation at small angles."""
+    return 2.0 * np.sin(0.5 * _angles(theta, allow_zero=True)) ** 2
 
 
 def rivlin_force(theta):
     """Inextensible quasi-static peel force F/(b Gamma) = 1/(1 - cos theta)."""
-    return 1.0 / one_minus_cos(_angles(theta, allow_zero=False))
+    with np.errstate(divide="ignore", over="ignore"):
+        return _finite_out(1.0 / one_minus_cos(_angles(theta, allow_zero=False)), "theta too small")
 
 
 def inertial_force(theta, m):
     """Inextensible peel force with tape inertia, F/(b Gamma) = m + 1/(1 - cos theta),
     m = rho_A V^2/Gamma >= 0 (the kinetic energy flux the pull must also supply)."""
-    m = np.asarray(m, dtype=float)
+    m = _num("m", m)
     if np.any(m < 0) or not np.all(np.isfinite(m)):
         raise InadmissiblePeel("the kinetic parameter m = rho_A V^2/Gamma must be finite and >= 0")
-    return m + rivlin_force(theta)
+    with np.errstate(over="ignore"):
+        return _finite_out(m + rivlin_force(theta), "m too large")
 
 
 def adhesion_at_given_pull(theta, beta):
@@ -67,7 +82,7 @@ def adhesion_at_given_pull(theta, beta):
 
     Raises :class:`InadmissiblePeel` for beta >= 1: at or beyond the transverse wave speed of the
     peeled arm no steady peel with positive adhesion energy exists."""
-    beta = np.asarray(beta, dtype=float)
+    beta = _num("beta", beta)
     th = _angles(theta, allow_zero=True)
     if np.any(beta < 0) or not np.all(np.isfinite(beta)):
         raise InadmissiblePeel("the speed ratio beta = V/c must be finite and >= 0")
@@ -82,24 +97,25 @@ def adhesion_at_given_pull(theta, beta):
 def kendall_force(theta, stiffness):
     """Kendall's elastic peel force F/(b Gamma), the positive root of
     phi^2/(2 lambda) + phi (1 - cos theta) - 1 = 0, with lambda = E d / Gamma (inf: inextensible)."""
-    lam = np.asarray(stiffness, dtype=float)
+    lam = _num("stiffness", stiffness)
     if np.any(~(lam > 0)):
         raise InadmissiblePeel("the stiffness lambda = E d / Gamma must be > 0 (inf for inextensible)")
     th = _angles(theta, allow_zero=bool(np.all(np.isfinite(lam))))
     a = one_minus_cos(th)
-    with np.errstate(divide="ignore"):
-        root = np.hypot(a, np.sqrt(2.0 / lam))
+    root = np.hypot(a, math.sqrt(2.0) / np.sqrt(lam))  # sqrt(2/lambda) without overflow at tiny lambda
     return 2.0 / (a + root)
 
 
 def kendall_gap(theta, stiffness):
     """Relative gap of the inextensible law above Kendall's, F_Rivlin/F_Kendall - 1
     = 1 / (lambda a (sqrt(a^2 + 2/lambda) + a)), a = 1 - cos theta; -> 1/(2 lambda a^2)."""
-    lam = np.asarray(stiffness, dtype=float)
+    lam = _num("stiffness", stiffness)
     if np.any(~(lam > 0)) or not np.all(np.isfinite(lam)):
         raise InadmissiblePeel("the stiffness lambda = E d / Gamma must be finite and > 0")
     a = one_minus_cos(_angles(theta, allow_zero=False))
-    return 1.0 / (lam * a * (np.hypot(a, np.sqrt(2.0 / lam)) + a))
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        gap = 1.0 / (lam * a * (np.hypot(a, math.sqrt(2.0) / np.sqrt(lam)) + a))
+    return _finite_out(gap, "theta or stiffness too small")
 
 
 def rivlin_angle(force):
@@ -107,7 +123,7 @@ def rivlin_angle(force):
 
     Raises for phi < 1/2: even peeling straight back (theta = pi) needs F/b >= Gamma/2.
     As Gamma -> 0 at fixed F (phi -> inf) the angle vanishes like sqrt(2/phi)."""
-    phi = np.asarray(force, dtype=float)
+    phi = _num("force", force)
     if np.any(phi < 0.5) or not np.all(np.isfinite(phi)):
         raise InadmissiblePeel("no peel angle: the pull must satisfy F/b >= Gamma/2 (theta = pi)")
     return 2.0 * np.arcsin(np.sqrt(0.5 / phi))
@@ -120,6 +136,15 @@ def kendall_force_mp(theta: float, stiffness: float, dps: int = 50):
     """Kendall's root at ``dps`` digits with mpmath (``stiffness=inf`` for the inextensible law)."""
     import mpmath as mp
 
+    lam_in = _num("stiffness", stiffness)
+    if lam_in.ndim != 0 or not lam_in > 0:
+        raise InadmissiblePeel(f"the stiffness lambda = E d / Gamma must be > 0 (inf: inextensible), got {stiffness!r}")
+    stiffness = float(lam_in)
+    theta = _angles(theta, allow_zero=math.isfinite(stiffness))
+    if theta.ndim != 0:
+        raise InadmissiblePeel(f"kendall_force_mp takes one angle theta, got {theta!r}")
+    theta = float(theta)
+    dps = count("dps", dps, 16, InadmissiblePeel)
     with mp.workdps(dps):
         a = 1 - mp.cos(mp.mpf(theta))
         if math.isinf(stiffness):

@@ -27,6 +27,10 @@ import numpy as np
 from scipy.integrate import solve_bvp
 from scipy.optimize import OptimizeResult, brentq
 
+from .validate import count, positive
+
+MAX_FLOW_SPEED = 1e100  # in sqrt(g w): faster, the criterion's margin -tau-/c^2 underflows
+
 
 class ArchError(ValueError):
     """A parameter outside the arches that exist, or a boundary-value solve that failed."""
@@ -41,11 +45,7 @@ class ArchResult(OptimizeResult):
 
 
 def _finite_positive(name, v) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-        raise ArchError(f"{name} must be a number, got {v!r}")
-    if not (math.isfinite(v) and v > 0):
-        raise ArchError(f"{name} must be a positive finite number, got {v!r}")
-    return float(v)
+    return positive(name, v, ArchError)
 
 
 def catenary_parameter(height: float) -> float:
@@ -61,18 +61,31 @@ def minimum_flow_speed(arch: ArchResult) -> float:
     return math.sqrt(-arch.tau_minus)
 
 
+def _sigma_minus_over_flow(arch: ArchResult, flow_speed) -> float:
+    """sigma- / (mu c^2) = 1 + tau-/c^2, refused where it is not positive (no string arch)."""
+    c = _finite_positive("flow_speed", flow_speed)
+    if c > MAX_FLOW_SPEED:
+        raise ArchError(f"flow_speed {c:g} is above {MAX_FLOW_SPEED:g} sqrt(g w): tau-/c^2 would underflow")
+    x = 1.0 + (arch.tau_minus / c) / c  # no overflow of c^2 at large c
+    if not x > 0:
+        raise ArchError(
+            f"no steady string arch of height {arch.height:g} at flow_speed {c:g}: the tension at the "
+            f"touchdown, c^2 + tau-, would not be tensile (c must exceed {minimum_flow_speed(arch):.6g})"
+        )
+    return x
+
+
 def criterion_ratio(arch: ArchResult, flow_speed: float) -> float:
     """|s0'| / sqrt(sigma-/mu) = c / sqrt(c^2 + tau-) at the touchdown (> 1: a kink may form at
     impact).  Raises :class:`ArchError` where the string would be compressed (no such arch)."""
-    c = _finite_positive("flow_speed", flow_speed)
-    sigma_minus = c * c + arch.tau_minus
-    if sigma_minus <= 0:
-        raise ArchError(
-            f"no steady string arch of height {arch.height:g} at flow speed {c:g}: the tension at the "
-            f"touchdown, c^2 + tau- = {sigma_minus:.3g}, would not be tensile (c must exceed "
-            f"{minimum_flow_speed(arch):.6g})"
-        )
-    return c / math.sqrt(sigma_minus)
+    return 1.0 / math.sqrt(_sigma_minus_over_flow(arch, flow_speed))
+
+
+def criterion_margin(arch: ArchResult, flow_speed: float) -> float:
+    """mu s0'^2 / sigma- - 1 = -tau- / (c^2 + tau-): positive exactly where the criterion holds,
+    and without the rounding of :func:`criterion_ratio` to 1 at large flow speeds."""
+    x = _sigma_minus_over_flow(arch, flow_speed)
+    return (1.0 - x) / x if x < 0.5 else -(arch.tau_minus / flow_speed) / flow_speed / x
 
 
 def solve_arch(height: float, tol: float = 1e-10, nodes: int = 41) -> ArchResult:
@@ -80,8 +93,7 @@ def solve_arch(height: float, tol: float = 1e-10, nodes: int = 41) -> ArchResult
     if the solve fails."""
     H = _finite_positive("height", height)
     tol = _finite_positive("tol", tol)
-    if isinstance(nodes, bool) or not isinstance(nodes, (int, np.integer)) or nodes < 5:
-        raise ArchError(f"nodes must be an integer >= 5, got {nodes!r}")
+    nodes = count("nodes", nodes, 5, ArchError)
     start = time.perf_counter()
 
     def rhs(xi, st, p):

@@ -9,7 +9,7 @@ rule status:
         "results/admissibility/checks.json",
         "results/chain_validation/summary.json",
         "results/benchmarks/chain.json",
-        expected="config/expected_results.yaml",
+        expected=EXPECTED,
         code=code("status.py"),
     output:
         "results/status/status.json",

@@ -7,9 +7,12 @@ import sys
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from replicate.config import ConfigError, describe_errors, load_schema, scene_settings
+import yaml
+
+from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema, scene_settings
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+EXPECTED = "config/expected_results.yaml"
 
 try:
     validate(config, SCHEMA, set_default=False)
@@ -17,6 +20,9 @@ except WorkflowError:
     raise ConfigError(
         "invalid configuration:\n  " + "\n  ".join(describe_errors(config, load_schema(SCHEMA)))
     ) from None
+_cross = cross_key_errors(config, yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
+if _cross:
+    raise ConfigError("invalid configuration:\n  " + "\n  ".join(_cross))
 
 PY = sys.executable  # the interpreter that runs Snakemake runs the library's tasks
 TASK = f"{PY} -m replicate.cli"

@@ -23,6 +23,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy.optimize import OptimizeResult
 
+from ..validate import count, numbers, positive
 from . import _kernels as K
 
 _STATUS = {
@@ -49,9 +50,31 @@ class ChainResult(OptimizeResult):
 
 
 def _positive(name, value):
-    if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
-        raise ChainError(f"{name} must be a positive finite number, got {value!r}")
-    return float(value)
+    return positive(name, value, ChainError)
+
+
+def _finite(name, value) -> float:
+    x = numbers(name, value, ChainError)
+    if x.ndim != 0 or not np.isfinite(x):
+        raise ChainError(f"{name} must be a finite number, got {value!r}")
+    return float(x)
+
+
+def _path(name: str, trajectory, times: np.ndarray) -> np.ndarray:
+    """A trajectory t -> (x, y) (or a fixed point) evaluated at ``times``: (n, 2), finite."""
+    try:
+        raw = trajectory(times) if callable(trajectory) else np.broadcast_to(numbers(name, trajectory, ChainError),
+                                                                             (times.size, 2))
+        pos = numbers(name, raw, ChainError)
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, ChainError):
+            raise
+        raise ChainError(f"{name} could not be evaluated at the step times: {exc}") from exc
+    if pos.shape != (times.size, 2):
+        raise ChainError(f"{name} must give shape ({times.size}, 2) for {times.size} times, got {pos.shape}")
+    if not np.all(np.isfinite(pos)):
+        raise ChainError(f"{name} is not finite at every step time")
+    return np.ascontiguousarray(pos)
 
 
 class Chain:
@@ -65,14 +88,12 @@ class Chain:
         gravity: float = 1.0,
         links: str = "string",
     ):
-        if not isinstance(n_links, (int, np.integer)) or n_links < 1:
-            raise ChainError(f"the number of links N must be an integer >= 1, got {n_links!r}")
-        self.n = int(n_links)
+        self.n = count("the number of links N (n_links)", n_links, 1, ChainError)
         self.length = _positive("length L", length)
         self.mu = _positive("mass per length mu", mass_per_length)
-        if not (math.isfinite(gravity) and gravity >= 0):
-            raise ChainError(f"gravity must be finite and >= 0, got {gravity!r}")
-        self.gravity = float(gravity)
+        self.gravity = _finite("gravity", gravity)
+        if self.gravity < 0:
+            raise ChainError(f"gravity must be >= 0 (it points along -y), got {gravity!r}")
         if links not in ("string", "rigid"):
             raise ChainError(f"links must be 'string' (tension only) or 'rigid', got {links!r}")
         self.links = links
@@ -96,9 +117,10 @@ class Chain:
         raise ChainError(f"end must be 0/'first' or -1/'last', got {end!r}")
 
     def add_floor(self, height: float = 0.0, restitution: float = 0.0) -> Chain:
-        if not (0.0 <= restitution <= 1.0):
+        height, e = _finite("floor height", height), _finite("restitution e", restitution)
+        if not (0.0 <= e <= 1.0):
             raise ChainError(f"restitution e must lie in [0, 1], got {restitution}")
-        self.floor = (float(height), float(restitution))
+        self.floor = (height, e)
         return self
 
     def pin(self, end=0) -> Chain:
@@ -106,7 +128,10 @@ class Chain:
         return self
 
     def drive(self, trajectory: Callable[[np.ndarray], np.ndarray], end=0) -> Chain:
-        """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t)."""
+        """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t, shape (n, 2)); it must
+        start where that end is."""
+        if not callable(trajectory):
+            raise ChainError(f"a drive trajectory must be a function t -> (x, y), got {trajectory!r}")
         self.driven = (self._end(end), trajectory)
         return self
 
@@ -120,16 +145,22 @@ class Chain:
         """A rigid disc of ``radius`` at ``center`` (a point, or a trajectory t -> (x, y)),
         present for t_on <= t < t_off.  Contact is with the nodes: take radius >= L/N."""
         _positive("obstacle radius", radius)
-        if t_off <= t_on:
-            raise ChainError("an obstacle must appear before it is withdrawn (t_on < t_off)")
+        t_on = _finite("obstacle t_on", t_on)
+        t_off = float(numbers("obstacle t_off", t_off, ChainError))
+        if not t_off > t_on:  # NaN fails too; t_off may be inf
+            raise ChainError(f"an obstacle must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
+        if not callable(center):
+            _path("obstacle center", center, np.zeros(1))
         self.obstacles.append({"radius": float(radius), "center": center, "t_on": t_on, "t_off": t_off})
         return self
 
     # state --------------------------------------------------------------------------------
     def set_state(self, x, v=None, tol: float = 1e-9) -> Chain:
-        """Positions (N+1, 2) and velocities; refused if a link's length or the floor is violated."""
-        x = np.array(x, dtype=float)
-        v = np.zeros_like(x) if v is None else np.array(v, dtype=float)
+        """Positions (N+1, 2) and velocities; refused if a link's length (to ``tol`` L) or the floor
+        is violated."""
+        tol = _positive("tol", tol)
+        x = numbers("positions x", x, ChainError)
+        v = np.zeros_like(x) if v is None else numbers("velocities v", v, ChainError)
         if x.shape != (self.n + 1, 2) or v.shape != x.shape:
             raise ChainError(f"positions and velocities must have shape ({self.n + 1}, 2)")
         if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
@@ -145,13 +176,16 @@ class Chain:
         if self.floor is not None and np.any(x[:, 1] < self.floor[0] - tol * self.length):
             i = int(np.argmin(x[:, 1]))
             raise ChainError(f"the initial state penetrates the floor at node {i} (y = {x[i, 1]:.6g})")
-        for ob in self.obstacles:
-            if ob["t_on"] <= 0.0:
-                c = np.asarray(ob["center"](np.array([0.0]))[0] if callable(ob["center"]) else ob["center"])
-                if np.any(np.hypot(*(x - c).T) < ob["radius"] * (1 - tol)):
-                    raise ChainError("the initial state penetrates an obstacle")
+        self._check_obstacles(x, tol)
         self.x, self.v = x, v
         return self
+
+    def _check_obstacles(self, x, tol: float = 1e-9) -> None:
+        for j, ob in enumerate(self.obstacles):
+            if ob["t_on"] <= 0.0:
+                c = _path("obstacle center", ob["center"], np.zeros(1))[0]
+                if np.any(np.hypot(*(x - c).T) < ob["radius"] * (1 - tol)):
+                    raise ChainError(f"the initial state penetrates obstacle {j}")
 
     def straight(self, start, angle: float, speed=(0.0, 0.0)) -> Chain:
         """A straight chain from ``start`` at ``angle`` (radians from +x), uniform velocity."""
@@ -175,9 +209,10 @@ class Chain:
         n_steps = int(round(t_end / dt))
         if n_steps < 1 or abs(n_steps * dt - t_end) > 1e-9 * t_end:
             raise ChainError(f"t_end = {t_end} must be a whole number of steps dt = {dt}")
-        record_every = int(record_every)
-        if record_every < 1:
-            raise ChainError("record_every must be >= 1")
+        record_every = count("record_every", record_every, 1, ChainError)
+        if record_every > n_steps:
+            raise ChainError(f"record_every = {record_every} exceeds the {n_steps} steps: nothing would be recorded")
+        self._check_obstacles(self.x)  # an obstacle added after set_state
         minv = 1.0 / self.mass
         for i in self.pinned:
             minv[i] = 0.0
@@ -186,9 +221,12 @@ class Chain:
         if self.driven is not None:
             drive_index, traj = self.driven
             minv[drive_index] = 0.0
-            drive_pos = np.ascontiguousarray(np.asarray(traj(times), float).reshape(n_steps + 1, 2))
-            if not np.all(np.isfinite(drive_pos)):
-                raise ChainError("the drive trajectory is not finite")
+            drive_pos = _path("the drive trajectory", traj, times)
+            gap = float(np.hypot(*(drive_pos[0] - self.x[drive_index])))
+            if gap > 1e-9 * self.length:
+                raise ChainError(
+                    f"the drive trajectory starts {gap:.3g} away from node {drive_index}: it would teleport it"
+                )
         n_rec = n_steps // record_every
         x, v = self.x.copy(), self.v.copy()
         rec_x = np.empty((n_rec, self.n + 1, 2))
@@ -221,8 +259,7 @@ class Chain:
             obs_on = np.zeros((nobs, n_steps + 1), dtype=np.bool_)
             obs_r = np.array([ob["radius"] for ob in self.obstacles], dtype=float)
             for j, ob in enumerate(self.obstacles):
-                c = ob["center"]
-                obs_c[j] = np.asarray(c(times), float).reshape(-1, 2) if callable(c) else np.asarray(c, float)
+                obs_c[j] = _path(f"obstacle {j} center", ob["center"], times)
                 obs_on[j] = (times >= ob["t_on"]) & (times < ob["t_off"])
             has_floor = self.floor is not None
             floor_y, e = self.floor if has_floor else (0.0, 0.0)

@@ -127,7 +127,10 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
     start = time.perf_counter()
     heights = np.geomspace(p["arch_height_min"], p["arch_height_max"], p["n_arch_height"])
     speeds = np.geomspace(p["arch_speed_min"], p["arch_speed_max"], p["n_arch_speed"])
-    rows = {k: [] for k in ("height", "flow_speed", "contact_angle", "arch_exists", "ratio", "ratio_closed_form")}
+    rows = {
+        k: []
+        for k in ("height", "flow_speed", "contact_angle", "arch_exists", "ratio", "margin", "ratio_closed_form")
+    }
     arches, cat_err, closed_err = [], 0.0, 0.0
     for H in heights:
         arch = steady_arch.solve_arch(float(H), tol=p["arch_tol"])
@@ -137,22 +140,26 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
         for c in speeds:
             try:
                 ratio = steady_arch.criterion_ratio(arch, float(c))
+                margin = steady_arch.criterion_margin(arch, float(c))
             except steady_arch.ArchError:  # compressive: no string arch at this speed
-                ratio = None
+                ratio = margin = None
             closed = None
             if ratio is not None:
                 closed = float(ad.catenary_arch_criterion(c * c / a, arch.contact_angle))
                 closed_err = max(closed_err, abs(ratio - closed) / closed)
-            for k, v in zip(rows, (H, c, arch.contact_angle, ratio is not None, ratio, closed), strict=True):
+            values = (H, c, arch.contact_angle, ratio is not None, ratio, margin, closed)
+            for k, v in zip(rows, values, strict=True):
                 rows[k].append(v)
     exists = [r for r in rows["ratio"] if r is not None]
+    margins = [m for m in rows["margin"] if m is not None]
     summary = {
         "heights": len(heights),
         "flow_speeds": len(speeds),
         "arches": len(exists),
         "pairs_without_a_string_arch": len(rows["ratio"]) - len(exists),
         "min_ratio": min(exists) if exists else None,
-        "criterion_holds_everywhere": bool(exists) and all(r > 1.0 for r in exists),
+        "min_margin": min(margins) if margins else None,
+        "criterion_holds_everywhere": bool(margins) and all(m > 0.0 for m in margins),
         "tau_minus_max": max(x.tau_minus for x in arches),
         "contact_angle_range_deg": [float(np.degrees(min(x.contact_angle for x in arches))),
                                     float(np.degrees(max(x.contact_angle for x in arches)))],
@@ -251,6 +258,7 @@ def run(p: dict, out_dir) -> dict:
             "contact_angle": "rad",
             "arch_exists": "",
             "ratio": "1 (|s0'|/sqrt(sigma-/mu))",
+            "margin": "1 (mu s0'^2/sigma- - 1)",
             "ratio_closed_form": "1",
         },
         prov,
