@@ -162,4 +162,5 @@ claims:
   energy-balance: reproduced
   rivlin-kendall: reproduced
   peeling-numerics: reproduced
+  pile-kinematics: reproduced
   discrete-chain: not reproduced   # the scenes of issue 10 are not simulated yet

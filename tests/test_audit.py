@@ -100,6 +100,11 @@ EXPECTED = {
     "prose:peel_P_direction": "holds-if",
     "prose:peel_energy_injection": "holds-if",
     "prose:peel_pickup_velocity": "holds",
+    "prose:translation_invariance": "holds",
+    "prose:invariant_kinetic_energy": "holds",
+    "prose:folded_E_equals_Etilde": "holds",
+    "prose:prescribing_E_folded_only": "holds-if",
+    "prose:heap_textbook_lift": "holds",
 }
 
 

@@ -28,6 +28,7 @@ SECTIONS = {
     "clausius_duhem": "Appendix A. The Clausius-Duhem inequality",
     "falling": "Appendix B. Falling folded chain",
     "peel": "Appendix C. Peeling",
+    "heap": "Appendix D. String pulled from a pile",
 }
 
 

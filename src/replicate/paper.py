@@ -44,6 +44,8 @@ _RELATION_START = re.compile(r"^\s*(=|\\le\b|\\ge\b|<|>)")
 # Inline formulas checked by prose records: the text just before the formula in the full source
 # (an anchor, so that a typo planted in the formula itself is still found and judged).
 PROSE_ANCHORS: dict[str, str] = {
+    "prose:invariant_kinetic_energy": "is not invariant under translations, but the quantity ",
+    "prose:folded_E_equals_Etilde": "for any arbitrary choice of internal dissipation ",
     "prose:tangent_sum_jump_orthogonal": "thus their sum and jump form an orthogonal pair: ",
     "prose:tangent_sum_jump_norms": "and the identity ",
     "prose:folded_E_reduction": "reduces to ",

@@ -446,6 +446,14 @@ CLAIMS = [
         _peel_numbers,
     ),
     Claim(
+        "pile-kinematics",
+        "D",
+        "Textbook models of a string pulled from a pile beg the question of the kinematics: they violate "
+        "velocity compatibility.",
+        "prose of appendix D",
+        _audit_claim(["prose:heap_textbook_lift"]),
+    ),
+    Claim(
         "discrete-chain",
         "VI",
         "A real chain kinks at impact but not at pick-up (the bubble, Fig. 5; Gobat & Grosenbaugh).",

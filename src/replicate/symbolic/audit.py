@@ -15,6 +15,7 @@ from .checks import (  # noqa: F401  (each module registers its checks)
     conserving,
     falling,
     governing,
+    heap,
     identities,
     invariance,
     peel,

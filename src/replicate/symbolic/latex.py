@@ -36,7 +36,7 @@ _BOLD = {"\\bX": "X", "\\bP": "P", "\\bF": "F", "\\bv": "v", "\\bA": "A", "\\bB"
          "\\bI": "I"}
 # signs and side marks, as the tree writes them: "+", "-", "pm" (upper +), "mp" (upper -)
 _MARKS = {"+": "+", "-": "-", "\\pm": "pm", "\\mp": "mp"}
-_RELATIONS = {"=": "=", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=", "\\ne": "!=",
+_RELATIONS = {"=": "=", "\\equiv": "=", "\\le": "<=", "\\leq": "<=", "\\ge": ">=", "\\geq": ">=", "\\ne": "!=",
               "\\neq": "!=", "<": "<", ">": ">"}
 
 

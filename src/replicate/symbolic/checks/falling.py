@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..evaluate import Model, dot
+from ..evaluate import Model, dot, value
 from .common import folded_view, proportional, shock_model
 from .registry import HALF, Outcome, _all_hold, _verdict, check, definition, equalities_hold
 
@@ -295,3 +295,30 @@ def check_prose_folded_energy_balance(src):
     )
 
 
+
+
+@check("prose:folded_E_equals_Etilde", "derived", ["energy_invariant_definition"],
+       "folded chain with no external source P: the invariant E equals the total E~")
+def check_prose_folded_E_equals_Etilde(src):
+    _, m = _folded_model(src)
+    m = m.copy()
+    m.set("P", sp.zeros(2, 1))  # 'there is no external source P'
+    m.set("E", value(src.latex("energy_invariant_definition").partition("=")[2], m, "energy_invariant_definition"))
+    return equalities_hold(src.relations("prose:folded_E_equals_Etilde", m), "the printed definition of E at P = 0")
+
+
+@check("prose:prescribing_E_folded_only", "derived", ["compatibility_relation", "prose:folded_compatibility_identity"],
+       "only where {t} = 0 (the folded chain) is E free to be prescribed: elsewhere compatibility_relation fixes it")
+def check_prose_prescribing_E_folded_only(src):
+    E_any = sp.Symbol("E_any", real=True)
+    general = shock_model(src, 2).copy()
+    general.set("E", E_any)
+    sols = [sp.solve(r.residual, E_any) for r in src.relations("compatibility_relation", general)]
+    if not all(len(s) == 1 for s in sols):
+        return Outcome("fails", str(sols), "compatibility_relation does not fix E where {t} != 0", "")
+    _, folded = _folded_model(src)
+    folded = folded.copy()
+    folded.set("E", E_any)
+    free = [sp.diff(r.residual, E_any) for r in src.relations("compatibility_relation", folded)]
+    return _all_hold(_verdict(sp.Matrix(free), "folded: the relation does not involve E", "{t} != 0 off the fold"),
+                     Outcome("holds-if", "0", "{t} != 0 off the fold", f"general kink: E = {sols[0][0]}"))

@@ -6,7 +6,7 @@ import sympy as sp
 
 from ..evaluate import Model, dot, value
 from .common import KINK, MOVING, shock_model
-from .registry import HALF, check, definition, equalities_hold, equality
+from .registry import HALF, _all_hold, _verdict, check, definition, equalities_hold, equality
 
 SECTION = "invariance"
 
@@ -114,3 +114,42 @@ equality("jump_in_tension", ["energy_measure_final"], "[[sigma]] = 4E/(s0' |[[t]
 
 equality("sigma", ["sum_of_tension", "jump_in_tension"], "the tensions either side of the shock",
          lambda src: shock_model(src, 2), "planar, both readings of +-", f"{KINK}; {MOVING}", section=SECTION)
+
+
+def _translated(m: Model, w: sp.Matrix) -> dict:
+    """v -> v + w on both sides (v+ follows v- through the derived compatibility): the shift of
+    each derived quantity."""
+    e = m.extra
+    shift = {x: x + wi for x, wi in zip(e["v_m"], w, strict=True)}
+
+    def moved(expr):
+        return expr.subs(shift, simultaneous=True) - expr
+
+    return {"P": moved(e["P"]), "E": moved(e["E"]), "Et": moved(e["Et"]),
+            "v0": moved(m.values[("v_0", None)]), "half_sum_v": moved(HALF * (e["v_p"] + e["v_m"]))}
+
+
+@check("prose:translation_invariance", "derived", ["energy_invariant_definition", "momentum_jump", "energy_jump"],
+       "under v -> v + w: P and E are unchanged, E~ changes by P.w, and v0 by w, all of it in (1/2){v}",
+       section=SECTION)
+def check_prose_translation_invariance(src):
+    m = shock_model(src, 3)
+    w = sp.Matrix(sp.symbols("w_x w_y w_z", real=True))
+    d = _translated(m, w)
+    parts = [("P unchanged", d["P"]), ("E unchanged", d["E"]), ("E~ changes by P.w", d["Et"] - dot(m.extra["P"], w)),
+             ("v0 changes by w", d["v0"] - w), ("(1/2){v} changes by w", d["half_sum_v"] - w)]
+    return _all_hold(*(_verdict(res, f"{name}: P, E~ of the Lagrangian, E of the printed definition")
+                       for name, res in parts))
+
+
+@check("prose:invariant_kinetic_energy", "derived", ["kinetic_energy_split"],
+       "T = T~ - (sum m_j/2) v_com.v_com is unchanged when every velocity is shifted by w", section=SECTION)
+def check_prose_invariant_kinetic_energy(src):
+    m = particles(False)
+    (rel,) = src.relations("prose:invariant_kinetic_energy", m)
+    w = sp.Matrix(sp.symbols("w_x w_y", real=True))
+    vel = [m.values[(f"v_{j}", None)] for j in range(1, N_PARTICLES + 1)]
+    shift = {c: c + wi for v in vel for c, wi in zip(v, w, strict=True)}
+    printed = rel.right  # the printed right side, evaluated for three particles
+    return _all_hold(_verdict(rel.residual, "the printed T against T~ less the kinetic energy of the centre of mass"),
+                     _verdict(printed.subs(shift, simultaneous=True) - printed, "the printed T after v_j -> v_j + w"))
