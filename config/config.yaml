@@ -51,26 +51,31 @@ fidelities:
     symbolic:
       mutations_per_formula: 2      # typos planted in each derivable formula (mutation study)
     chain:
-      hanging_n_values: [10, 20, 40, 80]
-      hanging_modes: 2
-      hanging_n_sim: 20
-      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3]
-      falling_n_values: [50, 100, 200]
-      falling_n_fixed: 100
-      falling_dt_fixed: 5.0e-5
-      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
-      energy_n_links: 20
-      energy_dt: 1.0e-4
-      energy_n_steps: 20000
-      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
-      energy_t_order: 1.0
-      heap_n_values: [50, 100, 200]
-      heap_n_fixed: 100
-      heap_dt_fixed: 5.0e-5
-      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
-      bench_n_values: [10, 100, 1000]
-      bench_link_steps: 200000
-      bench_repeats: 2
+      hanging:
+        n_values: [10, 20, 40, 80]
+        modes: 2
+        n_sim: 20
+        dt_values: [4.0e-3, 2.0e-3, 1.0e-3]
+      falling:
+        n_values: [50, 100, 200]
+        n_fixed: 100
+        dt_fixed: 5.0e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      energy:
+        n_links: 20
+        dt: 1.0e-4
+        n_steps: 20000
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+        t_order: 1.0
+      heap:
+        n_values: [50, 100, 200]
+        n_fixed: 100
+        dt_fixed: 5.0e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      benchmark:
+        n_values: [10, 100, 1000]
+        link_steps: 200000
+        repeats: 2
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -100,26 +105,31 @@ fidelities:
     symbolic:
       mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)
     chain:
-      hanging_n_values: [10, 20, 40, 80, 160, 320]
-      hanging_modes: 3
-      hanging_n_sim: 40
-      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4]
-      falling_n_values: [50, 100, 200, 400]
-      falling_n_fixed: 100
-      falling_dt_fixed: 2.5e-5
-      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
-      energy_n_links: 20
-      energy_dt: 1.0e-4
-      energy_n_steps: 100000
-      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
-      energy_t_order: 2.0
-      heap_n_values: [50, 100, 200, 400]
-      heap_n_fixed: 100
-      heap_dt_fixed: 2.5e-5
-      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
-      bench_n_values: [10, 30, 100, 300, 1000, 3000, 10000]
-      bench_link_steps: 2000000
-      bench_repeats: 3
+      hanging:
+        n_values: [10, 20, 40, 80, 160, 320]
+        modes: 3
+        n_sim: 40
+        dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4]
+      falling:
+        n_values: [50, 100, 200, 400]
+        n_fixed: 100
+        dt_fixed: 2.5e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+      energy:
+        n_links: 20
+        dt: 1.0e-4
+        n_steps: 100000
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+        t_order: 2.0
+      heap:
+        n_values: [50, 100, 200, 400]
+        n_fixed: 100
+        dt_fixed: 2.5e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+      benchmark:
+        n_values: [10, 30, 100, 300, 1000, 3000, 10000]
+        link_steps: 2000000
+        repeats: 3
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -149,26 +159,31 @@ fidelities:
     symbolic:
       mutations_per_formula: 6      # typos planted in each derivable formula (mutation study)
     chain:
-      hanging_n_values: [10, 20, 40, 80, 160, 320, 640, 1280]
-      hanging_modes: 3
-      hanging_n_sim: 80
-      hanging_dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4, 2.5e-4]
-      falling_n_values: [50, 100, 200, 400, 800]
-      falling_n_fixed: 200
-      falling_dt_fixed: 1.25e-5
-      falling_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
-      energy_n_links: 20
-      energy_dt: 1.0e-4
-      energy_n_steps: 100000
-      energy_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
-      energy_t_order: 2.0
-      heap_n_values: [50, 100, 200, 400, 800]
-      heap_n_fixed: 200
-      heap_dt_fixed: 1.25e-5
-      heap_dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
-      bench_n_values: [10, 30, 100, 300, 1000, 3000, 10000]
-      bench_link_steps: 5000000
-      bench_repeats: 5
+      hanging:
+        n_values: [10, 20, 40, 80, 160, 320, 640, 1280]
+        modes: 3
+        n_sim: 80
+        dt_values: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4, 2.5e-4]
+      falling:
+        n_values: [50, 100, 200, 400, 800]
+        n_fixed: 200
+        dt_fixed: 1.25e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
+      energy:
+        n_links: 20
+        dt: 1.0e-4
+        n_steps: 100000
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
+        t_order: 2.0
+      heap:
+        n_values: [50, 100, 200, 400, 800]
+        n_fixed: 200
+        dt_fixed: 1.25e-5
+        dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
+      benchmark:
+        n_values: [10, 30, 100, 300, 1000, 3000, 10000]
+        link_steps: 5000000
+        repeats: 5
     peeling:
       n_theta: 400
       n_stiffness: 200

@@ -16,9 +16,11 @@ def test_kinematics_satisfy_the_jump_conditions():
         assert out[kind]["shock_speed_max"] < 1e-13
         assert out[kind]["velocity_compatibility_max"] < 1e-13
     k = ad.impact_kinematics(2.0, 0.5)
-    assert k["T1"] == 2.5 and k["sdot"] == -2.5
+    assert k["T1"] == 2.5
+    assert k["sdot"] == -2.5
     k = ad.pickup_kinematics(2.0, 0.5)
-    assert k["T2"] == 2.5 and k["sdot"] == -2.5
+    assert k["T2"] == 2.5
+    assert k["sdot"] == -2.5
     with pytest.raises(ad.InadmissibleState):
         ad.impact_kinematics(-1.0, 0.0)
 
@@ -31,7 +33,7 @@ def test_symbolic_kinematics_in_the_audit(audit):
 
 @pytest.mark.parametrize("kind", ["impact", "pickup"])
 def test_sign_map(kind):
-    a, proj, allowed = ad.sign_map(kind, 181)
+    _a, proj, allowed = ad.sign_map(kind, 181)
     assert allowed.any()
     if kind == "impact":  # every allowed pair has P.{t} <= 0
         assert np.all(proj[allowed] <= 1e-12)
@@ -58,7 +60,8 @@ def test_pickup_never_admissible_unless_P_vanishes():
     assert not np.any(cls == ad.ADMISSIBLE)
     assert np.all(s["E"][s["p"] > 1e-12] > 0)
     lariat = ad.supplies("pickup", 1.0, 1.0)  # sigma = mu s0'^2: P = 0, E = 0
-    assert abs(lariat["p"]) < 1e-15 and abs(lariat["E"]) < 1e-15
+    assert abs(lariat["p"]) < 1e-15
+    assert abs(lariat["E"]) < 1e-15
 
 
 def test_kink_criterion_matches_projection_momentum():
@@ -147,5 +150,5 @@ def test_bad_states_are_refused():
         ad.supplies("impact", 1.0, 1.0, sigma_free=-1.0)
     with pytest.raises(ad.InadmissibleState):
         ad.supplies("impact", 4.0, 1.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ad.InadmissibleState, match="kind"):
         ad.tangents("slide", 1.0)

@@ -120,10 +120,13 @@ def test_verdicts_label_by_label(audit):
 
 def test_records_are_complete(audit):
     for r in audit.values():
-        assert r.kind in A.KINDS and r.verdict in A.VERDICTS and r.origin in A.ORIGINS
+        assert r.kind in A.KINDS
+        assert r.verdict in A.VERDICTS
+        assert r.origin in A.ORIGINS
         assert r.section, f"{r.label} has no section"
         if r.verdict == "holds":
-            assert r.residual == "0" and not r.conditions, r.label
+            assert r.residual == "0", r.label
+            assert not r.conditions, r.label
         if r.verdict in ("holds-if", "fails"):
             assert r.conditions, r.label
         if r.verdict == "definition":
@@ -148,9 +151,11 @@ def test_replication_records_are_not_the_papers(audit):
 
 def test_failures_carry_their_residual_and_fix(audit):
     cat = audit["prose:steady_catenary_tension"]
-    assert "mu - 1" in cat.residual and "mu g.n/kappa" in cat.conditions
+    assert "mu - 1" in cat.residual
+    assert "mu g.n/kappa" in cat.conditions
     imp = audit["prose:impact_speed_in_kink_criterion"]
-    assert imp.residual == "-V" and "V = 0" in imp.conditions
+    assert imp.residual == "-V"
+    assert "V = 0" in imp.conditions
 
 
 # six typos, each in a different equation: a coefficient, a sign, a factor, a side, a jump, a bound
@@ -171,7 +176,8 @@ def test_a_typo_in_the_paper_turns_the_verdict_to_fails(paper, label):
     assert old in tex, (old, tex)
     (good,) = A.run_audit(paper, [label])
     (bad,) = A.run_audit(paper, [label], {label: tex.replace(old, new, 1)})
-    assert good.verdict in ("holds", "holds-if") and bad.verdict == "fails"
+    assert good.verdict in ("holds", "holds-if")
+    assert bad.verdict == "fails"
 
 
 def test_velocity_compatibility_fails_with_its_term_flipped_or_dropped(paper):
@@ -226,6 +232,7 @@ def test_sign_sampling_fills_the_box():
 
     p, a, b = sp.symbols("p alpha_p alpha_m", real=True)
     lo, hi = sign_on_samples(p / (sp.cos(a - b) + 1), {"p": (0, 5), "alpha_p": (-3.1, 3.1), "alpha_m": (-3.1, 3.1)})
-    assert lo < 0.1 and hi > 100
+    assert lo < 0.1
+    assert hi > 100
     with pytest.raises(ValueError, match=r"no sampling range for \['q'\]"):
         sign_on_samples(p + sp.Symbol("q"), {"p": (0, 1)})

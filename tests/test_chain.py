@@ -53,7 +53,9 @@ def test_heap_lift_force():
 def test_chain_pulled_along_the_floor_stays_straight_without_tension():
     r = V.pulled_along_floor(40, 1e-4)
     # zero up to roundoff accumulated over the run, against a chain weight mu g L = 1
-    assert r["max_tension"] < 1e-6 and r["max_height"] < 1e-12 and r["speed_error"] < 1e-9
+    assert r["max_tension"] < 1e-6
+    assert r["max_height"] < 1e-12
+    assert r["speed_error"] < 1e-9
 
 
 def test_obstacle_raises_the_chain_and_is_withdrawn():
@@ -86,7 +88,7 @@ def test_restitution():
 
 
 @pytest.mark.parametrize(
-    "make, words",
+    ("make", "words"),
     [
         (lambda: Chain(0), "N \\(n_links\\) must be"),
         (lambda: Chain(True), "n_links"),

@@ -20,13 +20,13 @@ from replicate.config import (
 ROOT = CONFIG.parents[1]
 
 
-@pytest.fixture()
+@pytest.fixture
 def cfg():
     return load_config()
 
 
 @pytest.mark.parametrize(
-    "edit, key, words",
+    ("edit", "key", "words"),
     [
         (
             lambda c: c["folded_chain"].__setitem__("f_values", [0.0, 1.5]),
@@ -68,7 +68,8 @@ def test_the_shipped_config_is_valid_and_presets_merge(cfg):
     check_config(cfg)
     for fid in ("draft", "ci", "publication"):
         s = scene_settings({**cfg, "fidelity": fid}, "folded_chain")
-        assert s["fidelity"] == fid and s["f_values"] == cfg["folded_chain"]["f_values"]
+        assert s["fidelity"] == fid
+        assert s["f_values"] == cfg["folded_chain"]["f_values"]
     assert cfg["fidelity"] == "publication"
     assert scene_settings(cfg, "folded_chain")["tolerance"] <= 1e-10
 
@@ -87,7 +88,9 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
     )
     assert out.returncode != 0
     text = out.stdout + out.stderr
-    assert "folded_chain.f_values[1]" in text and "2.0" in text and "maximum of 1" in text
+    assert "folded_chain.f_values[1]" in text
+    assert "2.0" in text
+    assert "maximum of 1" in text
     assert "Job stats" not in text
 
 
@@ -95,28 +98,28 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
 
 
 @pytest.mark.parametrize(
-    "edit, key, words",
+    ("edit", "key", "words"),
     [
         (lambda c: c["admissibility"].__setitem__("a_over_h_min", 200.0), "admissibility.a_over_h_min", ["below"]),
         (lambda c: c["folded_chain"].__setitem__("f_values", [0.25, 0.5, 1.0]), "folded_chain.f_values", ["f = 0.0"]),
         (
-            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("bench_n_values", [10, 100]),
-            "fidelities.ci.chain.bench_n_values",
+            lambda c: c["fidelities"]["ci"]["chain"]["benchmark"].__setitem__("n_values", [10, 100]),
+            "fidelities.ci.chain.benchmark.n_values",
             ["1000", "benchmark target"],
         ),
         (
-            lambda c: c["fidelities"]["draft"]["chain"].__setitem__("falling_n_values", [50, 100]),
-            "fidelities.draft.chain.falling_n_values",
+            lambda c: c["fidelities"]["draft"]["chain"]["falling"].__setitem__("n_values", [50, 100]),
+            "fidelities.draft.chain.falling.n_values",
             ["three values"],
         ),
         (
-            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("falling_n_values", [50, 100, 300]),
-            "fidelities.ci.chain.falling_n_values",
+            lambda c: c["fidelities"]["ci"]["chain"]["falling"].__setitem__("n_values", [50, 100, 300]),
+            "fidelities.ci.chain.falling.n_values",
             ["constant ratio"],
         ),
         (
-            lambda c: c["fidelities"]["ci"]["chain"].__setitem__("heap_dt_values", [1e-4, 2e-4, 4e-4]),
-            "fidelities.ci.chain.heap_dt_values",
+            lambda c: c["fidelities"]["ci"]["chain"]["heap"].__setitem__("dt_values", [1e-4, 2e-4, 4e-4]),
+            "fidelities.ci.chain.heap.dt_values",
             ["must fall"],
         ),
     ],

@@ -36,11 +36,13 @@ def test_fall_time_against_quadrature_and_mpmath(f, solutions):
 @pytest.mark.parametrize("f", F_VALUES)
 def test_history_matches_the_first_integral_everywhere(f, solutions):
     res = solutions[f]
-    assert res.success and res.t.size >= 1000
+    assert res.success
+    assert res.t.size >= 1000
     assert fc.history_error(res) < 1e-12
     # reaches the last 1e-12 l of the fall without overflow
     assert res.falling_length[-1] == pytest.approx(1e-12, rel=1e-12)
-    assert np.all(np.diff(res.t) >= 0) and np.all(np.diff(res.falling_length) <= 0)
+    assert np.all(np.diff(res.t) >= 0)
+    assert np.all(np.diff(res.falling_length) <= 0)
     assert np.all(np.isfinite(np.column_stack([res[k] for k in fc.UNITS])))
 
 
@@ -81,7 +83,8 @@ def test_the_history_is_at_the_requested_times(route):
     res = fc.solve(0.5, route=route, n_output=7, n_end=0)
     T = res.fall_time if route == "first-integral" else res.t[-1]
     grid = np.linspace(0.0, T, 7, endpoint=route != "first-integral")
-    assert res.t.size == 7 and np.array_equal(res.t, grid)
+    assert res.t.size == 7
+    assert np.array_equal(res.t, grid)
     t_eval = [0.0, 0.3, 0.31, 1.1]
     res = fc.solve(0.5, route=route, t_eval=t_eval, rtol=1e-10)
     assert np.array_equal(res.t, t_eval)
@@ -149,7 +152,7 @@ def test_nondimensional_across_ten_decades(scale):
     for length, gravity in [(scale, 1.0), (1.0, scale), (scale, 1 / scale)]:
         res = fc.solve(0.3, length=length, gravity=gravity, n_output=50, n_end=5)
         T = res.fall_time / math.sqrt(length / gravity)
-        assert T == pytest.approx(fc.fall_time_exact(0.3), rel=1e-14)
+        assert pytest.approx(fc.fall_time_exact(0.3), rel=1e-14) == T
         assert res.tip_drop[-1] / length == pytest.approx(1.0, abs=1e-11)
 
 
@@ -168,7 +171,7 @@ def test_regularized_route_history_error():
 
 
 @pytest.mark.parametrize(
-    "f, why",
+    ("f", "why"),
     [(-0.1, "clausius_duhem_final"), (1.5, "compressive"), (float("nan"), "finite"), ("x", "number")],
 )
 def test_inadmissible_f_is_refused_with_the_reason(f, why):
@@ -230,7 +233,7 @@ def test_failed_solve_is_reported_not_returned(monkeypatch):
         return sol
 
     monkeypatch.setattr(fc, "solve_ivp", give_up)
-    with pytest.raises(fc.FoldedChainError, match="did not reach|failed"):
+    with pytest.raises(fc.FoldedChainError, match=r"did not reach|failed"):
         fc.solve(0.0, route="ivp:RK45")
     with pytest.raises(fc.FoldedChainError, match="phase 1"):
         fc.solve(0.0, route="regularized:RK45")

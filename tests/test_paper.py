@@ -56,8 +56,10 @@ def test_extract_and_full_source_read_the_same(full_source, paper):
 
 def test_extract_names_the_paper_and_keeps_no_prose(paper_path):
     text = paper_path.read_text()
-    assert "Singh and J. A. Hanna" in text and "arXiv:1611.03332" in text
-    assert "Picking up" not in text and "surprising" not in text
+    assert "Singh and J. A. Hanna" in text
+    assert "arXiv:1611.03332" in text
+    assert "Picking up" not in text
+    assert "surprising" not in text
     assert len(text) < 20000
 
 

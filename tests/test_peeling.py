@@ -1,5 +1,6 @@
 """Appendix C: every claim about the peel laws, their limits and extremes."""
 
+import itertools
 import math
 
 import mpmath as mp
@@ -42,7 +43,7 @@ def test_kendall_tends_to_rivlin(derived):
     assert derived["kendall_inextensible_limit"] == 1 / sp.Symbol("a", positive=True)
     th = np.linspace(0.5, np.pi, 50)  # the gap is ~1/(2 lambda a^2) once lambda a^2 >> 1
     gaps = [np.max(pl.rivlin_force(th) / pl.kendall_force(th, lam) - 1) for lam in (1e4, 1e6, 1e8, 1e10)]
-    assert all(g2 < g1 / 50 for g1, g2 in zip(gaps, gaps[1:], strict=False))
+    assert all(g2 < g1 / 50 for g1, g2 in itertools.pairwise(gaps))
     assert np.allclose(
         pl.kendall_gap(th, 1e8), pl.rivlin_force(th) / pl.kendall_force(th, 1e8) - 1, rtol=1e-6
     )
@@ -53,7 +54,7 @@ def test_kendall_tends_to_rivlin(derived):
 
 
 @pytest.mark.parametrize(
-    "theta, lam",
+    ("theta", "lam"),
     [(1e-8, 1e12), (1e-8, math.inf), (math.pi, 1e12), (1e-8, 1.0), (0.0, 1e12), (2.0, 1e12), (1e-6, 1e3)],
 )
 def test_extremes_against_50_digit_mpmath(theta, lam):

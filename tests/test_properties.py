@@ -47,11 +47,12 @@ def _holds(call, error, names):
     try:
         out = call()
     except error as exc:
-        msg = str(exc)
-        assert any(n in msg for n in names), f"{type(exc).__name__} does not name {names}: {msg}"
-        return None
-    assert _finite(out), out
-    return out
+        message = str(exc)
+    else:
+        assert _finite(out), out
+        return out
+    assert any(n in message for n in names), f"{error.__name__} does not name {names}: {message}"
+    return None
 
 
 # ------------------------------------------------------------------------------------------
@@ -81,7 +82,8 @@ def test_solve_one_bad_argument(value, name):
     kw[name] = value
     res = _holds(lambda: fc.solve(**kw), fc.FoldedChainError, [name])
     if res is not None:
-        assert res.success and _finite({k: res[k] for k in fc.UNITS})
+        assert res.success
+        assert _finite({k: res[k] for k in fc.UNITS})
 
 
 @FAST
@@ -157,7 +159,8 @@ def test_steady_arch_heights(height):
         height = "out of the solved range" if math.isfinite(height) and height > 0 else height
     arch = _holds(lambda: sa.solve_arch(height, tol=1e-6), sa.ArchError, ["height"])
     if arch is not None:
-        assert arch.tau_minus < 0 and arch.catenary_error < 1e-4
+        assert arch.tau_minus < 0
+        assert arch.catenary_error < 1e-4
 
 
 @FAST
@@ -166,7 +169,8 @@ def test_steady_arch_criterion_ratio(speed):
     arch = _ARCH
     ratio = _holds(lambda: sa.criterion_ratio(arch, speed), sa.ArchError, ["flow_speed"])
     if ratio is not None:
-        assert ratio >= 1 and sa.criterion_margin(arch, speed) > 0
+        assert ratio >= 1
+        assert sa.criterion_margin(arch, speed) > 0
 
 
 _ARCH = sa.solve_arch(0.3, tol=1e-8)
@@ -202,7 +206,9 @@ def test_chain_construction(value, name):
              "gravity": ["gravity"], "links": ["links"]}[name]
     c = _holds(lambda: Chain(**kw), ChainError, names)
     if c is not None:
-        assert c.n >= 1 and c.h > 0 and np.all(c.mass > 0)
+        assert c.n >= 1
+        assert c.h > 0
+        assert np.all(c.mass > 0)
 
 
 @FAST
@@ -217,11 +223,12 @@ def test_chain_floor(value, name):
 def test_chain_simulate(value, name):
     kw = {"t_end": 0.01, "dt": 1e-3, "record_every": 1, "method": "moreau"}
     kw[name] = value
-    if name in ("t_end", "dt") and isinstance(value, (int, float)) and not isinstance(value, bool):
-        if math.isfinite(value) and value > 0 and not 1e-4 <= value <= 0.05:
-            kw[name] = "too many or too few steps for a unit test"
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if name in ("t_end", "dt") and number and math.isfinite(value) and value > 0 and not 1e-4 <= value <= 0.05:
+        kw[name] = "too many or too few steps for a unit test"
     names = {"t_end": ["end time", "whole number"], "dt": ["dt", "whole number"], "record_every": ["record_every"],
              "method": ["method"]}[name]
     r = _holds(lambda: Chain(3).pin(0).straight((0, 0), 0.0).simulate(**kw), ChainError, names)
     if r is not None:
-        assert r.success and _finite({k: r[k] for k in ("x", "v", "tension", "kinetic_energy")})
+        assert r.success
+        assert _finite({k: r[k] for k in ("x", "v", "tension", "kinetic_energy")})

@@ -54,7 +54,12 @@ def results(tmp_path):
     return root
 
 
+def _files(results):
+    return {p.relative_to(results).as_posix(): p for p in results.rglob("*.*")}
+
+
 def test_extract_reads_json_paths_and_csv_rows(results):
+    results = _files(results)
     assert status.extract(results, {"json": "scene/checks.json", "path": ["a", "b"]}) == 0.25
     assert status.extract(results, {"csv": "scene/table.csv", "column": "err", "where": {"f": 0.5}}) == 3e-14
     assert status.extract(results, {"csv": "scene/table.csv", "column": "err", "reduce": "max"}) == 3e-14
@@ -63,6 +68,7 @@ def test_extract_reads_json_paths_and_csv_rows(results):
 
 
 def test_a_nan_in_a_reduced_column_is_an_error_not_skipped(results):
+    results = _files(results)
     assert status.extract(results, {"csv": "scene/nan.csv", "column": "err", "where": {"f": 0.5}}) == 3e-14
     with pytest.raises(status.StatusError, match="finite"):
         status.extract(results, {"csv": "scene/nan.csv", "column": "err", "reduce": "max"})
@@ -100,15 +106,19 @@ def test_malformed_expectations_are_refused(tmp_path, change, match):
 
 def test_headlines_report_a_missing_file_as_not_ok(tmp_path, results):
     missing = {"id": "m", "source": {"json": "nowhere.json", "path": ["x"]}, "expected": 1}
-    heads = status.headlines(results, status.load_expected(_expected(tmp_path, [HEAD, missing])))
+    heads = status.headlines(_files(results), status.load_expected(_expected(tmp_path, [HEAD, missing])))
     assert [h["ok"] for h in heads] == [True, False]
     assert "nowhere.json" in heads[1]["error"]
+    # the library reads only the files it is given
+    with pytest.raises(status.StatusError, match="not given"):
+        status.run({}, _expected(tmp_path, [HEAD]), tmp_path / "status.json", {})
 
 
 def test_check_exit_codes(tmp_path, results, capsys):
     exp = _expected(tmp_path, [HEAD])
     out = tmp_path / "status.json"
-    data = status.run(results, exp, out, {})
+    files = {name: results / name for name in status.files_read(status.load_expected(exp))}
+    data = status.run(files, exp, out, {})
     assert all(c["verdict"] == status.NOT for c in data["claims"])  # no scene results here
     assert status.check(out, exp, results) == 0
     # a headline that drifts after the status page was written: stale page and drift
@@ -123,7 +133,7 @@ def test_check_exit_codes(tmp_path, results, capsys):
     assert status.check(out, exp, results) == 1
     assert "missing from the status page" in capsys.readouterr().out
     # a claim below its expected verdict
-    status.run(results, exp, out, {})
+    status.run(files, exp, out, {})
     high = _expected(tmp_path, [HEAD], {c.id: status.REPRODUCED for c in status.CLAIMS})
     assert status.check(out, high, results) == 1
     assert "below the expected" in capsys.readouterr().out
@@ -141,7 +151,7 @@ def test_check_through_the_command_line(tmp_path, results):
 
     exp = _expected(tmp_path, [HEAD])
     out = tmp_path / "status.json"
-    assert main(["status", "--results", str(results), "--expected", str(exp), "--out", str(out)]) == 0
+    status.run({name: results / name for name in status.files_read(status.load_expected(exp))}, exp, out, {})
     args = ["check", "--status", str(out), "--expected", str(exp), "--results", str(results)]
     assert main(args) == 0
     write_json(results / "scene/checks.json", {"a": {"b": math.pi}}, {})

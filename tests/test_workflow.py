@@ -26,6 +26,10 @@ RULES = {
     "peeling_figures",
     "admissibility",
     "admissibility_figures",
+    "chain_hanging",
+    "chain_falling",
+    "chain_energy",
+    "chain_heap",
     "chain_validation",
     "chain_benchmark",
     "chain_figures",
@@ -64,14 +68,18 @@ def test_slurm_profile_dry_run():
 
 
 def test_lint_is_clean():
-    assert "Congratulations" in snakemake("--lint")
+    # The one lint left asks for a conda environment or container per rule: the project's
+    # software is the pinned virtual environment of the README (make install), not conda.
+    text = snakemake("--lint", check=False)
+    lints = set(re.findall(r"^\s+\* (.+?):?$", text, re.M))
+    assert lints <= {"Specify a conda environment or container for each rule."}, lints
 
 
 @pytest.fixture(scope="module")
 def scratch(tmp_path_factory):
     """The workflow run at draft fidelity in a copy of the project."""
     root = tmp_path_factory.mktemp("project")
-    for name in ("Snakefile", "workflow", "config", "book", "src", "tests", "paper"):
+    for name in ("Snakefile", "workflow", "config", "book", "src", "paper"):  # not tests/: the workflow reads none
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
     snakemake("--cores", "2", "--config", "fidelity=draft", cwd=root)
@@ -88,12 +96,18 @@ def test_results_carry_provenance(scratch):
     prov = audit["provenance"]
     assert {"config", "versions", "git_commit", "wall_time_s"} <= set(prov)
     head = (scratch / "results/folded_chain/summary.csv").read_text().splitlines()[:2]
-    assert head[0].startswith("# units: ") and head[1].startswith("# provenance: ")
+    assert head[0].startswith("# units: ")
+    assert head[1].startswith("# provenance: ")
     assert '"fidelity": "draft"' in head[1]
 
 
 def page_text_of(html):
     return " ".join(unescape(re.sub(r"<[^>]+>", " ", html)).replace("\xa0", " ").split())
+
+
+def _plain(text):
+    """Text as typed: Sphinx renders ' as a typographic apostrophe."""
+    return " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
 
 
 def page_text(path):
@@ -115,13 +129,14 @@ def test_book_shows_the_audit_table_and_status(scratch):
     data = json.loads((scratch / "results/status/status.json").read_text())
     expected = load_expected(scratch / "config/expected_results.yaml")["claims"]
     for claim in data["claims"]:
-        shown = [r for r in rows if len(r) == 5 and r[2] == claim["claim"]]
+        shown = [r for r in rows if len(r) == 5 and _plain(r[2]) == _plain(claim["claim"])]
         assert len(shown) == 1, claim["id"]
         assert shown[0][1] == claim["verdict"], claim["id"]
         assert VERDICTS.index(claim["verdict"]) >= VERDICTS.index(expected[claim["id"]]), claim["id"]
     appb = (scratch / "results/book/html/appB_folded_chain.html").read_text()
     assert "pareto.png" in appb
-    assert "snakemake --cores 2 results/folded_chain/figures/pareto.png" in page_text(
+    # the caption names the rule that drew the figure, from the metadata it wrote beside it
+    assert "Drawn by the rule folded_chain_figures from" in page_text(
         scratch / "results/book/html/appB_folded_chain.html"
     )
     # MathJax is served from the book itself
@@ -143,3 +158,21 @@ def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_pat
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
     assert not {"audit", "peeling", "admissibility", "chain_validation"} & set(counts)
     assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)
+
+
+def _touch_counts(scratch, module):
+    path = scratch / "src/replicate" / module
+    original = path.read_text()
+    try:
+        path.write_text(original + "\n")  # a change to the code, not to its meaning
+        return job_counts(snakemake("-n", "--cores", "2", "--config", "fidelity=draft", "--rerun-triggers", "mtime",
+                                    cwd=scratch))
+    finally:
+        path.write_text(original)
+
+
+def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch):
+    peel = set(_touch_counts(scratch, "peeling.py"))
+    assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
+    everything = set(_touch_counts(scratch, "provenance.py"))
+    assert {"audit", "folded_chain_solve", "peeling", "admissibility", "chain_hanging", "status", "book"} <= everything

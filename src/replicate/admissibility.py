@@ -187,7 +187,7 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
     E = s["E"] / np.maximum(np.abs(s["sdot"]) * force * half * half, tiny)
     out = np.full(p.shape, ADMISSIBLE, dtype=int)
     out[p < -tol] = NO_REACTION
-    out[(p >= -tol) & (E > tol)] = INJECTS_ENERGY
+    out[(p >= -tol) & (tol < E)] = INJECTS_ENERGY
     out[np.abs(p) <= tol] = LARIAT
     return out
 
@@ -199,10 +199,9 @@ def sign_map(kind: str, n: int = 361):
     am, ap = np.meshgrid(a, a, indexing="ij")
     proj = np.sin(am) + np.sin(ap)  # N.(t+ + t-)
     along = lambda x: np.isclose(np.sin(x), 0.0, atol=np.pi / n)  # noqa: E731
-    if kind == "impact":  # free side arrives from above: t-.N <= 0
-        allowed = along(ap) & (np.sin(am) <= 1e-15)
-    else:  # free side leaves upward: t+.N >= 0
-        allowed = along(am) & (np.sin(ap) >= -1e-15)
+    # impact: the free side arrives from above, t-.N <= 0; pick-up: it leaves upward, t+.N >= 0
+    impact = kind == "impact"
+    allowed = along(ap) & (np.sin(am) <= 1e-15) if impact else along(am) & (np.sin(ap) >= -1e-15)
     return a, proj, allowed
 
 

@@ -11,12 +11,11 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
-from .plots.admissibility import FIGURES as ADMISSIBILITY_FIGURES
-from .plots.chain import FIGURES as CHAIN_FIGURES
-from .plots.folded_chain import FIGURES as FOLDED_FIGURES
-from .plots.peeling import FIGURES as PEELING_FIGURES
+import yaml
+
 from .provenance import provenance, read_csv, read_json, write_json
 
 SECTIONS = {
@@ -212,9 +211,8 @@ def _fmt(x, spec=".3e"):
     return format(x, spec)
 
 
-def folded_chain_tables(results: Path) -> dict[str, str]:
-    d = results / "folded_chain"
-    cols, units, prov = read_csv(d / "summary.csv")
+def folded_chain_tables(files: Mapping[str, str | Path]) -> dict[str, str]:
+    cols, _units, prov = read_csv(files["folded_chain/summary.csv"])
     n = len(cols["f"])
     rows = []
     for i in range(n):
@@ -259,7 +257,7 @@ def folded_chain_tables(results: Path) -> dict[str, str]:
             rows,
         )
     }
-    choice = read_json(d / "pareto_choice.json")
+    choice = read_json(files["folded_chain/pareto_choice.json"])
     crow = []
     for name, c in choice["cheapest_route_per_fidelity"].items():
         tol = choice["tolerances"][name]
@@ -282,7 +280,7 @@ def folded_chain_tables(results: Path) -> dict[str, str]:
         f"\nDefault route: {_code(choice['default_route'])}; "
         f"it is the cheapest for every fidelity: **{'yes' if choice['default_is_cheapest'] else 'no'}**.\n"
     )
-    bench = read_json(results / "benchmarks" / "folded_chain.json")
+    bench = read_json(files["benchmarks/folded_chain.json"])
     brow = [
         [
             _fmt(x["f"], "g"),
@@ -302,7 +300,7 @@ def folded_chain_tables(results: Path) -> dict[str, str]:
         f"(worst median {bench['worst_median_s'] * 1e3:.2f} ms, worst error {bench['worst_error']:.1e}; "
         f"machine: {bench['provenance']['platform']}).\n"
     )
-    curve, _, _ = read_csv(d / "fall_time_vs_f.csv")
+    curve, _, _ = read_csv(files["folded_chain/fall_time_vs_f.csv"])
     out["folded_curve.md"] = (
         f"The closed form, evaluated at {len(curve['f'])} values of f, agrees with "
         f"its mpmath evaluation to {max(curve['rel_error_vs_mpmath']):.1e} relative.\n"
@@ -311,8 +309,8 @@ def folded_chain_tables(results: Path) -> dict[str, str]:
     return out
 
 
-def peeling_tables(results: Path) -> dict[str, str]:
-    ch = read_json(results / "peeling" / "checks.json")
+def peeling_tables(files: Mapping[str, str | Path]) -> dict[str, str]:
+    ch = read_json(files["peeling/checks.json"])
     dps = ch["provenance"]["config"]["reference_dps"]
     rows = [
         [
@@ -361,8 +359,8 @@ def peeling_tables(results: Path) -> dict[str, str]:
     return out
 
 
-def admissibility_tables(results: Path) -> dict[str, str]:
-    ch = read_json(results / "admissibility" / "checks.json")
+def admissibility_tables(files: Mapping[str, str | Path]) -> dict[str, str]:
+    ch = read_json(files["admissibility/checks.json"])
     kin = ch["kinematics"]
     km = ch["kink_map"]
     cat = ch["catenary"]
@@ -434,13 +432,17 @@ def admissibility_tables(results: Path) -> dict[str, str]:
     return out
 
 
+def _maybe(v, spec: str) -> str:
+    return "not measured (too few resolutions)" if v is None else format(v, spec)
+
+
 def _order(v) -> str:
     return "none measured (local order not stable)" if v is None else f"{v:.2f}"
 
 
-def chain_tables(results: Path) -> dict[str, str]:
-    s = read_json(results / "chain_validation" / "summary.json")
-    b = read_json(results / "benchmarks" / "chain.json")
+def chain_tables(files: Mapping[str, str | Path]) -> dict[str, str]:
+    s = read_json(files["chain_validation/summary.json"])
+    b = read_json(files["benchmarks/chain.json"])
     h, f, en, dr = s["hanging"], s["falling"], s["energy"], s["driven"]
     rows = [
         [
@@ -460,8 +462,8 @@ def chain_tables(results: Path) -> dict[str, str]:
             "falling chain, floor force / landed weight vs 3",
             "N",
             _order(f['order_in_n_force_ratio']),
-            f"ratio {f['force_ratio_finest']:.5f}; extrapolated in N {f['force_ratio_extrapolated']:.7f} "
-            f"(estimated error {f['force_ratio_extrapolation_error']:.0e})",
+            f"ratio {f['force_ratio_finest']:.5f}; extrapolated in N: {_maybe(f['force_ratio_extrapolated'], '.7f')} "
+            f"(estimated error {_maybe(f['force_ratio_extrapolation_error'], '.0e')})",
         ],
         ["falling chain, top vs free fall", "dt", _order(f['order_in_dt']), "–"],
         [
@@ -535,50 +537,57 @@ def _provenance_note(prov: dict) -> str:
     )
 
 
-def figure_blocks(figs: dict[str, str], rule: str, subdir: str) -> dict[str, str]:
+def figure_substitutions(figures: Mapping[str, str | Path]) -> dict[str, str]:
+    """From the metadata each figure rule writes beside its figures: the rule and its sources."""
     out = {}
-    for name, caption in figs.items():
-        target = f"results/{subdir}/figures/{name}.png"
-        out[f"fig_{subdir}_{name}.md"] = (
-            f":::{{figure}} /figures/{subdir}/{name}.png\n:name: fig-{subdir}-{name}\n:width: 100%\n\n"
-            f"{caption} Made by rule `{rule}`: `snakemake --cores 2 {target}`.\n:::\n"
-        )
+    for key, png in figures.items():
+        meta = read_json(Path(png).with_suffix(".json"))
+        tag = "fig_" + key.replace("/", "_")
+        out[tag + "_rule"] = f"`{meta['rule']}`"
+        out[tag + "_inputs"] = ", ".join(f"`{Path(p).name}`" for p in meta["inputs"]) or "the rule's parameters"
     return out
 
 
-def assemble(src: Path, results: Path, dest: Path) -> list[str]:
-    """Copy the book sources to ``dest`` and write the generated includes and figures."""
+def assemble(src: Path, files: Mapping[str, str | Path], figures: Mapping[str, str | Path], dest: Path) -> list[str]:
+    """Copy the book sources to ``dest``, write the generated includes, the substitutions and the
+    figures.  ``files`` maps the name of each results file read (``scene/file``) to its path;
+    ``figures`` maps ``scene/name`` to each figure."""
     if dest.exists():
         shutil.rmtree(dest)
     shutil.copytree(src, dest)
     gen = dest / "_generated"
     gen.mkdir()
     pages: dict[str, str] = {}
-    pages.update(audit_tables(read_json(results / "symbolic" / "audit.json")))
-    pages.update(mutation_tables(read_json(results / "symbolic" / "mutations.json")))
-    pages.update(status_tables(read_json(results / "status" / "status.json")))
-    pages.update(folded_chain_tables(results))
-    pages.update(figure_blocks(FOLDED_FIGURES, "folded_chain_figures", "folded_chain"))
-    pages.update(peeling_tables(results))
-    pages.update(figure_blocks(PEELING_FIGURES, "peeling_figures", "peeling"))
-    pages.update(admissibility_tables(results))
-    pages.update(chain_tables(results))
-    pages.update(figure_blocks(CHAIN_FIGURES, "chain_figures", "chain_validation"))
-    pages.update(figure_blocks(ADMISSIBILITY_FIGURES, "admissibility_figures", "admissibility"))
+    pages.update(audit_tables(read_json(files["symbolic/audit.json"])))
+    pages.update(mutation_tables(read_json(files["symbolic/mutations.json"])))
+    pages.update(status_tables(read_json(files["status/status.json"])))
+    pages.update(folded_chain_tables(files))
+    pages.update(peeling_tables(files))
+    pages.update(admissibility_tables(files))
+    pages.update(chain_tables(files))
     for name, text in pages.items():
         (gen / name).write_text(text, encoding="utf-8")
-    for scene in ("folded_chain", "peeling", "admissibility", "chain_validation"):
-        shutil.copytree(results / scene / "figures", dest / "figures" / scene)
+    for key, png in figures.items():
+        target = dest / "figures" / f"{key}.png"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(png, target)
+    cfg_path = dest / "_config.yml"
+    cfg = yaml.safe_load(cfg_path.read_text(encoding="utf-8"))
+    cfg["parse"]["myst_enable_extensions"] = [*cfg["parse"]["myst_enable_extensions"], "substitution"]
+    cfg["parse"]["myst_substitutions"] = figure_substitutions(figures)
+    cfg_path.write_text(yaml.safe_dump(cfg, sort_keys=False), encoding="utf-8")
     return sorted(pages)
 
 
-def build(src: str | Path, results: str | Path, out: str | Path, params: dict) -> Path:
-    """Assemble and build the book with warnings as errors; the HTML ends up in ``out``."""
+def build(src, files: Mapping[str, str | Path], figures: Mapping[str, str | Path], index_html, record_json,
+          params: dict) -> Path:
+    """Assemble and build the book with warnings as errors; the HTML ends up beside ``index_html``
+    and what was generated is recorded in ``record_json``."""
     start = time.perf_counter()
-    src, results, out = Path(src), Path(results), Path(out)
+    out = Path(index_html).parent
     with tempfile.TemporaryDirectory(prefix="replicate-book-") as tmp:
         stage = Path(tmp) / "book"
-        pages = assemble(src, results, stage)
+        pages = assemble(Path(src), files, figures, stage)
         cmd = [
             str(Path(sys.executable).with_name("jupyter-book")),
             "build",
@@ -590,7 +599,7 @@ def build(src: str | Path, results: str | Path, out: str | Path, params: dict) -
             "--builder",
             "html",
         ]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
         sys.stdout.write(proc.stdout[-20000:])
         sys.stderr.write(proc.stderr[-20000:])
         if proc.returncode != 0:
@@ -599,9 +608,6 @@ def build(src: str | Path, results: str | Path, out: str | Path, params: dict) -
         if out.exists():
             shutil.rmtree(out)
         shutil.copytree(html, out)
-    write_json(
-        out.parent / "book.json",
-        {"pages_generated": pages, "html": str(out)},
-        provenance(params, time.perf_counter() - start),
-    )
+    prov = provenance(params, time.perf_counter() - start)
+    write_json(record_json, {"pages_generated": pages, "html": str(out)}, prov)
     return out

@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -87,25 +88,28 @@ def _ranges(node: Mapping, where: str) -> list[str]:
     return msgs
 
 
-def _series(preset: str, settings: Mapping) -> list[str]:
-    """Refinement series: at least three values (an order needs a stable range), N rising with a
-    constant ratio (Richardson extrapolation), dt falling."""
+def _series(where: str, node) -> list[str]:
+    """Refinement series: at least three values (an order needs a stable range), N rising, dt
+    falling, and the falling chain's N with a constant ratio (Richardson extrapolation)."""
     msgs = []
-    for scene, values in settings.items():
-        if not isinstance(values, Mapping):
+    if not isinstance(node, Mapping):
+        return msgs
+    for key, seq in node.items():
+        here = f"{where}.{key}"
+        if isinstance(seq, Mapping):
+            if key != "benchmark":
+                msgs += _series(here, seq)
             continue
-        for key, seq in values.items():
-            here = f"fidelities.{preset}.{scene}.{key}"
-            if not (key.endswith("_n_values") or key.endswith("_dt_values")) or key.startswith("bench"):
-                continue
-            if len(seq) < 3:
-                msgs.append(f"config key '{here}' = {seq!r} needs at least three values to measure an order")
-            elif key.endswith("_n_values") and not all(b > a for a, b in zip(seq, seq[1:], strict=False)):
-                msgs.append(f"config key '{here}' = {seq!r} must rise")
-            elif key.endswith("_dt_values") and not all(b < a for a, b in zip(seq, seq[1:], strict=False)):
-                msgs.append(f"config key '{here}' = {seq!r} must fall")
-            elif key == "falling_n_values" and len({round(b / a, 9) for a, b in zip(seq, seq[1:], strict=False)}) != 1:
-                msgs.append(f"config key '{here}' = {seq!r} needs a constant ratio (Richardson extrapolation)")
+        if key not in ("n_values", "dt_values"):
+            continue
+        if len(seq) < 3:
+            msgs.append(f"config key '{here}' = {seq!r} needs at least three values to measure an order")
+        elif key == "n_values" and not all(b > a for a, b in itertools.pairwise(seq)):
+            msgs.append(f"config key '{here}' = {seq!r} must rise")
+        elif key == "dt_values" and not all(b < a for a, b in itertools.pairwise(seq)):
+            msgs.append(f"config key '{here}' = {seq!r} must fall")
+        elif here.endswith("falling.n_values") and len({round(b / a, 9) for a, b in itertools.pairwise(seq)}) != 1:
+            msgs.append(f"config key '{here}' = {seq!r} needs a constant ratio (Richardson extrapolation)")
     return msgs
 
 
@@ -115,23 +119,23 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
     (``expected``, as loaded from config/expected_results.yaml) or a benchmark target reads."""
     msgs = _ranges(config, "")
     for preset, settings in config.get("fidelities", {}).items():
-        msgs += _series(preset, settings)
-        bench = settings.get("chain", {}).get("bench_n_values", [])
+        msgs += _series(f"fidelities.{preset}", settings)
+        bench = settings.get("chain", {}).get("benchmark", {}).get("n_values", [])
         for n in BENCHMARK_N_VALUES:
             if n not in bench:
                 msgs.append(
-                    f"config key 'fidelities.{preset}.chain.bench_n_values' = {bench!r} must hold {n}: "
+                    f"config key 'fidelities.{preset}.chain.benchmark.n_values' = {bench!r} must hold {n}: "
                     "a benchmark target reads it"
                 )
     f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
     for h in (expected or {}).get("headlines", []):
         src = h["source"]
-        if src.get("csv") == "folded_chain/summary.csv" and "f" in src.get("where", {}):
-            if float(src["where"]["f"]) not in f_values:
-                msgs.append(
-                    f"config key 'folded_chain.f_values' = {f_values!r} must hold f = {src['where']['f']}: "
-                    f"headline {h['id']} reads it"
-                )
+        reads_f = src.get("csv") == "folded_chain/summary.csv" and "f" in src.get("where", {})
+        if reads_f and float(src["where"]["f"]) not in f_values:
+            msgs.append(
+                f"config key 'folded_chain.f_values' = {f_values!r} must hold f = {src['where']['f']}: "
+                f"headline {h['id']} reads it"
+            )
     return msgs
 
 

@@ -179,7 +179,7 @@ def derive() -> dict[str, sp.Expr]:
     lam = sp.Symbol("lambda", positive=True)
     a = sp.Symbol("a", positive=True)  # a = 1 - cos(theta) > 0
     kendall = sp.Eq(phi**2 / (2 * lam) + phi * a - 1, 0)
-    root = [r for r in sp.solve(kendall, phi) if sp.simplify(r.subs({lam: 1, a: 1})).is_positive][0]
+    root = next(r for r in sp.solve(kendall, phi) if sp.simplify(r.subs({lam: 1, a: 1})).is_positive)
     return {
         "sigma_plus_inertial": sp.simplify(sigma_inertial),
         "sigma_plus_quasi_static": quasi_static,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -14,6 +14,17 @@ import yaml
 from .provenance import provenance, read_csv, read_json, write_json
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
+
+
+Files = Mapping[str, "str | Path"]  # results files by their name relative to the results folder
+#: the results files the claims read (the headlines read those their sources name)
+CLAIM_FILES = (
+    "symbolic/audit.json",
+    "folded_chain/summary.csv",
+    "admissibility/checks.json",
+    "peeling/checks.json",
+    "chain_validation/summary.json",
+)
 
 
 class StatusError(ValueError):
@@ -67,14 +78,21 @@ def load_expected(path: str | Path) -> dict:
 # ------------------------------------------------------------------------------------------
 # headline values
 # ------------------------------------------------------------------------------------------
-def extract(results: Path, source: dict):
-    """The value a headline ``source`` names, relative to the results directory."""
+def _file(files: Mapping[str, str | Path], name: str) -> Path:
+    """The results file a headline or claim names (``scene/file``), as the workflow declared it."""
+    if name not in files:
+        raise StatusError(f"{name} is not among the files given to the status ({sorted(files)})")
+    return Path(files[name])
+
+
+def extract(files: Mapping[str, str | Path], source: dict):
+    """The value a headline ``source`` names, from the file ``files[source['json' or 'csv']]``."""
     if "json" in source:
-        node = read_json(Path(results) / source["json"])
+        node = read_json(_file(files, source["json"]))
         for key in source["path"]:
             node = node[key]
         return node
-    cols, _, _ = read_csv(Path(results) / source["csv"])
+    cols, _, _ = read_csv(_file(files, source["csv"]))
     values = list(cols[source["column"]])
     if "where" in source:
         rows = [
@@ -113,12 +131,12 @@ def compare(value, expected, tolerance: dict | None) -> bool:
     return tolerance["min"] <= v <= tolerance["max"]
 
 
-def headlines(results: Path, expected: dict) -> list[dict]:
-    """Each expected headline with the value read now from ``results`` and its verdict."""
+def headlines(files: Mapping[str, str | Path], expected: dict) -> list[dict]:
+    """Each expected headline with the value read now from ``files`` and its verdict."""
     out = []
     for item in expected["headlines"]:
         try:
-            value = extract(results, item["source"])
+            value = extract(files, item["source"])
             ok = compare(value, item["expected"], item.get("tolerance"))
             err = ""
         except (OSError, KeyError, ValueError, TypeError, IndexError) as exc:
@@ -149,12 +167,12 @@ class Claim:
     measure: Callable[[Path], tuple[str, str]]
 
 
-def _audit(results: Path) -> dict[str, dict]:
-    return {r["label"]: r for r in read_json(results / "symbolic" / "audit.json")["records"]}
+def _audit(results: Files) -> dict[str, dict]:
+    return {r["label"]: r for r in read_json(_file(results, "symbolic/audit.json"))["records"]}
 
 
 def _audit_claim(labels: list[str]) -> Callable[[Path], tuple[str, str]]:
-    def measure(results: Path):
+    def measure(results: Files):
         recs = _audit(results)
         verdicts = {lab: recs[lab]["verdict"] for lab in labels}
         fails = [lab for lab, v in verdicts.items() if v == "fails"]
@@ -165,7 +183,7 @@ def _audit_claim(labels: list[str]) -> Callable[[Path], tuple[str, str]]:
 
 
 def _audit_sections(sections: list[str]) -> Callable[[Path], tuple[str, str]]:
-    def measure(results: Path):
+    def measure(results: Files):
         recs = [r for r in _audit(results).values() if r["section"] in sections]
         n = {v: sum(r["verdict"] == v for r in recs) for v in ("holds", "holds-if", "fails", "definition")}
         text = ", ".join(f"{k} {v}" for k, v in n.items()) + f" of {len(recs)} equations"
@@ -174,8 +192,8 @@ def _audit_sections(sections: list[str]) -> Callable[[Path], tuple[str, str]]:
     return measure
 
 
-def _summary(results: Path) -> dict:
-    cols, _, prov = read_csv(results / "folded_chain" / "summary.csv")
+def _summary(results: Files) -> dict:
+    cols, _, prov = read_csv(_file(results, "folded_chain/summary.csv"))
     cols["reference_dps"] = prov["config"]["reference_dps"]
     return cols
 
@@ -185,7 +203,7 @@ def _row(cols, f):
     return idx[0] if idx else None
 
 
-def _calkin_march(results: Path):
+def _calkin_march(results: Files):
     cols = _summary(results)
     i = _row(cols, 0.0)
     if i is None:
@@ -198,7 +216,7 @@ def _calkin_march(results: Path):
     )
 
 
-def _free_fall(results: Path):
+def _free_fall(results: Files):
     cols = _summary(results)
     i = _row(cols, 1.0)
     if i is None:
@@ -210,7 +228,7 @@ def _free_fall(results: Path):
     )
 
 
-def _fall_times(results: Path):
+def _fall_times(results: Files):
     cols = _summary(results)
     e = max(cols["fall_time_rel_error"])
     q = max(cols["fall_time_quadrature_rel_error"])
@@ -223,7 +241,7 @@ def _fall_times(results: Path):
     return text, REPRODUCED if max(e, o) < 1e-10 else NOT
 
 
-def _energy(results: Path):
+def _energy(results: Files):
     cols = _summary(results)
     r, b = max(cols["energy_residual_max"]), max(cols["energy_budget_residual_max"])
     return f"pointwise residual {r:.1e}, integrated budget residual {b:.1e}", (
@@ -231,17 +249,17 @@ def _energy(results: Path):
     )
 
 
-def _virga(results: Path):
+def _virga(results: Files):
     return _audit_claim(["falling_chain_sigma", "shock_governing_equation", "falling_chain_dynamic_weight"])(
         results
     )
 
 
-def _adm(results: Path) -> dict:
-    return read_json(results / "admissibility" / "checks.json")
+def _adm(results: Files) -> dict:
+    return read_json(_file(results, "admissibility/checks.json"))
 
 
-def _maps(results: Path):
+def _maps(results: Files):
     km = _adm(results)["kink_map"]
     i, p = km["impact"], km["pickup"]
     text = (
@@ -253,7 +271,7 @@ def _maps(results: Path):
     return text, REPRODUCED if ok else NOT
 
 
-def _arches(results: Path):
+def _arches(results: Files):
     checks = _adm(results)
     c, low = checks["catenary"], checks["lowering"]
     text = (
@@ -267,8 +285,8 @@ def _arches(results: Path):
     return text, REPRODUCED if ok else NOT
 
 
-def _peel_numbers(results: Path):
-    ch = read_json(results / "peeling" / "checks.json")
+def _peel_numbers(results: Files):
+    ch = read_json(_file(results, "peeling/checks.json"))
     text = (
         f"extremes against mpmath to {ch['max_rel_error']:.0e}; theta^2 F/(b Gamma) -> "
         f"{ch['small_angle_coefficient']:.12g}; Kendall -> Rivlin: {ch['kendall_tends_to_rivlin']}; "
@@ -283,8 +301,8 @@ def _peel_numbers(results: Path):
     return text, REPRODUCED if ok else NOT
 
 
-def _chain_engine(results: Path):
-    s = read_json(results / "chain_validation" / "summary.json")
+def _chain_engine(results: Files):
+    s = read_json(_file(results, "chain_validation/summary.json"))
     text = (
         f"not yet simulated: the bubble and lowering scenes. The discrete chain engine they need is "
         f"validated (falling-chain floor force / landed weight {s['falling']['force_ratio_finest']:.4f} "
@@ -463,7 +481,8 @@ CLAIMS = [
 ]
 
 
-def claims(results: Path) -> list[dict]:
+def claims(results: Files) -> list[dict]:
+    """Each claim of the paper with what was measured and its verdict (``results``: see :data:`CLAIM_FILES`)."""
     out = []
     for c in CLAIMS:
         try:
@@ -483,11 +502,23 @@ def claims(results: Path) -> list[dict]:
     return out
 
 
-def run(results: str | Path, expected_yaml: str | Path, out_json: str | Path, params: dict) -> dict:
-    """Headlines and claims, each with its verdict against the expectations, to ``out_json``."""
+def files_read(expected: dict) -> list[str]:
+    """The names (``scene/file``) of every results file the status reads: the claims' and the headlines'."""
+    names = set(CLAIM_FILES)
+    for h in expected["headlines"]:
+        names.add(h["source"].get("json") or h["source"]["csv"])
+    return sorted(names)
+
+
+def run(files: Files, expected_yaml: str | Path, out_json: str | Path, params: dict) -> dict:
+    """Headlines and claims, each with its verdict against the expectations, to ``out_json``.
+    ``files`` maps each name of :func:`files_read` to its path."""
     start = time.perf_counter()
-    results, expected = Path(results), load_expected(expected_yaml)
-    data = {"headlines": headlines(results, expected), "claims": claims(results)}
+    expected = load_expected(expected_yaml)
+    missing = sorted(set(files_read(expected)) - set(files))
+    if missing:
+        raise StatusError(f"the status reads {missing}, which were not given")
+    data = {"headlines": headlines(files, expected), "claims": claims(files)}
     for c in data["claims"]:
         c["expected"] = expected["claims"].get(c["id"])
         c["ok"] = c["expected"] is not None and VERDICTS.index(c["verdict"]) >= VERDICTS.index(c["expected"])
@@ -507,9 +538,10 @@ def check(status_json: str | Path, expected_yaml: str | Path, results: str | Pat
     except (OSError, ValueError) as exc:
         print(f"cannot check: {exc}")
         return 2
+    files = {name: Path(results) / name for name in files_read(expected)}
     problems = []
     stored_heads = {h["id"]: h for h in stored.get("headlines", [])}
-    for h in headlines(Path(results), expected):
+    for h in headlines(files, expected):
         old = stored_heads.pop(h["id"], None)
         why = []
         if not h["ok"]:
@@ -522,7 +554,7 @@ def check(status_json: str | Path, expected_yaml: str | Path, results: str | Pat
         print(f"{'FAIL ' if why else 'ok   '} headline {h['id']}: {h['value']!r}")
     problems += [f"{hid}: on the status page but not expected" for hid in stored_heads]
     stored_claims = {c["id"]: c for c in stored.get("claims", [])}
-    for c in claims(Path(results)):
+    for c in claims(files):
         want, old = expected["claims"].get(c["id"]), stored_claims.pop(c["id"], None)
         why = []
         if want is None:

@@ -1,56 +1,62 @@
-# The replication status (headline results against expected values) and the rendered book.
+# The replication status (headlines and claims against their expectations) and the rendered book.
+BOOK_SRC = "book"
+BOOK_SOURCES = sorted(str(p) for p in Path(BOOK_SRC).rglob("*") if p.is_file())
+BOOK_FILES = [
+    "symbolic/audit.json",
+    "symbolic/mutations.json",
+    "status/status.json",
+    "folded_chain/summary.csv",
+    "folded_chain/fall_time_vs_f.csv",
+    "folded_chain/pareto_choice.json",
+    "benchmarks/folded_chain.json",
+    "peeling/checks.json",
+    "admissibility/checks.json",
+    "chain_validation/summary.json",
+    "benchmarks/chain.json",
+]
+BOOK_FIGURES = {  # scene: figures, as the figure rules name them
+    "folded_chain": FOLDED_FIGURES,
+    "peeling": PEELING_FIGURES,
+    "admissibility": ADMISSIBILITY_FIGURES,
+    "chain_validation": CHAIN_FIGURES,
+}
+BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names]
 
 
 rule status:
     input:
-        "results/symbolic/audit.json",
-        "results/folded_chain/summary.csv",
-        "results/peeling/checks.json",
-        "results/admissibility/checks.json",
-        "results/chain_validation/summary.json",
-        "results/benchmarks/chain.json",
+        files=[f"results/{name}" for name in STATUS_FILES],
         expected=EXPECTED,
-        code=code("status.py"),
+        code=code("status"),
     output:
-        "results/status/status.json",
+        json="results/status/status.json",
     params:
-        task=TASK,
+        names=STATUS_FILES,
+        cfg=lambda w: {"fidelity": config["fidelity"]},
     log:
         "logs/book/status.log",
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} status --results results --expected {input.expected} --out {output} > {log} 2>&1"
+    script:
+        "../scripts/status.py"
 
 
 rule book:
     input:
-        "results/symbolic/audit.json",
-        "results/symbolic/mutations.json",
-        "results/status/status.json",
-        "results/folded_chain/summary.csv",
-        "results/folded_chain/pareto_choice.json",
-        "results/benchmarks/folded_chain.json",
-        rules.folded_chain_figures.output.figures,
-        rules.peeling_figures.output.figures,
-        rules.admissibility_figures.output.figures,
-        rules.chain_figures.output.figures,
-        "results/benchmarks/chain.json",
-        "results/peeling/checks.json",
-        "results/admissibility/checks.json",
-        sources=sorted(str(p) for p in Path("book").rglob("*") if p.is_file()),
-        code=code("book.py", "status.py"),
+        files=[f"results/{name}" for name in BOOK_FILES],
+        figures=[png for scene, names in BOOK_FIGURES.items() for png in figures(scene, names).values()],
+        meta=[meta for scene, names in BOOK_FIGURES.items() for meta in figure_meta(scene, names)],
+        sources=BOOK_SOURCES,
+        code=code("book"),
     output:
-        "results/book/html/index.html",
+        html="results/book/html/index.html",
+        record="results/book/book.json",
     params:
-        task=TASK,
-        cfg=lambda w: json.dumps({"fidelity": config["fidelity"]}),
+        src=lambda w: BOOK_SRC,
+        names=BOOK_FILES,
+        figure_names=BOOK_FIGURE_KEYS,
+        cfg=lambda w: {"fidelity": config["fidelity"]},
     log:
         "logs/book/book.log",
     benchmark:
         "results/benchmarks/snakemake/book.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} book --src book --results results --out results/book/html --params {params.cfg:q} "
-        "> {log} 2>&1"
+    script:
+        "../scripts/book.py"

@@ -1,70 +1,133 @@
-# The discrete chain engine: validation against exact answers, and its cost per step.
+# The discrete chain engine: four validation studies against exact answers (one rule each, run
+# in parallel), their summary, and the cost per step.
+CHAIN_FIGURES = ["hanging_modes", "falling", "energy", "heap", "cost"]
+
+
+rule chain_hanging:
+    input:
+        code=code("chain_study"),
+    output:
+        by_n_csv="results/chain_validation/hanging_by_n.csv",
+        by_dt_csv="results/chain_validation/hanging_by_dt.csv",
+        out_json="results/chain_validation/hanging.json",
+    params:
+        study="hanging",
+        physical=lambda w: physical("chain"),
+        numerics=lambda w: numerics("chain", "hanging"),
+    log:
+        "logs/chain/hanging.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_hanging.tsv"
+    script:
+        "../scripts/chain_study.py"
+
+
+rule chain_falling:
+    input:
+        code=code("chain_study"),
+    output:
+        by_n_csv="results/chain_validation/falling_by_n.csv",
+        by_dt_csv="results/chain_validation/falling_by_dt.csv",
+        force_csv="results/chain_validation/falling_force.csv",
+        out_json="results/chain_validation/falling.json",
+    params:
+        study="falling",
+        physical=lambda w: physical("chain"),
+        numerics=lambda w: numerics("chain", "falling"),
+    log:
+        "logs/chain/falling.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_falling.tsv"
+    script:
+        "../scripts/chain_study.py"
+
+
+rule chain_energy:
+    input:
+        code=code("chain_study"),
+    output:
+        run_csv="results/chain_validation/energy_run.csv",
+        by_dt_csv="results/chain_validation/energy_by_dt.csv",
+        out_json="results/chain_validation/energy.json",
+    params:
+        study="energy",
+        physical=lambda w: physical("chain"),
+        numerics=lambda w: numerics("chain", "energy"),
+    log:
+        "logs/chain/energy.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_energy.tsv"
+    script:
+        "../scripts/chain_study.py"
+
+
+rule chain_heap:
+    input:
+        code=code("chain_study"),
+    output:
+        by_n_csv="results/chain_validation/heap_by_n.csv",
+        by_dt_csv="results/chain_validation/heap_by_dt.csv",
+        out_json="results/chain_validation/heap.json",
+    params:
+        study="heap",
+        physical=lambda w: physical("chain"),
+        numerics=lambda w: numerics("chain", "heap"),
+    log:
+        "logs/chain/heap.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_heap.tsv"
+    script:
+        "../scripts/chain_study.py"
 
 
 rule chain_validation:
     input:
-        code=code("chain/__init__.py", "chain/_kernels.py", "chain/validation.py", "scenes/chain.py"),
+        hanging="results/chain_validation/hanging.json",
+        falling="results/chain_validation/falling.json",
+        energy="results/chain_validation/energy.json",
+        heap="results/chain_validation/heap.json",
+        code=code("chain_validation"),
     output:
         summary="results/chain_validation/summary.json",
-        tables=expand(
-            "results/chain_validation/{name}.csv",
-            name=["hanging_by_n", "hanging_by_dt", "falling_by_n", "falling_by_dt", "falling_force",
-                  "energy_run", "energy_by_dt", "heap_by_n", "heap_by_dt"],
-        ),
-    params:
-        task=TASK,
-        cfg=lambda w: scene_params("chain"),
-        outdir=lambda w, output: os.path.dirname(output.summary),
     log:
         "logs/chain/validation.log",
-    benchmark:
-        "results/benchmarks/snakemake/chain_validation.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} chain-validation --params {params.cfg:q} --outdir {params.outdir} > {log} 2>&1"
+    script:
+        "../scripts/chain_validation.py"
 
 
 rule chain_benchmark:
     threads: workflow.cores  # alone on the machine: the timings are not shared with other jobs
     input:
-        code=code("chain/__init__.py", "chain/_kernels.py", "chain/validation.py", "scenes/chain.py"),
+        code=code("chain_benchmark"),
     output:
         csv="results/benchmarks/chain_cost.csv",
         json="results/benchmarks/chain.json",
     params:
-        task=TASK,
-        cfg=lambda w: scene_params("chain"),
+        cfg=lambda w: numerics("chain", "benchmark"),
     log:
         "logs/chain/benchmark.log",
     benchmark:
         "results/benchmarks/snakemake/chain_benchmark.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} chain-benchmark --params {params.cfg:q} --csv {output.csv} --json {output.json} "
-        "> {log} 2>&1"
+    script:
+        "../scripts/chain_benchmark.py"
 
 
 rule chain_figures:
     input:
-        rules.chain_validation.output.tables,
-        summary="results/chain_validation/summary.json",
-        bench="results/benchmarks/chain_cost.csv",
-        code=code("plots/chain.py", "plots/common.py"),
+        hanging_by_n="results/chain_validation/hanging_by_n.csv",
+        hanging_by_dt="results/chain_validation/hanging_by_dt.csv",
+        falling_force="results/chain_validation/falling_force.csv",
+        falling_by_n="results/chain_validation/falling_by_n.csv",
+        falling_by_dt="results/chain_validation/falling_by_dt.csv",
+        energy_run="results/chain_validation/energy_run.csv",
+        heap_by_n="results/chain_validation/heap_by_n.csv",
+        heap_by_dt="results/chain_validation/heap_by_dt.csv",
+        cost="results/benchmarks/chain_cost.csv",
+        code=code("chain_figures"),
     output:
-        figures=expand(
-            "results/chain_validation/figures/{name}.png",
-            name=["hanging_modes", "falling", "energy", "heap", "cost"],
-        ),
-    params:
-        task=TASK,
-        indir=lambda w, input: os.path.dirname(input.summary),
-        outdir=lambda w, output: os.path.dirname(output.figures[0]),
+        **figures("chain_validation", CHAIN_FIGURES),
+        meta=figure_meta("chain_validation", CHAIN_FIGURES),
     log:
         "logs/chain/figures.log",
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} chain-figures --validation {params.indir} --benchmark {input.bench} "
-        "--outdir {params.outdir} > {log} 2>&1"
+    script:
+        "../scripts/chain_figures.py"

@@ -1,15 +1,14 @@
-# Shared set-up: validate the config before any job runs, and helpers for thin rules.
+# Shared set-up: validate the config before any job runs, and the helpers of thin rules.
 import json
-import os
 from pathlib import Path
-import sys
 
+import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-import yaml
-
 from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema, scene_settings
+from replicate.dependencies import closure
+from replicate.status import files_read, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
@@ -24,23 +23,42 @@ _cross = cross_key_errors(config, yaml.safe_load(Path(EXPECTED).read_text(encodi
 if _cross:
     raise ConfigError("invalid configuration:\n  " + "\n  ".join(_cross))
 
-PY = sys.executable  # the interpreter that runs Snakemake runs the library's tasks
-TASK = f"{PY} -m replicate.cli"
+
+def canonical(value):
+    """Keys sorted at every level: Snakemake compares params as text, so the order in which a
+    config file happens to list its keys must not rerun a rule."""
+    return json.loads(json.dumps(value, sort_keys=True))
 
 
-def scene_params(scene):
-    """A scene's settings at the chosen fidelity, as the JSON its task reads."""
-    return json.dumps(scene_settings(config, scene), sort_keys=True)
+def settings(scene):
+    """A scene's physical settings merged with its numerical ones at the chosen fidelity."""
+    return canonical(scene_settings(config, scene))
 
 
-def code(*modules):
-    """Library modules a rule's results depend on (a package counts with all its modules):
-    editing one reruns that scene only."""
-    out = []
-    for m in modules:
-        path = Path("src/replicate") / m
-        out += sorted(str(p) for p in path.rglob("*.py")) if path.is_dir() else [str(path)]
-    return out
+def physical(scene):
+    """A scene's physical settings."""
+    return canonical(config[scene])
+
+
+def numerics(scene, study):
+    """The numerical settings of one study of a scene at the chosen fidelity."""
+    return canonical(lookup(dpath=f"fidelities/{config['fidelity']}/{scene}/{study}", within=config))
+
+
+def code(script):
+    """The package modules a rule's script runs (its import closure): editing one reruns exactly
+    the rules whose results it can change."""
+    return closure(f"workflow/scripts/{script}.py")
+
+
+def figures(scene, names):
+    """The figures of a scene, one named output each."""
+    return {name: f"results/{scene}/figures/{name}.png" for name in names}
+
+
+def figure_meta(scene, names):
+    """Beside each figure, the rule and the files it was drawn from (the book's captions read it)."""
+    return [f"results/{scene}/figures/{name}.json" for name in names]
 
 
 def f_tokens():
@@ -48,7 +66,7 @@ def f_tokens():
 
 
 def fidelity_tolerances(scene):
-    return json.dumps(
-        {name: preset[scene]["tolerance"] for name, preset in config["fidelities"].items()},
-        sort_keys=True,
-    )
+    return canonical({name: preset[scene]["tolerance"] for name, preset in config["fidelities"].items()})
+
+
+STATUS_FILES = files_read(load_expected(EXPECTED))  # results files the status reads, by name

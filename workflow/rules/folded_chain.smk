@@ -1,84 +1,71 @@
 # Appendix B: the falling folded chain, one solve per dissipation parameter f.
+FOLDED_FIGURES = ["tip_drop", "tip_kinematics", "support_force", "fall_time", "energy", "pareto"]
 
 
 rule folded_chain_solve:
     input:
-        code=code("folded_chain.py", "scenes/folded_chain.py"),
+        code=code("folded_chain_solve"),
     output:
         history="results/folded_chain/history_f{f}.csv",
         summary="results/folded_chain/summary_f{f}.json",
     params:
-        task=TASK,
-        cfg=lambda w: scene_params("folded_chain"),
+        cfg=lambda w: settings("folded_chain"),
     wildcard_constraints:
         f=r"[0-9.e+-]+",
     log:
         "logs/folded_chain/solve_f{f}.log",
     benchmark:
         "results/benchmarks/snakemake/folded_chain_solve_f{f}.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} folded-chain-solve --f {wildcards.f} --params {params.cfg:q} "
-        "--history {output.history} --summary {output.summary} > {log} 2>&1"
+    script:
+        "../scripts/folded_chain_solve.py"
 
 
 rule folded_chain_summary:
     input:
         summaries=expand("results/folded_chain/summary_f{f}.json", f=f_tokens()),
+        code=code("folded_chain_summary"),
     output:
         summary="results/folded_chain/summary.csv",
         curve="results/folded_chain/fall_time_vs_f.csv",
     params:
-        task=TASK,
-        cfg=lambda w: scene_params("folded_chain"),
+        cfg=lambda w: settings("folded_chain"),
     log:
         "logs/folded_chain/summary.log",
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} folded-chain-summary --params {params.cfg:q} --out {output.summary} "
-        "--curve {output.curve} {input.summaries} > {log} 2>&1"
+    script:
+        "../scripts/folded_chain_summary.py"
 
 
 rule folded_chain_pareto:
     input:
-        code=code("folded_chain.py", "scenes/folded_chain.py"),
+        code=code("folded_chain_pareto"),
     output:
         table="results/folded_chain/pareto.csv",
         choice="results/folded_chain/pareto_choice.json",
     params:
-        task=TASK,
-        cfg=lambda w: scene_params("folded_chain"),
+        cfg=lambda w: settings("folded_chain"),
         tolerances=lambda w: fidelity_tolerances("folded_chain"),
     log:
         "logs/folded_chain/pareto.log",
     benchmark:
         "results/benchmarks/snakemake/folded_chain_pareto.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} folded-chain-pareto --params {params.cfg:q} --tolerances {params.tolerances:q} "
-        "--out {output.table} --choice {output.choice} > {log} 2>&1"
+    script:
+        "../scripts/folded_chain_pareto.py"
 
 
 rule folded_chain_benchmark:
     threads: workflow.cores  # alone on the machine: the timings are not shared with other jobs
     input:
-        code=code("folded_chain.py", "scenes/folded_chain.py"),
+        code=code("folded_chain_benchmark"),
     output:
-        "results/benchmarks/folded_chain.json",
+        json="results/benchmarks/folded_chain.json",
     params:
-        task=TASK,
-        cfg=lambda w: scene_params("folded_chain"),
+        cfg=lambda w: settings("folded_chain"),
     log:
         "logs/folded_chain/benchmark.log",
     benchmark:
         "results/benchmarks/snakemake/folded_chain_benchmark.tsv"
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} folded-chain-benchmark --params {params.cfg:q} --out {output} > {log} 2>&1"
+    script:
+        "../scripts/folded_chain_benchmark.py"
 
 
 rule folded_chain_figures:
@@ -88,20 +75,11 @@ rule folded_chain_figures:
         pareto="results/folded_chain/pareto.csv",
         choice="results/folded_chain/pareto_choice.json",
         histories=expand("results/folded_chain/history_f{f}.csv", f=f_tokens()),
-        code=code("plots/folded_chain.py", "plots/common.py"),
+        code=code("folded_chain_figures"),
     output:
-        figures=expand(
-            "results/folded_chain/figures/{name}.png",
-            name=["tip_drop", "tip_kinematics", "support_force", "fall_time", "energy", "pareto"],
-        ),
-    params:
-        task=TASK,
-        outdir=lambda w, output: os.path.dirname(output.figures[0]),
+        **figures("folded_chain", FOLDED_FIGURES),
+        meta=figure_meta("folded_chain", FOLDED_FIGURES),
     log:
         "logs/folded_chain/figures.log",
-    conda:
-        "../envs/replicate.yaml"
-    shell:
-        "{params.task} folded-chain-figures --summary {input.summary} --curve {input.curve} "
-        "--pareto {input.pareto} --choice {input.choice} --outdir {params.outdir} "
-        "{input.histories} > {log} 2>&1"
+    script:
+        "../scripts/folded_chain_figures.py"

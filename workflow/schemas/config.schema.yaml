@@ -83,31 +83,57 @@ $defs:
   chain_numerics:
     type: object
     additionalProperties: false
-    required: [hanging_n_values, hanging_modes, hanging_n_sim, hanging_dt_values, falling_n_values,
-               falling_n_fixed, falling_dt_fixed, falling_dt_values, energy_n_links, energy_dt,
-               energy_n_steps, energy_dt_values, energy_t_order, heap_n_values, heap_n_fixed,
-               heap_dt_fixed, heap_dt_values, bench_n_values, bench_link_steps, bench_repeats]
+    required: [hanging, falling, energy, heap, benchmark]
     properties:
-      hanging_n_values: {$ref: "#/$defs/link_counts"}
-      hanging_modes: {type: integer, minimum: 1, maximum: 10}
-      hanging_n_sim: {$ref: "#/$defs/links"}
-      hanging_dt_values: {$ref: "#/$defs/time_steps"}
-      falling_n_values: {$ref: "#/$defs/link_counts"}
-      falling_n_fixed: {$ref: "#/$defs/links"}
-      falling_dt_fixed: {$ref: "#/$defs/time_step"}
-      falling_dt_values: {$ref: "#/$defs/time_steps"}
-      energy_n_links: {$ref: "#/$defs/links"}
-      energy_dt: {$ref: "#/$defs/time_step"}
-      energy_n_steps: {type: integer, minimum: 100, maximum: 100000000}
-      energy_dt_values: {$ref: "#/$defs/time_steps"}
-      energy_t_order: {type: number, exclusiveMinimum: 0}
-      heap_n_values: {$ref: "#/$defs/link_counts"}
-      heap_n_fixed: {$ref: "#/$defs/links"}
-      heap_dt_fixed: {$ref: "#/$defs/time_step"}
-      heap_dt_values: {$ref: "#/$defs/time_steps"}
-      bench_n_values: {$ref: "#/$defs/link_counts"}
-      bench_link_steps: {type: integer, minimum: 1000}
-      bench_repeats: {type: integer, minimum: 1, maximum: 100}
+      hanging:
+        type: object
+        additionalProperties: false
+        required: [n_values, modes, n_sim, dt_values]
+        description: hanging chain, mode frequencies against the continuum (in N) and the discrete modes (in dt)
+        properties:
+          n_values: {$ref: "#/$defs/link_counts"}
+          modes: {type: integer, minimum: 1, maximum: 10}
+          n_sim: {$ref: "#/$defs/links"}
+          dt_values: {$ref: "#/$defs/time_steps"}
+      falling:
+        type: object
+        additionalProperties: false
+        required: [n_values, n_fixed, dt_fixed, dt_values]
+        description: a vertical chain falling onto the floor
+        properties:
+          n_values: {$ref: "#/$defs/link_counts"}
+          n_fixed: {$ref: "#/$defs/links"}
+          dt_fixed: {$ref: "#/$defs/time_step"}
+          dt_values: {$ref: "#/$defs/time_steps"}
+      energy:
+        type: object
+        additionalProperties: false
+        required: [n_links, dt, n_steps, dt_values, t_order]
+        description: the conservative (RATTLE) swinging chain
+        properties:
+          n_links: {$ref: "#/$defs/links"}
+          dt: {$ref: "#/$defs/time_step"}
+          n_steps: {type: integer, minimum: 100, maximum: 100000000}
+          dt_values: {$ref: "#/$defs/time_steps"}
+          t_order: {type: number, exclusiveMinimum: 0}
+      heap:
+        type: object
+        additionalProperties: false
+        required: [n_values, n_fixed, dt_fixed, dt_values]
+        description: a chain lifted from a heap, and one pulled along the floor
+        properties:
+          n_values: {$ref: "#/$defs/link_counts"}
+          n_fixed: {$ref: "#/$defs/links"}
+          dt_fixed: {$ref: "#/$defs/time_step"}
+          dt_values: {$ref: "#/$defs/time_steps"}
+      benchmark:
+        type: object
+        additionalProperties: false
+        required: [n_values, link_steps, repeats]
+        properties:
+          n_values: {$ref: "#/$defs/link_counts"}
+          link_steps: {type: integer, minimum: 1000}
+          repeats: {type: integer, minimum: 1, maximum: 100}
   symbolic_numerics:
     type: object
     additionalProperties: false

@@ -180,10 +180,10 @@ class Chain:
         self.x, self.v = x, v
         return self
 
-    def _check_obstacles(self, x, tol: float = 1e-9) -> None:
+    def _check_obstacles(self, x, tol: float = 1e-9, t: float = 0.0) -> None:
         for j, ob in enumerate(self.obstacles):
-            if ob["t_on"] <= 0.0:
-                c = _path("obstacle center", ob["center"], np.zeros(1))[0]
+            if ob["t_on"] <= t < ob["t_off"]:
+                c = _path("obstacle center", ob["center"], np.array([t]))[0]
                 if np.any(np.hypot(*(x - c).T) < ob["radius"] * (1 - tol)):
                     raise ChainError(f"the initial state penetrates obstacle {j}")
 
@@ -200,23 +200,29 @@ class Chain:
         return ke, pe
 
     # stepping -----------------------------------------------------------------------------
-    def simulate(self, t_end: float, dt: float, method: str = "moreau", record_every: int = 1) -> ChainResult:
-        """Step from the current state to ``t_end`` with step ``dt``; record every few steps."""
+    def simulate(
+        self, t_end: float, dt: float, method: str = "moreau", record_every: int = 1, t0: float = 0.0
+    ) -> ChainResult:
+        """Step from the current state, at time ``t0``, for ``t_end`` with step ``dt``; record every
+        few steps.  Drives and obstacles are evaluated at the absolute times t0 + k dt, so a run may
+        be continued in pieces (each piece's result holds only its own records)."""
         if self.x is None:
             raise ChainError("set an initial state first (set_state or straight)")
         dt = _positive("time step dt", dt)
         t_end = _positive("end time", t_end)
-        n_steps = int(round(t_end / dt))
+        n_steps = round(t_end / dt)
         if n_steps < 1 or abs(n_steps * dt - t_end) > 1e-9 * t_end:
             raise ChainError(f"t_end = {t_end} must be a whole number of steps dt = {dt}")
         record_every = count("record_every", record_every, 1, ChainError)
         if record_every > n_steps:
             raise ChainError(f"record_every = {record_every} exceeds the {n_steps} steps: nothing would be recorded")
-        self._check_obstacles(self.x)  # an obstacle added after set_state
+        if t0 == 0.0:  # a fresh start: an obstacle added after set_state must not overlap the chain
+            self._check_obstacles(self.x)
         minv = 1.0 / self.mass
         for i in self.pinned:
             minv[i] = 0.0
-        times = np.arange(n_steps + 1) * dt
+        t0 = _finite("start time t0", t0)
+        times = t0 + np.arange(n_steps + 1) * dt
         drive_index, drive_pos = -1, np.zeros((1, 2))
         if self.driven is not None:
             drive_index, traj = self.driven
@@ -296,8 +302,8 @@ class Chain:
             raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
         wall = time.perf_counter() - start
         if status != K.OK:
-            raise ChainError(f"step {step} (t = {step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt")
-        t = (np.arange(1, n_rec + 1) * record_every) * dt
+            raise ChainError(f"step {step} (t = {t0 + step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt")
+        t = t0 + (np.arange(1, n_rec + 1) * record_every) * dt
         ke, pe = self.energies(rec_x, rec_v)
         ell = np.hypot(rec_x[:, 1:, 0] - rec_x[:, :-1, 0], rec_x[:, 1:, 1] - rec_x[:, :-1, 1])
         dev = (ell - self.h) / self.length

@@ -21,6 +21,26 @@ from scipy.special import jn_zeros
 
 from . import Chain
 
+CHUNK_STEPS = 1024  # steps per piece of a long run: the records of one piece are all that is held
+
+
+def run_in_pieces(c: Chain, n_steps: int, dt: float, keep, method: str = "moreau") -> dict:
+    """Step ``c`` for ``n_steps`` in pieces, keeping per step only what ``keep(result)`` returns
+    (a dict of 1-D arrays, concatenated); also the times, the worst length error and the wall time.
+    The steps are those of one run; only the memory differs."""
+    parts, done, worst, wall = [], 0, 0.0, 0.0
+    while done < n_steps:
+        k = min(CHUNK_STEPS, n_steps - done)
+        r = c.simulate(k * dt, dt, method=method, t0=done * dt)
+        # copies: a view would keep the whole piece's records alive
+        parts.append({"t": r.t.copy(), **{key: np.array(v, copy=True) for key, v in keep(r).items()}})
+        worst, wall = max(worst, float(r.length_error.max())), wall + r.wall_time_s
+        del r  # before the next piece is recorded
+        done += k
+    out = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    out.update(length_error=worst, wall_time_s=wall)
+    return out
+
 
 def order(xs, errs, spread: float = 0.15) -> float | None:
     """The order of convergence, measured only where it is stable; None where it is not.
@@ -118,16 +138,16 @@ def simulate_mode(
     x0 = _chain_from_shape(c, shapes[:, mode], amplitude)
     c.set_state(x0)
     t_end = periods * 2 * math.pi / w[mode]
-    steps = int(math.ceil(t_end / dt))
-    r = c.simulate(steps * dt, dt, method=method)
-    t = np.concatenate([[0.0], r.t])
-    xs = np.concatenate([[x0[-1, 0]], r.x[:, -1, 0]])
+    steps = math.ceil(t_end / dt)
+    r = run_in_pieces(c, steps, dt, lambda r: {"bottom_x": r.x[:, -1, 0]}, method=method)
+    t = np.concatenate([[0.0], r["t"]])
+    xs = np.concatenate([[x0[-1, 0]], r["bottom_x"]])
     # signal: horizontal position of the lowest node; it starts at a maximum
     return {
         "omega_sim": measured_frequency(t, xs),
         "omega_discrete": float(w[mode]),
-        "length_error": float(r.length_error.max()),
-        "wall_time_s": r.wall_time_s,
+        "length_error": r["length_error"],
+        "wall_time_s": r["wall_time_s"],
         "steps": steps,
     }
 
@@ -184,17 +204,16 @@ def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
     c = Chain(n_links).add_floor().straight((0.0, 0.0), math.pi / 2)
     # end half-way between two landings (node i lands at sqrt(2 i h / g)), near the fraction asked
     k = round(fraction**2 * n_links)
-    steps = int(round(math.sqrt(2.0 * (k + 0.5) * c.h) / dt))
-    r = c.simulate(steps * dt, dt)
-    t = r.t
-    J = np.cumsum(r.contact_impulse.sum(axis=1))
+    steps = round(math.sqrt(2.0 * (k + 0.5) * c.h) / dt)
+    r = run_in_pieces(c, steps, dt, lambda r: {"impulse": r.contact_impulse.sum(axis=1), "top": r.x[:, -1, 1]})
+    t = r["t"]
+    J = np.cumsum(r["impulse"])
     J_exact = 0.5 * t**3  # mu g^2 t^3 / 2
     # the discrete chain exactly: node i lands at sqrt(2 i h / g) and from then on has received
     # the impulse m_i g t (its landing momentum plus its weight since)
     heights = np.arange(n_links + 1) * c.h
-    landed = heights[None, :] <= 0.5 * t[:, None] ** 2
-    J_discrete = t * (landed * c.mass[None, :]).sum(axis=1)
-    top = r.x[:, -1, 1]
+    J_discrete_end = t[-1] * c.mass[heights <= 0.5 * t[-1] ** 2].sum()
+    top = r["top"]
     top_exact = 1.0 - 0.5 * t**2
     T = t[-1]
     late = t >= 0.5 * T
@@ -211,14 +230,14 @@ def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
         "n_links": n_links,
         "dt": dt,
         "impulse_rel_error": float(np.max(np.abs(J - J_exact)[late]) / J_exact[-1]),
-        "impulse_error_vs_discrete": float(abs(J[-1] - J_discrete[-1]) / J_exact[-1]),
+        "impulse_error_vs_discrete": float(abs(J[-1] - J_discrete_end) / J_exact[-1]),
         "top_free_fall_error": float(np.max(np.abs(top - top_exact))),
         "force_ratio": float(ratio),
         "force_ratio_error": float(abs(ratio - 3.0) / 3.0),
         "force_ratio_series": series.tolist(),
         "force_times": tm.tolist(),
-        "length_error": float(r.length_error.max()),
-        "wall_time_s": r.wall_time_s,
+        "length_error": r["length_error"],
+        "wall_time_s": r["wall_time_s"],
     }
 
 
@@ -263,7 +282,7 @@ def swinging_energy(n_links: int, dt: float, n_steps: int, angle: float = -math.
 def energy(p: dict) -> dict:
     ang = math.radians(p.get("angle_deg", -30.0))
     main = swinging_energy(p["n_links"], p["dt"], p["n_steps"], ang)
-    by_dt = [swinging_energy(p["n_links"], dt, int(round(p["t_order"] / dt)), ang) for dt in p["dt_values"]]
+    by_dt = [swinging_energy(p["n_links"], dt, round(p["t_order"] / dt), ang) for dt in p["dt_values"]]
     for r in by_dt:
         del r["t"], r["rel_energy_error"]
     return {
@@ -282,10 +301,10 @@ def heap_lift(n_links: int, dt: float, speed: float = 1.0, fraction: float = 0.8
     c.set_state(np.zeros((n_links + 1, 2)))
     c.drive(lambda t: np.column_stack([np.zeros_like(t), speed * t]), end=0)
     # end half-way between two jerks (node k is jerked at k h / U), near the fraction asked
-    steps = int(round((round(fraction * n_links) + 0.5) * c.h / speed / dt))
-    r = c.simulate(steps * dt, dt)
-    I_num = np.cumsum(r.tension[:, 0]) * dt  # impulse delivered through the first link
-    t = r.t
+    steps = round((round(fraction * n_links) + 0.5) * c.h / speed / dt)
+    r = run_in_pieces(c, steps, dt, lambda r: {"first_link_tension": r.tension[:, 0]})
+    I_num = np.cumsum(r["first_link_tension"]) * dt  # impulse delivered through the first link
+    t = r["t"]
     I_exact = speed**2 * t + 0.5 * speed * t**2  # mu U^2 t + mu g U t^2 / 2
     # the discrete chain exactly: node k is jerked to speed U at t_k = k h / U, then carried
     tk = np.arange(1, n_links + 1) * c.h / speed
@@ -298,15 +317,15 @@ def heap_lift(n_links: int, dt: float, speed: float = 1.0, fraction: float = 0.8
         "dt": dt,
         "impulse_rel_error": float(abs(I_num[-1] - I_exact[-1]) / I_exact[-1]),
         "impulse_error_vs_discrete": float(abs(I_num[-1] - I_discrete) / I_exact[-1]),
-        "length_error": float(r.length_error.max()),
-        "wall_time_s": r.wall_time_s,
+        "length_error": r["length_error"],
+        "wall_time_s": r["wall_time_s"],
     }
 
 
 def pulled_along_floor(n_links: int, dt: float, speed: float = 2.0, t_end: float = 1.0) -> dict:
     c = Chain(n_links).add_floor().straight((0.0, 0.0), 0.0, speed=(-speed, 0.0))
     c.drive(lambda t: np.column_stack([-speed * t, np.zeros_like(t)]), end=0)
-    r = c.simulate(t_end, dt, record_every=max(1, int(round(t_end / dt)) // 100))
+    r = c.simulate(t_end, dt, record_every=max(1, round(t_end / dt) // 100))
     straight = float(np.max(np.abs(r.x[:, :, 1])))
     return {
         "n_links": n_links,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -10,32 +11,9 @@ from matplotlib.colors import ListedColormap
 from ..provenance import read_csv
 from .common import plt, save
 
-FIGURES = {
-    "diagrams": "The paper's admissibility diagrams (Figs. 3b and 4b) from the computation: the tangents "
-    "t- and t+ (thin), their sum {t} (thick) for several free-side angles, the plane and "
-    "the normal reaction P; grey is the region P.{t} <= 0. Impact sums fall inside it, "
-    "pick-up sums outside.",
-    "sign_map": "Sign of P.{t} for a normal reaction over all pairs of tangent angles (alpha-, alpha+); "
-    "grey: P.{t} <= 0. The pairs the geometry allows (contact side along the plane, free "
-    "side above it) are drawn in black: at impact they all lie in the grey region, at "
-    "pick-up none does off the plane.",
-    "kink_map": "Kinks over the free-side angle and the shock speed over the free-side wave speed, "
-    "from momentum_jump_modified and energy_measure_final (contours: |E| in units of "
-    "sigma_f^(3/2)/mu^(1/2)): at impact a kink is admissible "
-    "wherever a reaction exists (|s0'| > sqrt(sigma_f/mu)); at pick-up a reaction always "
-    "injects energy, and only P = 0 (sigma = mu s0'^2) is left.",
-    "catenary_criterion": "Kink criterion at the impact point of steady arches of a string flowing along "
-    "itself, solved from the bulk equation as a boundary-value problem: |s0'| / sqrt(sigma-/mu) over the "
-    "arch's height and flow speed; it exceeds 1 wherever such an arch exists (white: the string would be "
-    "compressed, no arch).",
-    "lowering": "A transient counter-example: a catenary line lowered quasi-statically onto the floor. "
-    "Below the critical lowering speed the kink criterion fails and touchdown is smooth; "
-    "above it a kink forms (compare Gobat & Grosenbaugh's observations).",
-}
 
-
-def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[Path]:
-    outdir = Path(outdir)
+def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, figures: Mapping[str, str | Path]) -> list[Path]:
+    """Every figure of the scene, each to ``figures[name]``, from the results files given."""
     made = []
     d, _, _ = read_csv(diagrams_csv)
     fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
@@ -70,14 +48,14 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
             )
         ax.set(xlim=(-2.2, 2.2), ylim=(-2.2, 2.2), aspect="equal", title=title)
         ax.grid(False)
-    made.append(save(fig, outdir / "diagrams.png"))
+    made.append(save(fig, figures["diagrams"]))
 
     s, _, _ = read_csv(sign_csv)
     fig, axs = plt.subplots(1, 2, figsize=(8, 3.6))
     for ax, kind, title in ((axs[0], "impact", "impact"), (axs[1], "pickup", "pick-up")):
         m = np.array([k == kind for k in s["kind"]])
         am, ap, pr = s["alpha_minus"][m], s["alpha_plus"][m], s["P_dot_sum_over_p"][m]
-        n = int(round(np.sqrt(m.sum())))
+        n = round(np.sqrt(m.sum()))
         A = am.reshape(n, n)
         B = ap.reshape(n, n)
         ax.contourf(
@@ -96,7 +74,7 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
             xticks=range(0, 361, 90),
             yticks=range(0, 361, 90),
         )
-    made.append(save(fig, outdir / "sign_map.png"))
+    made.append(save(fig, figures["sign_map"]))
 
     k, _, _ = read_csv(map_csv)
     cmap = ListedColormap(["#f4d3d3", "#b9e0b9", "#f0a8a8", "#6b6bd6"])
@@ -120,7 +98,7 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
         ncol=4,
         fontsize=7,
     )
-    made.append(save(fig, outdir / "kink_map.png"))
+    made.append(save(fig, figures["kink_map"]))
 
     c, _, _ = read_csv(cat_csv)
     fig, ax = plt.subplots(figsize=(5, 3.6))
@@ -129,7 +107,7 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
     pc = ax.pcolormesh(H, C, np.log10(RA), shading="nearest", cmap="viridis")
     fig.colorbar(pc, ax=ax, label=r"$\log_{10}\,|\partial_t s_0| / \sqrt{\sigma^-/\mu}$")
     ax.set(xscale="log", yscale="log", xlabel=r"apex height / span", ylabel=r"flow speed $c/\sqrt{g w}$")
-    made.append(save(fig, outdir / "catenary_criterion.png"))
+    made.append(save(fig, figures["catenary_criterion"]))
 
     lo, _, _ = read_csv(low_csv)
     fig, ax = plt.subplots(figsize=(5, 3.4))
@@ -156,5 +134,5 @@ def plot_all(diagrams_csv, sign_csv, map_csv, cat_csv, low_csv, outdir) -> list[
         ylim=(0, 1.2 * max(lo["critical_speed"])),
     )
     ax.legend(fontsize=7, loc="upper left")
-    made.append(save(fig, outdir / "lowering.png"))
+    made.append(save(fig, figures["lowering"]))
     return made

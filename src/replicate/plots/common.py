@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import json
+from collections.abc import Mapping
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 plt.rcParams.update(
     {
@@ -35,3 +37,18 @@ def f_colors(values):
     vals = sorted(values)
     n = max(len(vals) - 1, 1)
     return {v: cmap(0.9 * i / n) for i, v in enumerate(vals)}
+
+
+def describe(figures: Mapping[str, str | Path], rule: str, inputs) -> list[Path]:
+    """Beside each figure ``name.png``, ``name.json``: the rule that drew it and the files it read
+    (the book's caption names them from here)."""
+    sources = sorted({str(p) for p in inputs if not str(p).endswith(".py")})  # the code is not a source
+    out = []
+    for name, png in figures.items():
+        if not str(png).endswith(".png"):
+            continue
+        meta = Path(png).with_suffix(".json")
+        record = {"figure": name, "rule": rule, "file": str(png), "inputs": sources}
+        meta.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
+        out.append(meta)
+    return out

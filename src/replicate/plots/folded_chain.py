@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -9,32 +10,19 @@ import numpy as np
 from ..provenance import read_csv, read_json
 from .common import f_colors, plt, save
 
-FIGURES = {
-    "tip_drop": "Tip drop x/l against time for each f, with free fall x = g t^2/2 (dashed).",
-    "tip_kinematics": "Tip speed and tip acceleration against the tip drop; for f < 1 both diverge "
-    "as the tip reaches x = l (right panels: against the remaining length l - x).",
-    "support_force": "Support force sigma(0) (falling_chain_dynamic_weight) over the chain's weight, "
-    "against the tip drop, log scale.",
-    "fall_time": "Fall time over sqrt(l/g) against f: closed form (line), solved values (dots), "
-    "and their ratio to free fall.",
-    "energy": "Energy budget: kinetic energy, energy dissipated at the fold (time integral of E, "
-    "energy_prescription_1), and the residual of KE + PE - W against its initial value.",
-    "pareto": "Speed against accuracy: worst error over the f values against wall time for each route, "
-    "method and tolerance; the star is the default route, horizontal lines the fidelity "
-    "tolerances.",
-}
-
 
 def _histories(paths):
     out = {}
     for p in paths:
-        cols, units, prov = read_csv(p)
+        cols, _units, prov = read_csv(p)
         out[float(prov["f"])] = (cols, prov)
     return dict(sorted(out.items()))
 
 
-def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outdir) -> list[Path]:
-    outdir = Path(outdir)
+def plot_all(
+    summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, figures: Mapping[str, str | Path]
+) -> list[Path]:
+    """Every figure of the scene, each to ``figures[name]``, from the results files given."""
     hist = _histories(history_csvs)
     colors = f_colors(hist)
     summ, _, _ = read_csv(summary_csv)
@@ -50,7 +38,7 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     ax.plot(tt, tt**2 / 2, "k--", lw=1, label="free fall")
     ax.set(xlabel=r"$t/\sqrt{l/g}$", ylabel="tip drop $x/l$", ylim=(0, 1.02))
     ax.legend()
-    made.append(save(fig, outdir / "tip_drop.png"))
+    made.append(save(fig, figures["tip_drop"]))
 
     # tip speed and acceleration
     fig, axs = plt.subplots(2, 2, figsize=(7, 5.2))
@@ -71,7 +59,7 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     for ax in axs[:, 1]:
         ax.invert_xaxis()
     axs[0, 0].legend()
-    made.append(save(fig, outdir / "tip_kinematics.png"))
+    made.append(save(fig, figures["tip_kinematics"]))
 
     # support force
     fig, axs = plt.subplots(1, 2, figsize=(7, 3.2))
@@ -86,7 +74,7 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     axs[1].set(xlabel="remaining length $(l - x)/l$")
     axs[1].invert_xaxis()
     axs[0].legend()
-    made.append(save(fig, outdir / "support_force.png"))
+    made.append(save(fig, figures["support_force"]))
 
     # fall time against f
     curve, _, _ = read_csv(curve_csv)
@@ -98,7 +86,7 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     axs[1].plot(curve["f"], curve["fall_time_freefall_ratio"], "k-", lw=1)
     axs[1].plot(summ["f"], summ["fall_time_freefall_ratio"], "o", color="C3")
     axs[1].set(xlabel="f", ylabel="fall time / free-fall time")
-    made.append(save(fig, outdir / "fall_time.png"))
+    made.append(save(fig, figures["fall_time"]))
 
     # energy budget
     fig, axs = plt.subplots(1, 3, figsize=(9, 3))
@@ -113,7 +101,7 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     axs[1].set(xlabel=r"$t/\sqrt{l/g}$", ylabel=r"dissipated $-W/\mu g l^2$")
     axs[2].set(xlabel=r"$t/\sqrt{l/g}$", ylabel=r"$|KE + PE - W - E_0|/|E_0|$", ylim=(1e-18, 1e-10))
     axs[0].legend()
-    made.append(save(fig, outdir / "energy.png"))
+    made.append(save(fig, figures["energy"]))
 
     # Pareto
     par, _, _ = read_csv(pareto_csv)
@@ -151,5 +139,5 @@ def plot_all(summary_csv, curve_csv, history_csvs, pareto_csv, choice_json, outd
     ax.set(xlabel="wall time per solve (s)", ylabel="worst error over f (fall time, history)")
     ax.xaxis.set_minor_formatter(plt.NullFormatter())
     ax.legend(fontsize=6, ncol=2, loc="lower right")
-    made.append(save(fig, outdir / "pareto.png"))
+    made.append(save(fig, figures["pareto"]))
     return made

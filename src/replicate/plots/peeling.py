@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -9,21 +10,9 @@ import numpy as np
 from ..provenance import read_csv
 from .common import f_colors, plt, save
 
-FIGURES = {
-    "peel_force": "Peel force F/(b Gamma) against the peel angle: left, Kendall's elastic law for several "
-    "stiffnesses E d/Gamma and the inextensible Rivlin-Kendall law "
-    "(kendall_comparison_equation, dashed), which diverges like 2/theta^2; right, the "
-    "inextensible law with tape inertia for several kinetic parameters rho_A V^2/Gamma.",
-    "kendall_gap": "Relative gap of the inextensible law above Kendall's, against E d/Gamma, at several "
-    "angles, with its asymptote 1/(2 (E d/Gamma)(1 - cos theta)^2) (dotted).",
-    "wave_speed": "At a given pull, the adhesion energy a steady peel can overcome, Gamma b/F = "
-    "(1 - beta^2)(1 - cos theta), against the peel speed over the transverse wave speed of "
-    "the peeled arm; beyond beta = 1 (shaded) no steady peel with Gamma > 0 exists.",
-}
 
-
-def plot_all(curves_csv, gap_csv, wave_csv, outdir) -> list[Path]:
-    outdir = Path(outdir)
+def plot_all(curves_csv, gap_csv, wave_csv, figures: Mapping[str, str | Path]) -> list[Path]:
+    """Every figure of the scene, each to ``figures[name]``, from the results files given."""
     made = []
     c, _, _ = read_csv(curves_csv)
     model = np.array(c["model"])
@@ -44,7 +33,7 @@ def plot_all(curves_csv, gap_csv, wave_csv, outdir) -> list[Path]:
         ax.set(xlabel=r"peel angle $\theta$ (rad)")
         ax.legend(fontsize=7)
     axs[0].set(ylabel=r"$F/(b\Gamma)$")
-    made.append(save(fig, outdir / "peel_force.png"))
+    made.append(save(fig, figures["peel_force"]))
 
     g, _, _ = read_csv(gap_csv)
     fig, ax = plt.subplots(figsize=(5, 3.4))
@@ -56,7 +45,7 @@ def plot_all(curves_csv, gap_csv, wave_csv, outdir) -> list[Path]:
         ax.loglog(g["stiffness"][m], g["gap_asymptotic"][m], ":", color=col[th])
     ax.set(xlabel=r"$E d/\Gamma$", ylabel=r"$F_\mathrm{Rivlin}/F_\mathrm{Kendall} - 1$")
     ax.legend(fontsize=7)
-    made.append(save(fig, outdir / "kendall_gap.png"))
+    made.append(save(fig, figures["kendall_gap"]))
 
     w, _, _ = read_csv(wave_csv)
     fig, ax = plt.subplots(figsize=(5, 3.4))
@@ -71,5 +60,5 @@ def plot_all(curves_csv, gap_csv, wave_csv, outdir) -> list[Path]:
         xlabel=r"$\beta = |\partial_t s_0| / \sqrt{\sigma^+/\mu}$", ylabel=r"$\Gamma b / F$", ylim=(0, None)
     )
     ax.legend(fontsize=7)
-    made.append(save(fig, outdir / "wave_speed.png"))
+    made.append(save(fig, figures["wave_speed"]))
     return made

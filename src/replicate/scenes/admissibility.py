@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
@@ -212,9 +211,9 @@ def lowering(p: dict) -> tuple[dict[str, list], dict]:
     return rows, summary
 
 
-def run(p: dict, out_dir) -> dict:
+def run(p: dict, diagrams_csv, sign_map_csv, kink_map_csv, catenary_csv, lowering_csv, checks_json) -> dict:
+    """Section VI's diagrams, maps, arches and lowering, and the checks, to the files given."""
     start = time.perf_counter()
-    out_dir = Path(out_dir)
     km_rows, km = kink_map(p)
     cat_rows, cat = catenary(p)
     low_rows, low = lowering(p)
@@ -222,20 +221,20 @@ def run(p: dict, out_dir) -> dict:
     prov = provenance(p, time.perf_counter() - start)
     dg = diagrams(p)
     write_csv(
-        out_dir / "diagrams.csv",
+        diagrams_csv,
         dg,
         {k: "1" for k in dg} | {"kind": "", "theta": "rad", "admissible": ""},
         prov,
     )
     sm = sign_maps(p)
     write_csv(
-        out_dir / "sign_map.csv",
+        sign_map_csv,
         sm,
         {"kind": "", "alpha_minus": "rad", "alpha_plus": "rad", "P_dot_sum_over_p": "1", "allowed": ""},
         prov,
     )
     write_csv(
-        out_dir / "kink_map.csv",
+        kink_map_csv,
         km_rows,
         {
             "kind": "",
@@ -250,7 +249,7 @@ def run(p: dict, out_dir) -> dict:
         prov,
     )
     write_csv(
-        out_dir / "catenary_criterion.csv",
+        catenary_csv,
         cat_rows,
         {
             "height": "span",
@@ -264,10 +263,10 @@ def run(p: dict, out_dir) -> dict:
         prov,
     )
     write_csv(
-        out_dir / "lowering.csv",
+        lowering_csv,
         low_rows,
         {"a_over_h": "1", "critical_speed": "sqrt(g h)", "critical_speed_from_geometry": "sqrt(g h)"},
         prov,
     )
-    write_json(out_dir / "checks.json", data, prov)
+    write_json(checks_json, data, prov)
     return data

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 
 from ..chain import validation as V
-from ..provenance import provenance, write_csv, write_json
+from ..provenance import provenance, read_json, write_csv, write_json
 
 
 def _table(rows: list[dict], drop=()) -> dict[str, list]:
@@ -20,110 +19,121 @@ def _units(cols, **special):
     return {k: special.get(k, "1") for k in cols}
 
 
-def validate(p: dict, out_dir) -> dict:
+def _timed_prov(params: dict, start: float) -> dict:
+    return provenance(params, time.perf_counter() - start)
+
+
+def hanging(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
+    """Hanging chain: mode frequencies against the continuum (in N) and the discrete modes (in dt)."""
     start = time.perf_counter()
-    out = Path(out_dir)
-    sub = {
-        k: {kk[len(k) + 1 :]: vv for kk, vv in p.items() if kk.startswith(k + "_")}
-        for k in ("hanging", "falling", "energy", "heap")
-    }
-    hang = V.hanging_chain({**sub["hanging"], "mode_amplitude": p["mode_amplitude"]})
-    fall = V.falling({**sub["falling"], "fraction": p["falling_fraction"]})
-    energy = V.energy({**sub["energy"], "angle_deg": p["swing_angle_deg"]})
-    driven = V.driven({**sub["heap"], "lift_speed": p["lift_speed"], "pull_speed": p["pull_speed"]})
-    prov = provenance(p, time.perf_counter() - start)
-    write_csv(
-        out / "hanging_by_n.csv",
-        _table(hang["by_n"]),
-        _units(_table(hang["by_n"]), omega_discrete="sqrt(g/L)", omega_continuum="sqrt(g/L)"),
-        prov,
-    )
+    hang = V.hanging_chain({**numerics, "mode_amplitude": physical["mode_amplitude"]})
+    prov = _timed_prov({**physical, **numerics}, start)
+    t = _table(hang["by_n"])
+    write_csv(by_n_csv, t, _units(t, omega_discrete="sqrt(g/L)", omega_continuum="sqrt(g/L)"), prov)
     t = _table(hang["by_dt"])
-    write_csv(
-        out / "hanging_by_dt.csv",
-        t,
-        _units(
-            t, method="", dt="sqrt(L/g)", omega_sim="sqrt(g/L)", omega_discrete="sqrt(g/L)", wall_time_s="s"
-        ),
-        prov,
-    )
-    for name, rows in (("falling_by_n", fall["by_n"]), ("falling_by_dt", fall["by_dt"])):
+    units = _units(t, method="", dt="sqrt(L/g)", omega_sim="sqrt(g/L)", omega_discrete="sqrt(g/L)", wall_time_s="s")
+    write_csv(by_dt_csv, t, units, prov)
+    summary = {
+        "order_in_n": hang["order_in_n"],
+        "order_in_dt": hang["order_in_dt"],
+        "finest_n_rel_error": {
+            str(k + 1): [r["rel_error"] for r in hang["by_n"] if r["mode"] == k + 1][-1]
+            for k in range(numerics["modes"])
+        },
+        "finest_dt_rel_error": {
+            m: [r["rel_error"] for r in hang["by_dt"] if r["method"] == m][-1] for m in ("rattle", "moreau")
+        },
+        "length_error": max(r["length_error"] for r in hang["by_dt"]),
+        "wall_time_s": time.perf_counter() - start,
+    }
+    write_json(out_json, summary, prov)
+    return summary
+
+
+def falling(physical: dict, numerics: dict, by_n_csv, by_dt_csv, force_csv, out_json) -> dict:
+    """A vertical chain falling onto the floor: impulse, floor force over landed weight, free fall."""
+    start = time.perf_counter()
+    fall = V.falling({**numerics, "fraction": physical["falling_fraction"]})
+    prov = _timed_prov({**physical, **numerics}, start)
+    for path, rows in ((by_n_csv, fall["by_n"]), (by_dt_csv, fall["by_dt"])):
         t = _table(rows, drop=("force_ratio_series", "force_times"))
-        write_csv(out / f"{name}.csv", t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
+        write_csv(path, t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
     series = fall["by_n"][-1]
     write_csv(
-        out / "falling_force.csv",
+        force_csv,
         {"t": series["force_times"], "force_ratio": series["force_ratio_series"]},
         {"t": "sqrt(L/g)", "force_ratio": "1 (floor force / weight landed)"},
         prov,
     )
-    run = energy["run"]
+    rich = fall["force_ratio_richardson"]
+    summary = {
+        "order_in_n": fall["order_in_n"],
+        "order_in_n_force_ratio": fall["order_in_n_force_ratio"],
+        "order_in_dt": fall["order_in_dt"],
+        "force_ratio_finest": fall["by_n"][-1]["force_ratio"],
+        "force_ratio_extrapolated": rich["value"],
+        "force_ratio_extrapolation_order": rich["order"],
+        "force_ratio_extrapolation_error": rich["error_estimate"],
+        "impulse_error_vs_discrete_max": max(r["impulse_error_vs_discrete"] for r in fall["by_n"] + fall["by_dt"]),
+        "length_error": max(r["length_error"] for r in fall["by_n"] + fall["by_dt"]),
+        "wall_time_s": time.perf_counter() - start,
+    }
+    write_json(out_json, summary, prov)
+    return summary
+
+
+def energy(physical: dict, numerics: dict, run_csv, by_dt_csv, out_json) -> dict:
+    """The conservative (RATTLE) swinging chain: energy error and its order in dt."""
+    start = time.perf_counter()
+    en = V.energy({**numerics, "angle_deg": physical["swing_angle_deg"]})
+    prov = _timed_prov({**physical, **numerics}, start)
+    run = en["run"]
     write_csv(
-        out / "energy_run.csv",
+        run_csv,
         {"t": run["t"], "rel_energy_error": run["rel_energy_error"]},
         {"t": "sqrt(L/g)", "rel_energy_error": "1"},
         prov,
     )
-    t = _table(energy["by_dt"])
-    write_csv(out / "energy_by_dt.csv", t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
-    for name, rows in (("heap_by_n", driven["heap_by_n"]), ("heap_by_dt", driven["heap_by_dt"])):
+    t = _table(en["by_dt"])
+    write_csv(by_dt_csv, t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
+    keys = ("n_links", "dt", "steps", "max_rel_energy_error", "drift", "length_error", "wall_time_s")
+    summary = {k: run[k] for k in keys} | {"order_in_dt": en["order_in_dt"]}
+    write_json(out_json, summary, prov)
+    return summary
+
+
+def heap(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
+    """A chain lifted from a heap at constant speed, and one pulled straight along the floor."""
+    start = time.perf_counter()
+    dr = V.driven({**numerics, "lift_speed": physical["lift_speed"], "pull_speed": physical["pull_speed"]})
+    prov = _timed_prov({**physical, **numerics}, start)
+    for path, rows in ((by_n_csv, dr["heap_by_n"]), (by_dt_csv, dr["heap_by_dt"])):
         t = _table(rows)
-        write_csv(out / f"{name}.csv", t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
-    worst_length = max(
-        [r["length_error"] for r in hang["by_dt"]]
-        + [r["length_error"] for r in fall["by_n"] + fall["by_dt"]]
-        + [run["length_error"]]
-        + [r["length_error"] for r in driven["heap_by_n"] + driven["heap_by_dt"]]
-        + [driven["pulled"]["length_error"]]
-    )
+        write_csv(path, t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
     summary = {
-        "hanging": {
-            "order_in_n": hang["order_in_n"],
-            "order_in_dt": hang["order_in_dt"],
-            "finest_n_rel_error": {
-                str(k + 1): [r["rel_error"] for r in hang["by_n"] if r["mode"] == k + 1][-1]
-                for k in range(sub["hanging"]["modes"])
-            },
-            "finest_dt_rel_error": {
-                m: [r["rel_error"] for r in hang["by_dt"] if r["method"] == m][-1]
-                for m in ("rattle", "moreau")
-            },
-        },
-        "falling": {
-            "order_in_n": fall["order_in_n"],
-            "order_in_n_force_ratio": fall["order_in_n_force_ratio"],
-            "order_in_dt": fall["order_in_dt"],
-            "force_ratio_finest": fall["by_n"][-1]["force_ratio"],
-            "force_ratio_extrapolated": fall["force_ratio_richardson"]["value"],
-            "force_ratio_extrapolation_order": fall["force_ratio_richardson"]["order"],
-            "force_ratio_extrapolation_error": fall["force_ratio_richardson"]["error_estimate"],
-            "impulse_error_vs_discrete_max": max(
-                r["impulse_error_vs_discrete"] for r in fall["by_n"] + fall["by_dt"]
-            ),
-        },
-        "energy": {
-            k: run[k]
-            for k in (
-                "n_links",
-                "dt",
-                "steps",
-                "max_rel_energy_error",
-                "drift",
-                "length_error",
-                "wall_time_s",
-            )
-        }
-        | {"order_in_dt": energy["order_in_dt"]},
-        "driven": {
-            "order_in_n": driven["order_in_n"],
-            "order_in_dt": driven["order_in_dt"],
-            "finest_n_rel_error": driven["heap_by_n"][-1]["impulse_rel_error"],
-            "pulled": driven["pulled"],
-        },
-        "worst_length_error": worst_length,
+        "order_in_n": dr["order_in_n"],
+        "order_in_dt": dr["order_in_dt"],
+        "finest_n_rel_error": dr["heap_by_n"][-1]["impulse_rel_error"],
+        "pulled": dr["pulled"],
+        "length_error": max([r["length_error"] for r in dr["heap_by_n"] + dr["heap_by_dt"]]
+                            + [dr["pulled"]["length_error"]]),
         "wall_time_s": time.perf_counter() - start,
     }
-    write_json(out / "summary.json", summary, prov)
+    write_json(out_json, summary, prov)
+    return summary
+
+
+def summarize(hanging_json, falling_json, energy_json, heap_json, out_json) -> dict:
+    """The four validation studies in one summary (the headlines read it)."""
+    parts = {"hanging": hanging_json, "falling": falling_json, "energy": energy_json, "driven": heap_json}
+    data = {name: read_json(path) for name, path in parts.items()}
+    provs = {name: d.pop("provenance") for name, d in data.items()}
+    summary = {
+        **data,
+        "worst_length_error": max(d["length_error"] for d in data.values()),
+        "wall_time_s": sum(d["wall_time_s"] for d in data.values()),
+    }
+    write_json(out_json, summary, provenance({k: v["config"] for k, v in provs.items()}, summary["wall_time_s"]))
     return summary
 
 
@@ -131,9 +141,9 @@ def benchmark(p: dict, out_csv, out_json) -> dict:
     start = time.perf_counter()
     rows = []
     for floor in (False, True):
-        for N in p["bench_n_values"]:
-            steps = max(200, int(p["bench_link_steps"] // N))
-            s = V.cost_per_step(N, floor, steps, p["bench_repeats"])
+        for N in p["n_values"]:
+            steps = max(200, int(p["link_steps"] // N))
+            s = V.cost_per_step(N, floor, steps, p["repeats"])
             rows.append(
                 {
                     "n_links": N,

@@ -127,12 +127,14 @@ SUMMARY_UNITS = {
 }
 
 
-def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path) -> list[dict]:
-    """Collect the per-f summaries into one tidy table, one row per f."""
+def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, curve_csv: str | Path) -> list[dict]:
+    """Collect the per-f summaries into one tidy table, one row per f; and the closed-form fall
+    time on a fine grid of f (:func:`fall_time_curve`)."""
     rows = sorted((read_json(p)["summary"] for p in inputs), key=lambda r: r["f"])
     columns = {k: [r[k] for r in rows] for k in SUMMARY_UNITS}
     wall = sum(r["wall_time_s"] for r in rows)
     write_csv(out_csv, columns, SUMMARY_UNITS, provenance(params, wall))
+    fall_time_curve(params, curve_csv)
     return rows
 
 

@@ -108,7 +108,7 @@ def checks(p: dict, audit_json: str | Path) -> dict:
     law = mu * sd**2 + Gam / (dd * (1 - sp.cos(th)))
     audit = {r["label"]: r["verdict"] for r in read_json(audit_json)["records"]}
     theta_small = 1e-8
-    out = {
+    return {
         "extremes": extremes,
         "gap_against_mpmath": gap_refs,
         "max_rel_error": max(x["rel_error"] for x in extremes + gap_refs),
@@ -137,7 +137,6 @@ def checks(p: dict, audit_json: str | Path) -> dict:
             )
         },
     }
-    return out
 
 
 CURVE_UNITS = {"theta": "rad", "model": "", "parameter": "", "value": "1", "force": "Gamma (F/(b Gamma))"}
@@ -150,14 +149,14 @@ WAVE_UNITS = {
 }
 
 
-def run(p: dict, audit_json, out_dir) -> dict:
+def run(p: dict, audit_json, curves_csv, gap_csv, wave_csv, checks_json) -> dict:
+    """The peel force curves, Kendall's gap, the wave-speed limit and the checks, to the files given."""
     start = time.perf_counter()
-    out_dir = Path(out_dir)
     c, g, w = curves(p), gap(p), wave_speed(p)
     ch = checks(p, audit_json)
     prov = provenance(p, time.perf_counter() - start)
-    write_csv(out_dir / "force_curves.csv", c, CURVE_UNITS, prov)
-    write_csv(out_dir / "kendall_gap.csv", g, GAP_UNITS, prov)
-    write_csv(out_dir / "wave_speed.csv", w, WAVE_UNITS, prov)
-    write_json(out_dir / "checks.json", ch, prov)
+    write_csv(curves_csv, c, CURVE_UNITS, prov)
+    write_csv(gap_csv, g, GAP_UNITS, prov)
+    write_csv(wave_csv, w, WAVE_UNITS, prov)
+    write_json(checks_json, ch, prov)
     return ch

@@ -265,10 +265,9 @@ def check_prose_steady_catenary_tension(src):
     m, (_, mu, _, _, _) = _catenary_model()
     (rel,) = src.relations("prose:steady_catenary_tension", m)
     o = _verdict(rel.residual, "normal projection of the bulk equation with gravity, steady axial flow")
-    if o.verdict == "fails":
-        if _verdict(rel.residual.subs(mu, 1), "").verdict == "holds":
-            o.conditions = ("holds as sigma = mu T^2 - mu g.n/kappa (the gravity term needs the factor mu), "
-                            "or if mu = 1 / tension per unit mass")
+    if o.verdict == "fails" and _verdict(rel.residual.subs(mu, 1), "").verdict == "holds":
+        o.conditions = ("holds as sigma = mu T^2 - mu g.n/kappa (the gravity term needs the factor mu), "
+                        "or if mu = 1 / tension per unit mass")
     return o
 
 
@@ -305,7 +304,7 @@ def check_projection_momentum(src):
 
 
 def _plane_model(src, kind):
-    th, p, N, t_m, t_p = _plane(kind)
+    th, _p, N, t_m, t_p = _plane(kind)
     m = models.shock(src, 2, tangents=(t_p, t_m, (th,)))
     return m.set("hat_N", N).set("theta", th)
 

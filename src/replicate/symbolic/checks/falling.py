@@ -125,7 +125,7 @@ def _fold_tensions(src):
 @check("falling_chain_sigma", "derived", ["sigma", "energy_prescription_1"],
        "sigma+- = mu s0'(s0' -+ f|s0'|) at the fold, with P = 0")
 def check_falling_chain_sigma(src):
-    S, m, sol = _fold_tensions(src)
+    _S, m, sol = _fold_tensions(src)
     rels = src.relations("falling_chain_sigma", m)
     outs = []
     for r in rels:  # the upper reading is sigma+, the lower sigma-: substitute the derived tensions
@@ -146,7 +146,7 @@ def _fall_model(src, side_solution):
 @check("bulk_solution_falling_part", "derived", ["bulk_momentum_equation", "prose:folded_falling_velocity"],
        "sigma(s) = -mu(|g| - 2 s0'')(l - s) on the falling side, with sigma(l) = 0")
 def check_bulk_solution_falling_part(src):
-    d, m = _fall_model(src, lambda d, arg: d["falling"].subs(d["s"], arg))
+    _d, m = _fall_model(src, lambda d, arg: d["falling"].subs(d["s"], arg))
     return equalities_hold(src.relations("bulk_solution_falling_part", m),
                            "bulk equation with gravity projected on the falling side, integrated from sigma(l) = 0")
 

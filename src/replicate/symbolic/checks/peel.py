@@ -44,7 +44,7 @@ def _peel_front(src, mu=None):
 @check("kendall_comparison_equation", "derived", ["peeling_energy_jump", "jump_in_adhesion_energy"],
        "quasi-static, E~ = 0, sigma+ = F/bd: Gamma = (F/b)(1 - cos theta) (Rivlin 1944, Kendall 1975)")
 def check_kendall_comparison_equation(src):
-    m, th, Gam, d = _peel_front(src, mu=sp.Integer(0))
+    m, _th, Gam, _d = _peel_front(src, mu=sp.Integer(0))
     e = m.extra
     F, b = sp.symbols("F b", positive=True)
     m.set("F", F).set("b", b)
@@ -129,7 +129,7 @@ def check_prose_peel_P_direction(src):
 @check("prose:peel_energy_injection", "inequality", ["adhesion_energy_balance", "jump_in_adhesion_energy"],
        "E = -s0' Gamma/d > 0: peeling injects translation-invariant energy")
 def check_prose_peel_energy_injection(src):
-    m, th, Gam, d = _peel_front(src)
+    m, _th, _Gam, _d = _peel_front(src)
     e = m.extra
     c = sp.Symbol("c", positive=True)
     # continuous tension (prose:peel_tension_continuous), material entering the peeled side: s0' = -c
@@ -150,5 +150,5 @@ equality("peeling_compatibility_relation", ["adhesion_energy_balance", "momentum
 @check("prose:peel_pickup_velocity", "derived", ["velocity_compatibility"],
        "adhered side at rest: the peeled side moves with -s0'[[t]]")
 def check_prose_peel_pickup_velocity(src):
-    m, th, Gam, d = _peel_front(src)
+    m, _th, _Gam, _d = _peel_front(src)
     return equalities_hold(src.relations("prose:peel_pickup_velocity", m), "v- = 0, derived compatibility")

@@ -1,0 +1,125 @@
+"""Look at every page of the built book in headless Chromium, at a desktop and a phone width.
+
+For each page and width it checks that nothing is clipped (the page does not scroll sideways; a
+table either fits its column or scrolls inside its own frame, and at desktop width fits), that
+every figure loaded and fits, that the local MathJax typeset every formula, and that the page
+asked nothing of the network (resources are read from the Performance API; host names are also
+made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390].
+Exit status 1 lists each problem; 2 if no Chromium is found.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+PROBE = r"""
+<script>
+(function () {
+  function measure() {
+    var out = {problems: []};
+    var doc = document.scrollingElement || document.documentElement;
+    if (doc.scrollWidth > window.innerWidth + 1)
+      out.problems.push("the page scrolls sideways: " + doc.scrollWidth + " px > " + window.innerWidth + " px");
+    var desktop = window.innerWidth >= 1000;
+    document.querySelectorAll("main table").forEach(function (t, i) {
+      var box = t.parentElement, r = t.getBoundingClientRect();
+      var frame = getComputedStyle(box).overflowX;
+      var scrolls = frame === "auto" || frame === "scroll";
+      var room = box.clientWidth;
+      if (t.scrollWidth > room + 1 && !scrolls)
+        out.problems.push("table " + i + " is clipped: " + t.scrollWidth + " px in " + room + " px");
+      if (desktop && t.scrollWidth > room + 1)
+        out.problems.push("table " + i + " does not fit at desktop width: " + t.scrollWidth + " px in " + room + " px");
+      if (r.right > window.innerWidth + 1 && !scrolls)
+        out.problems.push("table " + i + " runs off the page");
+    });
+    document.querySelectorAll("main img").forEach(function (im) {
+      if (!im.complete || im.naturalWidth === 0) out.problems.push("figure not loaded: " + im.getAttribute("src"));
+      var room = im.parentElement.getBoundingClientRect().width;
+      if (im.getBoundingClientRect().width > room + 1) out.problems.push("figure wider than its column: " + im.getAttribute("src"));
+    });
+    var pending = document.querySelectorAll("main .math:not(:has(mjx-container))").length;
+    if (pending) out.problems.push(pending + " formulas not typeset by MathJax");
+    out.formulas = document.querySelectorAll("mjx-container").length;
+    out.network = performance.getEntriesByType("resource").map(function (e) { return e.name; })
+      .filter(function (n) { return /^https?:/.test(n); });
+    out.network.forEach(function (n) { out.problems.push("network request: " + n); });
+    var pre = document.createElement("pre");
+    pre.id = "replicate-browser-check";
+    pre.textContent = JSON.stringify(out);
+    document.body.appendChild(pre);
+  }
+  function ready() {
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) MathJax.startup.promise.then(measure);
+    else measure();
+  }
+  window.addEventListener("load", function () { setTimeout(ready, 200); });
+})();
+</script>
+"""
+
+
+def chromium() -> str | None:
+    for name in ("chromium-headless-shell", "chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def check_page(browser: str, page: Path, width: int) -> list[str]:
+    probe = page.with_name(f".{page.stem}.browser-check.html")
+    probe.write_text(page.read_text(encoding="utf-8").replace("</body>", PROBE + "</body>"), encoding="utf-8")
+    try:
+        with tempfile.TemporaryDirectory() as profile:
+            proc = subprocess.run(
+                [browser, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--host-resolver-rules=MAP * ~NOTFOUND", f"--user-data-dir={profile}",
+                 f"--window-size={width},900", "--virtual-time-budget=15000", "--dump-dom", probe.as_uri()],
+                capture_output=True, text=True, timeout=120, check=False,
+            )
+    finally:
+        probe.unlink()
+    m = re.search(r"<pre id=\"replicate-browser-check\"[^>]*>(.*?)</pre>", proc.stdout, re.S)
+    if not m:
+        return [f"the probe did not report (exit {proc.returncode}): {proc.stderr[-300:]}"]
+    data = json.loads(m.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+    return data["problems"]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("html", type=Path)
+    ap.add_argument("--widths", type=int, nargs="+", default=[1280, 390])
+    a = ap.parse_args(argv)
+    browser = chromium()
+    if browser is None:
+        print("no Chromium found: the browser check was not run")
+        return 2
+    pages = sorted(
+        p.resolve()
+        for p in a.html.glob("*.html")
+        if p.name not in ("genindex.html", "search.html") and "</body>" in p.read_text(encoding="utf-8")
+    )  # index.html only redirects
+    bad = 0
+    for page in pages:
+        for width in a.widths:
+            problems = check_page(browser, page, width)
+            bad += len(problems)
+            print(f"{'ok  ' if not problems else 'FAIL'} {page.name} at {width} px")
+            for p in problems:
+                print(f"     {p}")
+    print(f"{len(pages)} pages at {a.widths} px: {bad} problems")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,7 @@
+"""Rules chain_hanging, chain_falling, chain_energy, chain_heap: one validation study each."""
+from replicate.logs import logged
+from replicate.scenes import chain
+
+with logged(snakemake.log[0]):
+    study = getattr(chain, snakemake.params.study)
+    study(snakemake.params.physical, snakemake.params.numerics, **dict(snakemake.output.items()))

@@ -1,0 +1,7 @@
+"""Rule peeling: appendix C, peel laws, their limits and extremes."""
+from replicate.logs import logged
+from replicate.scenes.peeling import run
+
+with logged(snakemake.log[0]):
+    o = snakemake.output
+    run(snakemake.params.cfg, snakemake.input.audit, o.curves, o.gap, o.wave, o.checks)
