@@ -96,11 +96,13 @@ fidelities:
       n_end: 50                    # extra outputs, geometric in the falling length
       y_min: 1.0e-9                # smallest falling length written (fraction of l)
       reference_dps: 20            # digits of the mpmath reference
-      pareto_methods: [RK45, DOP853]
-      pareto_rtols: [1.0e-4, 1.0e-8]
-      pareto_f_values: [0.0, 0.5]
-      pareto_repeats: 1
-      benchmark_repeats: 20
+      pareto:                      # the speed/accuracy study: methods x tolerances x f values
+        methods: [RK45, DOP853]
+        rtols: [1.0e-4, 1.0e-8]
+        f_values: [0.0, 0.5]
+        repeats: 1
+      benchmark:
+        repeats: 20
   ci:
     symbolic:
       mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)
@@ -150,11 +152,13 @@ fidelities:
       n_end: 200
       y_min: 1.0e-12
       reference_dps: 30
-      pareto_methods: [RK45, DOP853, LSODA]
-      pareto_rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]
-      pareto_f_values: [0.0, 0.5, 1.0]
-      pareto_repeats: 3
-      benchmark_repeats: 50
+      pareto:                      # the speed/accuracy study: methods x tolerances x f values
+        methods: [RK45, DOP853, LSODA]
+        rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]
+        f_values: [0.0, 0.5, 1.0]
+        repeats: 3
+      benchmark:
+        repeats: 50
   publication:
     symbolic:
       mutations_per_formula: 6      # typos planted in each derivable formula (mutation study)
@@ -204,8 +208,10 @@ fidelities:
       n_end: 400
       y_min: 1.0e-12
       reference_dps: 40
-      pareto_methods: [RK45, DOP853, LSODA, Radau]
-      pareto_rtols: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9, 1.0e-10, 1.0e-11, 1.0e-12]
-      pareto_f_values: [0.0, 0.25, 0.5, 0.75, 1.0]
-      pareto_repeats: 5
-      benchmark_repeats: 200
+      pareto:                      # the speed/accuracy study: methods x tolerances x f values
+        methods: [RK45, DOP853, LSODA, Radau]
+        rtols: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9, 1.0e-10, 1.0e-11, 1.0e-12]
+        f_values: [0.0, 0.25, 0.5, 0.75, 1.0]
+        repeats: 5
+      benchmark:
+        repeats: 200

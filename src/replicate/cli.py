@@ -21,7 +21,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("out")
 
     p = sub.add_parser("check", help="exit 1 if a headline drifted or a claim fell below its verdict, 2 if unreadable")
-    p.add_argument("--status", required=True, help="the status page's data, results/status/status.json")
+    p.add_argument("--status", required=True, help="the status page's data (status/status.json of a run)")
     p.add_argument("--expected", required=True, help="config/expected_results.yaml")
     p.add_argument("--results", required=True, help="the results folder the headlines are read from")
 

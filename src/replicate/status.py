@@ -524,6 +524,12 @@ def run(files: Files, expected_yaml: str | Path, out_json: str | Path, params: d
         c["ok"] = c["expected"] is not None and VERDICTS.index(c["verdict"]) >= VERDICTS.index(c["expected"])
     data["all_headlines_ok"] = all(h["ok"] for h in data["headlines"])
     data["all_claims_ok"] = all(c["ok"] for c in data["claims"])
+    data["counts"] = {
+        "claims": len(data["claims"]),
+        **{v.replace(" ", "_"): sum(c["verdict"] == v for c in data["claims"]) for v in VERDICTS},
+        "headlines": len(data["headlines"]),
+        "headlines_ok": sum(h["ok"] for h in data["headlines"]),
+    }
     write_json(out_json, data, provenance(params, time.perf_counter() - start))
     return data
 

@@ -1,19 +1,7 @@
 # The replication status (headlines and claims against their expectations) and the rendered book.
 BOOK_SRC = "book"
 BOOK_SOURCES = sorted(str(p) for p in Path(BOOK_SRC).rglob("*") if p.is_file())
-BOOK_FILES = [
-    "symbolic/audit.json",
-    "symbolic/mutations.json",
-    "status/status.json",
-    "folded_chain/summary.csv",
-    "folded_chain/fall_time_vs_f.csv",
-    "folded_chain/pareto_choice.json",
-    "benchmarks/folded_chain.json",
-    "peeling/checks.json",
-    "admissibility/checks.json",
-    "chain_validation/summary.json",
-    "benchmarks/chain.json",
-]
+BOOK_FILES = book_files(BOOK_SRC)  # the results files its values.yml and tables.yml name
 BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "folded_chain": FOLDED_FIGURES,
     "peeling": PEELING_FIGURES,

@@ -6,6 +6,7 @@ import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from replicate.book import files_read as book_files
 from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema, scene_settings
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
@@ -14,7 +15,7 @@ SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.ya
 EXPECTED = "config/expected_results.yaml"
 
 try:
-    validate(config, SCHEMA, set_default=False)
+    validate(config, SCHEMA, set_default=True)  # the schema holds the defaults
 except WorkflowError:
     raise ConfigError(
         "invalid configuration:\n  " + "\n  ".join(describe_errors(config, load_schema(SCHEMA)))

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [fidelity, paper, folded_chain, peeling, admissibility, chain, fidelities]
+required: [folded_chain, peeling, admissibility, chain, fidelities]
 
 $defs:
   tolerance:
@@ -13,8 +13,7 @@ $defs:
   folded_chain_numerics:
     type: object
     additionalProperties: false
-    required: [route, tolerance, n_output, n_end, y_min, reference_dps, pareto_methods,
-               pareto_rtols, pareto_f_values, pareto_repeats, benchmark_repeats]
+    required: [route, tolerance, n_output, n_end, y_min, reference_dps, pareto, benchmark]
     properties:
       route:
         type: string
@@ -29,20 +28,31 @@ $defs:
         exclusiveMaximum: 0.01
         description: smallest falling length written, as a fraction of l, in (0, 0.01)
       reference_dps: {type: integer, minimum: 17, maximum: 200, description: "mpmath digits, 17 to 200"}
-      pareto_methods:
-        type: array
-        minItems: 1
-        items: {type: string, enum: [RK45, DOP853, LSODA, Radau]}
-      pareto_rtols:
-        type: array
-        minItems: 1
-        items: {$ref: "#/$defs/tolerance"}
-      pareto_f_values:
-        type: array
-        minItems: 1
-        items: {type: number, minimum: 0, maximum: 1, description: "dissipation parameter f in [0, 1]"}
-      pareto_repeats: {type: integer, minimum: 1, maximum: 100}
-      benchmark_repeats: {type: integer, minimum: 1, maximum: 10000}
+      pareto:
+        type: object
+        additionalProperties: false
+        required: [methods, rtols, f_values, repeats]
+        description: the speed/accuracy study of the routes
+        properties:
+          methods:
+            type: array
+            minItems: 1
+            items: {type: string, enum: [RK45, DOP853, LSODA, Radau]}
+          rtols:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/tolerance"}
+          f_values:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 1, description: "dissipation parameter f in [0, 1]"}
+          repeats: {type: integer, minimum: 1, maximum: 100}
+      benchmark:
+        type: object
+        additionalProperties: false
+        required: [repeats]
+        properties:
+          repeats: {type: integer, minimum: 1, maximum: 10000}
   count:
     type: integer
     minimum: 3
@@ -168,10 +178,12 @@ properties:
   fidelity:
     type: string
     enum: [draft, ci, publication]
+    default: publication
     description: "fidelity preset: draft, ci or publication"
   paper:
     type: string
     minLength: 1
+    default: paper/singh-hanna-pickup-and-impact.extract.tex
     description: path of the paper's LaTeX (the project's extract or a full source), relative to the project root
   folded_chain:
     type: object

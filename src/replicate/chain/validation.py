@@ -153,7 +153,7 @@ def simulate_mode(
 
 
 def hanging_chain(p: dict) -> dict:
-    amp = p.get("mode_amplitude", 1e-4)
+    amp = p["mode_amplitude"]
     rows_n, rows_dt = [], []
     cont = continuum_frequencies(p["modes"])
     for N in p["n_values"]:
@@ -242,7 +242,7 @@ def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
 
 
 def falling(p: dict) -> dict:
-    fr = p.get("fraction", 0.8)
+    fr = p["fraction"]
     by_n = [falling_onto_floor(N, p["dt_fixed"], fr) for N in p["n_values"]]
     by_dt = [falling_onto_floor(p["n_fixed"], dt, fr) for dt in p["dt_values"]]
     return {
@@ -280,7 +280,7 @@ def swinging_energy(n_links: int, dt: float, n_steps: int, angle: float = -math.
 
 
 def energy(p: dict) -> dict:
-    ang = math.radians(p.get("angle_deg", -30.0))
+    ang = math.radians(p["angle_deg"])
     main = swinging_energy(p["n_links"], p["dt"], p["n_steps"], ang)
     by_dt = [swinging_energy(p["n_links"], dt, round(p["t_order"] / dt), ang) for dt in p["dt_values"]]
     for r in by_dt:
@@ -338,7 +338,7 @@ def pulled_along_floor(n_links: int, dt: float, speed: float = 2.0, t_end: float
 
 
 def driven(p: dict) -> dict:
-    U = p.get("lift_speed", 1.0)
+    U = p["lift_speed"]
     by_n = [heap_lift(N, p["dt_fixed"], U) for N in p["n_values"]]
     by_dt = [heap_lift(p["n_fixed"], dt, U) for dt in p["dt_values"]]
     return {
@@ -346,7 +346,7 @@ def driven(p: dict) -> dict:
         "heap_by_dt": by_dt,
         "order_in_n": order([r["n_links"] for r in by_n], [r["impulse_rel_error"] for r in by_n]),
         "order_in_dt": order([r["dt"] for r in by_dt], [r["impulse_error_vs_discrete"] for r in by_dt]),
-        "pulled": pulled_along_floor(p["n_fixed"], p["dt_fixed"], p.get("pull_speed", 2.0)),
+        "pulled": pulled_along_floor(p["n_fixed"], p["dt_fixed"], p["pull_speed"]),
     }
 
 

@@ -155,11 +155,11 @@ def pareto(params: dict, tolerances: dict[str, float], out_csv: str | Path, out_
     n_output, n_end, y_min = params["n_output"], params["n_end"], params["y_min"]
     configs = [("first-integral", None)]
     for kind in ("ivp", "regularized"):
-        for m in params["pareto_methods"]:
-            configs += [(f"{kind}:{m}", r) for r in params["pareto_rtols"]]
+        for m in params["pareto"]["methods"]:
+            configs += [(f"{kind}:{m}", r) for r in params["pareto"]["rtols"]]
     rows = []
     for route, rtol in configs:
-        for f in params["pareto_f_values"]:
+        for f in params["pareto"]["f_values"]:
             kw = {} if rtol is None else {"rtol": rtol, "atol": rtol * 1e-3}
             T = fc.fall_time_exact(f)
             try:
@@ -167,7 +167,7 @@ def pareto(params: dict, tolerances: dict[str, float], out_csv: str | Path, out_
                     lambda f=f, kw=kw, route=route: fc.solve(
                         f, route=route, n_output=n_output, n_end=n_end, y_min=y_min, **kw
                     ),
-                    params["pareto_repeats"],
+                    params["pareto"]["repeats"],
                 )
                 err_T = abs(res.fall_time - T) / T
                 err_h = fc.history_error(res)
@@ -199,6 +199,15 @@ def pareto(params: dict, tolerances: dict[str, float], out_csv: str | Path, out_
     data = {
         "tolerances": tolerances,
         "cheapest_route_per_fidelity": choice,
+        "choices": [
+            {"fidelity": name, "tolerance": tolerances[name], "route": "none meets it", "error": None,
+             "wall_time_ms": None}
+            if c is None
+            else {"fidelity": name, "tolerance": tolerances[name],
+                  "route": c["route"] + (f" rtol={c['rtol']:g}" if c["rtol"] else ""), "error": c["error"],
+                  "wall_time_ms": 1e3 * c["wall_time_s"]}
+            for name, c in choice.items()
+        ],
         "default_route": params["route"],
         "default_is_cheapest": all(c is not None and c["route"] == params["route"] for c in choice.values()),
     }
@@ -226,10 +235,10 @@ def benchmark(params: dict, out_json: str | Path) -> dict:
     """Time the default route on the full history (>= 1000 outputs) and record the figures."""
     n = max(1000, params["n_output"])
     figures = []
-    for f in params["pareto_f_values"]:
+    for f in params["pareto"]["f_values"]:
         fc.solve(f, route=params["route"], n_output=n)  # warm caches
         times = []
-        for _ in range(params["benchmark_repeats"]):
+        for _ in range(params["benchmark"]["repeats"]):
             t0 = time.perf_counter()
             res = fc.solve(f, route=params["route"], n_output=n)
             times.append(time.perf_counter() - t0)

@@ -58,7 +58,7 @@ def mutations(paper: str | Path, audit_json: str | Path, out_csv: str | Path, ou
     start = time.perf_counter()
     records = read_json(audit_json)["records"]
     rows, summary = run_mutations(load_paper(paper), records, per_label=int(params["mutations_per_formula"]),
-                                  processes=int(params.get("processes", 1)))
+                                  processes=int(params["processes"]))
     wall = time.perf_counter() - start
     prov = provenance(params, wall, paper=str(paper))
     columns = {k: [r[k] for r in rows] for k in MUTATION_FIELDS}

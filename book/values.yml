@@ -1,0 +1,633 @@
+# The numbers the chapters show, as MyST substitutions ({{ name }}): each a results file and the
+# value in it (the same source syntax as config/expected_results.yaml), and how to show it
+# (format, scale, style: code | math | bold | yesno | percent).
+status_claims:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - claims
+status_reproduced:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - reproduced
+status_partly:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - partly
+status_not:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - not_reproduced
+status_headlines:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - headlines
+status_headlines_ok:
+  source:
+    json: status/status.json
+    path:
+    - counts
+    - headlines_ok
+fidelity:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - config
+    - fidelity
+  style: code
+git_commit:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - git_commit
+  style: code
+git_dirty:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - git_dirty
+numpy_version:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - versions
+    - numpy
+scipy_version:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - versions
+    - scipy
+sympy_version:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - versions
+    - sympy
+mpmath_version:
+  source:
+    json: status/status.json
+    path:
+    - provenance
+    - versions
+    - mpmath
+audit_covered:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - equations_covered
+audit_equations:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - n_equations
+audit_prose:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - n_prose
+audit_records:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - n_records
+audit_holds:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - verdicts
+    - holds
+audit_holds_if:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - verdicts
+    - holds-if
+audit_fails:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - verdicts
+    - fails
+audit_definitions:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - verdicts
+    - definition
+audit_fail_labels:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - fails
+  style: code
+audit_seconds:
+  source:
+    json: symbolic/audit.json
+    path:
+    - provenance
+    - wall_time_s
+  format: .1f
+mutants_killed:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - n_killed
+mutants:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - n_mutants
+kill_rate:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - kill_rate
+  scale: 100
+  format: .1f
+  style: percent
+mutated_formulas:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - n_formulas
+mutants_unreadable:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - n_errors
+mutation_seconds:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - provenance
+    - wall_time_s
+  format: .0f
+fall_time_curve_error:
+  source:
+    csv: folded_chain/fall_time_vs_f.csv
+    column: rel_error_vs_mpmath
+    reduce: max
+  format: .1e
+history_error_max:
+  source:
+    csv: folded_chain/summary.csv
+    column: history_error
+    reduce: max
+  format: .1e
+default_route:
+  source:
+    json: folded_chain/pareto_choice.json
+    path:
+    - default_route
+  style: code
+default_is_cheapest:
+  source:
+    json: folded_chain/pareto_choice.json
+    path:
+    - default_is_cheapest
+  style: yesno
+bench_min_outputs:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - target
+    - min_outputs
+bench_max_error:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - target
+    - max_error
+  format: g
+bench_max_ms:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - target
+    - max_time_s
+  scale: 1000
+  format: g
+bench_met:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - meets_target
+  style: yesno
+bench_worst_ms:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - worst_median_s
+  scale: 1000
+  format: .2f
+bench_worst_error:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - worst_error
+  format: .1e
+bench_platform:
+  source:
+    json: benchmarks/folded_chain.json
+    path:
+    - provenance
+    - platform
+  style: code
+peel_max_error:
+  source:
+    json: peeling/checks.json
+    path:
+    - max_rel_error
+  format: .1e
+peel_small_angle:
+  source:
+    json: peeling/checks.json
+    path:
+    - small_angle_coefficient
+  format: .15g
+peel_force_at_pi:
+  source:
+    json: peeling/checks.json
+    path:
+    - force_at_pi
+  format: g
+peel_sigma_plus:
+  source:
+    json: peeling/checks.json
+    path:
+    - derivation
+    - sigma_plus_inertial
+  style: code
+peel_derived_law:
+  source:
+    json: peeling/checks.json
+    path:
+    - derived_equals_law_with_inertia
+  style: yesno
+peel_quasi_static:
+  source:
+    json: peeling/checks.json
+    path:
+    - quasi_static_equals_rivlin_kendall
+  style: yesno
+kendall_root:
+  source:
+    json: peeling/checks.json
+    path:
+    - derivation
+    - kendall_root
+  style: code
+kendall_limit:
+  source:
+    json: peeling/checks.json
+    path:
+    - derivation
+    - kendall_inextensible_limit
+  style: code
+kendall_tends:
+  source:
+    json: peeling/checks.json
+    path:
+    - kendall_tends_to_rivlin
+  style: yesno
+arches:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - arches
+arch_heights:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - heights
+arch_speeds:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - flow_speeds
+arch_angle_min:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - contact_angle_range_deg
+    - 0
+  format: .1f
+arch_angle_max:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - contact_angle_range_deg
+    - 1
+  format: .1f
+arch_criterion_holds:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - criterion_holds_everywhere
+  style: yesno
+arch_min_ratio:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - min_ratio
+  format: .6f
+arch_catenary_error:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - catenary_error_max
+  format: .1e
+arch_closed_form_error:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - closed_form_ratio_rel_error_max
+  format: .1e
+arch_seconds:
+  source:
+    json: admissibility/checks.json
+    path:
+    - catenary
+    - wall_time_s
+  format: .2f
+lowering_critical:
+  source:
+    json: admissibility/checks.json
+    path:
+    - lowering
+    - critical_speed_at_a_over_h_1
+  format: .6f
+lowering_agreement:
+  source:
+    json: admissibility/checks.json
+    path:
+    - lowering
+    - closed_form_vs_geometry_rel_error_max
+  format: .0e
+lowering_max:
+  source:
+    json: admissibility/checks.json
+    path:
+    - lowering
+    - max_critical_speed
+  format: .4f
+lowering_can_fail:
+  source:
+    json: admissibility/checks.json
+    path:
+    - lowering
+    - criterion_can_fail
+  style: yesno
+hanging_order_n:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - hanging
+    - order_in_n
+  format: .2f
+hanging_finest_n:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - hanging
+    - finest_n_rel_error
+  format: .1e
+hanging_order_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - hanging
+    - order_in_dt
+  format: .2f
+hanging_finest_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - hanging
+    - finest_dt_rel_error
+  format: .1e
+falling_order_n:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - order_in_n
+  format: .2f
+falling_order_force:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - order_in_n_force_ratio
+  format: .2f
+force_ratio_finest:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - force_ratio_finest
+  format: .5f
+force_ratio_extrapolated:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - force_ratio_extrapolated
+  format: .7f
+force_ratio_extrapolation_error:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - force_ratio_extrapolation_error
+  format: .0e
+falling_order_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - order_in_dt
+  format: .2f
+falling_vs_discrete:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - falling
+    - impulse_error_vs_discrete_max
+  format: .1e
+energy_order_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - order_in_dt
+  format: .2f
+energy_max_error:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - max_rel_energy_error
+  format: .1e
+energy_drift:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - drift
+  format: .1e
+energy_steps:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - steps
+energy_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - dt
+  format: g
+energy_links:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - n_links
+energy_length_error:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - energy
+    - length_error
+  format: .1e
+heap_order_n:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - order_in_n
+  format: .2f
+heap_finest_n:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - finest_n_rel_error
+  format: .1e
+heap_order_dt:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - order_in_dt
+  format: .2f
+pulled_tension:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - pulled
+    - max_tension
+  format: .1e
+pulled_height:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - pulled
+    - max_height
+  format: .1e
+pulled_speed_error:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - driven
+    - pulled
+    - speed_error
+  format: .1e
+worst_length_error:
+  source:
+    json: chain_validation/summary.json
+    path:
+    - worst_length_error
+  format: .1e
+cost_exponents:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - cost_exponent
+  format: .3f
+cost_linear:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - linear
+  style: yesno
+target_ns_per_link:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - targets
+    - floor_1000_ns_per_link_step_max
+  format: g
+measured_ns_per_link:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - floor_1000_ns_per_link_step
+  format: .1f
+target_us_10:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - targets
+    - floor_10_us_per_step_max
+  format: g
+measured_us_10:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - floor_10_us_per_step
+  format: .2f
+cost_targets_met:
+  source:
+    json: benchmarks/chain.json
+    path:
+    - meets_targets
+  style: yesno
