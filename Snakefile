@@ -15,6 +15,7 @@ include: "workflow/rules/folded_chain.smk"
 include: "workflow/rules/peeling.smk"
 include: "workflow/rules/admissibility.smk"
 include: "workflow/rules/chain.smk"
+include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -28,6 +29,7 @@ rule all:
         "results/admissibility/checks.json",
         "results/chain_validation/summary.json",
         "results/benchmarks/chain.json",
+        "results/folded_discrete/fall.csv",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -519,3 +519,44 @@ chain_cost:
   - header: ns per link-step
     field: ns_per_link_step
     format: .1f
+folded_discrete_fall:
+  csv: folded_discrete/fall.csv
+  widths:
+  - 12
+  - 6
+  - 8
+  - 8
+  - 14
+  - 12
+  - 12
+  - 10
+  - 18
+  columns:
+  - header: scheme
+    field: scheme
+  - header: N
+    field: N
+    format: .0f
+  - header: gap / L
+    field: gap
+    format: g
+  - header: dt
+    field: dt
+    format: g
+  - header: t(0.9 L) / free fall
+    field: t09_over_freefall
+    format: .5f
+    default: not reached
+  - header: effective f
+    field: f_effective
+    format: .4f
+    default: outside [0, 1]
+  - header: energy lost at 0.9 L
+    field: energy_lost_at_09
+    format: .1e
+    default: "\u2013"
+  - header: pieces substepped
+    field: substepped_pieces
+    format: .0f
+  - header: run
+    field: message

@@ -631,3 +631,22 @@ cost_targets_met:
     path:
     - meets_targets
   style: yesno
+continuum_t09_f0:
+  source: {json: folded_discrete/summary.json, path: [continuum_f0]}
+  format: .6f
+continuum_t09_f1:
+  source: {json: folded_discrete/summary.json, path: [continuum_f1]}
+  format: .6f
+folded_discrete_runs:
+  source: {json: folded_discrete/summary.json, path: [runs]}
+folded_discrete_failed:
+  source: {json: folded_discrete/summary.json, path: [failed_runs]}
+rattle_finest:
+  source: {json: folded_discrete/summary.json, path: [finest, rattle]}
+  format: .4g
+moreau_finest:
+  source: {json: folded_discrete/summary.json, path: [finest, moreau]}
+  format: .4g
+f_effective_order:
+  source: {json: folded_discrete/summary.json, path: [f_effective_order_in_n]}
+  format: .2f

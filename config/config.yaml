@@ -76,6 +76,12 @@ fidelities:
         n_values: [10, 100, 1000]
         link_steps: 200000
         repeats: 2
+    folded_discrete:               # the folded chain as a discrete chain: one run per N x gap x dt x scheme
+      n_values: [50, 100, 200]
+      gaps: [0.01]                 # horizontal gap between the arms at release, a fraction of L
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]  # sqrt(L/g)
+      schemes: [moreau, rattle]    # moreau (string links), moreau-rigid, rattle (rigid, conservative)
+      max_halvings: 3              # a piece of the run that fails is redone with dt/2, dt/4, dt/8
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -132,6 +138,12 @@ fidelities:
         n_values: [10, 30, 100, 300, 1000, 3000, 10000]
         link_steps: 2000000
         repeats: 3
+    folded_discrete:
+      n_values: [50, 100, 200, 400]
+      gaps: [0.01]
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      schemes: [moreau, rattle]
+      max_halvings: 3
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -188,6 +200,12 @@ fidelities:
         n_values: [10, 30, 100, 300, 1000, 3000, 10000]
         link_steps: 5000000
         repeats: 5
+    folded_discrete:
+      n_values: [50, 100, 200, 400, 800]
+      gaps: [0.02, 0.01, 0.005]
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      schemes: [moreau, moreau-rigid, rattle]
+      max_halvings: 3
     peeling:
       n_theta: 400
       n_stiffness: 200

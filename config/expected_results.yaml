@@ -143,6 +143,14 @@ headlines:
   source: {json: chain_validation/summary.json, path: [worst_length_error]}
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-12}
+- id: folded-discrete-rattle-f-effective
+  description: >-
+    the conservative discrete folded chain (RATTLE, finest N and dt, gap 1 % L) against the continuum
+    f-family of appendix B: its effective f tends to 0, the energy-conserving continuum (measured 0.006
+    at N = 400, falling like N^-2)
+  source: {json: folded_discrete/summary.json, path: [finest, rattle, f_effective]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 0.02}
 claims:
   jump-conditions: reproduced
   invariant-energy: reproduced

@@ -129,13 +129,45 @@ def test_bad_input_is_refused(make, words):
         make()
 
 
-def test_failed_step_is_reported_with_step_and_time(monkeypatch):
-    def fail(*args):
+def test_a_failed_step_keeps_the_run_up_to_it(monkeypatch):
+    real = K.moreau_run
+
+    def fail_at_7(*args):
+        args = list(args)
+        args[7] = 7  # n_steps: run seven steps, then report the eighth as failed
+        status, _ = real(*args)
+        assert status == K.OK
         return K.PROJECTION_FAILED, 7
 
-    monkeypatch.setattr(K, "moreau_run", fail)
-    with pytest.raises(ChainError, match=r"step 7 \(t = 0.007\).*projection"):
-        Chain(3).straight((0, 0), 0.0).simulate(0.01, 1e-3)
+    monkeypatch.setattr(K, "moreau_run", fail_at_7)
+    c = Chain(3).pin(0).straight((0, 0), 0.0)
+    r = c.simulate(0.01, 1e-3)
+    assert not r.success
+    assert "step 7 (t = 0.007)" in r.message
+    assert "projection" in r.message
+    assert r.t.size == 7  # the records before the failed step
+    assert r.x.shape == (7, 4, 2)
+    assert np.array_equal(c.x, r.x[-1])  # the chain is left at its last recorded state
+
+
+def test_a_failed_piece_is_redone_with_substeps(monkeypatch):
+    real = K.moreau_run
+    calls = []
+
+    def fail_at_coarse_dt(*args):
+        calls.append(args[6])
+        if args[6] > 0.9e-3:  # dt: fails at 1e-3, passes at 5e-4
+            return K.PROJECTION_FAILED, 3
+        return real(*args)
+
+    monkeypatch.setattr(K, "moreau_run", fail_at_coarse_dt)
+    c = Chain(3).pin(0).straight((0, 0), 0.0)
+    r = c.simulate(0.02, 1e-3, max_halvings=2, piece_steps=10)
+    assert r.success
+    assert r.substepped_pieces == 2
+    assert np.allclose(r.t, np.arange(1, 21) * 1e-3)
+    r = Chain(3).pin(0).straight((0, 0), 0.0).simulate(0.02, 1e-3, max_halvings=0)
+    assert not r.success
 
 
 def test_cost_is_linear_in_n():

@@ -144,6 +144,8 @@ def test_check_exit_codes(tmp_path, results, capsys):
     assert status.check(tmp_path / "none.json", exp, results) == 2
     (tmp_path / "bad.yaml").write_text("- just a list\n")
     assert status.check(out, tmp_path / "bad.yaml", results) == 2
+    (tmp_path / "broken.yaml").write_text("# a comment\n  key: value\nclaims: x\n")
+    assert status.check(out, tmp_path / "broken.yaml", results) == 2
 
 
 def test_check_through_the_command_line(tmp_path, results):

@@ -46,7 +46,10 @@ def load_expected(path: str | Path) -> dict:
     that a negative error or a sign flip cannot pass); no tolerance means exact equality.
     ``claims``: ``{claim id: lowest acceptable verdict}``.
     """
-    data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise StatusError(f"{path}: not valid YAML: {exc}") from exc
     if not isinstance(data, dict) or set(data) != {"headlines", "claims"}:
         raise StatusError(f"{path}: expected the two keys 'headlines' and 'claims'")
     seen = set()

@@ -7,6 +7,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "peeling": PEELING_FIGURES,
     "admissibility": ADMISSIBILITY_FIGURES,
     "chain_validation": CHAIN_FIGURES,
+    "folded_discrete": FOLDED_DISCRETE_FIGURES,
 }
 BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names]
 

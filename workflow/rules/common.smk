@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from replicate.book import files_read as book_files
-from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema, scene_settings
+from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
 
@@ -33,7 +33,8 @@ def canonical(value):
 
 def settings(scene):
     """A scene's physical settings merged with its numerical ones at the chosen fidelity."""
-    return canonical(scene_settings(config, scene))
+    preset = lookup(dpath=f"fidelities/{config['fidelity']}/{scene}", within=config)
+    return canonical({**config.get(scene, {}), **preset, "fidelity": config["fidelity"]})
 
 
 def physical(scene):
@@ -44,6 +45,11 @@ def physical(scene):
 def numerics(scene, study):
     """The numerical settings of one study of a scene at the chosen fidelity."""
     return canonical(lookup(dpath=f"fidelities/{config['fidelity']}/{scene}/{study}", within=config))
+
+
+def numerics_block(scene):
+    """The numerical settings of a scene at the chosen fidelity."""
+    return canonical(lookup(dpath=f"fidelities/{config['fidelity']}/{scene}", within=config))
 
 
 def code(script):

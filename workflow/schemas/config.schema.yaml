@@ -144,6 +144,22 @@ $defs:
           n_values: {$ref: "#/$defs/link_counts"}
           link_steps: {type: integer, minimum: 1000}
           repeats: {type: integer, minimum: 1, maximum: 100}
+  folded_discrete_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_values, gaps, dt_values, schemes, max_halvings]
+    properties:
+      n_values: {$ref: "#/$defs/link_counts"}
+      gaps:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: "gap between the arms, a fraction of L"}
+      dt_values: {$ref: "#/$defs/time_steps"}
+      schemes:
+        type: array
+        minItems: 1
+        items: {type: string, enum: [moreau, moreau-rigid, rattle]}
+      max_halvings: {type: integer, minimum: 0, maximum: 10}
   symbolic_numerics:
     type: object
     additionalProperties: false
@@ -157,10 +173,11 @@ $defs:
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [symbolic, chain, folded_chain, peeling, admissibility]
+    required: [symbolic, chain, folded_chain, folded_discrete, peeling, admissibility]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
+      folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
       folded_chain: {$ref: "#/$defs/folded_chain_numerics"}
       peeling: {$ref: "#/$defs/peeling_numerics"}
       admissibility: {$ref: "#/$defs/admissibility_numerics"}

@@ -49,6 +49,10 @@ class ChainResult(OptimizeResult):
     """
 
 
+_RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "potential_energy", "impact_loss",
+             "length_error", "active_set_iterations")
+
+
 def _positive(name, value):
     return positive(name, value, ChainError)
 
@@ -201,11 +205,69 @@ class Chain:
 
     # stepping -----------------------------------------------------------------------------
     def simulate(
-        self, t_end: float, dt: float, method: str = "moreau", record_every: int = 1, t0: float = 0.0
+        self,
+        t_end: float,
+        dt: float,
+        method: str = "moreau",
+        record_every: int = 1,
+        t0: float = 0.0,
+        max_halvings: int = 0,
+        piece_steps: int = 1024,
     ) -> ChainResult:
         """Step from the current state, at time ``t0``, for ``t_end`` with step ``dt``; record every
         few steps.  Drives and obstacles are evaluated at the absolute times t0 + k dt, so a run may
-        be continued in pieces (each piece's result holds only its own records)."""
+        be continued in pieces (each piece's result holds only its own records).
+
+        A step that fails does not lose the run: with ``max_halvings`` > 0 the run goes in pieces of
+        ``piece_steps`` steps and a piece that fails is redone from its start with dt/2, dt/4, ... (at
+        most ``max_halvings`` times; ``substepped_pieces`` counts them).  If it still fails, or with
+        ``max_halvings`` = 0, the result holds every record before the failed step, ``success`` is
+        False and ``message`` says which step failed and why (scipy's convention); the chain is left
+        at its last recorded state.  Bad input raises :class:`ChainError` at once.
+        """
+        max_halvings = count("max_halvings", max_halvings, 0, ChainError)
+        if max_halvings == 0:
+            return self._run(t_end, dt, method, record_every, t0)
+        piece_steps = count("piece_steps", piece_steps, 1, ChainError)
+        dt = _positive("time step dt", dt)
+        n_steps = round(_positive("end time", t_end) / dt)
+        record_every = count("record_every", record_every, 1, ChainError)
+        piece = max(record_every, piece_steps // record_every * record_every)
+        parts, done, substepped = [], 0, 0
+        while done < n_steps:
+            k = min(piece, n_steps - done)
+            if k % record_every:
+                raise ChainError(f"the run of {n_steps} steps is not a whole number of records of {record_every}")
+            x0, v0 = self.x.copy(), self.v.copy()
+            for halving in range(max_halvings + 1):
+                m = 2**halving
+                r = self._run(k * dt, dt / m, method, record_every * m, t0 + done * dt)
+                if r.success:
+                    break
+                self.x, self.v = x0.copy(), v0.copy()
+            parts.append(r)
+            substepped += halving > 0
+            if not r.success:
+                break
+            done += k
+        return self._joined(parts, method, substepped)
+
+    def _joined(self, parts: list[ChainResult], method: str, substepped: int) -> ChainResult:
+        out = ChainResult({key: np.concatenate([p[key] for p in parts]) for key in _RECORDED})
+        wall = sum(p.wall_time_s for p in parts)
+        steps = sum(p.steps for p in parts)
+        out.update(
+            success=parts[-1].success,
+            message=parts[-1].message if not parts[-1].success else "ok",
+            steps=steps,
+            wall_time_s=wall,
+            method=method,
+            ns_per_link_step=wall / max(steps, 1) / self.n * 1e9,
+            substepped_pieces=substepped,
+        )
+        return out
+
+    def _run(self, t_end, dt, method, record_every, t0) -> ChainResult:
         if self.x is None:
             raise ChainError("set an initial state first (set_state or straight)")
         dt = _positive("time step dt", dt)
@@ -301,8 +363,13 @@ class Chain:
         else:
             raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
         wall = time.perf_counter() - start
+        message = "ok"
         if status != K.OK:
-            raise ChainError(f"step {step} (t = {t0 + step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt")
+            message = f"step {step} (t = {t0 + step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt"
+            n_rec = step // record_every  # the records before the failed step
+            rec_x, rec_v, rec_t = rec_x[:n_rec], rec_v[:n_rec], rec_t[:n_rec]
+            rec_imp, rec_loss, rec_iters = rec_imp[:n_rec], rec_loss[:n_rec], rec_iters[:n_rec]
+            x, v = (rec_x[-1].copy(), rec_v[-1].copy()) if n_rec else (self.x, self.v)
         t = t0 + (np.arange(1, n_rec + 1) * record_every) * dt
         ke, pe = self.energies(rec_x, rec_v)
         ell = np.hypot(rec_x[:, 1:, 0] - rec_x[:, :-1, 0], rec_x[:, 1:, 1] - rec_x[:, :-1, 1])
@@ -318,11 +385,11 @@ class Chain:
             kinetic_energy=ke,
             potential_energy=pe,
             impact_loss=rec_loss,
-            length_error=err.max(axis=1),
-            success=True,
+            length_error=err.max(axis=1, initial=0.0),
+            success=status == K.OK,
             active_set_iterations=rec_iters,
-            message="ok",
-            steps=n_steps,
+            message=message,
+            steps=n_steps if status == K.OK else step,
             wall_time_s=wall,
             method=method,
             ns_per_link_step=wall / n_steps / self.n * 1e9,

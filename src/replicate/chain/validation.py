@@ -19,7 +19,7 @@ import numpy as np
 from scipy.linalg import eigh_tridiagonal
 from scipy.special import jn_zeros
 
-from . import Chain
+from . import Chain, ChainError
 
 CHUNK_STEPS = 1024  # steps per piece of a long run: the records of one piece are all that is held
 
@@ -32,6 +32,8 @@ def run_in_pieces(c: Chain, n_steps: int, dt: float, keep, method: str = "moreau
     while done < n_steps:
         k = min(CHUNK_STEPS, n_steps - done)
         r = c.simulate(k * dt, dt, method=method, t0=done * dt)
+        if not r.success:  # a validation run must run to the end: a failure is an error, not a value
+            raise ChainError(r.message)
         # copies: a view would keep the whole piece's records alive
         parts.append({"t": r.t.copy(), **{key: np.array(v, copy=True) for key, v in keep(r).items()}})
         worst, wall = max(worst, float(r.length_error.max())), wall + r.wall_time_s

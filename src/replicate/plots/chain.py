@@ -6,23 +6,13 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
-from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
 from ..provenance import read_csv
-from .common import plt, save
+from .common import plt, save, ticks_at
 
 
 def _loglog(ax, x, y, label, **kw):
     ax.loglog(x, y, "o-", ms=3, label=label, **kw)
-
-
-def _ticks_at(ax, values):
-    """Major ticks at the values run (a time-step series spans less than two decades), no minor labels."""
-    vals = sorted(set(float(v) for v in values))
-    ax.xaxis.set_major_locator(FixedLocator(vals))
-    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.tick_params(axis="x", labelrotation=30)
 
 
 def plot_all(inputs: Mapping[str, str | Path], figures: Mapping[str, str | Path]) -> list[Path]:
@@ -40,7 +30,7 @@ def plot_all(inputs: Mapping[str, str | Path], figures: Mapping[str, str | Path]
         m = meth == name
         _loglog(axs[1], hd["dt"][m], hd["rel_error"][m], name)
     axs[1].set(xlabel=r"$\Delta t / \sqrt{L/g}$", ylabel="simulated vs discrete frequency")
-    _ticks_at(axs[1], hd["dt"])
+    ticks_at(axs[1], hd["dt"])
     for ax in axs:
         ax.legend()
     made.append(save(fig, figures["hanging_modes"]))
@@ -73,7 +63,7 @@ def plot_all(inputs: Mapping[str, str | Path], figures: Mapping[str, str | Path]
     axs[0].set(xlabel="links N", ylabel="relative error of the impulse")
     _loglog(axs[1], hdt["dt"], hdt["impulse_error_vs_discrete"], "vs exact discrete")
     axs[1].set(xlabel=r"$\Delta t / \sqrt{L/g}$")
-    _ticks_at(axs[1], hdt["dt"])
+    ticks_at(axs[1], hdt["dt"])
     for ax in axs:
         ax.legend()
     made.append(save(fig, figures["heap"]))

@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
 plt.rcParams.update(
     {
@@ -52,3 +53,12 @@ def describe(figures: Mapping[str, str | Path], rule: str, inputs) -> list[Path]
         meta.write_text(json.dumps(record, indent=1) + "\n", encoding="utf-8")
         out.append(meta)
     return out
+
+
+def ticks_at(ax, values):
+    """Major x ticks at the values run (a series of N or dt spans a decade or two), no minor labels."""
+    vals = sorted(set(float(v) for v in values))
+    ax.xaxis.set_major_locator(FixedLocator(vals))
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.tick_params(axis="x", labelrotation=30)

@@ -1,0 +1,139 @@
+"""The falling folded chain of appendix B, as a discrete chain (issue scene 1).
+
+A chain of N links, length L, pinned at node 0, is released from rest folded in two: the pinned
+arm hangs straight down, the free arm runs straight up at a horizontal gap delta from it, and the
+two are joined at the bottom by a half circle of diameter delta.  The free end starts level with
+the pinned one, to within what the fold's chords save on its arcs.  Every link is exactly L/N
+long (the nodes are one chord apart along that line), so the start is a state of rigid links
+(RATTLE) and of taut string links (Moreau-Jean) alike.  Units L = g = mu = 1.
+
+The measured quantity is t09, the time for the free end to fall 0.9 L, over the free-fall time
+sqrt(1.8 L/g); the continuum of appendix B gives it for every f in closed form
+(:func:`continuum_t09_over_freefall`), and :func:`effective_f` inverts that: the f whose
+continuum falls 0.9 L in the same time.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from scipy.optimize import OptimizeResult, brentq
+
+from . import folded_chain as fc
+from .chain import Chain, ChainError
+from .validate import count, positive
+
+DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
+FREEFALL_09 = math.sqrt(2.0 * DROP)  # free-fall time through 0.9 L, units sqrt(L/g)
+
+
+class FoldedDiscreteError(ValueError):
+    """An inadmissible parameter of the discrete folded chain."""
+
+
+def _curve(s: float, gap: float, arm: float) -> tuple[float, float]:
+    """The folded centre line at arc length s: down from (0, 0), a half circle of diameter
+    ``gap``, then up at x = gap (continued past the free end's level as far as needed)."""
+    r = gap / 2.0
+    if s <= arm:
+        return 0.0, -s
+    if s <= arm + math.pi * r:
+        phi = (s - arm) / r
+        return r - r * math.cos(phi), -arm - r * math.sin(phi)
+    return gap, -arm + (s - arm - math.pi * r)
+
+
+def folded_positions(n_links: int, gap: float) -> np.ndarray:
+    """Nodes along the folded centre line with every link exactly L/N long: each node is the point
+    of the line one link length (a chord, not an arc) beyond the last.  (N+1, 2), units L = 1."""
+    n = count("n_links", n_links, 2, FoldedDiscreteError)
+    gap = positive("gap", gap, FoldedDiscreteError)
+    h, arc = 1.0 / n, math.pi * gap / 2.0
+    arm = (1.0 - arc) / 2.0
+    if arm <= 0:
+        raise FoldedDiscreteError(f"gap = {gap} L leaves no straight arms: the half circle alone is {arc:.3g} L")
+    pts, s = [(0.0, 0.0)], 0.0
+    for _ in range(n):
+        px, py = pts[-1]
+
+        def excess(t, px=px, py=py):
+            qx, qy = _curve(t, gap, arm)
+            return math.hypot(qx - px, qy - py) - h
+
+        s = s + h if excess(s + h) > -1e-15 else brentq(excess, s + h, s + 4.0 * h, xtol=1e-15)
+        pts.append(_curve(s, gap, arm))
+    return np.array(pts)
+
+
+def continuum_t09_over_freefall(f: float) -> float:
+    """t(0.9 L)/t_freefall(0.9 L) of the continuum with dissipation f: the tip drop l - 2y reaches
+    0.9 l at falling length y = 0.05 l (shock_governing_equation, closed form)."""
+    t = fc.exact_at_falling_length(f, np.array([(1.0 - DROP) / 2.0]))["t"][0]
+    return float(t / FREEFALL_09)
+
+
+def effective_f(t09_over_freefall: float) -> float | None:
+    """The f in [0, 1] whose continuum falls 0.9 L in the same time; None outside the family
+    (faster than f = 0 or slower than free fall)."""
+    lo, hi = continuum_t09_over_freefall(0.0), continuum_t09_over_freefall(1.0)
+    if not lo <= t09_over_freefall <= hi:
+        return None
+    return float(brentq(lambda f: continuum_t09_over_freefall(f) - t09_over_freefall, 0.0, 1.0, xtol=1e-12))
+
+
+class FallResult(OptimizeResult):
+    """Result of :func:`fall`: ``t``, ``tip_drop`` (fraction of L), ``energy_lost`` (fraction of
+    the potential energy released so far); ``t09_over_freefall`` and ``f_effective`` (None if the
+    tip never fell 0.9 L), ``success``, ``message``, ``steps``, ``substepped_pieces``,
+    ``wall_time_s``, ``length_error`` (worst)."""
+
+
+SCHEMES = {"moreau": "string", "moreau-rigid": "rigid", "rattle": "rigid"}  # scheme: links
+
+
+def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvings: int = 3) -> FallResult:
+    """Release the folded chain and follow it for 1.2 times the free fall of its length (or until
+    the run stops).  ``scheme``: ``moreau`` (string links), ``moreau-rigid`` or ``rattle``."""
+    if scheme not in SCHEMES:
+        raise FoldedDiscreteError(f"scheme must be one of {sorted(SCHEMES)}, got {scheme!r}")
+    x0 = folded_positions(n_links, gap)
+    c = Chain(n_links, links=SCHEMES[scheme]).pin(0)
+    try:
+        c.set_state(x0)
+    except ChainError as exc:
+        raise FoldedDiscreteError(f"the folded start is not a state of {scheme} links: {exc}") from exc
+    start = time.perf_counter()
+    t_end = 1.2 * math.sqrt(2.0)  # longer than the free fall of the whole length
+    steps = round(t_end / positive("dt", dt, FoldedDiscreteError))
+    method = "rattle" if scheme == "rattle" else "moreau"
+    r = c.simulate(steps * dt, dt, method=method, max_halvings=max_halvings)
+    tip = x0[-1, 1] - r.x[:, -1, 1]
+    _, pe0 = c.energies(x0, np.zeros_like(x0))
+    released = pe0 - r.potential_energy
+    lost = np.where(released > 1e-12, 1.0 - r.kinetic_energy / np.maximum(released, 1e-300), 0.0)
+    reached = np.nonzero(tip >= DROP)[0]
+    t09 = None
+    if reached.size:
+        i = int(reached[0])
+        t_prev, d_prev = (r.t[i - 1], tip[i - 1]) if i > 0 else (0.0, 0.0)
+        t09 = float(t_prev + (DROP - d_prev) * (r.t[i] - t_prev) / (tip[i] - d_prev))
+    ratio = None if t09 is None else t09 / FREEFALL_09
+    message = r.message if not r.success else "ok"
+    if t09 is None:
+        message = f"the tip never fell {DROP} L ({message})"
+    return FallResult(
+        t=r.t,
+        tip_drop=tip,
+        energy_lost=lost,
+        t09_over_freefall=ratio,
+        f_effective=None if ratio is None else effective_f(ratio),
+        energy_lost_at_09=None if t09 is None else float(np.interp(t09, r.t, lost)),
+        success=bool(r.success and t09 is not None),
+        message=message,
+        steps=r.steps,
+        substepped_pieces=r.substepped_pieces,
+        wall_time_s=time.perf_counter() - start,
+        length_error=float(r.length_error.max(initial=0.0)),
+    )

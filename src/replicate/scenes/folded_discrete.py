@@ -1,0 +1,70 @@
+"""Workflow tasks of the discrete folded chain: one fall per (N, gap, dt, scheme), and the table."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .. import folded_discrete as fd
+from ..chain.validation import order
+from ..provenance import provenance, read_json, write_csv, write_json
+
+COLUMNS = {
+    "N": "1",
+    "gap": "L",
+    "dt": "sqrt(L/g)",
+    "scheme": "",
+    "links": "",
+    "t09_over_freefall": "1 (t(0.9 L) / sqrt(1.8 L/g))",
+    "f_effective": "1 (the continuum f with the same t09)",
+    "energy_lost_at_09": "1 (of the potential energy released)",
+    "success": "",
+    "message": "",
+    "steps": "1",
+    "substepped_pieces": "1",
+    "length_error": "L",
+    "wall_time_s": "s",
+}
+
+
+def run_one(n_links: int, gap: float, dt: float, scheme: str, params: dict, out_json: str | Path) -> dict:
+    """One release of the folded chain; a run that stops early is recorded with its message."""
+    r = fd.fall(n_links, gap, dt, scheme, max_halvings=params["max_halvings"])
+    row = {"N": n_links, "gap": gap, "dt": dt, "scheme": scheme, "links": fd.SCHEMES[scheme]}
+    row.update({k: r[k] for k in COLUMNS if k in r})
+    write_json(out_json, {"row": row}, provenance(params, r.wall_time_s, N=n_links, gap=gap, dt=dt, scheme=scheme))
+    return row
+
+
+def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
+    """Every run in one tidy table, sorted by scheme, gap, dt and N; and a summary: the continuum's
+    t09 for f = 0, 1/2, 1 and, per scheme, the effective f of the finest run (largest N, then
+    smallest dt and gap) that reached 0.9 L."""
+    rows = sorted((read_json(p)["row"] for p in inputs), key=lambda r: (r["scheme"], -r["gap"], -r["dt"], r["N"]))
+    cont = {f"continuum_f{f:g}": fd.continuum_t09_over_freefall(f) for f in (0.0, 0.5, 1.0)}
+    wall = sum(r["wall_time_s"] for r in rows)
+    prov = provenance(params, wall, **cont)
+    write_csv(out_csv, {k: [r.get(k) for r in rows] for k in COLUMNS}, COLUMNS, prov)
+    finest = {}
+    for r in rows:
+        if r["success"]:
+            key = (r["N"], -r["dt"], -r["gap"])
+            if r["scheme"] not in finest or key > finest[r["scheme"]][0]:
+                finest[r["scheme"]] = (key, r)
+    orders = {}
+    for scheme in {r["scheme"] for r in rows}:
+        ok = [r for r in rows if r["scheme"] == scheme and r["success"] and r["f_effective"]]
+        if ok:
+            dt, gap = min(r["dt"] for r in ok), min(r["gap"] for r in ok)
+            series = sorted((r["N"], r["f_effective"]) for r in ok if r["dt"] == dt and r["gap"] == gap)
+            orders[scheme] = order([n for n, _ in series], [f for _, f in series]) if len(series) >= 3 else None
+    summary = {
+        **cont,
+        "f_effective_order_in_n": orders,
+        "runs": len(rows),
+        "failed_runs": sum(not r["success"] for r in rows),
+        "finest": {s: {k: r[k] for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "energy_lost_at_09")}
+                   for s, (_, r) in finest.items()},
+        "wall_time_s": wall,
+    }
+    write_json(out_json, summary, prov)
+    return summary

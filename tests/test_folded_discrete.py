@@ -1,0 +1,48 @@
+"""The discrete folded chain: its start, the continuum it is compared with, and one short fall."""
+
+import numpy as np
+import pytest
+
+from replicate import folded_chain as fc
+from replicate import folded_discrete as fd
+
+
+@pytest.mark.parametrize(("n", "gap"), [(50, 0.01), (400, 0.01), (200, 0.002)])
+def test_the_folded_start_has_every_link_at_its_rest_length(n, gap):
+    x = fd.folded_positions(n, gap)
+    lengths = np.hypot(*np.diff(x, axis=0).T) * n
+    assert np.allclose(lengths, 1.0, atol=1e-12)
+    assert x[0].tolist() == [0.0, 0.0]
+    assert x[-1, 0] == pytest.approx(gap)  # the free arm runs up at the gap
+    assert abs(x[-1, 1]) < 2.0 / n  # level with the pinned end, to within what the fold's chords save
+
+
+def test_the_continuum_family_and_its_inverse():
+    lo, hi = fd.continuum_t09_over_freefall(0.0), fd.continuum_t09_over_freefall(1.0)
+    assert hi == pytest.approx(1.0, rel=1e-12)  # f = 1 is free fall
+    # f = 0 from the closed form at the falling length 0.05 l, independently of the module
+    t = fc.elapsed_time_quadrature(0.0, np.array([0.05]))[0]
+    assert lo == pytest.approx(t / np.sqrt(1.8), rel=1e-12)
+    for f in (0.0, 0.3, 1.0):
+        assert fd.effective_f(fd.continuum_t09_over_freefall(f)) == pytest.approx(f, abs=1e-9)
+    assert fd.effective_f(lo * 0.99) is None
+    assert fd.effective_f(1.01) is None
+
+
+def test_a_short_conservative_fall():
+    r = fd.fall(50, 0.01, 4e-4, "rattle")
+    assert r.t09_over_freefall is not None
+    assert 0.0 < r.f_effective < 1.0
+    assert abs(r.energy_lost_at_09) < 1e-4  # RATTLE conserves energy
+    assert r.length_error < 1e-12
+
+
+@pytest.mark.parametrize(
+    ("kw", "name"),
+    [({"n_links": 1}, "n_links"), ({"gap": 0.0}, "gap"), ({"gap": 0.7}, "gap"), ({"dt": -1.0}, "dt"),
+     ({"scheme": "euler"}, "scheme")],
+)
+def test_bad_input(kw, name):
+    args = {"n_links": 20, "gap": 0.01, "dt": 1e-3, "scheme": "moreau", **kw}
+    with pytest.raises(fd.FoldedDiscreteError, match=name):
+        fd.fall(**args)
