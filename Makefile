@@ -22,7 +22,7 @@ install: $(STAMP)
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --upgrade pip
-	$(BIN)/python -m pip install -c requirements.lock -e ".[workflow,test,slurm]"
+	$(BIN)/python -m pip install -c requirements.lock -e ".[workflow,test,slurm,peers]"
 	touch $(STAMP)
 
 lint: $(STAMP)

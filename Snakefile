@@ -30,6 +30,7 @@ rule all:
         "results/chain_validation/summary.json",
         "results/benchmarks/chain.json",
         "results/folded_discrete/fall.csv",
+        "results/benchmarks/peers.json",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -560,3 +560,45 @@ folded_discrete_fall:
     format: .0f
   - header: run
     field: message
+peers:
+  csv: benchmarks/peers.csv
+  widths:
+  - 12
+  - 10
+  - 6
+  - 8
+  - 10
+  - 12
+  - 14
+  - 12
+  - 16
+  columns:
+  - header: engine
+    field: engine
+  - header: scheme
+    field: scheme
+  - header: N
+    field: N
+    format: .0f
+  - header: dt
+    field: dt
+    format: g
+  - header: us per step
+    field: us_per_step
+    format: .1f
+  - header: wall time to t(0.9 L) (s)
+    field: cost_to_t09_s
+    format: .3f
+    default: "\u2013"
+  - header: t(0.9 L) / free fall
+    field: t09_over_freefall
+    format: .7f
+    default: not reached
+  - header: relative error
+    field: rel_error
+    format: .1e
+    default: "\u2013"
+  - header: energy drift
+    field: energy_drift
+    format: .1e
+    default: "\u2013"

@@ -650,3 +650,17 @@ moreau_finest:
 f_effective_order:
   source: {json: folded_discrete/summary.json, path: [f_effective_order_in_n]}
   format: .2f
+peers_agreement:
+  source: {json: benchmarks/peers.json, path: [mujoco_rk4_vs_rattle_rel_diff]}
+  format: .1e
+peers_n:
+  source: {json: benchmarks/peers.json, path: [N]}
+peers_speedup:
+  source: {json: benchmarks/peers.json, path: [speedup_at_largest_N]}
+  format: .0f
+peers_cheapest:
+  source: {json: benchmarks/peers.json, path: [cheapest]}
+  format: .3g
+peers_meets:
+  source: {json: benchmarks/peers.json, path: [meets_target]}
+  style: yesno

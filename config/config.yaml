@@ -82,6 +82,12 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]  # sqrt(L/g)
       schemes: [moreau, rattle]    # moreau (string links), moreau-rigid, rattle (rigid, conservative)
       max_halvings: 3              # a piece of the run that fails is redone with dt/2, dt/4, dt/8
+    peers:                         # this engine beside MuJoCo (hinge joints) on the folded chain
+      n_values: [50]
+      gap: 0.01
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      integrators: [RK4, Euler]
+      schemes: [rattle, moreau]
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -144,6 +150,12 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, rattle]
       max_halvings: 3
+    peers:
+      n_values: [100]
+      gap: 0.01
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      integrators: [RK4, Euler]
+      schemes: [rattle, moreau]
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -206,6 +218,12 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, moreau-rigid, rattle]
       max_halvings: 3
+    peers:
+      n_values: [100, 400]
+      gap: 0.01
+      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      integrators: [RK4, Euler]
+      schemes: [rattle, moreau]
     peeling:
       n_theta: 400
       n_stiffness: 200

@@ -151,6 +151,13 @@ headlines:
   source: {json: folded_discrete/summary.json, path: [finest, rattle, f_effective]}
   expected: 0.0
   tolerance: {min: 0.0, max: 0.02}
+- id: peers-agreement
+  description: >-
+    t(0.9 L) of the folded chain from MuJoCo's RK4 (hinge joints) against this engine's RATTLE (node
+    coordinates), same chain, finest dt: an independent engine (measured 2e-7 at N = 100)
+  source: {json: benchmarks/peers.json, path: [mujoco_rk4_vs_rattle_rel_diff]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 1.0e-5}
 claims:
   jump-conditions: reproduced
   invariant-energy: reproduced

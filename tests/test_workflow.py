@@ -36,6 +36,8 @@ RULES = {
     "folded_discrete_run",
     "folded_discrete_summary",
     "folded_discrete_figures",
+    "peers_benchmark",
+    "peers_figures",
     "status",
     "book",
     "all",

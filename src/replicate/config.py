@@ -97,7 +97,7 @@ def _series(where: str, node) -> list[str]:
     for key, seq in node.items():
         here = f"{where}.{key}"
         if isinstance(seq, Mapping):
-            if key != "benchmark":
+            if key not in ("benchmark", "peers"):  # cost studies, not refinement series
                 msgs += _series(here, seq)
             continue
         if key not in ("n_values", "dt_values"):

@@ -8,6 +8,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "admissibility": ADMISSIBILITY_FIGURES,
     "chain_validation": CHAIN_FIGURES,
     "folded_discrete": FOLDED_DISCRETE_FIGURES,
+    "peers": ["peers"],
 }
 BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names]
 

@@ -68,6 +68,17 @@ def figure_meta(scene, names):
     return [f"results/{scene}/figures/{name}.json" for name in names]
 
 
+def folded_discrete_runs():
+    p = numerics_block("folded_discrete")
+    return expand(
+        "results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}.json",
+        N=p["n_values"],
+        gap=[f"{g:g}" for g in p["gaps"]],
+        dt=[f"{d:g}" for d in p["dt_values"]],
+        scheme=p["schemes"],
+    )
+
+
 def f_tokens():
     return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
 

@@ -3,17 +3,6 @@
 FOLDED_DISCRETE_FIGURES = ["fall"]
 
 
-def folded_discrete_runs():
-    p = numerics_block("folded_discrete")
-    return expand(
-        "results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}.json",
-        N=p["n_values"],
-        gap=[f"{g:g}" for g in p["gaps"]],
-        dt=[f"{d:g}" for d in p["dt_values"]],
-        scheme=p["schemes"],
-    )
-
-
 rule folded_discrete_run:
     input:
         code=code("folded_discrete_run"),
@@ -60,3 +49,33 @@ rule folded_discrete_figures:
         "logs/folded_discrete/figures.log",
     script:
         "../scripts/folded_discrete_figures.py"
+
+
+rule peers_benchmark:
+    threads: workflow.cores  # alone on the machine: the timings are not shared with other jobs
+    input:
+        code=code("peers_benchmark"),
+    output:
+        csv="results/benchmarks/peers.csv",
+        json="results/benchmarks/peers.json",
+    params:
+        cfg=lambda w: numerics_block("peers"),
+    log:
+        "logs/folded_discrete/peers.log",
+    benchmark:
+        "results/benchmarks/snakemake/peers.tsv"
+    script:
+        "../scripts/peers_benchmark.py"
+
+
+rule peers_figures:
+    input:
+        csv="results/benchmarks/peers.csv",
+        code=code("peers_figures"),
+    output:
+        **figures("peers", ["peers"]),
+        meta=figure_meta("peers", ["peers"]),
+    log:
+        "logs/folded_discrete/peers_figures.log",
+    script:
+        "../scripts/peers_figures.py"

@@ -160,6 +160,28 @@ $defs:
         minItems: 1
         items: {type: string, enum: [moreau, moreau-rigid, rattle]}
       max_halvings: {type: integer, minimum: 0, maximum: 10}
+  peers_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_values, gap, dt_values, integrators, schemes]
+    properties:
+      n_values:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/links"}
+      gap: {type: number, exclusiveMinimum: 0, maximum: 0.2}
+      dt_values:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/time_step"}
+      integrators:
+        type: array
+        minItems: 1
+        items: {type: string, enum: [Euler, RK4, implicitfast]}
+      schemes:
+        type: array
+        minItems: 1
+        items: {type: string, enum: [moreau, moreau-rigid, rattle]}
   symbolic_numerics:
     type: object
     additionalProperties: false
@@ -173,11 +195,12 @@ $defs:
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [symbolic, chain, folded_chain, folded_discrete, peeling, admissibility]
+    required: [symbolic, chain, folded_chain, folded_discrete, peers, peeling, admissibility]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
+      peers: {$ref: "#/$defs/peers_numerics"}
       folded_chain: {$ref: "#/$defs/folded_chain_numerics"}
       peeling: {$ref: "#/$defs/peeling_numerics"}
       admissibility: {$ref: "#/$defs/admissibility_numerics"}

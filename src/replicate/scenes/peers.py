@@ -1,0 +1,70 @@
+"""Workflow task: this engine and MuJoCo on the same folded chain, error against cost."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+from .. import folded_discrete as fd
+from .. import peers
+from ..provenance import provenance, write_csv, write_json
+
+UNITS = {
+    "engine": "",
+    "scheme": "",
+    "N": "1",
+    "dt": "sqrt(L/g)",
+    "us_per_step": "us",
+    "cost_to_t09_s": "s (wall time to simulate the fall through 0.9 L)",
+    "t09_over_freefall": "1",
+    "rel_error": "1 (against RATTLE at dt/2 of the finest, the converged discrete chain)",
+    "link_error_max": "L",
+    "energy_drift": "1 (of the potential energy released)",
+    "success": "",
+}
+TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
+
+
+def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
+    """Every (engine, scheme, N, dt) of ``params``; for each N, each engine's cheapest run that
+    reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N."""
+    start = time.perf_counter()
+    rows, cheapest = [], {}
+    for n in params["n_values"]:
+        ref = fd.fall(n, params["gap"], min(params["dt_values"]) / 2, "rattle").t09_over_freefall
+        for dt in params["dt_values"]:
+            runs = [peers.mujoco_fall(n, dt, i, params["gap"]) for i in params["integrators"]]
+            runs += [peers.engine_fall(n, dt, s, params["gap"]) for s in params["schemes"]]
+            for r in runs:
+                t09 = r["t09_over_freefall"]
+                r["rel_error"] = None if t09 is None else abs(t09 - ref) / ref
+                r["cost_to_t09_s"] = None if t09 is None else (
+                    r["us_per_step"] * 1e-6 * math.ceil(t09 * fd.FREEFALL_09 / dt))
+                rows.append(r)
+                if r["success"] and r["rel_error"] is not None and r["rel_error"] <= TARGET["rel_error"]:
+                    key = (n, r["engine"])
+                    if key not in cheapest or r["cost_to_t09_s"] < cheapest[key]["cost_to_t09_s"]:
+                        cheapest[key] = r
+    n_max = max(params["n_values"])
+    ours, theirs = cheapest.get((n_max, "replicate")), cheapest.get((n_max, "mujoco"))
+    speedup = None if not (ours and theirs) else theirs["cost_to_t09_s"] / ours["cost_to_t09_s"]
+    finest = [r for r in rows if r["N"] == n_max and r["dt"] == min(params["dt_values"]) and r["success"]]
+    by = {(r["engine"], r["scheme"]): r["t09_over_freefall"] for r in finest}
+    agree = None
+    if ("mujoco", "RK4") in by and ("replicate", "rattle") in by:
+        agree = abs(by[("mujoco", "RK4")] - by[("replicate", "rattle")]) / by[("replicate", "rattle")]
+    data = {
+        "target": TARGET,
+        "mujoco_rk4_vs_rattle_rel_diff": agree,
+        "N": n_max,
+        "cheapest": {f"{e}_N{n}": {k: r[k] for k in ("scheme", "dt", "rel_error", "cost_to_t09_s")}
+                     for (n, e), r in sorted(cheapest.items())},
+        "speedup_at_largest_N": speedup,
+        # the target is set at N = 400; a smaller largest N does not measure it
+        "meets_target": None if n_max < 400 else (speedup is not None and speedup >= TARGET["speedup_min"]),
+    }
+    prov = provenance(params, time.perf_counter() - start)
+    write_csv(out_csv, {k: [r.get(k) for r in rows] for k in UNITS}, UNITS, prov)
+    write_json(out_json, data, prov)
+    return data

@@ -1,0 +1,31 @@
+"""MuJoCo on the folded chain: the same start, and the same fall as this engine's RATTLE."""
+
+import pytest
+
+from replicate import peers
+
+mujoco = pytest.importorskip("mujoco")
+
+
+def test_mujoco_and_this_engine_fall_alike():
+    theirs = peers.mujoco_fall(20, 2e-4, "RK4")
+    ours = peers.engine_fall(20, 2e-4, "rattle")
+    assert theirs["success"]
+    assert ours["success"]
+    # two engines in different coordinates: the same chain falls 0.9 L in the same time
+    assert theirs["t09_over_freefall"] == pytest.approx(ours["t09_over_freefall"], rel=1e-5)
+    assert abs(theirs["energy_drift"]) < 1e-6  # RK4 at this step conserves energy
+
+
+def test_a_first_order_step_is_visibly_worse():
+    euler = peers.mujoco_fall(50, 4e-4, "Euler")
+    rk4 = peers.mujoco_fall(50, 4e-4, "RK4")
+    assert abs(euler["t09_over_freefall"] - rk4["t09_over_freefall"]) > 1e-3
+    assert abs(euler["energy_drift"]) > 1e-2
+
+
+@pytest.mark.parametrize(("kw", "name"), [({"n_links": 1}, "n_links"), ({"dt": 0.0}, "dt"),
+                                          ({"integrator": "leapfrog"}, "integrator")])
+def test_bad_input(kw, name):
+    with pytest.raises(peers.PeerError, match=name):
+        peers.mujoco_fall(**{"n_links": 10, "dt": 1e-3, "integrator": "RK4", **kw})
