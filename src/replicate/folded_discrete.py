@@ -26,6 +26,7 @@ from .chain import Chain, ChainError
 from .validate import count, positive
 
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
+PIECE_STEPS = 1024  # steps per piece of a run: only the tip and the energies are kept
 FREEFALL_09 = math.sqrt(2.0 * DROP)  # free-fall time through 0.9 L, units sqrt(L/g)
 
 
@@ -86,7 +87,8 @@ def effective_f(t09_over_freefall: float) -> float | None:
 class FallResult(OptimizeResult):
     """Result of :func:`fall`: ``t``, ``tip_drop`` (fraction of L), ``energy_lost`` (fraction of
     the potential energy released so far); ``t09_over_freefall`` and ``f_effective`` (None if the
-    tip never fell 0.9 L), ``success``, ``message``, ``steps``, ``substepped_pieces``,
+    tip never fell 0.9 L); ``success`` (t09 was measured), ``completed`` (the run reached its end;
+    the chain whips as the tip reaches the bottom), ``message``, ``steps``, ``substepped_pieces``,
     ``wall_time_s``, ``length_error`` (worst)."""
 
 
@@ -108,32 +110,46 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
     t_end = 1.2 * math.sqrt(2.0)  # longer than the free fall of the whole length
     steps = round(t_end / positive("dt", dt, FoldedDiscreteError))
     method = "rattle" if scheme == "rattle" else "moreau"
-    r = c.simulate(steps * dt, dt, method=method, max_halvings=max_halvings)
-    tip = x0[-1, 1] - r.x[:, -1, 1]
     _, pe0 = c.energies(x0, np.zeros_like(x0))
-    released = pe0 - r.potential_energy
-    lost = np.where(released > 1e-12, 1.0 - r.kinetic_energy / np.maximum(released, 1e-300), 0.0)
+    # in pieces, keeping only what is measured: the records of a whole run at N = 800 would
+    # take a gigabyte
+    parts, done, ok, message, substepped, worst = [], 0, True, "ok", 0, 0.0
+    while done < steps:
+        k = min(PIECE_STEPS, steps - done)
+        r = c.simulate(k * dt, dt, method=method, t0=done * dt, max_halvings=max_halvings, piece_steps=k)
+        parts.append((r.t.copy(), x0[-1, 1] - r.x[:, -1, 1], r.kinetic_energy.copy(), r.potential_energy.copy()))
+        substepped += r.substepped_pieces
+        worst = max(worst, float(r.length_error.max(initial=0.0)))
+        done += r.steps
+        if not r.success:
+            ok, message = False, r.message
+            break
+    t, tip, ke, pe = (np.concatenate([p[i] for p in parts]) for i in range(4))
+    released = pe0 - pe
+    lost = np.where(released > 1e-12, 1.0 - ke / np.maximum(released, 1e-300), 0.0)
     reached = np.nonzero(tip >= DROP)[0]
     t09 = None
     if reached.size:
         i = int(reached[0])
-        t_prev, d_prev = (r.t[i - 1], tip[i - 1]) if i > 0 else (0.0, 0.0)
-        t09 = float(t_prev + (DROP - d_prev) * (r.t[i] - t_prev) / (tip[i] - d_prev))
+        t_prev, d_prev = (t[i - 1], tip[i - 1]) if i > 0 else (0.0, 0.0)
+        t09 = float(t_prev + (DROP - d_prev) * (t[i] - t_prev) / (tip[i] - d_prev))
     ratio = None if t09 is None else t09 / FREEFALL_09
-    message = r.message if not r.success else "ok"
     if t09 is None:
         message = f"the tip never fell {DROP} L ({message})"
+    elif not ok:
+        message = f"t(0.9 L) measured; the run stopped later: {message}"
     return FallResult(
-        t=r.t,
+        t=t,
         tip_drop=tip,
         energy_lost=lost,
         t09_over_freefall=ratio,
         f_effective=None if ratio is None else effective_f(ratio),
-        energy_lost_at_09=None if t09 is None else float(np.interp(t09, r.t, lost)),
-        success=bool(r.success and t09 is not None),
+        energy_lost_at_09=None if t09 is None else float(np.interp(t09, t, lost)),
+        success=t09 is not None,  # the measurement: the tip fell 0.9 L
+        completed=ok,  # the whole run, to 1.2 times the free fall of the length
         message=message,
-        steps=r.steps,
-        substepped_pieces=r.substepped_pieces,
+        steps=done,
+        substepped_pieces=substepped,
         wall_time_s=time.perf_counter() - start,
-        length_error=float(r.length_error.max(initial=0.0)),
+        length_error=worst,
     )

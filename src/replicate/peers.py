@@ -66,11 +66,12 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
     e0, pe0 = float(data.energy.sum()), float(data.energy[0])
     steps = math.ceil(1.2 * math.sqrt(2.0) / dt)
     prev_t, prev_drop, t09, ok = 0.0, 0.0, None, True
+    bad = data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)]
     start = time.perf_counter()
     for i in range(steps):  # noqa: B007 (the step count is read after the loop)
         mujoco.mj_step(model, data)
         drop = tip0[2] - data.site_xpos[0][2]
-        if not math.isfinite(drop):
+        if bad.number or not math.isfinite(drop):  # MuJoCo resets an unstable state and goes on
             ok = False
             break
         if drop >= fd.DROP:
@@ -91,6 +92,9 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
         "link_error_max": 0.0,  # joint coordinates: the links cannot stretch
         "energy_drift": (float(data.energy.sum()) - e0) / max(abs(released), 1e-300) if ok else None,
         "success": ok and t09 is not None,
+        "message": "ok" if ok and t09 is not None else (
+            f"unstable at step {i + 1} (t = {(i + 1) * dt:.4g}; MuJoCo's bad-acceleration warning)" if not ok
+            else f"the tip never fell {fd.DROP} L"),
     }
 
 
@@ -109,4 +113,5 @@ def engine_fall(n_links: int, dt: float, scheme: str = "rattle", gap: float = 0.
         "link_error_max": r.length_error,
         "energy_drift": None if r.energy_lost_at_09 is None else -r.energy_lost_at_09,
         "success": r.success,
+        "message": r.message,
     }

@@ -25,6 +25,7 @@ def plot_all(inputs: Mapping[str, str | Path], figures: Mapping[str, str | Path]
         m = hn["mode"] == mode
         _loglog(axs[0], hn["n_links"][m], hn["rel_error"][m], f"mode {int(mode)}")
     axs[0].set(xlabel="links N", ylabel="|omega_N - omega| / omega")
+    ticks_at(axs[0], hn["n_links"])
     meth = np.array(hd["method"])
     for name in ("rattle", "moreau"):
         m = meth == name
@@ -61,6 +62,7 @@ def plot_all(inputs: Mapping[str, str | Path], figures: Mapping[str, str | Path]
     fig, axs = plt.subplots(1, 2, figsize=(8, 3.2))
     _loglog(axs[0], hb["n_links"], hb["impulse_rel_error"], "vs continuum")
     axs[0].set(xlabel="links N", ylabel="relative error of the impulse")
+    ticks_at(axs[0], hb["n_links"])
     _loglog(axs[1], hdt["dt"], hdt["impulse_error_vs_discrete"], "vs exact discrete")
     axs[1].set(xlabel=r"$\Delta t / \sqrt{L/g}$")
     ticks_at(axs[1], hdt["dt"])

@@ -18,6 +18,7 @@ COLUMNS = {
     "f_effective": "1 (the continuum f with the same t09)",
     "energy_lost_at_09": "1 (of the potential energy released)",
     "success": "",
+    "completed": "",
     "message": "",
     "steps": "1",
     "substepped_pieces": "1",

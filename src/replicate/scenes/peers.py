@@ -22,6 +22,7 @@ UNITS = {
     "link_error_max": "L",
     "energy_drift": "1 (of the potential energy released)",
     "success": "",
+    "message": "",
 }
 TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
 
