@@ -216,12 +216,12 @@ fidelities:
       n_values: [50, 100, 200, 400, 800]
       gaps: [0.02, 0.01, 0.005]
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
-      schemes: [moreau, moreau-rigid, rattle]
+      schemes: [moreau, rattle]    # moreau-rigid gives moreau's t(0.9 L) to 1e-11 here
       max_halvings: 3
     peers:
       n_values: [100, 400]
       gap: 0.01
-      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      dt_values: [4.0e-4, 2.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     peeling:
