@@ -49,6 +49,9 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
     """Release the folded chain in MuJoCo and time the free end's fall through 0.9 L."""
     import mujoco  # the `peers` extra
 
+    # MuJoCo's warnings go to the rule's log, not to a MUJOCO_LOG.TXT in the working directory
+    mujoco.set_mju_user_warning(lambda message: print(f"MuJoCo: {message}"))
+
     n = count("n_links", n_links, 2, PeerError)
     dt = positive("dt", dt, PeerError)
     if integrator not in INTEGRATORS:
