@@ -26,7 +26,6 @@ from .chain import Chain, ChainError
 from .validate import count, positive
 
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
-PIECE_STEPS = 1024  # steps per piece of a run: only the tip and the energies are kept
 FREEFALL_09 = math.sqrt(2.0 * DROP)  # free-fall time through 0.9 L, units sqrt(L/g)
 
 
@@ -113,18 +112,13 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
     _, pe0 = c.energies(x0, np.zeros_like(x0))
     # in pieces, keeping only what is measured: the records of a whole run at N = 800 would
     # take a gigabyte
-    parts, done, ok, message, substepped, worst = [], 0, True, "ok", 0, 0.0
-    while done < steps:
-        k = min(PIECE_STEPS, steps - done)
-        r = c.simulate(k * dt, dt, method=method, t0=done * dt, max_halvings=max_halvings, piece_steps=k)
-        parts.append((r.t.copy(), x0[-1, 1] - r.x[:, -1, 1], r.kinetic_energy.copy(), r.potential_energy.copy()))
-        substepped += r.substepped_pieces
-        worst = max(worst, float(r.length_error.max(initial=0.0)))
-        done += r.steps
-        if not r.success:
-            ok, message = False, r.message
-            break
-    t, tip, ke, pe = (np.concatenate([p[i] for p in parts]) for i in range(4))
+    r = c.simulate(
+        steps * dt, dt, method=method, max_halvings=max_halvings,
+        keep=lambda p: {"tip": x0[-1, 1] - p.x[:, -1, 1], "ke": p.kinetic_energy, "pe": p.potential_energy},
+    )
+    ok, message, done, substepped = r.success, r.message, r.steps, r.substepped_pieces
+    worst = float(r.length_error.max(initial=0.0))
+    t, tip, ke, pe = r.t, r.tip, r.ke, r.pe
     released = pe0 - pe
     lost = np.where(released > 1e-12, 1.0 - ke / np.maximum(released, 1e-300), 0.0)
     reached = np.nonzero(tip >= DROP)[0]

@@ -33,8 +33,7 @@ def canonical(value):
 
 def settings(scene):
     """A scene's physical settings merged with its numerical ones at the chosen fidelity."""
-    preset = lookup(dpath=f"fidelities/{config['fidelity']}/{scene}", within=config)
-    return canonical({**config.get(scene, {}), **preset, "fidelity": config["fidelity"]})
+    return canonical({**config.get(scene, {}), **numerics_block(scene), "fidelity": config["fidelity"]})
 
 
 def physical(scene):

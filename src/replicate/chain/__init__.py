@@ -53,6 +53,14 @@ _RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "pot
              "length_error", "active_set_iterations")
 
 
+def _kept(r: ChainResult, keep) -> ChainResult:
+    """A piece's result reduced to its times, link errors and what ``keep`` returns, all copies."""
+    arrays = {"t": r.t, "length_error": r.length_error, **keep(r)}
+    out = ChainResult({key: np.array(v, copy=True) for key, v in arrays.items()})
+    out.update(success=r.success, message=r.message, steps=r.steps, wall_time_s=r.wall_time_s)
+    return out
+
+
 def _positive(name, value):
     return positive(name, value, ChainError)
 
@@ -213,6 +221,7 @@ class Chain:
         t0: float = 0.0,
         max_halvings: int = 0,
         piece_steps: int = 1024,
+        keep: Callable[[ChainResult], dict] | None = None,
     ) -> ChainResult:
         """Step from the current state, at time ``t0``, for ``t_end`` with step ``dt``; record every
         few steps.  Drives and obstacles are evaluated at the absolute times t0 + k dt, so a run may
@@ -224,9 +233,13 @@ class Chain:
         ``max_halvings`` = 0, the result holds every record before the failed step, ``success`` is
         False and ``message`` says which step failed and why (scipy's convention); the chain is left
         at its last recorded state.  Bad input raises :class:`ChainError` at once.
+
+        With ``keep``, the run also goes in pieces and each piece keeps only ``t``,
+        ``length_error`` and the 1-D arrays ``keep(piece)`` returns (copies): a long run of many
+        links then holds what is measured, not every record.
         """
         max_halvings = count("max_halvings", max_halvings, 0, ChainError)
-        if max_halvings == 0:
+        if max_halvings == 0 and keep is None:
             return self._run(t_end, dt, method, record_every, t0)
         piece_steps = count("piece_steps", piece_steps, 1, ChainError)
         dt = _positive("time step dt", dt)
@@ -245,15 +258,17 @@ class Chain:
                 if r.success:
                     break
                 self.x, self.v = x0.copy(), v0.copy()
-            parts.append(r)
+            parts.append(r if keep is None else _kept(r, keep))
+            del r  # a view kept by ``keep`` would hold the piece's records alive; copies do not
             substepped += halving > 0
-            if not r.success:
+            if not parts[-1].success:
                 break
             done += k
-        return self._joined(parts, method, substepped)
+        kept = _RECORDED if keep is None else tuple(k for k, v in parts[0].items() if isinstance(v, np.ndarray))
+        return self._joined(parts, method, substepped, kept)
 
-    def _joined(self, parts: list[ChainResult], method: str, substepped: int) -> ChainResult:
-        out = ChainResult({key: np.concatenate([p[key] for p in parts]) for key in _RECORDED})
+    def _joined(self, parts: list[ChainResult], method: str, substepped: int, keys) -> ChainResult:
+        out = ChainResult({key: np.concatenate([p[key] for p in parts]) for key in keys})
         wall = sum(p.wall_time_s for p in parts)
         steps = sum(p.steps for p in parts)
         out.update(

@@ -21,27 +21,15 @@ from scipy.special import jn_zeros
 
 from . import Chain, ChainError
 
-CHUNK_STEPS = 1024  # steps per piece of a long run: the records of one piece are all that is held
-
 
 def run_in_pieces(c: Chain, n_steps: int, dt: float, keep, method: str = "moreau") -> dict:
-    """Step ``c`` for ``n_steps`` in pieces, keeping per step only what ``keep(result)`` returns
-    (a dict of 1-D arrays, concatenated); also the times, the worst length error and the wall time.
-    The steps are those of one run; only the memory differs."""
-    parts, done, worst, wall = [], 0, 0.0, 0.0
-    while done < n_steps:
-        k = min(CHUNK_STEPS, n_steps - done)
-        r = c.simulate(k * dt, dt, method=method, t0=done * dt)
-        if not r.success:  # a validation run must run to the end: a failure is an error, not a value
-            raise ChainError(r.message)
-        # copies: a view would keep the whole piece's records alive
-        parts.append({"t": r.t.copy(), **{key: np.array(v, copy=True) for key, v in keep(r).items()}})
-        worst, wall = max(worst, float(r.length_error.max())), wall + r.wall_time_s
-        del r  # before the next piece is recorded
-        done += k
-    out = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
-    out.update(length_error=worst, wall_time_s=wall)
-    return out
+    """Step ``c`` for ``n_steps``, keeping per step only the times and what ``keep(result)``
+    returns (``Chain.simulate(keep=...)``), with the worst length error and the wall time.  A
+    validation run must run to the end: a failure is an error, not a value."""
+    r = c.simulate(n_steps * dt, dt, method=method, keep=keep)
+    if not r.success:
+        raise ChainError(r.message)
+    return {**r, "length_error": float(r.length_error.max(initial=0.0)), "wall_time_s": r.wall_time_s}
 
 
 def order(xs, errs, spread: float = 0.15) -> float | None:
