@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from replicate.chain import Chain, ChainError
+from replicate.chain import ChainError, ChainModel, ChainState, simulate
 from replicate.chain import _kernels as K
 from replicate.chain import validation as V
 
@@ -59,15 +59,14 @@ def test_chain_pulled_along_the_floor_stays_straight_without_tension():
 
 
 def test_obstacle_raises_the_chain_and_is_withdrawn():
-    c = Chain(60).add_floor().straight((-0.5, 0.0), 0.0)
     # a disc rising from below the floor to lift the middle, then withdrawn
-    c.add_obstacle(
+    c = ChainModel(60).with_floor().with_disc(
         0.05,
         lambda t: np.column_stack([np.zeros_like(t), -0.05 + 0.5 * np.minimum(t, 0.3)]),
         t_on=0.0,
         t_off=0.4,
     )
-    r = c.simulate(1.5, 1e-4, record_every=100)
+    r = simulate(c, c.straight((-0.5, 0.0), 0.0), 1.5, 1e-4, record_every=100)
     during = r.t < 0.4
     assert r.x[during][:, :, 1].max() > 0.05  # lifted
     centre = np.column_stack([np.zeros_like(r.t), -0.05 + 0.5 * np.minimum(r.t, 0.3)])
@@ -78,8 +77,8 @@ def test_obstacle_raises_the_chain_and_is_withdrawn():
 
 
 def test_restitution():
-    c = Chain(1).add_floor(restitution=0.5).straight((0.0, 0.5), 0.0)
-    r = c.simulate(1.5, 1e-5, record_every=10)
+    c = ChainModel(1).with_floor(restitution=0.5)
+    r = simulate(c, c.straight((0.0, 0.5), 0.0), 1.5, 1e-5, record_every=10)
     vy = r.v[:, 0, 1]
     i = int(np.argmax(vy > 0))  # first record after the bounce
     v_impact = math.sqrt(2 * 0.5)
@@ -87,41 +86,71 @@ def test_restitution():
     assert r.impact_loss[-1] == pytest.approx(0.5 * (1 - 0.25) * v_impact**2 * c.mass.sum(), rel=5e-3)
 
 
+@pytest.mark.parametrize("e", [0.3, 0.7, 1.0])
+def test_a_flat_chain_bounces_with_energy_e_squared_each_time(e):
+    """A chain dropped flat lands with every node at once: each bounce keeps e^2 of the kinetic
+    energy, so the k-th apex is at e^(2k) times the drop, over several bounces."""
+    drop, n = 0.5, 40
+    c = ChainModel(n).with_floor(restitution=e)
+    t_end = math.sqrt(2 * drop) * (1 + 2 * e + 2 * e**2 + 1.5 * e**3)  # past the third apex
+    dt = 2e-5
+    r = simulate(c, c.straight((0.0, drop), 0.0), round(t_end / dt) * dt, dt, record_every=5)
+    y = r.x[:, :, 1]
+    assert np.ptp(y, axis=1).max() < 1e-9  # the chain stays flat: every node bounces alike
+    top = y[:, 0]
+    apex = [top[i] for i in range(1, top.size - 1) if top[i - 1] < top[i] >= top[i + 1] and top[i] > 1e-5 * drop]
+    assert len(apex) >= 3
+    for k, a in enumerate(apex[:3], start=1):
+        assert a == pytest.approx(drop * e ** (2 * k), rel=2e-3)
+    assert r.length_error.max() <= 1e-12
+
+
+def test_a_load_is_a_back_tension():
+    """A chain on a frictionless floor, pulled at one end at constant speed with a constant force
+    F held back at the other, carries the tension F along its length."""
+    F, U = 0.3, 2.0
+    c = ChainModel(50).with_floor().with_drive(lambda t: np.column_stack([-U * t, 0 * t]), end=0)
+    c = c.with_load((F, 0.0), end=-1)
+    r = simulate(c, c.straight((0.0, 0.0), 0.0, speed=(-U, 0.0)), 0.5, 1e-4, record_every=100)
+    assert r.success
+    assert np.allclose(r.tension, F, rtol=1e-7)  # 3.7e-8 measured: roundoff of the link solve
+    assert np.abs(r.x[:, :, 1]).max() < 1e-12
+
+
 @pytest.mark.parametrize(
     ("make", "words"),
     [
-        (lambda: Chain(0), "N \\(n_links\\) must be"),
-        (lambda: Chain(True), "n_links"),
-        (lambda: Chain(5, gravity="down"), "gravity"),
-        (lambda: Chain(5, gravity=float("nan")), "gravity"),
-        (lambda: Chain(5).add_floor(height=float("nan")), "floor height"),
-        (lambda: Chain(5).add_obstacle(0.3, (0.5, 0.5), t_on=float("nan")), "t_on"),
-        (lambda: Chain(5).add_obstacle(0.3, (0.5, 0.5), t_off=float("nan")), "t_on < t_off"),
-        (lambda: Chain(5).add_obstacle(0.3, (float("nan"), 0.5)), "center"),
-        (lambda: Chain(2).straight((0, 0), 0.0).add_obstacle(0.3, (0.5, 0.1)).simulate(1e-2, 1e-3), "obstacle 0"),
-        (lambda: Chain(2).set_state([[0, 0], [0.5, 0], [1.0, 0]], tol=float("nan")), "tol"),
-        (lambda: Chain(2).straight((0, 0), 0.0).simulate(1e-2, 1e-3, record_every=11), "record_every"),
-        (lambda: Chain(2).straight((0, 0), 0.0).simulate(1e-2, 1e-3, record_every=2.7), "record_every"),
-        (
-            lambda: Chain(2).straight((0, 0), 0.0).drive(lambda t: np.c_[t, t + 1.0]).simulate(1e-2, 1e-3),
-            "teleport",
-        ),
-        (lambda: Chain(2).straight((0, 0), 0.0).drive(lambda t: t).simulate(1e-2, 1e-3), "shape"),
-        (lambda: Chain(2).straight((0, 0), 0.0).drive((0.0, 0.0)), "function"),
-        (lambda: Chain(5, length=-1.0), "length"),
-        (lambda: Chain(5, mass_per_length=0.0), "mass per length"),
-        (lambda: Chain(5, links="elastic"), "links"),
-        (lambda: Chain(5).add_floor(restitution=1.5), "restitution"),
-        (lambda: Chain(2).set_state([[0, 0], [0.6, 0], [1.0, 0]]), "violates link 0"),
-        (lambda: Chain(2).add_floor().straight((0, -0.1), 0.0), "penetrates the floor"),
-        (lambda: Chain(2).straight((0, 0), 0.0).simulate(1.0, -1e-3), "dt"),
-        (lambda: Chain(2).straight((0, 0), 0.0).simulate(1.0, 0.3), "whole number"),
-        (
-            lambda: (
-                Chain(2, links="string").pin(0).straight((0, 0), 0.0).simulate(1e-2, 1e-3, method="rattle")
-            ),
-            "RATTLE",
-        ),
+        (lambda: ChainModel(0), "N \\(n_links\\) must be"),
+        (lambda: ChainModel(True), "n_links"),
+        (lambda: ChainModel(5, gravity="down"), "gravity"),
+        (lambda: ChainModel(5, gravity=float("nan")), "gravity"),
+        (lambda: ChainModel(5).with_floor(height=float("nan")), "floor height"),
+        (lambda: ChainModel(5).with_disc(0.3, (0.5, 0.5), t_on=float("nan")), "t_on"),
+        (lambda: ChainModel(5).with_disc(0.3, (0.5, 0.5), t_off=float("nan")), "t_on < t_off"),
+        (lambda: ChainModel(5).with_disc(0.3, (float("nan"), 0.5)), "center"),
+        (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5)), "thinner than a link"),
+        (lambda: ChainModel(2).with_disc(0.5, (0.5, 0.1)).straight((0, 0), 0.0), "disc 0"),
+        (lambda: ChainModel(2).state([[0, 0], [0.5, 0], [1.0, 0]], tol=float("nan")), "tol"),
+        (lambda: _run(ChainModel(2), record_every=11), "record_every"),
+        (lambda: _run(ChainModel(2), record_every=2.7), "record_every"),
+        (lambda: ChainModel(2).with_drive(lambda t: np.c_[t, t + 1.0]).straight((0, 0), 0.0), "teleport"),
+        (lambda: ChainModel(2).with_drive(lambda t: t).straight((0, 0), 0.0), "shape"),
+        (lambda: ChainModel(2).with_drive((0.0, 0.0)), "function"),
+        (lambda: ChainModel(2).with_load((1.0, float("nan"))), "load"),
+        (lambda: ChainModel(2).with_load(1.0), "load"),
+        (lambda: ChainModel(5, length=-1.0), "length"),
+        (lambda: ChainModel(5, mass_per_length=0.0), "mass per length"),
+        (lambda: ChainModel(5, links="elastic"), "links"),
+        (lambda: ChainModel(5).with_floor(restitution=1.5), "restitution"),
+        (lambda: ChainModel(2).state([[0, 0], [0.6, 0], [1.0, 0]]), "violates link 0"),
+        (lambda: ChainModel(2).with_floor().straight((0, -0.1), 0.0), "penetrates the floor"),
+        (lambda: _run(ChainModel(2), t_end=1.0, dt=-1e-3), "dt"),
+        (lambda: _run(ChainModel(2), t_end=1.0, dt=0.3), "whole number"),
+        (lambda: _run(ChainModel(2, links="string").with_pin(0), method="rattle"), "RATTLE"),
+        (lambda: simulate(ChainModel(2), ChainModel(3).straight((0, 0), 0.0), 1e-2, 1e-3), "nodes"),
+        (lambda: simulate(ChainModel(2), np.zeros((3, 2)), 1e-2, 1e-3), "ChainState"),
+        # a state made for a model without the floor is checked against the one with it
+        (lambda: simulate(ChainModel(2).with_floor(), ChainModel(2).straight((0, -1), 0.0), 1e-2, 1e-3), "floor"),
     ],
 )
 def test_bad_input_is_refused(make, words):
@@ -129,44 +158,66 @@ def test_bad_input_is_refused(make, words):
         make()
 
 
+def _run(model, t_end=1e-2, dt=1e-3, **kw):
+    return simulate(model, model.straight((0, 0), 0.0), t_end, dt, **kw)
+
+
+def test_the_model_and_the_state_are_frozen_and_a_run_never_continues_silently():
+    c = ChainModel(3).with_pin(0)
+    s0 = c.straight((0, 0), 0.0)
+    with pytest.raises(AttributeError):
+        c.gravity = 2.0
+    with pytest.raises(ValueError, match="read-only"):
+        s0.x[0, 0] = 1.0
+    a = simulate(c, s0, 0.01, 1e-3)
+    b = simulate(c, s0, 0.01, 1e-3)  # the same start again: the same run, not a continuation
+    assert np.array_equal(a.x, b.x)
+    assert a.final_state.t == pytest.approx(0.01)
+    # continuing explicitly from final_state is the same as one longer run
+    whole = simulate(c, s0, 0.02, 1e-3)
+    more = simulate(c, a.final_state, 0.01, 1e-3)
+    assert np.allclose(more.t, whole.t[10:], atol=1e-15)
+    assert np.allclose(more.x, whole.x[10:], atol=1e-13)
+
+
 def test_a_failed_step_keeps_the_run_up_to_it(monkeypatch):
     real = K.moreau_run
 
-    def fail_at_7(*args):
-        args = list(args)
-        args[7] = 7  # n_steps: run seven steps, then report the eighth as failed
-        status, _ = real(*args)
+    def fail_at_7(x, v, model, run, rec):
+        dt, _, record_every = run
+        status, _ = real(x, v, model, (dt, 7, record_every), rec)  # seven steps, then the eighth fails
         assert status == K.OK
         return K.PROJECTION_FAILED, 7
 
     monkeypatch.setattr(K, "moreau_run", fail_at_7)
-    c = Chain(3).pin(0).straight((0, 0), 0.0)
-    r = c.simulate(0.01, 1e-3)
+    c = ChainModel(3).with_pin(0)
+    r = simulate(c, c.straight((0, 0), 0.0), 0.01, 1e-3)
     assert not r.success
     assert "step 7 (t = 0.007)" in r.message
     assert "projection" in r.message
     assert r.t.size == 7  # the records before the failed step
     assert r.x.shape == (7, 4, 2)
-    assert np.array_equal(c.x, r.x[-1])  # the chain is left at its last recorded state
+    assert np.array_equal(r.final_state.x, r.x[-1])  # the final state is the last record
+    assert r.final_state.t == pytest.approx(0.007)
 
 
 def test_a_failed_piece_is_redone_with_substeps(monkeypatch):
     real = K.moreau_run
     calls = []
 
-    def fail_at_coarse_dt(*args):
-        calls.append(args[6])
-        if args[6] > 0.9e-3:  # dt: fails at 1e-3, passes at 5e-4
+    def fail_at_coarse_dt(x, v, model, run, rec):
+        calls.append(run[0])
+        if run[0] > 0.9e-3:  # dt: fails at 1e-3, passes at 5e-4
             return K.PROJECTION_FAILED, 3
-        return real(*args)
+        return real(x, v, model, run, rec)
 
     monkeypatch.setattr(K, "moreau_run", fail_at_coarse_dt)
-    c = Chain(3).pin(0).straight((0, 0), 0.0)
-    r = c.simulate(0.02, 1e-3, max_halvings=2, piece_steps=10)
+    c = ChainModel(3).with_pin(0)
+    r = simulate(c, c.straight((0, 0), 0.0), 0.02, 1e-3, max_halvings=2, piece_steps=10)
     assert r.success
     assert r.substepped_pieces == 2
     assert np.allclose(r.t, np.arange(1, 21) * 1e-3)
-    r = Chain(3).pin(0).straight((0, 0), 0.0).simulate(0.02, 1e-3, max_halvings=0)
+    r = simulate(c, c.straight((0, 0), 0.0), 0.02, 1e-3, max_halvings=0)
     assert not r.success
 
 

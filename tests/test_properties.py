@@ -16,7 +16,7 @@ from replicate import admissibility as ad
 from replicate import folded_chain as fc
 from replicate import peeling as pe
 from replicate import steady_arch as sa
-from replicate.chain import Chain, ChainError
+from replicate.chain import ChainError, ChainModel, simulate
 
 ANYTHING = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),
@@ -204,9 +204,9 @@ def test_chain_construction(value, name):
     kw[name] = value
     names = {"n_links": ["n_links"], "length": ["length"], "mass_per_length": ["mass per length"],
              "gravity": ["gravity"], "links": ["links"]}[name]
-    c = _holds(lambda: Chain(**kw), ChainError, names)
+    c = _holds(lambda: ChainModel(**kw), ChainError, names)
     if c is not None:
-        assert c.n >= 1
+        assert c.n_links >= 1
         assert c.h > 0
         assert np.all(c.mass > 0)
 
@@ -215,7 +215,7 @@ def test_chain_construction(value, name):
 @given(value=ANYTHING, name=st.sampled_from(["height", "restitution"]))
 def test_chain_floor(value, name):
     names = ["floor height" if name == "height" else "restitution"]
-    _holds(lambda: Chain(3).add_floor(**{name: value}), ChainError, names)
+    _holds(lambda: ChainModel(3).with_floor(**{name: value}), ChainError, names)
 
 
 @settings(max_examples=30, deadline=None)
@@ -228,7 +228,8 @@ def test_chain_simulate(value, name):
         kw[name] = "too many or too few steps for a unit test"
     names = {"t_end": ["end time", "whole number"], "dt": ["dt", "whole number"], "record_every": ["record_every"],
              "method": ["method"]}[name]
-    r = _holds(lambda: Chain(3).pin(0).straight((0, 0), 0.0).simulate(**kw), ChainError, names)
+    c = ChainModel(3).with_pin(0)
+    r = _holds(lambda: simulate(c, c.straight((0, 0), 0.0), **kw), ChainError, names)
     if r is not None:
         assert r.success
         assert _finite({k: r[k] for k in ("x", "v", "tension", "kinetic_energy")})

@@ -22,7 +22,7 @@ import numpy as np
 from scipy.optimize import OptimizeResult, brentq
 
 from . import folded_chain as fc
-from .chain import Chain, ChainError
+from .chain import ChainError, ChainModel, simulate
 from .validate import count, positive
 
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
@@ -100,20 +100,20 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
     if scheme not in SCHEMES:
         raise FoldedDiscreteError(f"scheme must be one of {sorted(SCHEMES)}, got {scheme!r}")
     x0 = folded_positions(n_links, gap)
-    c = Chain(n_links, links=SCHEMES[scheme]).pin(0)
+    model = ChainModel(n_links, links=SCHEMES[scheme]).with_pin(0)
     try:
-        c.set_state(x0)
+        state = model.state(x0)
     except ChainError as exc:
         raise FoldedDiscreteError(f"the folded start is not a state of {scheme} links: {exc}") from exc
     start = time.perf_counter()
     t_end = 1.2 * math.sqrt(2.0)  # longer than the free fall of the whole length
     steps = round(t_end / positive("dt", dt, FoldedDiscreteError))
     method = "rattle" if scheme == "rattle" else "moreau"
-    _, pe0 = c.energies(x0, np.zeros_like(x0))
+    _, pe0 = model.energies(x0, np.zeros_like(x0))
     # in pieces, keeping only what is measured: the records of a whole run at N = 800 would
     # take a gigabyte
-    r = c.simulate(
-        steps * dt, dt, method=method, max_halvings=max_halvings,
+    r = simulate(
+        model, state, steps * dt, dt, method=method, max_halvings=max_halvings,
         keep=lambda p: {"tip": x0[-1, 1] - p.x[:, -1, 1], "ke": p.kinetic_energy, "pe": p.potential_energy},
     )
     ok, message, done, substepped = r.success, r.message, r.steps, r.substepped_pieces

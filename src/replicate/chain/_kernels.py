@@ -17,8 +17,18 @@ import numpy as np
 from numba import njit
 
 OK, ACTIVE_SET_FAILED, PROJECTION_FAILED, NONFINITE = 0, 1, 2, 3
-MAX_ACTIVE_SET = 100
-MAX_PROJECTION = 60
+MAX_ACTIVE_SET = 100  # iterations of the contact/slack-link active set in one step
+MAX_PROJECTION = 60  # Newton iterations of the position projection
+# named tolerances
+LENGTH_TOL = 1e-11  # (x L) a link within this of its length is taut, a contact gap within this is closed
+PROJECTION_TOL = 1e-13  # (x L) the positions are projected onto the links to this
+TAUT_BAND = 1e-6  # (x L/N) a link shorter than its length by less than this starts a step engaged
+RELEASE_TOL = 1e-8  # (x the impulse scale) a link goes slack only under a compression beyond this
+CONTACT_TOL = 1e-10  # (x the impulse scale) a contact is released or engaged only beyond this
+COMPLIANCE = 1e-10  # relative compliance on the diagonal of the link solve
+PARALLEL_TOL = 1e-12  # two contact normals closer than this in angle are one direction
+JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its length joins
+DEGENERATE_TOL = 1e-14  # a link whose ends are immobile along it to this is not solved for
 
 
 @njit(cache=True)
@@ -66,7 +76,7 @@ def node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base):
             base[i, 1] = vstar[i, 1] - n1[i, 1] * s
         else:
             det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
-            if abs(det) < 1e-12:  # squeezed between opposite surfaces: meet the first, stop along it
+            if abs(det) < PARALLEL_TOL:  # squeezed between opposite surfaces: meet the first, stop along it
                 s = n1[i, 0] * vstar[i, 0] + n1[i, 1] * vstar[i, 1] - t1[i]
                 base[i, 0] = vstar[i, 0] - n1[i, 0] * s
                 base[i, 1] = vstar[i, 1] - n1[i, 1] * s
@@ -106,7 +116,7 @@ def assemble(e, W, active, lower, diag, upper, degen):
         diag[k] = _wdot(W, k, ex, ey, ex, ey) + _wdot(W, k + 1, ex, ey, ex, ey)
         lower[k] = -_wdot(W, k, ex, ey, e[k - 1, 0], e[k - 1, 1]) if k > 0 and active[k - 1] else 0.0
         upper[k] = -_wdot(W, k + 1, ex, ey, e[k + 1, 0], e[k + 1, 1]) if k < n - 1 and active[k + 1] else 0.0
-        if diag[k] <= 1e-14 * (W[k, 0] + W[k, 2] + W[k + 1, 0] + W[k + 1, 2]) + 1e-300:
+        if diag[k] <= DEGENERATE_TOL * (W[k, 0] + W[k, 2] + W[k + 1, 0] + W[k + 1, 2]) + 1e-300:
             # both ends immobile along the link (pinned, driven or held by contacts): the link's
             # impulse is not determined here; flag it so the contacts holding it can be reviewed
             diag[k] = 1.0
@@ -119,12 +129,12 @@ def assemble(e, W, active, lower, diag, upper, degen):
 def solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen):
     """Link impulses on the active links so that each has extension rate ``target``.
 
-    A relative compliance of 1e-10 on the diagonal keeps the solve defined when a run of
+    A relative compliance (COMPLIANCE) on the diagonal keeps the solve defined when a run of
     collinear links is clamped between immobile nodes; the huge impulses it then returns make
     the contacts that clamp it release in the active-set iteration."""
     assemble(e, W, active, lower, diag, upper, degen)
     for k in range(e.shape[0]):
-        diag[k] *= 1.0 + 1e-10
+        diag[k] *= 1.0 + COMPLIANCE
     for k in range(e.shape[0]):
         if active[k] and not degen[k]:
             rhs[k] = (
@@ -226,8 +236,10 @@ def project_positions(
         for k in range(n):
             err = length[k] - h
             if taut_only and not active[k]:
-                # a slack link joins once over-stretched, and then stays for the projection
-                active[k] = err > 0.01 * tol
+                # a slack link joins once taut (within JOIN_TOL of its length: one that is exactly
+                # taut must join at once, or a pull would reach one link further per iteration),
+                # and then stays for the projection
+                active[k] = err > -JOIN_TOL * h
                 err = max(err, 0.0)
             else:
                 err = abs(err)
@@ -270,313 +282,310 @@ def _gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2):
 
 
 @njit(cache=True)
-def moreau_run(
-    x,
-    v,
-    minv,
-    mass,
-    h,
-    gravity,
-    dt,
-    n_steps,
-    record_every,
-    taut_only,
-    has_floor,
-    floor_y,
-    restitution,
-    drive_index,
-    drive_pos,
-    obs_c,
-    obs_r,
-    obs_on,
-    rec_x,
-    rec_v,
-    rec_tension,
-    rec_impulse,
-    rec_loss,
-    rec_iters,
-):
+def free_velocities(v, minv, gravity, load, dt, drive_index, drive_pos, step, vstar):
+    """Phase 1: velocities under gravity and the loads alone; the driven node follows its
+    trajectory.  Returns the largest |vx| + |vy| (the scale of the motion at hand)."""
+    vmax = 0.0
+    for i in range(v.shape[0]):
+        if minv[i] > 0.0:
+            vstar[i, 0] = v[i, 0] + dt * minv[i] * load[i, 0]
+            vstar[i, 1] = v[i, 1] + dt * (minv[i] * load[i, 1] - gravity)
+        else:
+            vstar[i, 0] = 0.0
+            vstar[i, 1] = 0.0
+    if drive_index >= 0:
+        vstar[drive_index, 0] = (drive_pos[step + 1, 0] - drive_pos[step, 0]) / dt
+        vstar[drive_index, 1] = (drive_pos[step + 1, 1] - drive_pos[step, 1]) / dt
+    for i in range(v.shape[0]):
+        vmax = max(vmax, abs(vstar[i, 0]) + abs(vstar[i, 1]))
+    return vmax
+
+
+@njit(cache=True)
+def engage_links(length, h, dt, taut_only, active, target):
+    """Phase 2: links start engaged if taut or nearly so (within TAUT_BAND of their length: a pull
+    through a run of nearly taut links would otherwise reach one link further per iteration).  A
+    slack link engaged later closes its gap within the step: its extension rate is gap/dt."""
+    for k in range(length.size):
+        gap = h - length[k]
+        if taut_only:
+            active[k] = gap <= TAUT_BAND * h
+            target[k] = gap / dt if gap > TAUT_BAND * h else 0.0
+        else:
+            active[k] = True
+            target[k] = 0.0
+
+
+@njit(cache=True)
+def contact_candidates(x, v, vstar, minv, floor, obstacles, step, dt, ltol, cand):
+    """Phase 3: the contacts predicted to touch within the step, at most two per node, with their
+    normals and target normal velocities (floor: land exactly, or Newton's v+ = -e v-; a disc:
+    follow its surface)."""
+    has_floor, floor_y, restitution = floor
+    obs_c, obs_r, obs_on, obs_v = obstacles
+    ccount, cn1, cn2, ct1, ct2, ckind1, ckind2 = cand
+    for i in range(x.shape[0]):
+        ccount[i] = 0
+        if minv[i] == 0.0:
+            continue
+        if has_floor:
+            gap = x[i, 1] - floor_y
+            if gap + dt * vstar[i, 1] <= ltol:
+                # inelastic: land exactly on the floor; elastic: Newton's law v+ = -e v-
+                tg = -restitution * min(v[i, 1], 0.0)
+                if restitution == 0.0:
+                    tg = -gap / dt if gap > ltol else 0.0
+                cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = 0.0, 1.0, tg, -1
+                ccount[i] = 1
+        for j in range(obs_r.size):
+            if not (obs_on[j, step] and obs_on[j, step + 1]) or ccount[i] >= 2:
+                continue
+            dx = x[i, 0] - obs_c[j, step, 0]
+            dy = x[i, 1] - obs_c[j, step, 1]
+            rr = np.sqrt(dx * dx + dy * dy)
+            if rr == 0.0:
+                continue
+            nx, ny = dx / rr, dy / rr
+            gap = rr - obs_r[j]
+            vn = nx * (vstar[i, 0] - obs_v[j, 0]) + ny * (vstar[i, 1] - obs_v[j, 1])
+            if gap + dt * vn > ltol:
+                continue
+            tg = nx * obs_v[j, 0] + ny * obs_v[j, 1] - max(gap, 0.0) / dt
+            if ccount[i] == 0:
+                cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
+                ccount[i] = 1
+            elif abs(cn1[i, 0] * ny - cn1[i, 1] * nx) < PARALLEL_TOL and cn1[i, 0] * nx + cn1[i, 1] * ny > 0:
+                # the same direction as the first contact: keep the stricter of the two
+                if tg > ct1[i]:
+                    cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
+            else:
+                cn2[i, 0], cn2[i, 1], ct2[i], ckind2[i] = nx, ny, tg, j
+                ccount[i] = 2
+
+
+@njit(cache=True)
+def _contact_impulses(W, base, f, minv, vstar, ncount, n1, n2, i):
+    """Impulses p1, p2 along the active normals of node i: b - u = minv (p1 n1 + p2 n2)."""
+    ux = vstar[i, 0] + minv[i] * f[i, 0]
+    uy = vstar[i, 1] + minv[i] * f[i, 1]
+    bx = (base[i, 0] - ux) / minv[i]
+    by = (base[i, 1] - uy) / minv[i]
+    if ncount[i] == 1:
+        return bx * n1[i, 0] + by * n1[i, 1], 0.0
+    det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
+    if abs(det) < PARALLEL_TOL:
+        return bx * n1[i, 0] + by * n1[i, 1], 0.0
+    return (bx * n2[i, 1] - by * n2[i, 0]) / det, (n1[i, 0] * by - n1[i, 1] * bx) / det
+
+
+@njit(cache=True)
+def review_contacts(e, minv, vstar, active, target, cand, on1, on2, ws, scale):
+    """One pass of the contact active set: release a contact that pulls, engage one that would be
+    penetrated, and release the contacts that clamp a link they would stretch.  Returns whether
+    anything changed."""
+    ccount, cn1, cn2, ct1, ct2, _, _ = cand
+    W, base, f, _, _, _, _, _, _, _, degen, ncount, n1, n2, _, _ = ws
+    changed = False
+    for k in range(e.shape[0]):  # a link held at both ends by contacts it would stretch
+        if active[k] and degen[k]:
+            ext = e[k, 0] * (base[k + 1, 0] - base[k, 0]) + e[k, 1] * (base[k + 1, 1] - base[k, 1])
+            if ext > target[k] + 1e-12:
+                for i in (k, k + 1):
+                    if minv[i] > 0.0 and (on1[i] or on2[i]):
+                        on1[i] = False
+                        on2[i] = False
+                        changed = True
+    ptol = CONTACT_TOL * scale
+    for i in range(minv.size):
+        if ccount[i] == 0:
+            continue
+        if ncount[i] == 0:  # released: engage a candidate that would be penetrated
+            ux = vstar[i, 0] + minv[i] * f[i, 0]
+            uy = vstar[i, 1] + minv[i] * f[i, 1]
+            if ct1[i] - (cn1[i, 0] * ux + cn1[i, 1] * uy) > ptol * minv[i]:
+                on1[i] = True
+                changed = True
+            if ccount[i] >= 2 and ct2[i] - (cn2[i, 0] * ux + cn2[i, 1] * uy) > ptol * minv[i]:
+                on2[i] = True
+                changed = True
+            continue
+        p1, p2 = _contact_impulses(W, base, f, minv, vstar, ncount, n1, n2, i)
+        first_is_1 = on1[i]  # which candidate is the first active normal
+        if p1 < -ptol:
+            if first_is_1:
+                on1[i] = False
+            else:
+                on2[i] = False
+            changed = True
+        if ncount[i] == 2 and p2 < -ptol:
+            on2[i] = False
+            changed = True
+        if ncount[i] == 1 and ccount[i] == 2:  # the other candidate penetrated?
+            vx, vy = _velocity(W, base, f, i)
+            if first_is_1 and ct2[i] - (cn2[i, 0] * vx + cn2[i, 1] * vy) > ptol * minv[i]:
+                on2[i] = True
+                changed = True
+            elif not first_is_1 and ct1[i] - (cn1[i, 0] * vx + cn1[i, 1] * vy) > ptol * minv[i]:
+                on1[i] = True
+                changed = True
+    return changed
+
+
+@njit(cache=True)
+def review_links(e, length, h, dt, ltol, active, ws, scale):
+    """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
+    tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
+    and of a run of compressed links only the most compressed goes, as a push on one end of a taut
+    run slackens the link it pushes on, not the whole run.  Otherwise a slack link that would
+    over-stretch within the step is engaged.  Returns whether anything changed."""
+    W, base, f, lam = ws[0], ws[1], ws[2], ws[3]
+    n = e.shape[0]
+    worst = -1
+    released = False
+    for k in range(n + 1):
+        if k < n and active[k] and lam[k] < -RELEASE_TOL * scale:
+            if worst < 0 or lam[k] < lam[worst]:
+                worst = k
+        elif worst >= 0:
+            active[worst] = False
+            released = True
+            worst = -1
+    if released:
+        return True
+    changed = False
+    for k in range(n):
+        if not active[k]:
+            vx1, vy1 = _velocity(W, base, f, k + 1)
+            vx0, vy0 = _velocity(W, base, f, k)
+            ext = e[k, 0] * (vx1 - vx0) + e[k, 1] * (vy1 - vy0)
+            if h - length[k] - dt * ext < -ltol:
+                active[k] = True
+                changed = True
+    return changed
+
+
+@njit(cache=True)
+def settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, contacts, active, target, cand,
+           on1, on2, ws):
+    """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
+    the contacts first, then, once they have settled, the slack links.  Returns the iterations
+    taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
+    ccount, cn1, cn2, ct1, ct2, _, _ = cand
+    W, base, f, lam, lower, diag, upper, rhs, cp, dp, degen, ncount, n1, n2, t1, t2 = ws
+    for it in range(MAX_ACTIVE_SET):
+        _gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
+        node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
+        solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
+        link_forces(e, lam, f)
+        # thresholds relative to the impulses at hand (at least the momentum of a node), so that
+        # roundoff of the O(N^2)-conditioned solve does not flip a constraint
+        scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
+        for k in range(e.shape[0]):
+            scale = max(scale, abs(lam[k]))
+        changed = contacts and review_contacts(e, minv, vstar, active, target, cand, on1, on2, ws, scale)
+        if taut_only and not changed:
+            changed = review_links(e, length, h, dt, ltol, active, ws, scale)
+        if not changed:
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
+def apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor):
+    """Phase 5: the new velocities; the contact impulse per node (accumulated) and which nodes
+    rest on the floor.  Returns the kinetic energy the impulses removed."""
+    ccount, _, _, _, _, ckind1, ckind2 = cand
+    W, base, f, ncount = ws[0], ws[1], ws[2], ws[11]
+    de = 0.0
+    for i in range(v.shape[0]):
+        vx, vy = _velocity(W, base, f, i)
+        on_floor[i] = False
+        if minv[i] > 0.0:
+            de += 0.5 * mass[i] * (vstar[i, 0] ** 2 + vstar[i, 1] ** 2 - vx * vx - vy * vy)
+            if ncount[i] > 0:
+                ux = vstar[i, 0] + minv[i] * f[i, 0]
+                uy = vstar[i, 1] + minv[i] * f[i, 1]
+                impulse[i] += mass[i] * np.sqrt((vx - ux) ** 2 + (vy - uy) ** 2)
+                if (on1[i] and ckind1[i] == -1) or (on2[i] and ccount[i] == 2 and ckind2[i] == -1):
+                    on_floor[i] = True
+        v[i, 0] = vx
+        v[i, 1] = vy
+    return de
+
+
+@njit(cache=True)
+def moreau_run(x, v, model, run, rec):
     """Moreau-Jean time stepping (theta = 1) with exact links, unilateral contacts and projection.
 
-    Each step: free velocities; candidate contacts (predicted to touch) and the taut links; then
-    a primal-dual active-set iteration on the
-    symmetric tridiagonal link system: contacts with a pulling impulse are released and contacts
-    that would be penetrated are engaged, and only once the contacts have settled are links
-    with a compressive impulse released and over-stretched slack links engaged.  A contact starts
-    released at a node whose link has just gone taut (a jerk lifts it), engaged otherwise.
-    Records every ``record_every`` steps: positions, velocities, link tensions of the last step,
-    contact impulse per node accumulated since the previous record, the energy removed by the
-    impulses so far and the most active-set iterations of any step.  Returns (status, step).
-    """
+    ``model`` = (minv, mass, h, gravity, taut_only, floor = (has_floor, y, e), drive_index,
+    drive_pos, obstacles = (centres, radii, present), load); ``run`` = (dt, n_steps,
+    record_every); ``rec`` = the record arrays (x, v, tension, contact impulse, impact loss,
+    active-set iterations).  Each step goes through the phases free_velocities, engage_links,
+    contact_candidates (contacts start engaged except at a node whose link has just gone taut: a
+    jerk lifts it), settle, apply_impulses, then a drift and project_positions.  Records every
+    ``record_every`` steps.  Returns (status, step)."""
+    minv, mass, h, gravity, taut_only, floor, drive_index, drive_pos, obstacles, load = model
+    dt, n_steps, record_every = run
+    rec_x, rec_v, rec_tension, rec_impulse, rec_loss, rec_iters = rec
+    obs_c, obs_r, obs_on = obstacles
     N1 = x.shape[0]
     n = N1 - 1
     nobs = obs_r.size
-    contacts = has_floor or nobs > 0
+    contacts = floor[0] or nobs > 0
     vstar = np.empty_like(v)
-    base = np.empty_like(v)
-    f = np.empty_like(v)
-    W = np.empty((N1, 3))
     e = np.empty((n, 2))
     length = np.empty(n)
-    lam = np.zeros(n)
-    lower = np.empty(n)
-    diag = np.empty(n)
-    upper = np.empty(n)
-    rhs = np.empty(n)
-    cp = np.empty(n)
-    dp = np.empty(n)
+    ws = (np.empty((N1, 3)), np.empty_like(v), np.empty_like(v), np.zeros(n), np.empty(n), np.empty(n), np.empty(n),
+          np.empty(n), np.empty(n), np.empty(n), np.zeros(n, dtype=np.bool_), np.zeros(N1, dtype=np.int64),
+          np.zeros((N1, 2)), np.zeros((N1, 2)), np.zeros(N1), np.zeros(N1))
+    W, lam, lower, diag, upper, rhs, cp, dp, degen = ws[0], ws[3], ws[4], ws[5], ws[6], ws[7], ws[8], ws[9], ws[10]
     lam_p = np.zeros(n)
     active_p = np.ones(n, dtype=np.bool_)
     target = np.zeros(n)
     active = np.ones(n, dtype=np.bool_)
     was_taut = np.ones(n, dtype=np.bool_)
-    degen = np.zeros(n, dtype=np.bool_)
-    ccount = np.zeros(N1, dtype=np.int64)
-    cn1 = np.zeros((N1, 2))
-    cn2 = np.zeros((N1, 2))
-    ct1 = np.zeros(N1)
-    ct2 = np.zeros(N1)
-    ckind1 = np.zeros(N1, dtype=np.int64)  # -1 floor, j >= 0 obstacle j
-    ckind2 = np.zeros(N1, dtype=np.int64)
+    cand = (np.zeros(N1, dtype=np.int64), np.zeros((N1, 2)), np.zeros((N1, 2)), np.zeros(N1), np.zeros(N1),
+            np.zeros(N1, dtype=np.int64), np.zeros(N1, dtype=np.int64))  # count, normals, targets, kinds
     on1 = np.zeros(N1, dtype=np.bool_)
     on2 = np.zeros(N1, dtype=np.bool_)
-    ncount = np.zeros(N1, dtype=np.int64)
-    n1 = np.zeros((N1, 2))
-    n2 = np.zeros((N1, 2))
-    t1 = np.zeros(N1)
-    t2 = np.zeros(N1)
     on_floor = np.zeros(N1, dtype=np.bool_)
     impulse = np.zeros(N1)
     obs_v = np.zeros((max(nobs, 1), 2))
     loss = 0.0
     r = 0
     iters = 0
-    ltol = 1e-11 * h * n  # lengths are resolved to roundoff of the coordinates, ~1e-16 L
+    ltol = LENGTH_TOL * h * n
     for step in range(n_steps):
-        # free velocities; the driven node follows its trajectory
-        for i in range(N1):
-            if minv[i] > 0.0:
-                vstar[i, 0] = v[i, 0]
-                vstar[i, 1] = v[i, 1] - dt * gravity
-            else:
-                vstar[i, 0] = 0.0
-                vstar[i, 1] = 0.0
-        if drive_index >= 0:
-            vstar[drive_index, 0] = (drive_pos[step + 1, 0] - drive_pos[step, 0]) / dt
-            vstar[drive_index, 1] = (drive_pos[step + 1, 1] - drive_pos[step, 1]) / dt
+        vmax = free_velocities(v, minv, gravity, load, dt, drive_index, drive_pos, step, vstar)
         for j in range(nobs):
             obs_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
             obs_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
-        vmax = 0.0
-        for i in range(N1):
-            vmax = max(vmax, abs(vstar[i, 0]) + abs(vstar[i, 1]))
         unit_links(x, e, length)
-        # links start engaged if taut; a slack link is engaged in the iteration only if it would
-        # over-stretch within the step (its extension rate is then limited to close the gap)
-        for k in range(n):
-            gap = h - length[k]
-            if taut_only:
-                active[k] = gap <= ltol
-                target[k] = max(gap, 0.0) / dt
-            else:
-                active[k] = True
-                target[k] = 0.0
-        # candidate contacts: predicted to touch within the step
-        for i in range(N1):
-            ccount[i] = 0
-            on_floor[i] = False
+        engage_links(length, h, dt, taut_only, active, target)
         if contacts:
-            for i in range(N1):
-                if minv[i] == 0.0:
-                    continue
-                if has_floor:
-                    gap = x[i, 1] - floor_y
-                    if gap + dt * vstar[i, 1] <= ltol:
-                        # inelastic: land exactly on the floor; elastic: Newton's law v+ = -e v-
-                        if restitution == 0.0:
-                            tg = -gap / dt if gap > ltol else 0.0
-                        else:
-                            tg = -restitution * min(v[i, 1], 0.0)
-                        cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = 0.0, 1.0, tg, -1
-                        ccount[i] = 1
-                for j in range(nobs):
-                    if not (obs_on[j, step] and obs_on[j, step + 1]) or ccount[i] >= 2:
-                        continue
-                    dx = x[i, 0] - obs_c[j, step, 0]
-                    dy = x[i, 1] - obs_c[j, step, 1]
-                    rr = np.sqrt(dx * dx + dy * dy)
-                    if rr == 0.0:
-                        continue
-                    nx, ny = dx / rr, dy / rr
-                    gap = rr - obs_r[j]
-                    vn = nx * (vstar[i, 0] - obs_v[j, 0]) + ny * (vstar[i, 1] - obs_v[j, 1])
-                    if gap + dt * vn <= ltol:
-                        tg = nx * obs_v[j, 0] + ny * obs_v[j, 1] - max(gap, 0.0) / dt
-                        if ccount[i] == 0:
-                            cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
-                            ccount[i] = 1
-                        elif (
-                            abs(cn1[i, 0] * ny - cn1[i, 1] * nx) < 1e-9
-                            and cn1[i, 0] * nx + cn1[i, 1] * ny > 0
-                        ):
-                            # the same direction as the first contact: keep the stricter of the two
-                            if tg > ct1[i]:
-                                cn1[i, 0], cn1[i, 1], ct1[i], ckind1[i] = nx, ny, tg, j
-                        else:
-                            cn2[i, 0], cn2[i, 1], ct2[i], ckind2[i] = nx, ny, tg, j
-                            ccount[i] = 2
-            # contacts start engaged, except at a node whose link has just gone taut
-            for i in range(N1):
-                jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (
-                    i < n and active[i] and not was_taut[i]
-                )
-                on1[i] = ccount[i] >= 1 and not jerk
-                on2[i] = ccount[i] >= 2 and not jerk
-        # active-set iteration
-        settled = False
-        for it in range(MAX_ACTIVE_SET):
-            _gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
-            node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
-            solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
-            link_forces(e, lam, f)
-            changed = False
-            # thresholds relative to the impulses at hand: roundoff of the O(N^2)-conditioned
-            # tridiagonal solve must not flip a constraint
-            # at least the momentum of a node: a link goes slack only under a compressive impulse
-            # that is not roundoff against the motion at hand
-            scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
-            for k in range(n):
-                scale = max(scale, abs(lam[k]))
-            if contacts:
-                for k in range(n):  # a link held at both ends by contacts it would stretch
-                    if active[k] and degen[k]:
-                        ext = e[k, 0] * (base[k + 1, 0] - base[k, 0]) + e[k, 1] * (
-                            base[k + 1, 1] - base[k, 1]
-                        )
-                        if ext > target[k] + 1e-12:
-                            for i in (k, k + 1):
-                                if minv[i] > 0.0 and (on1[i] or on2[i]):
-                                    on1[i] = False
-                                    on2[i] = False
-                                    changed = True
-                for i in range(N1):
-                    if ccount[i] == 0:
-                        continue
-                    ux = vstar[i, 0] + minv[i] * f[i, 0]
-                    uy = vstar[i, 1] + minv[i] * f[i, 1]
-                    ptol = 1e-10 * scale
-                    if ncount[i] == 0:  # released: engage a candidate that would be penetrated
-                        if ct1[i] - (cn1[i, 0] * ux + cn1[i, 1] * uy) > ptol * minv[i]:
-                            on1[i] = True
-                            changed = True
-                        if ccount[i] >= 2 and ct2[i] - (cn2[i, 0] * ux + cn2[i, 1] * uy) > ptol * minv[i]:
-                            on2[i] = True
-                            changed = True
-                        continue
-                    # impulses along the active normals: b - u = minv (p1 n1 + p2 n2)
-                    bx = (base[i, 0] - ux) / minv[i]
-                    by = (base[i, 1] - uy) / minv[i]
-                    if ncount[i] == 1:
-                        p1 = bx * n1[i, 0] + by * n1[i, 1]
-                        p2 = 0.0
-                    else:
-                        det = n1[i, 0] * n2[i, 1] - n1[i, 1] * n2[i, 0]
-                        if abs(det) < 1e-12:
-                            p1 = bx * n1[i, 0] + by * n1[i, 1]
-                            p2 = 0.0
-                        else:
-                            p1 = (bx * n2[i, 1] - by * n2[i, 0]) / det
-                            p2 = (n1[i, 0] * by - n1[i, 1] * bx) / det
-                    # which candidate is which active normal
-                    first_is_1 = on1[i]
-                    if p1 < -ptol:
-                        if first_is_1:
-                            on1[i] = False
-                        else:
-                            on2[i] = False
-                        changed = True
-                    if ncount[i] == 2 and p2 < -ptol:
-                        on2[i] = False
-                        changed = True
-                    if ncount[i] == 1 and ccount[i] == 2:  # the other candidate penetrated?
-                        vx, vy = _velocity(W, base, f, i)
-                        if first_is_1 and ct2[i] - (cn2[i, 0] * vx + cn2[i, 1] * vy) > ptol * minv[i]:
-                            on2[i] = True
-                            changed = True
-                        elif not first_is_1 and ct1[i] - (cn1[i, 0] * vx + cn1[i, 1] * vy) > ptol * minv[i]:
-                            on1[i] = True
-                            changed = True
-            if taut_only and not changed:
-                for k in range(n):
-                    # a taut link at zero tension stays engaged: only a clearly compressive impulse
-                    # (beyond roundoff of the solve) lets it go slack
-                    if active[k] and lam[k] < -1e-8 * scale:
-                        active[k] = False
-                        changed = True
-                    elif not active[k]:
-                        vx1, vy1 = _velocity(W, base, f, k + 1)
-                        vx0, vy0 = _velocity(W, base, f, k)
-                        ext = e[k, 0] * (vx1 - vx0) + e[k, 1] * (vy1 - vy0)
-                        if h - length[k] - dt * ext < -ltol:
-                            active[k] = True
-                            changed = True
-            if not changed:
-                settled = True
-                iters = max(iters, it + 1)
-                break
-        if not settled:
+            contact_candidates(x, v, vstar, minv, floor, (obs_c, obs_r, obs_on, obs_v), step, dt, ltol, cand)
+        for i in range(N1):
+            jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
+            on1[i] = cand[0][i] >= 1 and not jerk
+            on2[i] = cand[0][i] >= 2 and not jerk
+        it = settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, contacts, active, target,
+                    cand, on1, on2, ws)
+        if it < 0:
             return ACTIVE_SET_FAILED, step
+        iters = max(iters, it)
         for k in range(n):
             was_taut[k] = active[k]
-        # new velocities, energy removed by the impulses, contact impulses
-        de = 0.0
-        for i in range(N1):
-            vx, vy = _velocity(W, base, f, i)
-            if minv[i] > 0.0:
-                de += 0.5 * mass[i] * (vstar[i, 0] ** 2 + vstar[i, 1] ** 2 - vx * vx - vy * vy)
-                if ncount[i] > 0:
-                    ux = vstar[i, 0] + minv[i] * f[i, 0]
-                    uy = vstar[i, 1] + minv[i] * f[i, 1]
-                    impulse[i] += mass[i] * np.sqrt((vx - ux) ** 2 + (vy - uy) ** 2)
-                    if (on1[i] and ckind1[i] == -1) or (on2[i] and ccount[i] == 2 and ckind2[i] == -1):
-                        on_floor[i] = True
-            v[i, 0] = vx
-            v[i, 1] = vy
-        loss += de
+        loss += apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor)
         for i in range(N1):
             x[i, 0] += dt * v[i, 0]
             x[i, 1] += dt * v[i, 1]
         if drive_index >= 0:
             x[drive_index, 0] = drive_pos[step + 1, 0]
             x[drive_index, 1] = drive_pos[step + 1, 1]
-        it = project_positions(
-            x,
-            minv,
-            h,
-            taut_only,
-            on_floor,
-            floor_y,
-            has_floor,
-            obs_c[:, step + 1, :],
-            obs_r,
-            obs_on[:, step + 1],
-            nobs,
-            1e-13 * h * n,
-            e,
-            length,
-            W,
-            lam_p,
-            lower,
-            diag,
-            upper,
-            rhs,
-            cp,
-            dp,
-            active_p,
-            active,
-            degen,
-        )
-        if it < 0:
+        done = project_positions(x, minv, h, taut_only, on_floor, floor[1], floor[0], obs_c[:, step + 1, :], obs_r,
+                                 obs_on[:, step + 1], nobs, PROJECTION_TOL * h * n, e, length, W, lam_p, lower, diag,
+                                 upper, rhs, cp, dp, active_p, active, degen)
+        if done < 0:
             return PROJECTION_FAILED, step
         if (step + 1) % record_every == 0:
             for i in range(N1):

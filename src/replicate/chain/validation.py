@@ -19,14 +19,14 @@ import numpy as np
 from scipy.linalg import eigh_tridiagonal
 from scipy.special import jn_zeros
 
-from . import Chain, ChainError
+from . import ChainError, ChainModel, ChainState, simulate
 
 
-def run_in_pieces(c: Chain, n_steps: int, dt: float, keep, method: str = "moreau") -> dict:
-    """Step ``c`` for ``n_steps``, keeping per step only the times and what ``keep(result)``
-    returns (``Chain.simulate(keep=...)``), with the worst length error and the wall time.  A
-    validation run must run to the end: a failure is an error, not a value."""
-    r = c.simulate(n_steps * dt, dt, method=method, keep=keep)
+def run_in_pieces(model: ChainModel, state: ChainState, n_steps: int, dt: float, keep, method: str = "moreau") -> dict:
+    """Step ``model`` from ``state`` for ``n_steps``, keeping per step only the times and what
+    ``keep(result)`` returns (``simulate(keep=...)``), with the worst length error and the wall
+    time.  A validation run must run to the end: a failure is an error, not a value."""
+    r = simulate(model, state, n_steps * dt, dt, method=method, keep=keep)
     if not r.success:
         raise ChainError(r.message)
     return {**r, "length_error": float(r.length_error.max(initial=0.0)), "wall_time_s": r.wall_time_s}
@@ -85,7 +85,7 @@ def continuum_frequencies(n_modes: int, length=1.0, gravity=1.0) -> np.ndarray:
 
 def discrete_modes(n_links: int, n_modes: int, length=1.0, gravity=1.0):
     """Linear transverse modes of the lumped chain pinned at its top: frequencies and shapes u_i."""
-    c = Chain(n_links, length, 1.0, gravity)
+    c = ChainModel(n_links, length, 1.0, gravity)
     h, m = c.h, c.mass[1:]  # nodes 1..N move
     T = gravity * np.cumsum(m[::-1])[::-1]  # tension of link k (k = 0..N-1) carries the mass below
     # m_i u_i'' = T_i (u_{i+1} - u_i)/h - T_{i-1} (u_i - u_{i-1})/h, i = 1..N, u_0 = 0, T_N = 0
@@ -97,7 +97,7 @@ def discrete_modes(n_links: int, n_modes: int, length=1.0, gravity=1.0):
     return np.sqrt(w2), vec * s[:, None]
 
 
-def _chain_from_shape(c: Chain, u: np.ndarray, amplitude: float) -> np.ndarray:
+def _chain_from_shape(c: ChainModel, u: np.ndarray, amplitude: float) -> np.ndarray:
     """Exact-length positions from a small transverse shape u (nodes 1..N), hanging down."""
     u = np.concatenate([[0.0], u / np.max(np.abs(u)) * amplitude * c.length])
     phi = np.arcsin(np.clip(np.diff(u) / c.h, -1, 1))
@@ -124,12 +124,12 @@ def simulate_mode(
     amplitude: float = 1e-4,
 ) -> dict:
     w, shapes = discrete_modes(n_links, mode + 1)
-    c = Chain(n_links, links="rigid" if method == "rattle" else "string").pin(0)
+    c = ChainModel(n_links, links="rigid" if method == "rattle" else "string").with_pin(0)
     x0 = _chain_from_shape(c, shapes[:, mode], amplitude)
-    c.set_state(x0)
+    s0 = c.state(x0)
     t_end = periods * 2 * math.pi / w[mode]
     steps = math.ceil(t_end / dt)
-    r = run_in_pieces(c, steps, dt, lambda r: {"bottom_x": r.x[:, -1, 0]}, method=method)
+    r = run_in_pieces(c, s0, steps, dt, lambda r: {"bottom_x": r.x[:, -1, 0]}, method=method)
     t = np.concatenate([[0.0], r["t"]])
     xs = np.concatenate([[x0[-1, 0]], r["bottom_x"]])
     # signal: horizontal position of the lowest node; it starts at a maximum
@@ -191,11 +191,12 @@ def hanging_chain(p: dict) -> dict:
 # ------------------------------------------------------------------------------------------
 def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
     """Chain standing vertically on the floor, released from rest (string links, e = 0)."""
-    c = Chain(n_links).add_floor().straight((0.0, 0.0), math.pi / 2)
+    c = ChainModel(n_links).with_floor()
+    s0 = c.straight((0.0, 0.0), math.pi / 2)
     # end half-way between two landings (node i lands at sqrt(2 i h / g)), near the fraction asked
     k = round(fraction**2 * n_links)
     steps = round(math.sqrt(2.0 * (k + 0.5) * c.h) / dt)
-    r = run_in_pieces(c, steps, dt, lambda r: {"impulse": r.contact_impulse.sum(axis=1), "top": r.x[:, -1, 1]})
+    r = run_in_pieces(c, s0, steps, dt, lambda r: {"impulse": r.contact_impulse.sum(axis=1), "top": r.x[:, -1, 1]})
     t = r["t"]
     J = np.cumsum(r["impulse"])
     J_exact = 0.5 * t**3  # mu g^2 t^3 / 2
@@ -249,10 +250,11 @@ def falling(p: dict) -> dict:
 # 3. energy of the conservative variant
 # ------------------------------------------------------------------------------------------
 def swinging_energy(n_links: int, dt: float, n_steps: int, angle: float = -math.pi / 6) -> dict:
-    c = Chain(n_links, links="rigid").pin(0).straight((0.0, 0.0), angle)
-    ke0, pe0 = c.energies(c.x, c.v)
+    c = ChainModel(n_links, links="rigid").with_pin(0)
+    s0 = c.straight((0.0, 0.0), angle)
+    ke0, pe0 = c.energies(s0.x, s0.v)
     E0 = ke0 + pe0
-    r = c.simulate(n_steps * dt, dt, method="rattle", record_every=max(1, n_steps // 2000))
+    r = simulate(c, s0, n_steps * dt, dt, method="rattle", record_every=max(1, n_steps // 2000))
     E = r.kinetic_energy + r.potential_energy
     dev = (E - E0) / abs(E0)
     half = len(dev) // 2
@@ -287,12 +289,11 @@ def energy(p: dict) -> dict:
 # ------------------------------------------------------------------------------------------
 def heap_lift(n_links: int, dt: float, speed: float = 1.0, fraction: float = 0.8) -> dict:
     """Lift a chain from a heap at one point of the floor by one end at constant speed."""
-    c = Chain(n_links).add_floor()
-    c.set_state(np.zeros((n_links + 1, 2)))
-    c.drive(lambda t: np.column_stack([np.zeros_like(t), speed * t]), end=0)
+    c = ChainModel(n_links).with_floor().with_drive(lambda t: np.column_stack([np.zeros_like(t), speed * t]), end=0)
+    s0 = c.state(np.zeros((n_links + 1, 2)))
     # end half-way between two jerks (node k is jerked at k h / U), near the fraction asked
     steps = round((round(fraction * n_links) + 0.5) * c.h / speed / dt)
-    r = run_in_pieces(c, steps, dt, lambda r: {"first_link_tension": r.tension[:, 0]})
+    r = run_in_pieces(c, s0, steps, dt, lambda r: {"first_link_tension": r.tension[:, 0]})
     I_num = np.cumsum(r["first_link_tension"]) * dt  # impulse delivered through the first link
     t = r["t"]
     I_exact = speed**2 * t + 0.5 * speed * t**2  # mu U^2 t + mu g U t^2 / 2
@@ -313,9 +314,9 @@ def heap_lift(n_links: int, dt: float, speed: float = 1.0, fraction: float = 0.8
 
 
 def pulled_along_floor(n_links: int, dt: float, speed: float = 2.0, t_end: float = 1.0) -> dict:
-    c = Chain(n_links).add_floor().straight((0.0, 0.0), 0.0, speed=(-speed, 0.0))
-    c.drive(lambda t: np.column_stack([-speed * t, np.zeros_like(t)]), end=0)
-    r = c.simulate(t_end, dt, record_every=max(1, round(t_end / dt) // 100))
+    c = ChainModel(n_links).with_floor().with_drive(lambda t: np.column_stack([-speed * t, np.zeros_like(t)]), end=0)
+    r = simulate(c, c.straight((0.0, 0.0), 0.0, speed=(-speed, 0.0)), t_end, dt,
+                 record_every=max(1, round(t_end / dt) // 100))
     straight = float(np.max(np.abs(r.x[:, :, 1])))
     return {
         "n_links": n_links,
@@ -346,11 +347,12 @@ def cost_per_step(n_links: int, floor: bool, steps: int, repeats: int = 3) -> fl
     hanging from a pin and swinging (no floor, no contact work)."""
     best = math.inf
     for _ in range(repeats):
-        c = Chain(n_links)
         if floor:
-            c.add_floor().straight((0.0, 0.0), 0.0)
+            c = ChainModel(n_links).with_floor()
+            s0 = c.straight((0.0, 0.0), 0.0)
         else:
-            c.pin(0).straight((0.0, 0.0), -math.pi / 2 + 0.3)
-        r = c.simulate(steps * 1e-4, 1e-4, record_every=steps)
+            c = ChainModel(n_links).with_pin(0)
+            s0 = c.straight((0.0, 0.0), -math.pi / 2 + 0.3)
+        r = simulate(c, s0, steps * 1e-4, 1e-4, record_every=steps)
         best = min(best, r.wall_time_s / steps)
     return best

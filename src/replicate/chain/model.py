@@ -1,0 +1,235 @@
+"""The discrete chain's model and state, apart (MuJoCo's model/data split).
+
+A :class:`ChainModel` is frozen: N + 1 point masses (lumped: mu L/N inside, half that at the ends)
+joined by N massless links of length L/N, under gravity (-y), with only the parts a scene needs,
+each added by a method that returns a new model:
+
+- :meth:`ChainModel.with_floor`: a smooth rigid floor y = height (restitution e, default 0);
+- :meth:`ChainModel.with_pin`: a pinned end; :meth:`ChainModel.with_drive`: an end moved along a
+  trajectory; :meth:`ChainModel.with_load`: a constant force on an end (a back tension);
+- :meth:`ChainModel.with_disc`: a rigid disc (a blade tip) on a trajectory, present for a window.
+
+A :class:`ChainState` is positions, velocities and the time, checked against a model by
+:meth:`ChainModel.state`.  Links are ``"string"`` (inextensible, tension only: a link may go
+slack) or ``"rigid"`` (bilateral).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..validate import count, numbers, positive
+
+
+class ChainError(ValueError):
+    """Bad input, or a step that failed (with the step and the time)."""
+
+
+def _positive(name, value):
+    return positive(name, value, ChainError)
+
+
+def _finite(name, value) -> float:
+    x = numbers(name, value, ChainError)
+    if x.ndim != 0 or not np.isfinite(x):
+        raise ChainError(f"{name} must be a finite number, got {value!r}")
+    return float(x)
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, dtype=float, copy=True)
+    a.flags.writeable = False
+    return a
+
+
+def path(name: str, trajectory, times: np.ndarray) -> np.ndarray:
+    """A trajectory t -> (x, y) (or a fixed point) evaluated at ``times``: (n, 2), finite."""
+    try:
+        raw = trajectory(times) if callable(trajectory) else np.broadcast_to(numbers(name, trajectory, ChainError),
+                                                                             (times.size, 2))
+        pos = numbers(name, raw, ChainError)
+    except (TypeError, ValueError) as exc:
+        if isinstance(exc, ChainError):
+            raise
+        raise ChainError(f"{name} could not be evaluated at the step times: {exc}") from exc
+    if pos.shape != (times.size, 2):
+        raise ChainError(f"{name} must give shape ({times.size}, 2) for {times.size} times, got {pos.shape}")
+    if not np.all(np.isfinite(pos)):
+        raise ChainError(f"{name} is not finite at every step time")
+    return np.ascontiguousarray(pos)
+
+
+@dataclass(frozen=True)
+class Floor:
+    """The plane y = ``height``; Newton's restitution ``e`` for a node that lands on it."""
+
+    height: float = 0.0
+    restitution: float = 0.0
+
+
+@dataclass(frozen=True)
+class Disc:
+    """A rigid disc of ``radius`` at ``center`` (a point, or t -> (x, y)), present for
+    t_on <= t < t_off.  Contact is with the nodes, so the radius must be at least L/N."""
+
+    radius: float
+    center: Callable | tuple
+    t_on: float = 0.0
+    t_off: float = math.inf
+
+
+@dataclass(frozen=True)
+class ChainState:
+    """Positions x and velocities v, (N+1, 2) each, at time t; read-only copies."""
+
+    x: np.ndarray
+    v: np.ndarray
+    t: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "x", _frozen(self.x))
+        object.__setattr__(self, "v", _frozen(self.v))
+
+
+def _end_index(n: int, end) -> int:
+    if end in (0, "first"):
+        return 0
+    if end in (-1, n, "last"):
+        return n
+    raise ChainError(f"end must be 0/'first' or -1/'last', got {end!r}")
+
+
+@dataclass(frozen=True)
+class ChainModel:
+    """A chain of ``n_links`` links, total length ``length``, mass per length
+    ``mass_per_length``, under ``gravity`` along -y; frozen."""
+
+    n_links: int
+    length: float = 1.0
+    mass_per_length: float = 1.0
+    gravity: float = 1.0
+    links: str = "string"
+    pinned: tuple[int, ...] = ()
+    drive: tuple[int, Callable] | None = None
+    floor: Floor | None = None
+    discs: tuple[Disc, ...] = ()
+    loads: tuple[tuple[int, tuple[float, float]], ...] = ()
+    mass: np.ndarray = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        n = count("the number of links N (n_links)", self.n_links, 1, ChainError)
+        object.__setattr__(self, "n_links", n)
+        object.__setattr__(self, "length", _positive("length L", self.length))
+        object.__setattr__(self, "mass_per_length", _positive("mass per length mu", self.mass_per_length))
+        g = _finite("gravity", self.gravity)
+        if g < 0:
+            raise ChainError(f"gravity must be >= 0 (it points along -y), got {self.gravity!r}")
+        object.__setattr__(self, "gravity", g)
+        if self.links not in ("string", "rigid"):
+            raise ChainError(f"links must be 'string' (tension only) or 'rigid', got {self.links!r}")
+        m = np.full(n + 1, self.mass_per_length * self.length / n)
+        m[[0, -1]] *= 0.5
+        object.__setattr__(self, "mass", _frozen(m))
+
+    @property
+    def h(self) -> float:
+        """The link length L/N."""
+        return self.length / self.n_links
+
+    # parts --------------------------------------------------------------------------------
+    def with_floor(self, height: float = 0.0, restitution: float = 0.0) -> ChainModel:
+        height, e = _finite("floor height", height), _finite("restitution e", restitution)
+        if not (0.0 <= e <= 1.0):
+            raise ChainError(f"restitution e must lie in [0, 1], got {restitution}")
+        return replace(self, floor=Floor(height, e))
+
+    def with_pin(self, end=0) -> ChainModel:
+        return replace(self, pinned=tuple(sorted({*self.pinned, _end_index(self.n_links, end)})))
+
+    def with_drive(self, trajectory: Callable[[np.ndarray], np.ndarray], end=0) -> ChainModel:
+        """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t, shape (n, 2)); it must
+        start where that end is."""
+        if not callable(trajectory):
+            raise ChainError(f"a drive trajectory must be a function t -> (x, y), got {trajectory!r}")
+        return replace(self, drive=(_end_index(self.n_links, end), trajectory))
+
+    def with_load(self, force, end=-1) -> ChainModel:
+        """A constant force (fx, fy) on an end: a back tension, for example."""
+        f = numbers("load force", force, ChainError)
+        if f.shape != (2,) or not np.all(np.isfinite(f)):
+            raise ChainError(f"a load is a finite force (fx, fy), got {force!r}")
+        return replace(self, loads=(*self.loads, (_end_index(self.n_links, end), (float(f[0]), float(f[1])))))
+
+    def with_disc(self, radius: float, center, t_on: float = 0.0, t_off: float = math.inf) -> ChainModel:
+        """A rigid disc (see :class:`Disc`); refused if thinner than a link, which it could pass."""
+        r = _positive("disc radius", radius)
+        if r < self.h * (1 - 1e-12):
+            raise ChainError(
+                f"a disc of radius {r:.3g} is thinner than a link (L/N = {self.h:.3g}): contact is with "
+                "the nodes, and it could pass between two; use more links or a larger disc"
+            )
+        t_on = _finite("disc t_on", t_on)
+        t_off = float(numbers("disc t_off", t_off, ChainError))
+        if not t_off > t_on:  # NaN fails too; t_off may be inf
+            raise ChainError(f"a disc must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
+        if not callable(center):
+            path("disc center", center, np.zeros(1))
+        return replace(self, discs=(*self.discs, Disc(r, center, t_on, t_off)))
+
+    # state --------------------------------------------------------------------------------
+    def state(self, x, v=None, t: float = 0.0, tol: float = 1e-9) -> ChainState:
+        """A state of this chain; refused if a link's length (to ``tol`` L), the floor or a disc
+        present at ``t`` is violated."""
+        tol = _positive("tol", tol)
+        t = _finite("time t", t)
+        x = numbers("positions x", x, ChainError)
+        v = np.zeros_like(x) if v is None else numbers("velocities v", v, ChainError)
+        if x.shape != (self.n_links + 1, 2) or v.shape != x.shape:
+            raise ChainError(f"positions and velocities must have shape ({self.n_links + 1}, 2)")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
+            raise ChainError("the state must be finite")
+        ell = np.hypot(*np.diff(x, axis=0).T)
+        excess = (ell - self.h) / self.length
+        bad = excess > tol if self.links == "string" else np.abs(excess) > tol
+        if np.any(bad):
+            k = int(np.argmax(np.abs(excess)))
+            raise ChainError(f"the state violates link {k}: length {ell[k]:.6g}, rest length {self.h:.6g}")
+        if self.floor is not None and np.any(x[:, 1] < self.floor.height - tol * self.length):
+            i = int(np.argmin(x[:, 1]))
+            raise ChainError(f"the state penetrates the floor at node {i} (y = {x[i, 1]:.6g})")
+        for j, d in enumerate(self.discs):
+            if d.t_on <= t < d.t_off:
+                c = path("disc center", d.center, np.array([t]))[0]
+                if np.any(np.hypot(*(x - c).T) < d.radius * (1 - tol)):
+                    raise ChainError(f"the state penetrates disc {j} at t = {t}")
+        if self.drive is not None:
+            i, traj = self.drive
+            gap = float(np.hypot(*(path("the drive trajectory", traj, np.array([t]))[0] - x[i])))
+            if gap > 1e-9 * self.length:
+                raise ChainError(f"the drive trajectory is {gap:.3g} away from node {i} at t = {t}: it would "
+                                 "teleport it")
+        return ChainState(x, v, t)
+
+    def straight(self, start, angle: float, speed=(0.0, 0.0), t: float = 0.0) -> ChainState:
+        """A straight chain from ``start`` at ``angle`` (radians from +x), uniform velocity."""
+        s = np.arange(self.n_links + 1) * self.h
+        x = np.asarray(start, float) + s[:, None] * np.array([math.cos(angle), math.sin(angle)])
+        return self.state(x, np.tile(np.asarray(speed, float), (self.n_links + 1, 1)), t)
+
+    def energies(self, x, v):
+        """Kinetic and potential energy of positions and velocities (any leading shape)."""
+        ke = 0.5 * np.einsum("i,...ij,...ij->...", self.mass, v, v)
+        pe = self.gravity * np.einsum("i,...i->...", self.mass, x[..., 1])
+        return ke, pe
+
+    def inverse_masses(self) -> np.ndarray:
+        """1/m, zero at pinned and driven nodes."""
+        minv = 1.0 / self.mass
+        minv[list(self.pinned)] = 0.0
+        if self.drive is not None:
+            minv[self.drive[0]] = 0.0
+        return minv
