@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from replicate.chain import ChainError, ChainModel, ChainState, simulate
+from replicate.chain import ChainError, ChainModel, simulate
 from replicate.chain import _kernels as K
 from replicate.chain import validation as V
 
