@@ -16,6 +16,8 @@ include: "workflow/rules/peeling.smk"
 include: "workflow/rules/admissibility.smk"
 include: "workflow/rules/chain.smk"
 include: "workflow/rules/folded_discrete.smk"
+include: "workflow/rules/bubble.smk"
+include: "workflow/rules/touchdown.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -31,6 +33,9 @@ rule all:
         "results/benchmarks/chain.json",
         "results/folded_discrete/fall.csv",
         "results/benchmarks/peers.json",
+        "results/bubble/kinks.csv",
+        "results/lowering/touchdown.csv",
+        "results/vibration/phases.csv",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

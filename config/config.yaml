@@ -45,6 +45,51 @@ chain:                         # the discrete chain's validation scenes (units L
   lift_speed: 1.0              # speed U at which the heap is lifted, sqrt(g L)
   pull_speed: 2.0              # speed of the chain pulled along the floor, sqrt(g L)
 
+bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 1: lengths c^2/g, times c/g)
+  scene:
+    length: 4.5                # chain length
+    chain_start: -1.0          # x of the pulled (left) end at t = 0; the blade is at x = 0
+    back_tension: 0.5          # sigma0 holding back the trailing end, mu c^2 (an arch needs < 1)
+    blade_radius: 0.02         # the blade tip, a disc (at least L/N: contact is with the nodes)
+    blade_protrusion: 0.004    # b, the tip above the floor: the chain leaves it at acos(1 - b/r)
+    rise_time: 0.1
+    t_withdraw: 1.5
+    withdraw_time: 0.05
+    t_end: 2.3
+    window: 0.02               # arclength over which a contact's tangent jump is read
+    blade_window: [1.2, 1.5]   # times averaged for the blade phase ...
+    free_window: [1.75, 2.05]  # ... and for the free phase, after the blade has gone
+  thresholds:
+    smooth_deg: 5.0            # a contact reading below this at the finest N is smooth
+    kink_deg: 15.0             # above this, and not falling as N doubles, kinked
+    blade_pickup_tolerance_deg: 3.0   # the preset's tolerance on the blade-phase pick-up angle
+    force_rel_tolerance: 0.3   # impact force against -(sigma- - mu s0'^2) sin(theta)
+
+lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
+  line:
+    length: 2.7
+    height: 1.6                # the fairlead's height at the start
+    fairlead: 2.0              # the fairlead's x
+    window: 0.05
+  measure_height: 1.0          # the touchdown is measured as the fairlead passes a/h = 1 ...
+  band: 0.05                   # ... within this of that height
+  speeds: [0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2]   # lowering speeds, sqrt(g a)
+  frames_speed: 0.9            # the run whose series and frames are written (snapshots, animation)
+
+vibration:                     # a mooring line's fairlead moved up and down (Gobat & Grosenbaugh 2001)
+  line:
+    length: 4.0
+    height: 1.0
+    fairlead: 3.0
+    window: 0.05
+    anchored: true             # the floor end pinned
+  amplitude: 0.3               # of the fairlead's motion, a
+  omega: 2.0                   # its angular frequency, sqrt(g/a): peak speed 0.6 sqrt(g a)
+  periods: 4
+  bins: 12                     # phase bins
+  force_tolerance: 0.005       # a concentrated floor force above this counts, mu g a
+  thresholds: {kink_deg: 15.0, smooth_deg: 5.0, force: 0.005}
+
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
   draft:
@@ -88,6 +133,9 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
+    bubble: {n_values: [250, 500, 1000], n_fixed: 500, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    lowering: {n_values: [135, 270, 540], n_fixed: 270, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    vibration: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -156,6 +204,9 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
+    bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
+    lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -224,6 +275,9 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
+    bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
+    lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 1600, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 400
       n_stiffness: 200

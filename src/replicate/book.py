@@ -164,7 +164,7 @@ def assemble(src: Path, files: Files, figures: Files, dest: Path) -> list[str]:
     subs = substitutions(yaml.safe_load((src / "values.yml").read_text(encoding="utf-8")), files)
     subs.update(figure_substitutions(figures))
     for key, png in figures.items():
-        target = dest / "figures" / f"{key}.png"
+        target = dest / "figures" / f"{key}{Path(png).suffix}"  # a figure (.png) or an animation (.gif)
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(png, target)
     cfg_path = dest / "_config.yml"

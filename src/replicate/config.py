@@ -113,6 +113,9 @@ def _series(where: str, node) -> list[str]:
     return msgs
 
 
+CONTACT_SCENES = ("bubble", "lowering", "vibration")
+
+
 def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[str]:
     """Constraints between keys that a JSON Schema cannot state: each ``*_min`` below its
     ``*_max``; refinement series that can measure an order; and every value that a headline
@@ -127,6 +130,20 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
                     f"config key 'fidelities.{preset}.chain.benchmark.n_values' = {bench!r} must hold {n}: "
                     "a benchmark target reads it"
                 )
+        for scene in CONTACT_SCENES:
+            p = settings.get(scene, {})
+            if "n_fixed" in p and p["n_fixed"] not in p.get("n_values", []):
+                msgs.append(f"config key 'fidelities.{preset}.{scene}.n_fixed' = {p['n_fixed']!r} must be one of its "
+                            "n_values: the dt series and the snapshots are drawn at it")
+            if "dt_fixed" in p and p["dt_fixed"] not in p.get("dt_values", []):
+                msgs.append(f"config key 'fidelities.{preset}.{scene}.dt_fixed' = {p['dt_fixed']!r} must be one of "
+                            "its dt_values")
+    speeds = config.get("lowering", {}).get("speeds", [])
+    if not all(b > a for a, b in itertools.pairwise(speeds)):
+        msgs.append(f"config key 'lowering.speeds' = {speeds!r} must rise: a threshold is read between them")
+    shown = config.get("lowering", {}).get("frames_speed")
+    if shown is not None and shown not in speeds:
+        msgs.append(f"config key 'lowering.frames_speed' = {shown!r} must be one of lowering.speeds")
     f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
     for h in (expected or {}).get("headlines", []):
         src = h["source"]

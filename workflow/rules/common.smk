@@ -62,6 +62,11 @@ def figures(scene, names):
     return {name: f"results/{scene}/figures/{name}.png" for name in names}
 
 
+def animations(scene, names):
+    """The animations of a scene (GIF), one named output each."""
+    return {name: f"results/{scene}/figures/{name}.gif" for name in names}
+
+
 def figure_meta(scene, names):
     """Beside each figure, the rule and the files it was drawn from (the book's captions read it)."""
     return [f"results/{scene}/figures/{name}.json" for name in names]
@@ -76,6 +81,25 @@ def folded_discrete_runs():
         dt=[f"{d:g}" for d in p["dt_values"]],
         scheme=p["schemes"],
     )
+
+
+def contact_runs(scene, pattern):
+    """A contact scene's runs: the N series at dt_fixed and the dt series at n_fixed, each once."""
+    p = numerics_block(scene)
+    pairs = {(n, p["dt_fixed"]) for n in p["n_values"]} | {(p["n_fixed"], dt) for dt in p["dt_values"]}
+    return [pattern.format(N=n, dt=f"{dt:g}") for n, dt in sorted(pairs, key=lambda nd: (-nd[1], nd[0]))]
+
+
+def shown_run(scene, pattern, suffix):
+    """The run of a contact scene whose frames the snapshots and the animation show."""
+    p = numerics_block(scene)
+    return pattern.format(N=p["n_fixed"], dt=f"{p['dt_fixed']:g}") + suffix
+
+
+def contact_run_params(scene):
+    """What one run of a contact scene depends on (not the list of runs)."""
+    keys = ("record_dt", "max_halvings")
+    return canonical({**physical(scene), **{k: numerics_block(scene)[k] for k in keys}})
 
 
 def f_tokens():

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, fidelities]
 
 $defs:
   tolerance:
@@ -144,6 +144,33 @@ $defs:
           n_values: {$ref: "#/$defs/link_counts"}
           link_steps: {type: integer, minimum: 1000}
           repeats: {type: integer, minimum: 1, maximum: 100}
+  contact_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_values, n_fixed, dt_fixed, dt_values, record_dt, max_halvings]
+    description: a contact scene's runs, the N series at dt_fixed and the dt series at n_fixed
+    properties:
+      n_values: {$ref: "#/$defs/link_counts"}
+      n_fixed: {$ref: "#/$defs/links"}
+      dt_fixed: {$ref: "#/$defs/time_step"}
+      dt_values: {$ref: "#/$defs/time_steps"}
+      record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
+      max_halvings: {type: integer, minimum: 0, maximum: 10}
+  contact_thresholds:
+    type: object
+    properties:
+      smooth_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
+      kink_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+  line:
+    type: object
+    additionalProperties: false
+    required: [length, height, fairlead, window]
+    properties:
+      length: {type: number, exclusiveMinimum: 0, description: "line length, a"}
+      height: {type: number, exclusiveMinimum: 0, description: "the fairlead's height at the start, a"}
+      fairlead: {type: number, description: "the fairlead's x, a"}
+      window: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "arclength of the touchdown's window"}
+      anchored: {type: boolean, default: false, description: "floor end pinned (else held by the tensioner H)"}
   folded_discrete_numerics:
     type: object
     additionalProperties: false
@@ -195,9 +222,13 @@ $defs:
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [symbolic, chain, folded_chain, folded_discrete, peers, peeling, admissibility]
+    required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, vibration, peeling,
+               admissibility]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
+      bubble: {$ref: "#/$defs/contact_numerics"}
+      lowering: {$ref: "#/$defs/contact_numerics"}
+      vibration: {$ref: "#/$defs/contact_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
       peers: {$ref: "#/$defs/peers_numerics"}
@@ -314,6 +345,76 @@ properties:
       swing_angle_deg: {type: number, minimum: -90, maximum: 90}
       lift_speed: {type: number, exclusiveMinimum: 0, description: "lift speed U > 0"}
       pull_speed: {type: number, exclusiveMinimum: 0, description: "pull speed > 0"}
+  bubble:
+    type: object
+    additionalProperties: false
+    required: [scene, thresholds]
+    properties:
+      scene:
+        type: object
+        additionalProperties: false
+        required: [length, chain_start, back_tension, blade_radius, blade_protrusion, rise_time, t_withdraw,
+                   withdraw_time, t_end, window, blade_window, free_window]
+        description: replicate.bubble.BubbleScene, units c = g = mu = 1 (it checks the relations between keys)
+        properties:
+          length: {$ref: "#/$defs/positive_number"}
+          chain_start: {type: number}
+          back_tension: {type: number, minimum: 0, exclusiveMaximum: 1, description: "sigma0 / (mu c^2) in [0, 1)"}
+          blade_radius: {$ref: "#/$defs/positive_number"}
+          blade_protrusion: {$ref: "#/$defs/positive_number"}
+          rise_time: {$ref: "#/$defs/positive_number"}
+          t_withdraw: {$ref: "#/$defs/positive_number"}
+          withdraw_time: {$ref: "#/$defs/positive_number"}
+          t_end: {$ref: "#/$defs/positive_number"}
+          window: {$ref: "#/$defs/positive_number"}
+          blade_window: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+          free_window: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+      thresholds:
+        allOf:
+          - {$ref: "#/$defs/contact_thresholds"}
+          - type: object
+            additionalProperties: false
+            required: [smooth_deg, kink_deg, blade_pickup_tolerance_deg, force_rel_tolerance]
+            properties:
+              smooth_deg: {}
+              kink_deg: {}
+              blade_pickup_tolerance_deg: {$ref: "#/$defs/positive_number"}
+              force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+  lowering:
+    type: object
+    additionalProperties: false
+    required: [line, measure_height, band, speeds, frames_speed]
+    properties:
+      frames_speed: {$ref: "#/$defs/positive_number"}
+      line: {$ref: "#/$defs/line"}
+      measure_height: {$ref: "#/$defs/positive_number"}
+      band: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      speeds:
+        type: array
+        minItems: 3
+        items: {$ref: "#/$defs/positive_number"}
+        description: lowering speeds, rising, on both sides of the predicted threshold
+  vibration:
+    type: object
+    additionalProperties: false
+    required: [line, amplitude, omega, periods, bins, force_tolerance, thresholds]
+    properties:
+      line: {$ref: "#/$defs/line"}
+      amplitude: {$ref: "#/$defs/positive_number"}
+      omega: {$ref: "#/$defs/positive_number"}
+      periods: {type: integer, minimum: 1, maximum: 100}
+      bins: {type: integer, minimum: 4, maximum: 360}
+      force_tolerance: {$ref: "#/$defs/positive_number"}
+      thresholds:
+        allOf:
+          - {$ref: "#/$defs/contact_thresholds"}
+          - type: object
+            additionalProperties: false
+            required: [smooth_deg, kink_deg, force]
+            properties:
+              smooth_deg: {}
+              kink_deg: {}
+              force: {$ref: "#/$defs/positive_number"}
   fidelities:
     type: object
     additionalProperties: false

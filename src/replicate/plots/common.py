@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
 plt.rcParams.update(
@@ -46,7 +47,7 @@ def describe(figures: Mapping[str, str | Path], rule: str, inputs) -> list[Path]
     sources = sorted({str(p) for p in inputs if not str(p).endswith(".py")})  # the code is not a source
     out = []
     for name, png in figures.items():
-        if not str(png).endswith(".png"):
+        if not str(png).endswith((".png", ".gif")):
             continue
         meta = Path(png).with_suffix(".json")
         record = {"figure": name, "rule": rule, "file": str(png), "inputs": sources}
@@ -62,3 +63,53 @@ def ticks_at(ax, values):
     ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.tick_params(axis="x", labelrotation=30)
+
+
+def read_frames(frames_csv) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Frames written by ``scenes.contacts.frames_table``: times (n,), x and y (n, nodes)."""
+    from ..provenance import read_csv
+
+    cols, _, _ = read_csv(frames_csv)
+    t = np.unique(cols["t"])
+    n = t.size
+    return t, np.asarray(cols["x"]).reshape(n, -1), np.asarray(cols["y"]).reshape(n, -1)
+
+
+def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: int = 12) -> Path:
+    """A GIF (matplotlib's Pillow writer) of the chain at ``frames`` evenly spaced records;
+    ``decorate(ax, k)`` draws what a scene adds at record k (a blade, reaction arrows)."""
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    picks = np.unique(np.linspace(0, t.size - 1, min(frames, t.size)).round().astype(int))
+    fig, ax = plt.subplots(figsize=(6.4, 2.4))
+    ax.set(xlim=xlim, ylim=ylim, aspect="equal", xlabel="x", ylabel="y")
+    (line,) = ax.plot([], [], "-", lw=1.2, color="C0")
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    title = ax.set_title("")
+    extra = []
+
+    def draw(i):
+        k = picks[i]
+        for art in extra:
+            art.remove()
+        extra.clear()
+        line.set_data(x[k], y[k])
+        title.set_text(f"t = {t[k]:.2f}")
+        if decorate is not None:
+            extra.extend(decorate(ax, k) or [])
+        return [line, title, *extra]
+
+    anim = FuncAnimation(fig, draw, frames=len(picks), blit=False)
+    out_gif = Path(out_gif)
+    out_gif.parent.mkdir(parents=True, exist_ok=True)
+    anim.save(out_gif, writer=PillowWriter(fps=fps), dpi=80)
+    plt.close(fig)
+    return out_gif
+
+
+def reaction_arrow(ax, x0, force, scale, color="C3"):
+    """An upward arrow at (x0, 0) for a floor reaction ``force`` (drawn only if positive)."""
+    if not (np.isfinite(force) and force > 0 and np.isfinite(x0)):
+        return []
+    return [ax.annotate("", xy=(x0, 0.0), xytext=(x0, -force * scale),
+                        arrowprops={"arrowstyle": "->", "color": color, "lw": 1.4})]

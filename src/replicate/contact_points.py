@@ -1,0 +1,91 @@
+"""Contact points of a discrete chain with the floor y = 0, measured from its nodes.
+
+Nodes run along +x on the floor as s (the node index) grows.  A contact point is a floor node
+next to an airborne one; its airborne side lies toward +s (``direction`` = +1) or -s (-1).  At a
+contact point we measure what section VI of the paper speaks of:
+
+- :func:`contact_angle`: the jump in tangent angle across it (a kink), as the mean angle from the
+  floor of the airborne side's links within a fixed physical ``window`` of arclength: a smooth
+  contact of curvature kappa reads kappa window / 2, a kink theta + kappa window / 2, and the value
+  converges as N grows at a fixed window;
+- :func:`floor_reaction`: the floor's concentrated reaction there, P.N (``projection_momentum``):
+  the contact impulse on the floor nodes within the window, less the weight they rest under, per
+  unit time;
+- :func:`airborne_tension`: the tension sigma- on the airborne side, read the same way;
+- :func:`material_speed`: ds0/dt, the material speed of the contact point.
+
+The kink criterion of ``projection_momentum`` then reads |ds0/dt| > sqrt(sigma-/mu).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class ContactError(ValueError):
+    """A measurement that cannot be made: a window without links, or too few records."""
+
+
+def airborne_runs(y: np.ndarray, height: float = 0.0, tol: float = 1e-9) -> list[tuple[int, int]]:
+    """Runs (first, last) of consecutive nodes above the floor by more than ``tol``."""
+    air = np.asarray(y) > height + tol
+    edges = np.diff(np.concatenate([[0], air.astype(np.int8), [0]]))
+    return [(int(a), int(b)) for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0] - 1, strict=True)]
+
+
+def _window_links(contact: int, direction: int, window: float, h: float, n_links: int) -> np.ndarray:
+    """The links within arclength ``window`` of node ``contact`` on its airborne side."""
+    if direction not in (1, -1):
+        raise ContactError(f"direction must be +1 or -1, got {direction!r}")
+    m = max(2, round(window / h))
+    ks = np.arange(contact, contact + m) if direction > 0 else np.arange(contact - 1, contact - 1 - m, -1)
+    ks = ks[(ks >= 0) & (ks < n_links)]
+    if ks.size < 2:
+        raise ContactError(f"fewer than two links within {window} of node {contact}: take a wider window or more links")
+    return ks
+
+
+def _read_at_contact(ks: np.ndarray, values: np.ndarray, h: float) -> float:
+    s = (np.arange(ks.size) + 0.5) * h  # the link midpoints' arclength from the contact node
+    return float(np.polyval(np.polyfit(s, values, 1), 0.0))
+
+
+def contact_angle(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
+    """Mean angle (rad, positive upward) between the floor and the airborne side's links within
+    ``window`` of node ``contact``, both leaving the contact point on the airborne side."""
+    ks = _window_links(contact, direction, window, h, len(x) - 1)
+    d = x[ks + 1] - x[ks]
+    # leaving toward +s the tangent is d, toward -s it is -d; measured from the floor's direction
+    return float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))))
+
+
+def airborne_tension(tension: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
+    """The link tensions of the airborne side over the window, extrapolated to the contact."""
+    ks = _window_links(contact, direction, window, h, len(tension))
+    return _read_at_contact(ks, tension[ks], h)
+
+
+def floor_reaction(impulse: np.ndarray, interval: float, contact: int, direction: int, window: float, h: float,
+                   weight: np.ndarray) -> float:
+    """Concentrated floor reaction (a force) at the contact point: the contact impulses over the
+    last ``interval`` on the contact node and the floor nodes within ``window`` behind it (away
+    from the airborne side), less their ``weight`` (per node) times the interval."""
+    if not interval > 0:
+        raise ContactError(f"the interval must be positive, got {interval!r}")
+    m = max(1, round(window / h))
+    nodes = np.arange(contact, contact - direction * (m + 1), -direction)
+    nodes = nodes[(nodes >= 0) & (nodes < len(impulse))]
+    return float((impulse[nodes].sum() - weight[nodes].sum() * interval) / interval)
+
+
+def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
+    """ds0/dt by least-squares slopes over ``span`` records either side (the contact point moves
+    from node to node, so s0(t) is a staircase and a difference of two records is noisy)."""
+    t, s0 = np.asarray(t, float), np.asarray(s0, float)
+    if t.size < 2 * span + 1:
+        raise ContactError(f"{t.size} records are too few for slopes over {2 * span + 1}")
+    out = np.empty_like(s0)
+    for i in range(t.size):
+        lo, hi = max(0, i - span), min(t.size, i + span + 1)
+        out[i] = np.polyfit(t[lo:hi], s0[lo:hi], 1)[0]
+    return out

@@ -1,0 +1,100 @@
+"""Workflow tasks of the chain bubble: one run per (N, dt), and the table of kinks."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from .. import bubble as bb
+from ..chain.validation import order, richardson
+from ..provenance import provenance, read_json, write_csv, write_json
+from .contacts import classify, frames_table, series_table
+
+KINK_COLUMNS = {
+    "N": "1",
+    "dt": "c/g",
+    "phase": "",
+    "pickup_jump_deg": "deg",
+    "impact_jump_deg": "deg",
+    "impact_force": "mu c^2",
+    "impact_force_predicted": "mu c^2 (-(sigma- - mu s0'^2) sin theta, projection_momentum)",
+    "impact_force_over_predicted": "1",
+    "pickup_force": "mu c^2",
+    "impact_criterion": "1 (|s0'| / sqrt(sigma-/mu), median)",
+    "pickup_criterion": "1 (|s0'| / sqrt(sigma-/mu), median)",
+    "pickup_speed": "c (material speed of the pick-up point)",
+    "pickup_sigma": "mu c^2",
+    "blade_pickup_error_deg": "deg (blade phase: the pick-up jump less the flank angle acos(1 - b/r))",
+    "wall_time_s": "s",
+}
+
+
+def scene(params: dict) -> bb.BubbleScene:
+    s = params["scene"]
+    return bb.BubbleScene(**{k: tuple(v) if isinstance(v, list) else v for k, v in s.items()})
+
+
+def run_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_json) -> dict:
+    """One bubble run: its series and frames (tidy CSV) and its phase means (JSON)."""
+    sc = scene(params)
+    r = bb.run(sc, n_links, dt, record_dt=params["record_dt"], max_halvings=params["max_halvings"])
+    phases = bb.phase_summary(sc, r["series"])
+    prov = provenance(params, r["wall_time_s"], N=n_links, dt=dt)
+    write_csv(series_csv, *series_table(r["series"], "mu c^2", "c"), prov)
+    write_csv(frames_csv, *frames_table(r["frames"]), prov)
+    cost = {k: r[k] for k in ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "ns_per_link_step",
+                              "wall_time_s")}
+    write_json(out_json, {"N": n_links, "dt": dt, "phases": phases, "cost": cost,
+                          "flank_angle_deg": math.degrees(sc.flank_angle)}, prov)
+    return phases
+
+
+def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> dict:
+    """Every run's phase means in one table; per phase and quantity, the finest run's value and
+    its convergence in N (Richardson, order measured) at ``dt_fixed`` and in dt at ``n_fixed``;
+    the verdict inputs (smooth or kinked, from the finest N and the trend in N)."""
+    runs = sorted((read_json(p) for p in inputs), key=lambda r: (-r["dt"], r["N"]))
+    flank = runs[0]["flank_angle_deg"]
+    rows = []
+    for r in runs:
+        for phase, v in r["phases"].items():
+            rows.append({"N": r["N"], "dt": r["dt"], "phase": phase, **{k: v.get(k) for k in KINK_COLUMNS if k in v},
+                         "blade_pickup_error_deg": v["pickup_jump_deg"] - flank if phase == "blade" else None,
+                         "wall_time_s": r["cost"]["wall_time_s"]})
+    wall = sum(r["cost"]["wall_time_s"] for r in runs)
+    prov = provenance(params, wall, flank_angle_deg=flank)
+    write_csv(kinks_csv, {k: [row.get(k) for row in rows] for k in KINK_COLUMNS}, KINK_COLUMNS, prov)
+    by_n = [r for r in runs if r["dt"] == params["dt_fixed"]]
+    by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
+    finest = max(by_n, key=lambda r: r["N"])
+    th = params["thresholds"]
+    out = {"flank_angle_deg": flank, "finest": {"N": finest["N"], "dt": finest["dt"]}, "phases": {},
+           "wall_time_s": wall, "runs": len(runs)}
+    for phase in bb.PHASES:
+        q = {}
+        for key in ("pickup_jump_deg", "impact_jump_deg", "impact_force_over_predicted", "pickup_criterion"):
+            ns = [r["N"] for r in by_n]
+            vals = [r["phases"][phase][key] for r in by_n]
+            q[key] = {
+                "finest": finest["phases"][phase][key],
+                "by_n": dict(zip(map(str, ns), vals, strict=True)),
+                "by_dt": {str(r["dt"]): r["phases"][phase][key] for r in by_dt},
+                "richardson": richardson(ns, vals) if len(ns) >= 3 and None not in vals else None,
+            }
+        for side in ("pickup", "impact"):
+            q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"])
+        out["phases"][phase] = q
+    errs = [abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) for r in by_n]
+    out["blade_pickup_error_order_in_n"] = order([r["N"] for r in by_n], errs)
+    out["blade_pickup_error_finest_deg"] = errs[-1]
+    tol = th["blade_pickup_tolerance_deg"]
+    ok = [r for r in runs if abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) <= tol]
+    cheapest = min(ok, key=lambda r: r["cost"]["wall_time_s"]) if ok else None
+    out["cheapest_within_tolerance"] = None if cheapest is None else {
+        "N": cheapest["N"], "dt": cheapest["dt"], "wall_time_s": cheapest["cost"]["wall_time_s"], "tolerance_deg": tol}
+    force = out["phases"]["free"]["impact_force_over_predicted"]["finest"]
+    out["impact_force_matches"] = force is not None and abs(force - 1.0) <= th["force_rel_tolerance"]
+    out["free_pickup_wave_speed_ratio"] = out["phases"]["free"]["pickup_criterion"]["finest"]
+    out["ns_per_link_step_finest"] = finest["cost"]["ns_per_link_step"]
+    write_json(out_json, out, prov)
+    return out

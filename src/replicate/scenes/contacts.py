@@ -1,0 +1,55 @@
+"""Shared by the contact scenes (bubble, lowering, vibration): tidy tables and the smooth/kinked call."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def finite_or_none(x):
+    """A number, or None where it is not finite (a slack side's criterion is infinite)."""
+    return float(x) if x is not None and np.isfinite(x) else None
+
+
+def series_table(series: dict, force_unit: str, speed_unit: str) -> tuple[dict, dict]:
+    """The per-record measurements as tidy columns with units (angles in degrees), for the
+    records where the contact exists; a value that is not finite is left empty (the criterion
+    where the airborne side is slack, the speed at the ends of a run)."""
+    keep = np.isfinite(np.asarray(next(v for k, v in series.items() if k.endswith("jump")), float))
+    cols, units = {}, {}
+    for k, v in series.items():
+        v = [finite_or_none(x) for x in np.asarray(v, float)[keep]]
+        if k.endswith("jump"):
+            cols[k + "_deg"], units[k + "_deg"] = [math.degrees(x) for x in v], "deg"
+            continue
+        cols[k] = v
+        units[k] = ("1" if k.endswith("criterion") else force_unit if ("force" in k or "sigma" in k)
+                    else speed_unit if ("speed" in k or k.endswith("vy")) else "")
+    return cols, units
+
+
+def frames_table(frames: dict) -> tuple[dict, dict]:
+    """Node positions at every record, one row per (record, node)."""
+    t, x, y = (np.asarray(frames[k], float) for k in ("t", "x", "y"))
+    n = x.shape[1]
+    cols = {"t": np.repeat(t, n), "node": np.tile(np.arange(n), t.size), "x": x.ravel(), "y": y.ravel()}
+    return cols, {"t": "time unit", "node": "(every few nodes)", "x": "length unit", "y": "length unit"}
+
+
+def classify(by_n: dict, smooth_deg: float, kink_deg: float) -> dict:
+    """A contact's tangent jump against N: ``smooth`` if the finest N reads below ``smooth_deg``,
+    ``kinked`` if it reads above ``kink_deg`` and does not fall as N doubles (it is not tending to
+    zero), else ``unclear``."""
+    ns = sorted(by_n, key=float)
+    vals = [abs(by_n[n]) for n in ns]
+    finest = vals[-1]
+    falling = len(vals) >= 2 and finest < 0.8 * vals[-2]
+    if finest < smooth_deg:
+        call = "smooth"
+    elif finest > kink_deg and not falling:
+        call = "kinked"
+    else:
+        call = "unclear"
+    return {"call": call, "finest_deg": finest, "falling_with_n": falling, "smooth_deg": smooth_deg,
+            "kink_deg": kink_deg}

@@ -1,0 +1,203 @@
+"""Workflow tasks of the touchdown scenes: the line lowered onto the floor (one run per N, dt and
+lowering speed) and the vibrated line (one run per N and dt), and their tables."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .. import touchdown as td
+from ..admissibility import lowering_critical_speed
+from ..chain.validation import richardson
+from ..provenance import provenance, read_json, write_csv, write_json
+from .contacts import frames_table, series_table
+
+FORCE, SPEED = "mu g a", "sqrt(g a)"
+
+
+def _line(params: dict) -> td.Line:
+    return td.Line(**params["line"])
+
+
+def _write_run(r: dict, prov: dict, series_csv, frames_csv):
+    write_csv(series_csv, *series_table(r["series"], FORCE, SPEED), prov)
+    write_csv(frames_csv, *frames_table(r["frames"]), prov)
+    return {k: r[k] for k in ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "ns_per_link_step",
+                              "wall_time_s")}
+
+
+def _means(series: dict, sel: np.ndarray) -> dict:
+    if sel.sum() < 3:
+        raise td.TouchdownError(f"only {int(sel.sum())} records in the measuring window")
+    out = {}
+    for k in ("jump", "force", "force_predicted", "sigma", "speed", "fairlead_vy"):
+        v = series[k][sel]
+        v = v[np.isfinite(v)]
+        if v.size == 0:
+            raise td.TouchdownError(f"no finite {k} in the measuring window")
+        out[k] = float(np.mean(v))
+    out["jump_deg"] = math.degrees(out.pop("jump"))
+    c = float(np.median(series["criterion"][sel][~np.isnan(series["criterion"][sel])]))
+    out["criterion"] = c if np.isfinite(c) else None  # slack most of the window: no wave speed
+    out["slack_fraction"] = float(np.mean(~np.isfinite(series["criterion"][sel])))
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# lowering
+# ------------------------------------------------------------------------------------------
+LOWERING_COLUMNS = {
+    "N": "1", "dt": "sqrt(a/g)", "speed": SPEED + " (lowering speed V)", "jump_deg": "deg", "force": FORCE,
+    "force_predicted": FORCE + " (-(sigma- - mu s0'^2) sin theta)", "sigma": FORCE, "touchdown_speed": SPEED,
+    "quasi_static_touchdown_speed": SPEED + " (V (h + a)/L_s)", "criterion": "1 (|s0'| / sqrt(sigma-/mu), median)",
+    "wall_time_s": "s",
+}
+
+
+def lowering_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_json) -> dict:
+    """Lower the line at each of ``speeds`` from its start height past a/h = 1; the touchdown's
+    means while the fairlead is within ``band`` of the measuring height.  The series and frames
+    written are those of the speed nearest the predicted threshold's middle (``frames_speed``)."""
+    line = _line(params)
+    h_m, band = params["measure_height"], params["band"]
+    ls = math.sqrt(h_m**2 + 2 * h_m)
+    rows, costs, shown = [], [], None
+    for speed in params["speeds"]:
+        path = td.lowering_path(line.fairlead, line.height, speed)
+        t_end = (line.height - (h_m - 2 * band)) / speed
+        r = td.run(line, path, n_links, dt, t_end, record_dt=params["record_dt"],
+                   max_halvings=params["max_halvings"], lowering_speed=speed)
+        s = r["series"]
+        row = _means(s, np.abs(s["fairlead_y"] - h_m) <= band)
+        row.update(N=n_links, dt=dt, speed=speed, touchdown_speed=row.pop("speed"),
+                   quasi_static_touchdown_speed=speed * (h_m + 1.0) / ls, wall_time_s=r["wall_time_s"])
+        rows.append(row)
+        costs.append({k: r[k] for k in ("steps", "substepped_pieces", "length_error", "ns_per_link_step",
+                                        "wall_time_s")})
+        if speed == params["frames_speed"]:
+            shown = r
+    if shown is None:
+        raise td.TouchdownError(f"frames_speed {params['frames_speed']} is not among the speeds {params['speeds']}")
+    prov = provenance(params, sum(c["wall_time_s"] for c in costs), N=n_links, dt=dt)
+    _write_run(shown, prov, series_csv, frames_csv)
+    write_json(out_json, {"rows": rows, "cost": costs}, prov)
+    return {"rows": rows}
+
+
+def _crossing(xs, ys, level: float) -> float | None:
+    """The first x where y rises through ``level`` (linear between the points), or None."""
+    for i in range(len(xs) - 1):
+        if ys[i] <= level < ys[i + 1]:
+            return float(xs[i] + (level - ys[i]) * (xs[i + 1] - xs[i]) / (ys[i + 1] - ys[i]))
+    return None
+
+
+def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) -> dict:
+    """The table over N, dt and V; per (N, dt) the measured thresholds (where the criterion
+    |s0'|/sqrt(sigma-/mu) rises through 1 and where the floor's concentrated force turns
+    positive), against the quasi-static prediction at a/h = 1; their convergence in N."""
+    rows = sorted((row for p in inputs for row in read_json(p)["rows"]), key=lambda r: (-r["dt"], r["N"], r["speed"]))
+    wall = sum(r["wall_time_s"] for r in rows)
+    predicted = float(lowering_critical_speed(1.0 / params["measure_height"]) * math.sqrt(params["measure_height"]))
+    prov = provenance(params, wall, predicted_critical_speed=predicted)
+    write_csv(out_csv, {k: [r[k] for r in rows] for k in LOWERING_COLUMNS}, LOWERING_COLUMNS, prov)
+    thresholds = []
+    for key in sorted({(r["N"], r["dt"]) for r in rows}):
+        rr = [r for r in rows if (r["N"], r["dt"]) == key]
+        v = [r["speed"] for r in rr]
+        thresholds.append({
+            "N": key[0], "dt": key[1],
+            "criterion_threshold": _crossing(v, [r["criterion"] for r in rr], 1.0),
+            "force_threshold": _crossing(v, [r["force"] for r in rr], 0.0),
+        })
+    dt_min = params["dt_fixed"]
+    by_n = [t for t in thresholds if t["dt"] == dt_min]
+    finest = max(by_n, key=lambda t: t["N"])
+    out = {"predicted_critical_speed": predicted, "thresholds": thresholds, "finest": finest,
+           "by_dt": [t for t in thresholds if t["N"] == params["n_fixed"]],
+           "wall_time_s": wall, "runs": len(rows)}
+    for k in ("criterion_threshold", "force_threshold"):
+        vals = [t[k] for t in by_n]
+        out[f"{k}_richardson"] = (richardson([t["N"] for t in by_n], vals)
+                                  if len(vals) >= 3 and None not in vals else None)
+        out[f"{k}_rel_to_predicted"] = None if finest[k] is None else finest[k] / predicted - 1.0
+    fin = [r for r in rows if r["N"] == finest["N"] and r["dt"] == dt_min]
+    slow = [r for r in fin if r["speed"] < 0.8 * predicted]
+    out["quasi_static_speed_error_below_threshold"] = (
+        max(abs(r["touchdown_speed"] / r["quasi_static_touchdown_speed"] - 1) for r in slow) if slow else None)
+    write_json(out_json, out, prov)
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# vibration
+# ------------------------------------------------------------------------------------------
+PHASE_COLUMNS = {
+    "N": "1", "dt": "sqrt(a/g)", "phase_deg": "deg (of the fairlead's motion h0 - A sin(omega t), bin centre)",
+    "fairlead_vy": SPEED, "jump_deg": "deg", "force": FORCE, "force_predicted": FORCE, "sigma": FORCE,
+    "speed": SPEED + " (ds0/dt)", "criterion": "1 (median)", "records": "1",
+}
+
+
+def vibration_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_json) -> dict:
+    """Vibrate the line for ``periods`` periods after a one-period ramp; the touchdown's means in
+    ``bins`` bins of the phase, and over the fast downward and upward parts (|vy| above half
+    its peak)."""
+    line = _line(params)
+    amp, omega, periods = params["amplitude"], params["omega"], params["periods"]
+    period = 2 * math.pi / omega
+    path = td.vibration_path(line.fairlead, line.height, amp, omega, period)
+    r = td.run(line, path, n_links, dt, period * (1 + periods), record_dt=params["record_dt"],
+               max_halvings=params["max_halvings"])
+    s = r["series"]
+    late = s["t"] >= 1.25 * period  # after the ramp and a quarter period
+    phase = (omega * s["t"]) % (2 * math.pi)
+    edges = np.linspace(0, 2 * math.pi, params["bins"] + 1)
+    bins = []
+    for lo, hi in itertools.pairwise(edges):
+        sel = late & (phase >= lo) & (phase < hi) & np.isfinite(s["jump"])
+        bins.append({"phase_deg": math.degrees(0.5 * (lo + hi)), **_means(s, sel), "records": int(sel.sum())})
+    peak = amp * omega
+    parts = {name: _means(s, late & sel & np.isfinite(s["jump"]))
+             for name, sel in (("down", s["fairlead_vy"] < -0.5 * peak), ("up", s["fairlead_vy"] > 0.5 * peak))}
+    ok = late & np.isfinite(s["force"]) & np.isfinite(s["criterion"])
+    force_tol = params["force_tolerance"]
+    agree = (s["force"][ok] > force_tol) == (s["criterion"][ok] > 1.0)
+    prov = provenance(params, r["wall_time_s"], N=n_links, dt=dt)
+    cost = _write_run(r, prov, series_csv, frames_csv)
+    out = {"N": n_links, "dt": dt, "bins": bins, "parts": parts, "peak_speed": peak,
+           "criterion_agrees_with_force": float(agree.mean()), "cost": cost}
+    write_json(out_json, out, prov)
+    return out
+
+
+def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json) -> dict:
+    """The phase bins of every run in one table; the finest run's fast down and up parts, and
+    their convergence in N."""
+    runs = sorted((read_json(p) for p in inputs), key=lambda r: (-r["dt"], r["N"]))
+    rows = [{"N": r["N"], "dt": r["dt"], **b} for r in runs for b in r["bins"]]
+    wall = sum(r["cost"]["wall_time_s"] for r in runs)
+    prov = provenance(params, wall)
+    write_csv(out_csv, {k: [row[k] for row in rows] for k in PHASE_COLUMNS}, PHASE_COLUMNS, prov)
+    by_n = [r for r in runs if r["dt"] == params["dt_fixed"]]
+    finest = max(by_n, key=lambda r: r["N"])
+    th = params["thresholds"]
+    out = {"finest": {"N": finest["N"], "dt": finest["dt"]}, "parts": finest["parts"], "wall_time_s": wall,
+           "criterion_agrees_with_force": finest["criterion_agrees_with_force"], "runs": len(runs),
+           "by_dt": {str(r["dt"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "force", "criterion")}
+                                    for p in r["parts"]} for r in runs if r["N"] == params["n_fixed"]},
+           "by_n": {str(r["N"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "force", "criterion")}
+                                  for p in r["parts"]} for r in by_n}}
+    down, up = finest["parts"]["down"], finest["parts"]["up"]
+    # a criterion of None: the suspended side slack most of the time, so |s0'| exceeds the wave speed 0
+    out["down_kinked"] = (down["jump_deg"] > th["kink_deg"] and down["force"] > th["force"]
+                          and (down["criterion"] is None or down["criterion"] > 1))
+    out["up_smooth"] = abs(up["force"]) <= th["force"] and up["criterion"] is not None and up["criterion"] < 1
+    out["up_jump_below_smooth"] = up["jump_deg"] < th["smooth_deg"]
+    vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
+    out["down_jump_richardson"] = richardson([r["N"] for r in by_n], vals) if len(vals) >= 3 else None
+    write_json(out_json, out, prov)
+    return out

@@ -1,0 +1,99 @@
+# The touchdown of a hanging line: lowered onto the floor (one job per (N, dt), all speeds) and
+# vibrated (Gobat & Grosenbaugh 2001; one job per (N, dt)); tables, figures and animations.
+LOWERING_RUN = "results/lowering/runs/N{N}_dt{dt}"
+VIBRATION_RUN = "results/vibration/runs/N{N}_dt{dt}"
+TOUCHDOWN_FIGURES = ["lowering", "lowering_snapshots", "vibration", "vibration_snapshots", "pareto"]
+TOUCHDOWN_ANIMATIONS = ["lowering_animation", "vibration_animation"]
+
+
+rule lowering_run:
+    input:
+        code=code("lowering_run"),
+    output:
+        series=LOWERING_RUN + "_series.csv",
+        frames=LOWERING_RUN + "_frames.csv",
+        json=LOWERING_RUN + ".json",
+    params:
+        cfg=lambda w: contact_run_params("lowering"),
+    wildcard_constraints:
+        N=r"\d+",
+        dt=r"[0-9.e+-]+",
+    log:
+        "logs/lowering/N{N}_dt{dt}.log",
+    benchmark:
+        "results/benchmarks/snakemake/lowering_N{N}_dt{dt}.tsv"
+    script:
+        "../scripts/lowering_run.py"
+
+
+rule lowering_summary:
+    input:
+        runs=contact_runs("lowering", LOWERING_RUN + ".json"),
+        code=code("lowering_summary"),
+    output:
+        csv="results/lowering/touchdown.csv",
+        json="results/lowering/summary.json",
+    params:
+        cfg=lambda w: settings("lowering"),
+    log:
+        "logs/lowering/summary.log",
+    script:
+        "../scripts/lowering_summary.py"
+
+
+rule vibration_run:
+    input:
+        code=code("vibration_run"),
+    output:
+        series=VIBRATION_RUN + "_series.csv",
+        frames=VIBRATION_RUN + "_frames.csv",
+        json=VIBRATION_RUN + ".json",
+    params:
+        cfg=lambda w: contact_run_params("vibration"),
+    wildcard_constraints:
+        N=r"\d+",
+        dt=r"[0-9.e+-]+",
+    log:
+        "logs/vibration/N{N}_dt{dt}.log",
+    benchmark:
+        "results/benchmarks/snakemake/vibration_N{N}_dt{dt}.tsv"
+    script:
+        "../scripts/vibration_run.py"
+
+
+rule vibration_summary:
+    input:
+        runs=contact_runs("vibration", VIBRATION_RUN + ".json"),
+        code=code("vibration_summary"),
+    output:
+        csv="results/vibration/phases.csv",
+        json="results/vibration/summary.json",
+    params:
+        cfg=lambda w: settings("vibration"),
+    log:
+        "logs/vibration/summary.log",
+    script:
+        "../scripts/vibration_summary.py"
+
+
+rule touchdown_figures:
+    input:
+        lowering="results/lowering/touchdown.csv",
+        lowering_summary="results/lowering/summary.json",
+        lowering_series=lambda w: shown_run("lowering", LOWERING_RUN, "_series.csv"),
+        lowering_frames=lambda w: shown_run("lowering", LOWERING_RUN, "_frames.csv"),
+        vibration="results/vibration/phases.csv",
+        vibration_summary="results/vibration/summary.json",
+        vibration_series=lambda w: shown_run("vibration", VIBRATION_RUN, "_series.csv"),
+        vibration_frames=lambda w: shown_run("vibration", VIBRATION_RUN, "_frames.csv"),
+        lowering_runs=lambda w: contact_runs("lowering", LOWERING_RUN + ".json"),
+        vibration_runs=lambda w: contact_runs("vibration", VIBRATION_RUN + ".json"),
+        code=code("touchdown_figures"),
+    output:
+        **figures("touchdown", TOUCHDOWN_FIGURES),
+        **animations("touchdown", TOUCHDOWN_ANIMATIONS),
+        meta=figure_meta("touchdown", TOUCHDOWN_FIGURES + TOUCHDOWN_ANIMATIONS),
+    log:
+        "logs/touchdown/figures.log",
+    script:
+        "../scripts/touchdown_figures.py"
