@@ -14,3 +14,4 @@ chapters:
   - file: appC_peeling
   - file: appD_pile
   - file: discrete_chain
+  - file: contact_scenes

@@ -602,3 +602,62 @@ peers:
     field: energy_drift
     format: .1e
     default: "\u2013"
+bubble_kinks:
+  csv: bubble/kinks.csv
+  columns:
+  - header: N
+    field: N
+    format: .0f
+  - header: dt
+    field: dt
+    format: g
+  - header: phase
+    field: phase
+  - header: pick-up jump (deg)
+    field: pickup_jump_deg
+    format: .1f
+  - header: impact jump (deg)
+    field: impact_jump_deg
+    format: .1f
+  - header: impact P.N / predicted
+    field: impact_force_over_predicted
+    format: .2f
+    default: "\u2013"
+  - header: pick-up speed / wave speed
+    field: pickup_criterion
+    format: .3f
+    default: slack
+  - header: wall time (s)
+    field: wall_time_s
+    format: .1f
+lowering_touchdown:
+  csv: lowering/touchdown.csv
+  columns:
+  - header: N
+    field: N
+    format: .0f
+  - header: dt
+    field: dt
+    format: g
+  - header: V
+    field: speed
+    format: g
+  - header: jump (deg)
+    field: jump_deg
+    format: .2f
+  - header: "|s0'| / sqrt(sigma-/mu)"
+    field: criterion
+    format: .2f
+    default: slack
+  - header: floor force
+    field: force
+    format: .4f
+  - header: predicted
+    field: force_predicted
+    format: .4f
+  - header: touchdown speed
+    field: touchdown_speed
+    format: .3f
+  - header: quasi-static
+    field: quasi_static_touchdown_speed
+    format: .3f

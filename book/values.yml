@@ -664,3 +664,175 @@ peers_cheapest:
 peers_meets:
   source: {json: benchmarks/peers.json, path: [meets_target]}
   style: yesno
+# ---- the contact scenes: the bubble, lowering and vibrated touchdown
+bubble_blade_radius:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, blade_radius]}
+  format: g
+bubble_protrusion:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, blade_protrusion]}
+  format: g
+bubble_back_tension:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, back_tension]}
+  format: g
+bubble_window:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, window]}
+  format: g
+bubble_blade_window:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, blade_window]}
+  format: g
+bubble_free_window:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, free_window]}
+  format: g
+bubble_t_withdraw:
+  source: {json: bubble/summary.json, path: [provenance, config, scene, t_withdraw]}
+  format: g
+bubble_smooth_deg:
+  source: {json: bubble/summary.json, path: [provenance, config, thresholds, smooth_deg]}
+  format: g
+bubble_kink_deg:
+  source: {json: bubble/summary.json, path: [provenance, config, thresholds, kink_deg]}
+  format: g
+bubble_flank:
+  source: {json: bubble/summary.json, path: [flank_angle_deg]}
+  format: .2f
+bubble_blade_pickup_by_n:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_jump_deg, by_n]}
+  format: .1f
+bubble_free_pickup_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_jump_deg, by_n]}
+  format: .1f
+bubble_blade_impact_by_n:
+  source: {json: bubble/summary.json, path: [phases, blade, impact_jump_deg, by_n]}
+  format: .1f
+bubble_free_impact_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, by_n]}
+  format: .1f
+bubble_blade_pickup_call:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_contact, call]}
+  style: bold
+bubble_free_pickup_call:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_contact, call]}
+  style: bold
+bubble_blade_impact_call:
+  source: {json: bubble/summary.json, path: [phases, blade, impact_contact, call]}
+  style: bold
+bubble_free_impact_call:
+  source: {json: bubble/summary.json, path: [phases, free, impact_contact, call]}
+  style: bold
+bubble_blade_pickup_error:
+  source: {json: bubble/summary.json, path: [blade_pickup_error_finest_deg]}
+  format: .1f
+bubble_blade_pickup_floor:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_force, finest]}
+  format: .1e
+bubble_free_pickup_floor:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_force, finest]}
+  format: .1e
+bubble_force_ratio_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, impact_force_over_predicted, by_n]}
+  format: .2f
+bubble_wave_ratio_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, by_n]}
+  format: .3f
+bubble_wave_ratio_by_dt:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, by_dt]}
+  format: .3f
+bubble_free_impact_by_dt:
+  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, by_dt]}
+  format: .1f
+bubble_blade_pickup_by_dt:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_jump_deg, by_dt]}
+  format: .1f
+bubble_blade_pickup_richardson:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_jump_deg, richardson]}
+  format: .3g
+bubble_error_order:
+  source: {json: bubble/summary.json, path: [blade_pickup_error_order_in_n]}
+  format: .2f
+bubble_cheapest:
+  source: {json: bubble/summary.json, path: [cheapest_within_tolerance]}
+  format: .3g
+bubble_ns_per_link:
+  source: {json: bubble/summary.json, path: [ns_per_link_step_finest]}
+  format: .0f
+bubble_wall:
+  source: {json: bubble/summary.json, path: [wall_time_s]}
+  format: .1f
+bubble_runs:
+  source: {json: bubble/summary.json, path: [runs]}
+lowering_predicted:
+  source: {json: lowering/summary.json, path: [predicted_critical_speed]}
+  format: .4f
+lowering_criterion_threshold:
+  source: {json: lowering/summary.json, path: [finest, criterion_threshold]}
+  format: .3f
+lowering_force_threshold:
+  source: {json: lowering/summary.json, path: [finest, force_threshold]}
+  format: .3f
+lowering_finest_n:
+  source: {json: lowering/summary.json, path: [finest, N]}
+lowering_thresholds:
+  source: {json: lowering/summary.json, path: [thresholds]}
+  format: .3f
+lowering_richardson:
+  source: {json: lowering/summary.json, path: [criterion_threshold_richardson]}
+  format: .3g
+lowering_rel:
+  scale: 100
+  format: .0f
+  source: {json: lowering/summary.json, path: [criterion_threshold_rel_to_predicted]}
+  style: percent
+lowering_qs_error:
+  scale: 100
+  format: .0f
+  source: {json: lowering/summary.json, path: [quasi_static_speed_error_below_threshold]}
+  style: percent
+lowering_height:
+  source: {json: lowering/summary.json, path: [provenance, config, line, height]}
+  format: g
+lowering_measure_height:
+  source: {json: lowering/summary.json, path: [provenance, config, measure_height]}
+  format: g
+lowering_frames_speed:
+  source: {json: lowering/summary.json, path: [provenance, config, frames_speed]}
+  format: g
+lowering_wall:
+  source: {json: lowering/summary.json, path: [wall_time_s]}
+  format: .1f
+vibration_amplitude:
+  source: {json: vibration/summary.json, path: [provenance, config, amplitude]}
+  format: g
+vibration_omega:
+  source: {json: vibration/summary.json, path: [provenance, config, omega]}
+  format: g
+vibration_down:
+  source: {json: vibration/summary.json, path: [parts, down]}
+  format: .3g
+vibration_up:
+  source: {json: vibration/summary.json, path: [parts, up]}
+  format: .3g
+vibration_by_n:
+  source: {json: vibration/summary.json, path: [by_n]}
+  format: .3g
+vibration_by_dt:
+  source: {json: vibration/summary.json, path: [by_dt]}
+  format: .3g
+vibration_down_kinked:
+  source: {json: vibration/summary.json, path: [down_kinked]}
+  style: yesno
+vibration_up_smooth:
+  source: {json: vibration/summary.json, path: [up_smooth]}
+  style: yesno
+vibration_up_jump_small:
+  source: {json: vibration/summary.json, path: [up_jump_below_smooth]}
+  style: yesno
+vibration_agree:
+  scale: 100
+  format: .0f
+  source: {json: vibration/summary.json, path: [criterion_agrees_with_force]}
+  style: percent
+vibration_finest_n:
+  source: {json: vibration/summary.json, path: [finest, N]}
+vibration_wall:
+  source: {json: vibration/summary.json, path: [wall_time_s]}
+  format: .1f

@@ -133,9 +133,10 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
-    bubble: {n_values: [250, 500, 1000], n_fixed: 500, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
-    lowering: {n_values: [135, 270, 540], n_fixed: 270, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
-    vibration: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    # the contact scenes as at ci (25 s in all): coarser chains do not yet tell smooth from kinked
+    bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
+    lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
       n_stiffness: 40

@@ -158,6 +158,44 @@ headlines:
   source: {json: benchmarks/peers.json, path: [mujoco_rk4_vs_rattle_rel_diff]}
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-5}
+- id: bubble-blade-pickup-angle
+  description: >-
+    the pick-up point's tangent jump while the blade holds the chain, finest N, against the angle of the
+    blade's flank acos(1 - b/r) where the chain meets it (measured 31.3 deg at ci, N = 1800; 35.3 at N = 3600)
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_jump_deg, finest]}
+  expected: 36.86989764584401
+  tolerance: {abs: 7.0}
+- id: bubble-free-impact-jump
+  description: the impact point's tangent jump after the blade withdraws, finest N (a kink; measured 63 deg at ci)
+  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, finest]}
+  expected: 60.0
+  tolerance: {min: 40.0, max: 85.0}
+- id: bubble-impact-force-ratio
+  description: >-
+    the floor's reaction at the kinked impact over -(sigma- - mu s0'^2) sin(theta) from the simulated
+    sigma-, s0' and theta (projection_momentum), free phase, finest N (measured 0.82 at ci)
+  source: {json: bubble/summary.json, path: [phases, free, impact_force_over_predicted, finest]}
+  expected: 1.0
+  tolerance: {abs: 0.3}
+- id: bubble-free-pickup-wave-speed-ratio
+  description: >-
+    after the blade withdraws, the pick-up point's material speed over the transverse wave speed sqrt(sigma-/mu)
+    (measured 0.92 at ci, 0.95 at N = 3600: tending to 1)
+  source: {json: bubble/summary.json, path: [free_pickup_wave_speed_ratio]}
+  expected: 1.0
+  tolerance: {abs: 0.15}
+- id: lowering-criterion-threshold
+  description: >-
+    the lowering speed at which the simulated |s0'|/sqrt(sigma-/mu) passes 1 at a/h = 1, finest N (measured
+    0.688 at ci); the quasi-static prediction is sqrt(3)/2 = 0.866
+  source: {json: lowering/summary.json, path: [finest, criterion_threshold]}
+  expected: 0.69
+  tolerance: {abs: 0.05}
+- id: vibration-down-jump
+  description: the touchdown's tangent jump during fast downward motion, finest N (measured 42.3 deg at ci)
+  source: {json: vibration/summary.json, path: [parts, down, jump_deg]}
+  expected: 42.3
+  tolerance: {abs: 5.0}
 claims:
   jump-conditions: reproduced
   invariant-energy: reproduced
@@ -178,4 +216,9 @@ claims:
   rivlin-kendall: reproduced
   peeling-numerics: reproduced
   pile-kinematics: reproduced
-  discrete-chain: not reproduced   # the scenes of issue 10 are not simulated yet
+  bubble-blade-pickup: reproduced
+  bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
+  bubble-impact: reproduced
+  impact-force: reproduced
+  lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
+  vibrated-touchdown: partly       # no reaction at the upward pick-up, but its tangent jump grows with N

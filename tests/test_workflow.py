@@ -15,6 +15,14 @@ from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]
 RULES = {
+    "bubble_run",
+    "bubble_summary",
+    "bubble_figures",
+    "lowering_run",
+    "lowering_summary",
+    "vibration_run",
+    "vibration_summary",
+    "touchdown_figures",
     "audit",
     "audit_mutations",
     "folded_chain_solve",

@@ -26,7 +26,7 @@ import numpy as np
 
 from . import contact_points as cp
 from .chain import ChainModel, simulate
-from .validate import positive
+from .validate import numbers, positive
 
 PHASES = ("blade", "free")
 
@@ -54,7 +54,17 @@ class BubbleScene:
 
     def __post_init__(self):
         for name in ("length", "blade_radius", "blade_protrusion", "rise_time", "withdraw_time", "t_end", "window"):
-            positive(name, getattr(self, name), BubbleError)
+            object.__setattr__(self, name, positive(name, getattr(self, name), BubbleError))
+        for name in ("chain_start", "back_tension", "t_withdraw"):
+            x = numbers(name, getattr(self, name), BubbleError)
+            if x.ndim != 0 or not np.isfinite(x):
+                raise BubbleError(f"{name} must be a finite number, got {getattr(self, name)!r}")
+            object.__setattr__(self, name, float(x))
+        for name in ("blade_window", "free_window"):
+            w = numbers(name, getattr(self, name), BubbleError)
+            if w.shape != (2,) or not np.all(np.isfinite(w)):
+                raise BubbleError(f"{name} must be an interval (t0, t1), got {getattr(self, name)!r}")
+            object.__setattr__(self, name, (float(w[0]), float(w[1])))
         if not 0 <= self.back_tension < 1:
             raise BubbleError(f"back_tension must lie in [0, 1) (mu c^2): an arch needs sigma0 < mu c^2, got "
                               f"{self.back_tension!r}")

@@ -24,6 +24,9 @@ CLAIM_FILES = (
     "admissibility/checks.json",
     "peeling/checks.json",
     "chain_validation/summary.json",
+    "bubble/summary.json",
+    "lowering/summary.json",
+    "vibration/summary.json",
 )
 
 
@@ -304,14 +307,85 @@ def _peel_numbers(results: Files):
     return text, REPRODUCED if ok else NOT
 
 
-def _chain_engine(results: Files):
-    s = read_json(_file(results, "chain_validation/summary.json"))
-    text = (
-        f"not yet simulated: the bubble and lowering scenes. The discrete chain engine they need is "
-        f"validated (falling-chain floor force / landed weight {s['falling']['force_ratio_finest']:.4f} "
-        f"against 3; worst link-length error {s['worst_length_error']:.0e} L)"
-    )
-    return text, NOT
+def _bubble(results: Files) -> dict:
+    return read_json(_file(results, "bubble/summary.json"))
+
+
+def _jumps(b: dict, phase: str, side: str) -> str:
+    by_n = b["phases"][phase][f"{side}_jump_deg"]["by_n"]
+    return ", ".join(f"{v:.1f}" for _, v in sorted(by_n.items(), key=lambda kv: int(kv[0]))) + " deg for N = " + (
+        ", ".join(sorted(by_n, key=int)))
+
+
+def _bubble_blade_pickup(results: Files):
+    b = _bubble(results)
+    call = b["phases"]["blade"]["pickup_contact"]["call"]
+    off, floor = b["blade_pickup_error_finest_deg"], b["phases"]["blade"]["pickup_force"]["finest"]
+    text = (f"blade phase, pick-up tangent jump {_jumps(b, 'blade', 'pickup')}: {call}; it tends to the blade "
+            f"flank's angle acos(1 - b/r) = {b['flank_angle_deg']:.2f} deg (finest {off:.1f} deg off); the "
+            f"floor's reaction at it is {floor:.1e} mu c^2: the blade supplies the kink's P")
+    return text, REPRODUCED if call == "kinked" else PARTLY if call == "unclear" else NOT
+
+
+def _bubble_free_pickup(results: Files):
+    b = _bubble(results)
+    call = b["phases"]["free"]["pickup_contact"]["call"]
+    ratio = b["free_pickup_wave_speed_ratio"]
+    text = (f"after the blade withdraws, pick-up tangent jump {_jumps(b, 'free', 'pickup')}: {call}. "
+            f"The pick-up point moves through the chain at {ratio:.3f} of the transverse wave speed "
+            "sqrt(sigma-/mu) with no floor reaction: the discrete chain keeps the blade's kink as a free wave "
+            "riding on the contact point, the case sigma- = mu s0'^2 that projection_momentum leaves open")
+    return text, REPRODUCED if call == "smooth" else PARTLY if call == "unclear" else NOT
+
+
+def _bubble_impact(results: Files):
+    b = _bubble(results)
+    blade, free = (b["phases"][p]["impact_contact"]["call"] for p in ("blade", "free"))
+    text = (f"impact tangent jump with the blade {_jumps(b, 'blade', 'impact')} ({blade}); after it withdraws "
+            f"{_jumps(b, 'free', 'impact')} ({free})")
+    ok = blade == "smooth" and free == "kinked"
+    return text, REPRODUCED if ok else PARTLY if free == "kinked" else NOT
+
+
+def _impact_force(results: Files):
+    b, v = _bubble(results), read_json(_file(results, "vibration/summary.json"))
+    tol = b["provenance"]["config"]["thresholds"]["force_rel_tolerance"]
+    rb = b["phases"]["free"]["impact_force_over_predicted"]["finest"]
+    down = v["parts"]["down"]
+    rv = down["force"] / down["force_predicted"] if down["force_predicted"] > 0 else None
+    good = [r is not None and abs(r - 1) <= tol for r in (rb, rv)]
+    text = (f"floor reaction at a kinked impact over -(sigma- - mu s0'^2) sin(theta) from the simulated sigma-, s0' "
+            f"and theta: bubble {rb:.3f}, vibrated touchdown (downward) {rv:.3f} (tolerance {tol:g})")
+    return text, REPRODUCED if all(good) else PARTLY if any(good) else NOT
+
+
+def _lowering(results: Files):
+    low = read_json(_file(results, "lowering/summary.json"))
+    fin, vc = low["finest"], low["predicted_critical_speed"]
+    crit, force = fin["criterion_threshold"], fin["force_threshold"]
+    if crit is None or force is None:
+        return "no threshold measured between the configured lowering speeds", NOT
+    agree = abs(force / crit - 1) <= 0.1
+    near = all(abs(x / vc - 1) <= 0.1 for x in (crit, force))
+    text = (f"at N = {fin['N']}: the simulated criterion |s0'|/sqrt(sigma-/mu) passes 1 at V = {crit:.3f} and the "
+            f"floor's concentrated reaction appears at V = {force:.3f} sqrt(g a) (they agree: {agree}); the "
+            f"quasi-static prediction is {vc:.3f}: the touchdown moves faster than in the quasi-static line "
+            f"(by up to {low['quasi_static_speed_error_below_threshold']:.0%} below the threshold), so the "
+            "threshold comes earlier")
+    return text, REPRODUCED if agree and near else PARTLY if agree else NOT
+
+
+def _vibrated(results: Files):
+    v = read_json(_file(results, "vibration/summary.json"))
+    d, u = v["parts"]["down"], v["parts"]["up"]
+    crit = "slack" if d["criterion"] is None else f"{d['criterion']:.2f}"
+    text = (f"fast downward motion: touchdown jump {d['jump_deg']:.1f} deg, floor reaction {d['force']:.3f} mu g a, "
+            f"criterion {crit} (kinked: {v['down_kinked']}); fast upward motion: jump {u['jump_deg']:.1f} deg, "
+            f"reaction {u['force']:.4f}, criterion {u['criterion']:.2f} (no reaction, criterion below 1: "
+            f"{v['up_smooth']}; jump below {v['provenance']['config']['thresholds']['smooth_deg']:g} deg: "
+            f"{v['up_jump_below_smooth']})")
+    ok = v["down_kinked"] and v["up_smooth"]
+    return text, REPRODUCED if ok and v["up_jump_below_smooth"] else PARTLY if ok else NOT
 
 
 CLAIMS = [
@@ -475,11 +549,48 @@ CLAIMS = [
         _audit_claim(["prose:heap_textbook_lift"]),
     ),
     Claim(
-        "discrete-chain",
+        "bubble-blade-pickup",
         "VI",
-        "A real chain kinks at impact but not at pick-up (the bubble, Fig. 5; Gobat & Grosenbaugh).",
-        "Fig. 5",
-        _chain_engine,
+        "A blade at the pick-up point can sustain a pick-up kink (the chain bubble, Fig. 5 (b)-(c)).",
+        "Fig. 5; prose of section VI",
+        _bubble_blade_pickup,
+    ),
+    Claim(
+        "bubble-free-pickup",
+        "VI",
+        "Once the blade is retracted, the pick-up point becomes smooth.",
+        "Fig. 5; prose of section VI",
+        _bubble_free_pickup,
+    ),
+    Claim(
+        "bubble-impact",
+        "VI",
+        "Later, the impact point undergoes a transition from smooth to kinked (Fig. 5 (e)-(f)).",
+        "Fig. 5; prose of section VI",
+        _bubble_impact,
+    ),
+    Claim(
+        "impact-force",
+        "VI",
+        "At a kinked impact the surface's reaction is P.N = -(sigma- - mu s0'^2) sin(theta).",
+        "projection_momentum (eq. 37)",
+        _impact_force,
+    ),
+    Claim(
+        "lowering-threshold",
+        "VI",
+        "A kink forms at impact iff |s0'| > sqrt(sigma-/mu): a line lowered onto a floor touches down with a "
+        "kink only above a critical speed (sqrt(3)/2 sqrt(g h) at a/h = 1 in the quasi-static line).",
+        "projection_momentum; the kink criterion",
+        _lowering,
+    ),
+    Claim(
+        "vibrated-touchdown",
+        "VI",
+        "A vibrated pendant chain kinks at touchdown during sufficiently rapid downward motion and picks up "
+        "smoothly during upward motion (Gobat & Grosenbaugh).",
+        "prose of section VI",
+        _vibrated,
     ),
 ]
 

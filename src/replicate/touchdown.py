@@ -28,7 +28,7 @@ import numpy as np
 
 from . import contact_points as cp
 from .chain import ChainModel, simulate
-from .validate import positive
+from .validate import numbers, positive
 
 
 class TouchdownError(ValueError):
@@ -71,6 +71,8 @@ def lowering_velocity(n_links: int, length: float, height: float, speed: float, 
 
 def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:
     """The fairlead at x = ``fairlead`` lowered from ``h0`` at ``speed``."""
+    positive("h0", h0, TouchdownError)
+    positive("speed", speed, TouchdownError)
     def path(t):
         t = np.asarray(t, float)
         hh = h0 - speed * t
@@ -84,6 +86,11 @@ def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:
 def vibration_path(fairlead: float, h0: float, amplitude: float, omega: float, t_ramp: float) -> Callable:
     """The fairlead at x = ``fairlead`` moved as h0 - amplitude sin(omega t) (down first), the
     amplitude growing smoothly over ``t_ramp``."""
+    for name, v in (("h0", h0), ("amplitude", amplitude), ("omega", omega), ("t_ramp", t_ramp)):
+        positive(name, v, TouchdownError)
+    if not amplitude < h0:
+        raise TouchdownError(f"an amplitude {amplitude} of at least the height {h0} would drive the fairlead "
+                             "into the floor")
     def path(t):
         t = np.asarray(t, float)
         u = np.clip(t / t_ramp, 0.0, 1.0)
@@ -101,6 +108,17 @@ class Line:
     fairlead: float = 3.0  # the fairlead's x
     window: float = 0.05  # arclength over which the touchdown's tangent jump is read
     anchored: bool = False  # the floor end pinned (a mooring's anchor) instead of the tensioner
+
+    def __post_init__(self):
+        for name in ("length", "height", "window"):
+            object.__setattr__(self, name, positive(name, getattr(self, name), TouchdownError))
+        x = numbers("fairlead", self.fairlead, TouchdownError)
+        if x.ndim != 0 or not np.isfinite(x):
+            raise TouchdownError(f"fairlead must be a finite number, got {self.fairlead!r}")
+        object.__setattr__(self, "fairlead", float(x))
+        if not isinstance(self.anchored, bool):
+            raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
+        catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead
 
 
 def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, record_dt: float = 0.01,

@@ -9,8 +9,13 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "chain_validation": CHAIN_FIGURES,
     "folded_discrete": FOLDED_DISCRETE_FIGURES,
     "peers": ["peers"],
+    "bubble": BUBBLE_FIGURES,
+    "touchdown": TOUCHDOWN_FIGURES,
 }
-BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names]
+BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS}
+BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names] + [
+    f"{scene}/{name}" for scene, names in BOOK_ANIMATIONS.items() for name in names
+]
 
 
 rule status:
@@ -32,8 +37,10 @@ rule status:
 rule book:
     input:
         files=[f"results/{name}" for name in BOOK_FILES],
-        figures=[png for scene, names in BOOK_FIGURES.items() for png in figures(scene, names).values()],
-        meta=[meta for scene, names in BOOK_FIGURES.items() for meta in figure_meta(scene, names)],
+        figures=[png for scene, names in BOOK_FIGURES.items() for png in figures(scene, names).values()]
+        + [gif for scene, names in BOOK_ANIMATIONS.items() for gif in animations(scene, names).values()],
+        meta=[meta for scene, names in BOOK_FIGURES.items() for meta in figure_meta(scene, names)]
+        + [meta for scene, names in BOOK_ANIMATIONS.items() for meta in figure_meta(scene, names)],
         sources=BOOK_SOURCES,
         code=code("book"),
     output:

@@ -2,16 +2,15 @@
 # table of kinks; the figures and the animation.
 BUBBLE_FIGURES = ["snapshots", "history", "convergence", "pareto"]
 BUBBLE_ANIMATIONS = ["animation"]
-BUBBLE_RUN = "results/bubble/runs/N{N}_dt{dt}"
 
 
 rule bubble_run:
     input:
         code=code("bubble_run"),
     output:
-        series=BUBBLE_RUN + "_series.csv",
-        frames=BUBBLE_RUN + "_frames.csv",
-        json=BUBBLE_RUN + ".json",
+        series="results/bubble/runs/N{N}_dt{dt}_series.csv",
+        frames="results/bubble/runs/N{N}_dt{dt}_frames.csv",
+        json="results/bubble/runs/N{N}_dt{dt}.json",
     params:
         cfg=lambda w: contact_run_params("bubble"),
     wildcard_constraints:
@@ -27,7 +26,7 @@ rule bubble_run:
 
 rule bubble_summary:
     input:
-        runs=contact_runs("bubble", BUBBLE_RUN + ".json"),
+        runs=contact_runs("bubble", "results/bubble/runs/N{N}_dt{dt}.json"),
         code=code("bubble_summary"),
     output:
         csv="results/bubble/kinks.csv",
@@ -44,15 +43,15 @@ rule bubble_figures:
     input:
         kinks="results/bubble/kinks.csv",
         summary="results/bubble/summary.json",
-        series=lambda w: contact_runs("bubble", BUBBLE_RUN + "_series.csv"),
-        frames=lambda w: shown_run("bubble", BUBBLE_RUN, "_frames.csv"),
+        series=lambda w: contact_runs("bubble", "results/bubble/runs/N{N}_dt{dt}_series.csv"),
+        frames=lambda w: shown_run("bubble", "results/bubble/runs/N{N}_dt{dt}_frames.csv"),
         code=code("bubble_figures"),
     output:
         **figures("bubble", BUBBLE_FIGURES),
         **animations("bubble", BUBBLE_ANIMATIONS),
         meta=figure_meta("bubble", BUBBLE_FIGURES + BUBBLE_ANIMATIONS),
     params:
-        shown=lambda w: shown_run("bubble", BUBBLE_RUN, "_series.csv"),
+        shown=lambda w: shown_run("bubble", "results/bubble/runs/N{N}_dt{dt}_series.csv"),
     log:
         "logs/bubble/figures.log",
     script:

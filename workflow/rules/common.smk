@@ -90,10 +90,10 @@ def contact_runs(scene, pattern):
     return [pattern.format(N=n, dt=f"{dt:g}") for n, dt in sorted(pairs, key=lambda nd: (-nd[1], nd[0]))]
 
 
-def shown_run(scene, pattern, suffix):
+def shown_run(scene, pattern):
     """The run of a contact scene whose frames the snapshots and the animation show."""
     p = numerics_block(scene)
-    return pattern.format(N=p["n_fixed"], dt=f"{p['dt_fixed']:g}") + suffix
+    return pattern.format(N=p["n_fixed"], dt=f"{p['dt_fixed']:g}")
 
 
 def contact_run_params(scene):

@@ -1,7 +1,5 @@
 # The touchdown of a hanging line: lowered onto the floor (one job per (N, dt), all speeds) and
 # vibrated (Gobat & Grosenbaugh 2001; one job per (N, dt)); tables, figures and animations.
-LOWERING_RUN = "results/lowering/runs/N{N}_dt{dt}"
-VIBRATION_RUN = "results/vibration/runs/N{N}_dt{dt}"
 TOUCHDOWN_FIGURES = ["lowering", "lowering_snapshots", "vibration", "vibration_snapshots", "pareto"]
 TOUCHDOWN_ANIMATIONS = ["lowering_animation", "vibration_animation"]
 
@@ -10,9 +8,9 @@ rule lowering_run:
     input:
         code=code("lowering_run"),
     output:
-        series=LOWERING_RUN + "_series.csv",
-        frames=LOWERING_RUN + "_frames.csv",
-        json=LOWERING_RUN + ".json",
+        series="results/lowering/runs/N{N}_dt{dt}_series.csv",
+        frames="results/lowering/runs/N{N}_dt{dt}_frames.csv",
+        json="results/lowering/runs/N{N}_dt{dt}.json",
     params:
         cfg=lambda w: contact_run_params("lowering"),
     wildcard_constraints:
@@ -28,7 +26,7 @@ rule lowering_run:
 
 rule lowering_summary:
     input:
-        runs=contact_runs("lowering", LOWERING_RUN + ".json"),
+        runs=contact_runs("lowering", "results/lowering/runs/N{N}_dt{dt}.json"),
         code=code("lowering_summary"),
     output:
         csv="results/lowering/touchdown.csv",
@@ -45,9 +43,9 @@ rule vibration_run:
     input:
         code=code("vibration_run"),
     output:
-        series=VIBRATION_RUN + "_series.csv",
-        frames=VIBRATION_RUN + "_frames.csv",
-        json=VIBRATION_RUN + ".json",
+        series="results/vibration/runs/N{N}_dt{dt}_series.csv",
+        frames="results/vibration/runs/N{N}_dt{dt}_frames.csv",
+        json="results/vibration/runs/N{N}_dt{dt}.json",
     params:
         cfg=lambda w: contact_run_params("vibration"),
     wildcard_constraints:
@@ -63,7 +61,7 @@ rule vibration_run:
 
 rule vibration_summary:
     input:
-        runs=contact_runs("vibration", VIBRATION_RUN + ".json"),
+        runs=contact_runs("vibration", "results/vibration/runs/N{N}_dt{dt}.json"),
         code=code("vibration_summary"),
     output:
         csv="results/vibration/phases.csv",
@@ -80,14 +78,14 @@ rule touchdown_figures:
     input:
         lowering="results/lowering/touchdown.csv",
         lowering_summary="results/lowering/summary.json",
-        lowering_series=lambda w: shown_run("lowering", LOWERING_RUN, "_series.csv"),
-        lowering_frames=lambda w: shown_run("lowering", LOWERING_RUN, "_frames.csv"),
+        lowering_series=lambda w: shown_run("lowering", "results/lowering/runs/N{N}_dt{dt}_series.csv"),
+        lowering_frames=lambda w: shown_run("lowering", "results/lowering/runs/N{N}_dt{dt}_frames.csv"),
         vibration="results/vibration/phases.csv",
         vibration_summary="results/vibration/summary.json",
-        vibration_series=lambda w: shown_run("vibration", VIBRATION_RUN, "_series.csv"),
-        vibration_frames=lambda w: shown_run("vibration", VIBRATION_RUN, "_frames.csv"),
-        lowering_runs=lambda w: contact_runs("lowering", LOWERING_RUN + ".json"),
-        vibration_runs=lambda w: contact_runs("vibration", VIBRATION_RUN + ".json"),
+        vibration_series=lambda w: shown_run("vibration", "results/vibration/runs/N{N}_dt{dt}_series.csv"),
+        vibration_frames=lambda w: shown_run("vibration", "results/vibration/runs/N{N}_dt{dt}_frames.csv"),
+        lowering_runs=lambda w: contact_runs("lowering", "results/lowering/runs/N{N}_dt{dt}.json"),
+        vibration_runs=lambda w: contact_runs("vibration", "results/vibration/runs/N{N}_dt{dt}.json"),
         code=code("touchdown_figures"),
     output:
         **figures("touchdown", TOUCHDOWN_FIGURES),

@@ -72,7 +72,8 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
            "wall_time_s": wall, "runs": len(runs)}
     for phase in bb.PHASES:
         q = {}
-        for key in ("pickup_jump_deg", "impact_jump_deg", "impact_force_over_predicted", "pickup_criterion"):
+        for key in ("pickup_jump_deg", "impact_jump_deg", "impact_force_over_predicted", "pickup_criterion",
+                    "pickup_force"):
             ns = [r["N"] for r in by_n]
             vals = [r["phases"][phase][key] for r in by_n]
             q[key] = {
@@ -90,7 +91,7 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
     tol = th["blade_pickup_tolerance_deg"]
     ok = [r for r in runs if abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) <= tol]
     cheapest = min(ok, key=lambda r: r["cost"]["wall_time_s"]) if ok else None
-    out["cheapest_within_tolerance"] = None if cheapest is None else {
+    out["cheapest_within_tolerance"] = "none of the runs" if cheapest is None else {
         "N": cheapest["N"], "dt": cheapest["dt"], "wall_time_s": cheapest["cost"]["wall_time_s"], "tolerance_deg": tol}
     force = out["phases"]["free"]["impact_force_over_predicted"]["finest"]
     out["impact_force_matches"] = force is not None and abs(force - 1.0) <= th["force_rel_tolerance"]

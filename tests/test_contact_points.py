@@ -1,0 +1,83 @@
+"""Contact-point measurements against shapes whose answers are known exactly."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from replicate import contact_points as cp
+
+
+def _chain(angles, h):
+    """Nodes of a chain with the given link angles, from the origin."""
+    steps = h * np.column_stack([np.cos(angles), np.sin(angles)])
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+@pytest.mark.parametrize("theta", [0.2, 0.7, 1.3])
+def test_a_kink_reads_its_angle_on_both_sides(theta):
+    h, n_floor, n_air = 0.01, 30, 30
+    # floor, then a straight airborne run rising at theta (impact side: airborne toward +s)
+    x = _chain(np.r_[np.zeros(n_floor), np.full(n_air, theta)], h)
+    assert cp.contact_angle(x, n_floor, 1, 0.1, h) == pytest.approx(theta, abs=1e-12)
+    # mirrored: the airborne run before the floor (pick-up side: airborne toward -s)
+    xm = x[::-1].copy()
+    xm[:, 0] *= -1
+    assert cp.contact_angle(xm, n_air, -1, 0.1, h) == pytest.approx(theta, abs=1e-12)
+
+
+def test_a_smooth_contact_reads_kappa_w_over_2():
+    h, kappa, w = 1e-4, 2.0, 0.02
+    s = (np.arange(400) + 0.5) * h
+    angles = np.r_[np.zeros(100), kappa * s]  # curvature kappa from the contact node on
+    x = _chain(angles, h)
+    assert cp.contact_angle(x, 100, 1, w, h) == pytest.approx(kappa * w / 2, rel=1e-3)
+
+
+def test_airborne_runs_and_the_contact_nodes():
+    y = np.array([0, 0, 1e-3, 2e-3, 0, 0, 5e-10, 0, 1.0, 1.0])
+    assert cp.airborne_runs(y) == [(2, 3), (8, 9)]
+
+
+def test_floor_reaction_subtracts_the_weight_it_rests_under():
+    weight = np.full(20, 0.5)
+    impulse = weight * 0.1  # resting: weight times the interval
+    impulse[10] += 0.3  # a concentrated impulse at the contact node
+    assert cp.floor_reaction(impulse, 0.1, 10, 1, 0.05, 0.01, weight) == pytest.approx(3.0)
+    assert cp.floor_reaction(impulse, 0.1, 3, 1, 0.05, 0.01, weight) == pytest.approx(0.0, abs=1e-15)
+
+
+def test_airborne_tension_extrapolates_a_linear_profile_to_the_contact():
+    tension = 1.0 + 0.5 * (np.arange(50) + 0.5) * 0.01  # linear in arclength
+    assert cp.airborne_tension(tension, 0, 1, 0.1, 0.01) == pytest.approx(1.0, rel=1e-12)
+
+
+def test_material_speed_of_a_staircase():
+    t = np.linspace(0, 1, 101)
+    s0 = np.floor(0.37 * t / 0.01) * 0.01  # a contact moving node by node at 0.37
+    assert np.median(cp.material_speed(t, s0, span=5)) == pytest.approx(0.37, rel=0.05)
+
+
+@pytest.mark.parametrize(
+    ("call", "words"),
+    [
+        (lambda: cp.contact_angle(np.zeros((5, 2)), 2, 0, 0.1, 0.01), "direction"),
+        (lambda: cp.contact_angle(np.zeros((3, 2)), 2, 1, 0.1, 0.01), "fewer than two links"),
+        (lambda: cp.floor_reaction(np.zeros(5), 0.0, 2, 1, 0.1, 0.01, np.ones(5)), "interval"),
+        (lambda: cp.material_speed(np.arange(3.0), np.arange(3.0), 2), "too few"),
+    ],
+)
+def test_what_cannot_be_measured_is_refused(call, words):
+    with pytest.raises(cp.ContactError, match=words):
+        call()
+
+
+@settings(max_examples=40, deadline=None)
+@given(theta=st.floats(-1.5, 1.5), w=st.floats(0.02, 0.2), h=st.sampled_from([0.001, 0.005, 0.01]))
+def test_contact_angle_is_finite_and_exact_on_straight_runs(theta, w, h):
+    x = _chain(np.r_[np.zeros(40), np.full(400, theta)], h)
+    got = cp.contact_angle(x, 40, 1, w, h)
+    assert math.isfinite(got)
+    assert got == pytest.approx(theta, abs=1e-9)
