@@ -21,8 +21,10 @@ def test_the_flank_angle_and_the_blade_path():
     assert math.degrees(sc.flank_angle) == pytest.approx(36.86989764584401, abs=1e-12)  # acos(0.8)
     c = sc.blade_centre(np.array([0.0, sc.rise_time, 0.5 * (sc.rise_time + sc.t_withdraw), sc.t_end]))
     top = c[:, 1] + sc.blade_radius
-    assert top[0] < 0 and top[-1] < 0  # below the floor before and after
-    assert top[1] == pytest.approx(sc.blade_protrusion) and top[2] == pytest.approx(sc.blade_protrusion)
+    assert top[0] < 0
+    assert top[-1] < 0
+    assert top[1] == pytest.approx(sc.blade_protrusion)
+    assert top[2] == pytest.approx(sc.blade_protrusion)
 
 
 def test_a_coarse_bubble_kinks_at_the_blade_and_at_impact_once_free():
