@@ -61,9 +61,11 @@ def test_bubble_scene_domain(value, name):
     try:
         sc = bb.BubbleScene(**{name: value})
     except bb.BubbleError as exc:
-        assert name in str(exc) or "blade" in str(exc) or "t_end" in str(exc) or "chain" in str(exc)
+        message = str(exc)
     else:
         assert math.isfinite(sc.flank_angle)
+        return
+    assert any(w in message for w in (name, "blade", "t_end", "chain")), message
 
 
 # ------------------------------------------------------------------------------------------
@@ -125,9 +127,11 @@ def test_line_domain(value, name):
     try:
         line = td.Line(**{name: value})
     except td.TouchdownError as exc:
-        assert name in str(exc) or "reach" in str(exc)
+        message = str(exc)
     else:
         assert math.isfinite(line.length * line.height * line.window)
+        return
+    assert name in message or "reach" in message, message
 
 
 @pytest.mark.parametrize(
