@@ -836,3 +836,24 @@ vibration_finest_n:
 vibration_wall:
   source: {json: vibration/summary.json, path: [wall_time_s]}
   format: .1f
+pickup_order_rattle:
+  source: {json: chain_validation/summary.json, path: [pickup, order_in_dt, rattle]}
+  format: .2f
+pickup_order_moreau:
+  source: {json: chain_validation/summary.json, path: [pickup, order_in_dt, moreau]}
+  format: .2f
+pickup_fit_rattle:
+  source: {json: chain_validation/summary.json, path: [pickup, order_fit, rattle]}
+  format: .2f
+pickup_fit_moreau:
+  source: {json: chain_validation/summary.json, path: [pickup, order_fit, moreau]}
+  format: .2f
+pickup_schemes_agree:
+  source: {json: chain_validation/summary.json, path: [pickup, rattle_vs_moreau]}
+  format: .1e
+pickup_finest_moreau:
+  source: {json: chain_validation/summary.json, path: [pickup, moreau_finest_error]}
+  format: .1e
+pickup_finest_rattle:
+  source: {json: chain_validation/summary.json, path: [pickup, rattle_finest_error]}
+  format: .1e

@@ -112,6 +112,11 @@ fidelities:
         n_steps: 20000
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
         t_order: 1.0
+      pickup:                      # a smooth pick-up: dt halving, against dt/16
+        n_links: 50
+        t_end: 1.0
+        dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3]
+        ref_factor: 16
       heap:
         n_values: [50, 100, 200]
         n_fixed: 100
@@ -184,6 +189,11 @@ fidelities:
         n_steps: 100000
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
         t_order: 2.0
+      pickup:                      # a smooth pick-up: dt halving, against dt/16
+        n_links: 50
+        t_end: 1.0
+        dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3, 9.765625e-4, 4.8828125e-4]
+        ref_factor: 16
       heap:
         n_values: [50, 100, 200, 400]
         n_fixed: 100
@@ -255,6 +265,11 @@ fidelities:
         n_steps: 100000
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
         t_order: 2.0
+      pickup:                      # a smooth pick-up: dt halving, against dt/16
+        n_links: 50
+        t_end: 1.0
+        dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3, 9.765625e-4, 4.8828125e-4, 2.44140625e-4]
+        ref_factor: 16
       heap:
         n_values: [50, 100, 200, 400, 800]
         n_fixed: 200

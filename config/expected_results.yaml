@@ -143,6 +143,26 @@ headlines:
   source: {json: chain_validation/summary.json, path: [worst_length_error]}
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-12}
+- id: chain-pickup-rattle-order
+  description: >-
+    RATTLE with the floor's active set (rigid links, a drive and a floor) on a smooth pick-up: the
+    least-squares order in dt of the free end's position (measured 1.88 at ci; the local orders scatter
+    as the floor's nodes are released between steps)
+  source: {json: chain_validation/summary.json, path: [pickup, order_fit, rattle]}
+  expected: 2.0
+  tolerance: {abs: 0.3}
+- id: chain-pickup-moreau-order
+  description: Moreau-Jean on the same pick-up, first order (measured 0.76 at ci)
+  source: {json: chain_validation/summary.json, path: [pickup, order_fit, moreau]}
+  expected: 1.0
+  tolerance: {abs: 0.35}
+- id: chain-pickup-schemes-agree
+  description: >-
+    the free end's position from RATTLE and from Moreau-Jean at their finest dt, two schemes apart
+    (measured 2.6e-5 L, within Moreau's own error there)
+  source: {json: chain_validation/summary.json, path: [pickup, rattle_vs_moreau]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 2.0e-4}
 - id: folded-discrete-rattle-f-effective
   description: >-
     the conservative discrete folded chain (RATTLE, finest N and dt, gap 1 % L) against the continuum

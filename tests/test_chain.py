@@ -226,3 +226,39 @@ def test_cost_is_linear_in_n():
     big = V.cost_per_step(1600, True, 200, repeats=2)
     # 16 times the links: between 8 and 32 times the cost (a linear algorithm, with timing noise)
     assert 8 < big / small < 32
+
+
+def test_rattle_with_the_floor_pulls_a_chain_straight_along_it():
+    U = 2.0
+    c = ChainModel(50, links="rigid").with_floor().with_drive(lambda t: np.column_stack([-U * t, 0 * t]), end=0)
+    r = simulate(c, c.straight((0, 0), 0.0, speed=(-U, 0.0)), 1.0, 1e-3, method="rattle", record_every=10)
+    assert r.success
+    assert np.abs(r.x[:, :, 1]).max() == 0.0
+    assert np.abs(r.v[:, :, 0] + U).max() < 1e-11
+    assert np.abs(r.tension).max() < 1e-8
+    # the floor holds the weight of every free node: m g per unit time
+    assert r.contact_impulse.sum(axis=1) == pytest.approx(np.full(r.t.size, c.mass[1:].sum() * 0.01), rel=1e-9)
+
+
+def test_rattle_with_contacts_is_second_order_and_agrees_with_moreau():
+    # the ci preset's pick-up (50 links); other chains show the same accuracy, with an order that
+    # scatters more as the floor's nodes are released between steps
+    p = {"n_links": 50, "t_end": 1.0, "dt_values": [2.0**-k for k in range(7, 12)], "ref_factor": 16}
+    out = V.pickup(p)
+    assert out["order_fit"]["rattle"] > 1.6
+    assert out["order_fit"]["moreau"] < 1.1
+    rows = {(r["method"], r["dt"]): r["tip_error"] for r in out["by_dt"]}
+    assert all(rows[("rattle", dt)] < rows[("moreau", dt)] / 5 for dt in p["dt_values"])  # 9x at the coarsest
+    assert out["rattle_vs_moreau"] < out["moreau_finest_error"]
+
+
+@pytest.mark.parametrize(
+    "model",
+    [
+        ChainModel(5, links="rigid").with_floor(restitution=0.5),
+        ChainModel(5, links="rigid").with_disc(0.5, (0.5, 1.0)),
+    ],
+)
+def test_rattle_refuses_what_it_does_not_model(model):
+    with pytest.raises(ChainError, match="RATTLE takes"):
+        simulate(model, model.straight((0, 0.0), 0.0), 1e-2, 1e-3, method="rattle")

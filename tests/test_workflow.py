@@ -15,6 +15,7 @@ from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]
 RULES = {
+    "chain_pickup",
     "bubble_run",
     "bubble_summary",
     "bubble_figures",

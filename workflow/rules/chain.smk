@@ -1,4 +1,4 @@
-# The discrete chain engine: four validation studies against exact answers (one rule each, run
+# The discrete chain engine: five validation studies against exact answers (one rule each, run
 # in parallel), their summary, and the cost per step.
 CHAIN_FIGURES = ["hanging_modes", "falling", "energy", "heap", "cost"]
 
@@ -80,12 +80,31 @@ rule chain_heap:
         "../scripts/chain_study.py"
 
 
+rule chain_pickup:
+    input:
+        code=code("chain_study"),
+    output:
+        by_dt_csv="results/chain_validation/pickup_by_dt.csv",
+        out_json="results/chain_validation/pickup.json",
+    params:
+        study="pickup",
+        physical=lambda w: physical("chain"),
+        numerics=lambda w: numerics("chain", "pickup"),
+    log:
+        "logs/chain/pickup.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_pickup.tsv"
+    script:
+        "../scripts/chain_study.py"
+
+
 rule chain_validation:
     input:
         hanging="results/chain_validation/hanging.json",
         falling="results/chain_validation/falling.json",
         energy="results/chain_validation/energy.json",
         heap="results/chain_validation/heap.json",
+        pickup="results/chain_validation/pickup.json",
         code=code("chain_validation"),
     output:
         summary="results/chain_validation/summary.json",

@@ -93,7 +93,7 @@ $defs:
   chain_numerics:
     type: object
     additionalProperties: false
-    required: [hanging, falling, energy, heap, benchmark]
+    required: [hanging, falling, energy, heap, pickup, benchmark]
     properties:
       hanging:
         type: object
@@ -126,6 +126,16 @@ $defs:
           n_steps: {type: integer, minimum: 100, maximum: 100000000}
           dt_values: {$ref: "#/$defs/time_steps"}
           t_order: {type: number, exclusiveMinimum: 0}
+      pickup:
+        type: object
+        additionalProperties: false
+        required: [n_links, t_end, dt_values, ref_factor]
+        description: the smooth pick-up, RATTLE with the floor against Moreau-Jean, order in dt
+        properties:
+          n_links: {$ref: "#/$defs/links"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 10}
+          dt_values: {$ref: "#/$defs/time_steps"}
+          ref_factor: {type: integer, minimum: 2, maximum: 1024, description: "reference run at the finest dt over this"}
       heap:
         type: object
         additionalProperties: false

@@ -1,4 +1,4 @@
-"""Rules chain_hanging, chain_falling, chain_energy, chain_heap: one validation study each."""
+"""Rules chain_hanging, chain_falling, chain_energy, chain_heap, chain_pickup: one validation study each."""
 from replicate.logs import logged
 from replicate.scenes import chain
 

@@ -1,7 +1,7 @@
-"""Rule chain_validation: the four studies of the discrete chain in one summary."""
+"""Rule chain_validation: the five studies of the discrete chain in one summary."""
 from replicate.logs import logged
 from replicate.scenes.chain import summarize
 
 with logged(snakemake.log[0]):
     i = snakemake.input
-    summarize(i.hanging, i.falling, i.energy, i.heap, snakemake.output.summary)
+    summarize(i.hanging, i.falling, i.energy, i.heap, i.pickup, snakemake.output.summary)

@@ -691,3 +691,192 @@ def rattle_run(x, v, minv, mass, h, gravity, dt, n_steps, record_every, rec_x, r
                 rec_tension[r, k] = (total[k] * h / dt + mu[k]) / dt
             r += 1
     return OK, n_steps
+
+
+@njit(cache=True)
+def _floor_projectors(minv, on, W):
+    """W_i = minv_i (I - e_y e_y^T) on the floor (a node there moves only along it), minv_i I off it."""
+    for i in range(minv.size):
+        _set_projector(W, i, minv[i], 1 if on[i] else 0, 0.0, 1.0)
+
+
+@njit(cache=True)
+def _shake(x, xn, d0, W, h, tol, total, lam, lower, diag, upper, rhs, cp, dp):
+    """SHAKE: Newton on the link lengths of xn, moving node k by a_k W_k d0_k and node k+1 by
+    -a_k W_k+1 d0_k (the links' directions at the start of the step).  Returns converged."""
+    n = d0.shape[0]
+    for _ in range(MAX_PROJECTION):
+        worst = 0.0
+        for k in range(n):
+            dx = xn[k + 1, 0] - xn[k, 0]
+            dy = xn[k + 1, 1] - xn[k, 1]
+            g = 0.5 * (dx * dx + dy * dy - h * h)
+            rhs[k] = g
+            worst = max(worst, abs(g))
+            diag[k] = _wdot(W, k, dx, dy, d0[k, 0], d0[k, 1]) + _wdot(W, k + 1, dx, dy, d0[k, 0], d0[k, 1])
+            lower[k] = -_wdot(W, k, dx, dy, d0[k - 1, 0], d0[k - 1, 1]) if k > 0 else 0.0
+            upper[k] = -_wdot(W, k + 1, dx, dy, d0[k + 1, 0], d0[k + 1, 1]) if k < n - 1 else 0.0
+            if diag[k] == 0.0:  # both ends immobile along the link: nothing to solve for
+                diag[k] = 1.0
+                rhs[k] = 0.0
+        if worst <= tol:
+            return True
+        thomas(lower, diag, upper, rhs, lam, cp, dp)
+        for k in range(n):
+            a = lam[k]
+            total[k] += a
+            xn[k, 0] += a * (W[k, 0] * d0[k, 0] + W[k, 1] * d0[k, 1])
+            xn[k, 1] += a * (W[k, 1] * d0[k, 0] + W[k, 2] * d0[k, 1])
+            xn[k + 1, 0] -= a * (W[k + 1, 0] * d0[k, 0] + W[k + 1, 1] * d0[k, 1])
+            xn[k + 1, 1] -= a * (W[k + 1, 1] * d0[k, 0] + W[k + 1, 2] * d0[k, 1])
+    return False
+
+
+@njit(cache=True)
+def rattle_contact_run(x, v, model, run, rec):
+    """RATTLE (second order in smooth motion) with rigid links, pinned and driven ends, loads and
+    a smooth inelastic floor held by an active set at the position stage.
+
+    Each step: half kick; drift (the driven node to its next position); nodes on the floor or
+    predicted below it are held on it (they move only along it) while SHAKE restores the link
+    lengths with the links' directions at the start; a held node whose floor reaction would pull
+    is released, and a free node that ends below the floor is held, until the set settles; then the
+    second half kick and the velocity constraints at the new positions (a held node's vertical
+    velocity is zero: a landing is inelastic).  ``model``, ``run`` and ``rec`` as in moreau_run
+    (the disc arrays must be empty).  Returns (status, step)."""
+    minv, mass, h, gravity, _, floor, drive_index, drive_pos, _, load = model
+    has_floor, floor_y = floor[0], floor[1]
+    dt, n_steps, record_every = run
+    rec_x, rec_v, rec_tension, rec_impulse, rec_loss, rec_iters = rec
+    N1 = x.shape[0]
+    n = N1 - 1
+    d0 = np.empty((n, 2))
+    e = np.empty((n, 2))
+    length = np.empty(n)
+    W = np.zeros((N1, 3))
+    lam = np.zeros(n)
+    mu = np.zeros(n)
+    lower = np.empty(n)
+    diag = np.empty(n)
+    upper = np.empty(n)
+    rhs = np.empty(n)
+    cp = np.empty(n)
+    dp = np.empty(n)
+    xn = np.empty_like(x)
+    xfree = np.empty_like(x)
+    vh = np.empty_like(v)
+    total = np.zeros(n)
+    on = np.zeros(N1, dtype=np.bool_)
+    if has_floor:
+        for i in range(N1):
+            on[i] = minv[i] > 0.0 and x[i, 1] <= floor_y + LENGTH_TOL * h * n
+    impulse = np.zeros(N1)
+    loss = 0.0
+    iters = 0
+    r = 0
+    ptol = PROJECTION_TOL * h * n
+    for step in range(n_steps):
+        for k in range(n):
+            d0[k, 0] = x[k + 1, 0] - x[k, 0]
+            d0[k, 1] = x[k + 1, 1] - x[k, 1]
+        for i in range(N1):
+            free = minv[i] > 0.0
+            vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * load[i, 0] * free
+            vh[i, 1] = v[i, 1] + 0.5 * dt * (minv[i] * load[i, 1] - gravity) * free
+            xfree[i, 0] = x[i, 0] + dt * vh[i, 0] * free
+            xfree[i, 1] = x[i, 1] + dt * vh[i, 1] * free
+        if drive_index >= 0:
+            xfree[drive_index, 0] = drive_pos[step + 1, 0]
+            xfree[drive_index, 1] = drive_pos[step + 1, 1]
+        if has_floor:
+            for i in range(N1):
+                on[i] = on[i] or (minv[i] > 0.0 and xfree[i, 1] < floor_y)
+        settled = False
+        for it in range(MAX_ACTIVE_SET):
+            _floor_projectors(minv, on, W)
+            for i in range(N1):
+                xn[i, 0] = xfree[i, 0]
+                xn[i, 1] = floor_y if on[i] else xfree[i, 1]
+            total[:] = 0.0
+            if not _shake(x, xn, d0, W, h, ptol, total, lam, lower, diag, upper, rhs, cp, dp):
+                return PROJECTION_FAILED, step
+            if not has_floor:
+                settled = True
+                break
+            changed = False
+            for i in range(N1):
+                if minv[i] == 0.0:
+                    continue
+                if on[i]:
+                    # where the links alone would put the node: below the floor, the floor pushes
+                    dy = 0.0
+                    if i > 0:
+                        dy -= total[i - 1] * minv[i] * d0[i - 1, 1]
+                    if i < n:
+                        dy += total[i] * minv[i] * d0[i, 1]
+                    if xfree[i, 1] + dy > floor_y + ptol:
+                        on[i] = False
+                        changed = True
+                elif xn[i, 1] < floor_y - ptol:
+                    on[i] = True
+                    changed = True
+            if not changed:
+                settled = True
+                iters = max(iters, it + 1)
+                break
+        if not settled:
+            return ACTIVE_SET_FAILED, step
+        for i in range(N1):  # the floor's impulse over the position stage, on the nodes it holds
+            if on[i] and minv[i] > 0.0:
+                dy = (total[i] * d0[i, 1] if i < n else 0.0) - (total[i - 1] * d0[i - 1, 1] if i > 0 else 0.0)
+                impulse[i] += mass[i] * max(floor_y - xfree[i, 1] - minv[i] * dy, 0.0) / dt
+        # second half kick, then the velocity constraints at the new positions
+        de = 0.0
+        for i in range(N1):
+            free = minv[i] > 0.0
+            vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * load[i, 0] * free
+            vy = (xn[i, 1] - x[i, 1]) / dt + 0.5 * dt * (minv[i] * load[i, 1] - gravity) * free
+            if on[i]:
+                de += 0.5 * mass[i] * vy * vy
+                impulse[i] += mass[i] * abs(vy)
+                vy = 0.0
+            v[i, 0] = vx
+            v[i, 1] = vy
+            x[i, 0] = xn[i, 0]
+            x[i, 1] = xn[i, 1]
+        if drive_index >= 0:
+            v[drive_index, 0] = (drive_pos[step + 1, 0] - drive_pos[step, 0]) / dt
+            v[drive_index, 1] = (drive_pos[step + 1, 1] - drive_pos[step, 1]) / dt
+        loss += de
+        unit_links(x, e, length)
+        for k in range(n):
+            ex, ey = e[k, 0], e[k, 1]
+            diag[k] = _wdot(W, k, ex, ey, ex, ey) + _wdot(W, k + 1, ex, ey, ex, ey)
+            lower[k] = -_wdot(W, k, ex, ey, e[k - 1, 0], e[k - 1, 1]) if k > 0 else 0.0
+            upper[k] = -_wdot(W, k + 1, ex, ey, e[k + 1, 0], e[k + 1, 1]) if k < n - 1 else 0.0
+            rhs[k] = ex * (v[k + 1, 0] - v[k, 0]) + ey * (v[k + 1, 1] - v[k, 1])
+            if diag[k] == 0.0:
+                diag[k] = 1.0
+                rhs[k] = 0.0
+        thomas(lower, diag, upper, rhs, mu, cp, dp)
+        for k in range(n):
+            a = mu[k]
+            v[k, 0] += a * (W[k, 0] * e[k, 0] + W[k, 1] * e[k, 1])
+            v[k, 1] += a * (W[k, 1] * e[k, 0] + W[k, 2] * e[k, 1])
+            v[k + 1, 0] -= a * (W[k + 1, 0] * e[k, 0] + W[k + 1, 1] * e[k, 1])
+            v[k + 1, 1] -= a * (W[k + 1, 1] * e[k, 0] + W[k + 1, 2] * e[k, 1])
+        if (step + 1) % record_every == 0:
+            for i in range(N1):
+                if not (np.isfinite(x[i, 0]) and np.isfinite(x[i, 1])):
+                    return NONFINITE, step
+            rec_x[r] = x
+            rec_v[r] = v
+            for k in range(n):
+                rec_tension[r, k] = (total[k] * h / dt + mu[k]) / dt
+            rec_impulse[r] = impulse
+            impulse[:] = 0.0
+            rec_loss[r] = loss
+            rec_iters[r] = iters
+            iters = 0
+            r += 1
+    return OK, n_steps

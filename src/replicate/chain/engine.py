@@ -2,7 +2,9 @@
 
 ``method="moreau"``: Moreau-Jean impulse time stepping (exact links, active-set contacts,
 projection back onto the links after every step; first order, dissipative at impacts);
-``method="rattle"``: symplectic RATTLE (rigid links, pinned ends, no contacts; second order).
+``method="rattle"``: RATTLE (rigid links; second order): symplectic with pinned ends only, and
+with a drive, loads and an inelastic floor held by a position-level active set (second order
+while the contacts do not change; a landing is an inelastic impact).
 The stepping loops are compiled (numba, :mod:`._kernels`): Python is not in the hot path.
 """
 
@@ -171,20 +173,23 @@ def _run(model: ChainModel, state: ChainState, t_end, dt, method, record_every) 
     rec_loss = np.zeros(n_rec)
     rec_iters = np.ones(n_rec, dtype=np.int64)
     start = time.perf_counter()
+    load = np.zeros((n + 1, 2))
+    for i, f in model.loads:
+        load[i] += f
+    floor = (True, model.floor.height, model.floor.restitution) if model.floor else (False, 0.0, 0.0)
+    kmodel = (minv, model.mass, model.h, model.gravity, model.links == "string", floor, drive_index, drive_pos,
+              _obstacles(model, times), load)
+    records = (rec_x, rec_v, rec_t, rec_imp, rec_loss, rec_iters)
     if method == "rattle":
-        if model.links != "rigid" or model.floor or model.discs or model.drive or model.loads:
-            raise ChainError("RATTLE is the conservative variant: rigid links, pinned ends, no contacts or loads")
-        status, step = K.rattle_run(x, v, minv, model.mass, model.h, model.gravity, dt, n_steps, record_every,
-                                    rec_x, rec_v, rec_t)
+        if model.links != "rigid" or model.discs or (model.floor and model.floor.restitution > 0):
+            raise ChainError("RATTLE takes rigid links, pins, a drive, loads and an inelastic floor; no discs")
+        if model.floor or model.drive or model.loads:
+            status, step = K.rattle_contact_run(x, v, kmodel, (dt, n_steps, record_every), records)
+        else:
+            status, step = K.rattle_run(x, v, minv, model.mass, model.h, model.gravity, dt, n_steps, record_every,
+                                        rec_x, rec_v, rec_t)
     elif method == "moreau":
-        load = np.zeros((n + 1, 2))
-        for i, f in model.loads:
-            load[i] += f
-        floor = (True, model.floor.height, model.floor.restitution) if model.floor else (False, 0.0, 0.0)
-        kmodel = (minv, model.mass, model.h, model.gravity, model.links == "string", floor, drive_index, drive_pos,
-                  _obstacles(model, times), load)
-        status, step = K.moreau_run(x, v, kmodel, (dt, n_steps, record_every),
-                                    (rec_x, rec_v, rec_t, rec_imp, rec_loss, rec_iters))
+        status, step = K.moreau_run(x, v, kmodel, (dt, n_steps, record_every), records)
     else:
         raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
     wall = time.perf_counter() - start

@@ -356,3 +356,52 @@ def cost_per_step(n_links: int, floor: bool, steps: int, repeats: int = 3) -> fl
         r = simulate(c, s0, steps * 1e-4, 1e-4, record_every=steps)
         best = min(best, r.wall_time_s / steps)
     return best
+
+
+# ------------------------------------------------------------------------------------------
+# 5. a smooth pick-up: second order with contacts
+# ------------------------------------------------------------------------------------------
+def _lift(t, ramp: float, speed: float):
+    """The lifted end's path: straight up, its speed rising smoothly to ``speed`` over ``ramp``."""
+    t = np.asarray(t, float)
+    u = np.clip(t / ramp, 0.0, 1.0)
+    y = np.where(t < ramp, ramp * (u**3 - 0.5 * u**4), 0.5 * ramp + (t - ramp)) * speed
+    return np.column_stack([np.zeros_like(t), y])
+
+
+def pickup_run(n_links: int, dt: float, method: str, t_end: float, speed: float = 1.0, ramp: float = 0.5) -> dict:
+    """A straight chain (rigid links) lying on the floor, lifted by one end smoothly: the chain
+    slides toward the lift and leaves the floor node by node with no impact.  Returns the free
+    end's final position."""
+    c = ChainModel(n_links, links="rigid").with_floor().with_drive(lambda t: _lift(t, ramp, speed), end=0)
+    s0 = c.state(np.column_stack([np.arange(n_links + 1) * c.h, np.zeros(n_links + 1)]))
+    r = run_in_pieces(c, s0, round(t_end / dt), dt, lambda r: {"x_last": r.x[:, -1, 0], "y_last": r.x[:, -1, 1]},
+                      method=method)
+    return {"n_links": n_links, "dt": dt, "method": method, "tip": [float(r["x_last"][-1]), float(r["y_last"][-1])],
+            "wall_time_s": r["wall_time_s"], "length_error": r["length_error"]}
+
+
+def pickup(p: dict) -> dict:
+    """Order in dt of RATTLE with the floor's active set against Moreau-Jean on the smooth
+    pick-up, each against its own run at dt / ``ref_factor``: the stable local order (None where
+    the local orders scatter, as the releases of the floor's nodes fall between steps) and the
+    least-squares slope over the whole range; and the two schemes against each other at their
+    finest dt, an independent check."""
+    out = {"by_dt": [], "order_in_dt": {}, "order_fit": {}}
+    finest = {}
+    for method in ("rattle", "moreau"):
+        ref = pickup_run(p["n_links"], p["dt_values"][-1] / p["ref_factor"], method, p["t_end"])
+        finest[method] = ref
+        rows = []
+        for dt in p["dt_values"]:
+            r = pickup_run(p["n_links"], dt, method, p["t_end"])
+            r["tip_error"] = float(np.hypot(*(np.subtract(r["tip"], ref["tip"]))))
+            rows.append(r)
+        out["by_dt"] += rows
+        dts, errs = [r["dt"] for r in rows], [r["tip_error"] for r in rows]
+        out["order_in_dt"][method] = order(dts, errs)
+        out["order_fit"][method] = float(np.polyfit(np.log(dts), np.log(errs), 1)[0])
+    out["rattle_vs_moreau"] = float(np.hypot(*np.subtract(finest["rattle"]["tip"], finest["moreau"]["tip"])))
+    for method in ("rattle", "moreau"):
+        out[f"{method}_finest_error"] = min(r["tip_error"] for r in out["by_dt"] if r["method"] == method)
+    return out

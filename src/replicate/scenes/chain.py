@@ -123,9 +123,24 @@ def heap(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
     return summary
 
 
-def summarize(hanging_json, falling_json, energy_json, heap_json, out_json) -> dict:
-    """The four validation studies in one summary (the headlines read it)."""
-    parts = {"hanging": hanging_json, "falling": falling_json, "energy": energy_json, "driven": heap_json}
+def pickup(physical: dict, numerics: dict, by_dt_csv, out_json) -> dict:
+    """A smooth pick-up from the floor: RATTLE with the floor's active set against Moreau-Jean."""
+    start = time.perf_counter()
+    pk = V.pickup(numerics)
+    prov = _timed_prov({**physical, **numerics}, start)
+    t = _table(pk["by_dt"])
+    write_csv(by_dt_csv, t, _units(t, dt="sqrt(L/g)", wall_time_s="s", tip="L", tip_error="L"), prov)
+    summary = {k: v for k, v in pk.items() if k != "by_dt"}
+    summary["length_error"] = max(r["length_error"] for r in pk["by_dt"])
+    summary["wall_time_s"] = time.perf_counter() - start
+    write_json(out_json, summary, prov)
+    return summary
+
+
+def summarize(hanging_json, falling_json, energy_json, heap_json, pickup_json, out_json) -> dict:
+    """The five validation studies in one summary (the headlines read it)."""
+    parts = {"hanging": hanging_json, "falling": falling_json, "energy": energy_json, "driven": heap_json,
+             "pickup": pickup_json}
     data = {name: read_json(path) for name, path in parts.items()}
     provs = {name: d.pop("provenance") for name, d in data.items()}
     summary = {
