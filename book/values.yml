@@ -857,3 +857,12 @@ pickup_finest_moreau:
 pickup_finest_rattle:
   source: {json: chain_validation/summary.json, path: [pickup, rattle_finest_error]}
   format: .1e
+continuum_support_f0:
+  source: {json: folded_discrete/summary.json, path: [continuum_support_f0]}
+  format: .4f
+support_finest_rattle:
+  source: {json: folded_discrete/summary.json, path: [finest, rattle, support_rel_diff_f0]}
+  format: .1e
+support_finest_moreau:
+  source: {json: folded_discrete/summary.json, path: [finest, moreau, support_rel_diff_f0]}
+  format: .1e

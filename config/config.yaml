@@ -132,6 +132,7 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]  # sqrt(L/g)
       schemes: [moreau, rattle]    # moreau (string links), moreau-rigid, rattle (rigid, conservative)
       max_halvings: 3              # a piece of the run that fails is redone with dt/2, dt/4, dt/8
+      frames_run: {N: 100, gap: 0.01, dt: 1.0e-4, scheme: rattle}   # shown in the snapshots and the animation
     peers:                         # this engine beside MuJoCo (hinge joints) on the folded chain
       n_values: [50]
       gap: 0.01
@@ -209,6 +210,7 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, rattle]
       max_halvings: 3
+      frames_run: {N: 200, gap: 0.01, dt: 1.0e-4, scheme: rattle}
     peers:
       n_values: [100]
       gap: 0.01
@@ -285,6 +287,7 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, rattle]    # moreau-rigid gives moreau's t(0.9 L) to 1e-11 here
       max_halvings: 3
+      frames_run: {N: 400, gap: 0.01, dt: 1.0e-4, scheme: rattle}
     peers:
       n_values: [100, 400]
       gap: 0.01

@@ -171,6 +171,14 @@ headlines:
   source: {json: folded_discrete/summary.json, path: [finest, rattle, f_effective]}
   expected: 0.0
   tolerance: {min: 0.0, max: 0.02}
+- id: folded-discrete-rattle-support-force
+  description: >-
+    the support force of the conservative discrete folded chain (finest RATTLE run) against the
+    energy-conserving continuum's (1 + f) u^2 + s0 at f = 0, worst over tip drops 0.25, 0.5, 0.75 L
+    (measured 1.1 % at N = 400)
+  source: {json: folded_discrete/summary.json, path: [finest, rattle, support_rel_diff_f0]}
+  expected: 0.0
+  tolerance: {min: 0.0, max: 0.05}
 - id: peers-agreement
   description: >-
     t(0.9 L) of the folded chain from MuJoCo's RK4 (hinge joints) against this engine's RATTLE (node

@@ -46,3 +46,16 @@ def test_bad_input(kw, name):
     args = {"n_links": 20, "gap": 0.01, "dt": 1e-3, "scheme": "moreau", **kw}
     with pytest.raises(fd.FoldedDiscreteError, match=name):
         fd.fall(**args)
+
+
+def test_the_continuum_support_force_at_f1_is_free_fall():
+    """f = 1: the falling arm is in free fall and the support carries mu g (L + 3 x)/2 at tip drop x."""
+    drops = np.array(fd.SUPPORT_DROPS)
+    assert fd.continuum_support(1.0, drops) == pytest.approx((1.0 + 3.0 * drops) / 2.0, rel=1e-12)
+
+
+def test_the_discrete_support_force_tends_to_the_energy_conserving_continuum():
+    coarse, fine = (fd.fall(n, 0.01, 1e-4, "rattle") for n in (100, 200))
+    assert fine.support_rel_diff_f0 < 0.03  # 1.9 % measured at N = 200 (18 % at N = 100)
+    assert fine.support_rel_diff_f0 < coarse.support_rel_diff_f0 / 4
+    assert fine.frames["x"].shape[1] <= fd.FRAME_NODES + 1

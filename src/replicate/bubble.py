@@ -75,7 +75,7 @@ class BubbleScene:
         for name in ("blade_window", "free_window"):
             lo, hi = getattr(self, name)
             if not 0 <= lo < hi <= self.t_end:
-                raise BubbleError(f"{name} must be an interval of the run, got {(lo, hi)}")
+                raise BubbleError(f"{name} must be an interval of the run, 0 to t_end = {self.t_end}, got {(lo, hi)}")
         if self.chain_start + self.length - self.t_end < 5 * self.blade_radius:
             raise BubbleError("the chain's right end would pass the blade before t_end: make the chain longer")
 

@@ -138,6 +138,12 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
             if "dt_fixed" in p and p["dt_fixed"] not in p.get("dt_values", []):
                 msgs.append(f"config key 'fidelities.{preset}.{scene}.dt_fixed' = {p['dt_fixed']!r} must be one of "
                             "its dt_values")
+        fd = settings.get("folded_discrete", {})
+        run = fd.get("frames_run")
+        if run and not (run["N"] in fd["n_values"] and run["gap"] in fd["gaps"] and run["dt"] in fd["dt_values"]
+                        and run["scheme"] in fd["schemes"]):
+            msgs.append(f"config key 'fidelities.{preset}.folded_discrete.frames_run' = {run!r} must be one of the "
+                        "releases run (its N, gap, dt and scheme among the sweep's)")
     speeds = config.get("lowering", {}).get("speeds", [])
     if not all(b > a for a, b in itertools.pairwise(speeds)):
         msgs.append(f"config key 'lowering.speeds' = {speeds!r} must rise: a threshold is read between them")

@@ -26,6 +26,9 @@ from .chain import ChainError, ChainModel, simulate
 from .validate import count, positive
 
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
+SUPPORT_DROPS = (0.25, 0.5, 0.75)  # tip drops (fractions of L) at which the support force is compared
+FRAME_DT = 0.02  # time between the frames kept (sqrt(L/g))
+FRAME_NODES = 200  # at most this many nodes a frame
 FREEFALL_09 = math.sqrt(2.0 * DROP)  # free-fall time through 0.9 L, units sqrt(L/g)
 
 
@@ -74,6 +77,13 @@ def continuum_t09_over_freefall(f: float) -> float:
     return float(t / FREEFALL_09)
 
 
+def continuum_support(f: float, drops) -> np.ndarray:
+    """The continuum's force on the support (units mu g L) where the tip has dropped ``drops``
+    (fractions of L): (1 + f) u^2 + s0 at falling length (1 - drop)/2 (appendix B)."""
+    y = (1.0 - np.asarray(drops, float)) / 2.0
+    return fc.exact_at_falling_length(f, y)["support_force"]
+
+
 def effective_f(t09_over_freefall: float) -> float | None:
     """The f in [0, 1] whose continuum falls 0.9 L in the same time; None outside the family
     (faster than f = 0 or slower than free fall)."""
@@ -88,10 +98,28 @@ class FallResult(OptimizeResult):
     the potential energy released so far); ``t09_over_freefall`` and ``f_effective`` (None if the
     tip never fell 0.9 L); ``success`` (t09 was measured), ``completed`` (the run reached its end;
     the chain whips as the tip reaches the bottom), ``message``, ``steps``, ``substepped_pieces``,
-    ``wall_time_s``, ``length_error`` (worst)."""
+    ``wall_time_s``, ``length_error`` (worst); ``support_force`` at the records (the pinned
+    link's tension and the pinned node's weight, units mu g L), ``support_at_drops`` (at
+    SUPPORT_DROPS) and its relative difference from the continuum at f = 0 and at the effective
+    f; ``frames`` (t, x, y at every FRAME_DT, at most FRAME_NODES nodes)."""
 
 
 SCHEMES = {"moreau": "string", "moreau-rigid": "rigid", "rattle": "rigid"}  # scheme: links
+
+
+def _at_drops(tip: np.ndarray, values: np.ndarray, window: float = 0.02) -> np.ndarray | None:
+    """The mean of ``values`` over the records where the tip drop is within ``window`` of each of
+    SUPPORT_DROPS (the discrete force rings at the link frequency), while the tip first falls (not
+    as it rebounds after the whip); None if the tip never got there."""
+    reached = np.nonzero(tip >= DROP)[0]
+    falling = np.arange(tip.size) < (reached[0] if reached.size else tip.size)
+    out = []
+    for d in SUPPORT_DROPS:
+        sel = falling & (np.abs(tip - d) <= window)
+        if not sel.any():
+            return None
+        out.append(float(np.mean(values[sel])))
+    return np.array(out)
 
 
 def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvings: int = 3) -> FallResult:
@@ -112,10 +140,16 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
     _, pe0 = model.energies(x0, np.zeros_like(x0))
     # in pieces, keeping only what is measured: the records of a whole run at N = 800 would
     # take a gigabyte
-    r = simulate(
-        model, state, steps * dt, dt, method=method, max_halvings=max_halvings,
-        keep=lambda p: {"tip": x0[-1, 1] - p.x[:, -1, 1], "ke": p.kinetic_energy, "pe": p.potential_energy},
-    )
+    every = max(1, round(FRAME_DT / dt))
+    stride = max(1, n_links // FRAME_NODES)
+    support0 = model.mass[0] * model.gravity
+
+    def keep(p):
+        return {"tip": x0[-1, 1] - p.x[:, -1, 1], "ke": p.kinetic_energy, "pe": p.potential_energy,
+                "support": p.tension[:, 0] + support0, "frame_t": p.t[every - 1 :: every],
+                "frame_x": p.x[every - 1 :: every, ::stride, 0], "frame_y": p.x[every - 1 :: every, ::stride, 1]}
+
+    r = simulate(model, state, steps * dt, dt, method=method, max_halvings=max_halvings, keep=keep)
     ok, message, done, substepped = r.success, r.message, r.steps, r.substepped_pieces
     worst = float(r.length_error.max(initial=0.0))
     t, tip, ke, pe = r.t, r.tip, r.ke, r.pe
@@ -128,6 +162,12 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
         t_prev, d_prev = (t[i - 1], tip[i - 1]) if i > 0 else (0.0, 0.0)
         t09 = float(t_prev + (DROP - d_prev) * (t[i] - t_prev) / (tip[i] - d_prev))
     ratio = None if t09 is None else t09 / FREEFALL_09
+    f_eff = None if ratio is None else effective_f(ratio)
+    support_at = _at_drops(tip, r.support) if t09 is not None else None
+    rel = {}
+    for name, f in (("f0", 0.0), ("f_effective", f_eff)):
+        ok = support_at is not None and f is not None
+        rel[name] = float(np.max(np.abs(support_at / continuum_support(f, SUPPORT_DROPS) - 1))) if ok else None
     if t09 is None:
         message = f"the tip never fell {DROP} L ({message})"
     elif not ok:
@@ -137,7 +177,12 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
         tip_drop=tip,
         energy_lost=lost,
         t09_over_freefall=ratio,
-        f_effective=None if ratio is None else effective_f(ratio),
+        f_effective=f_eff,
+        support_force=r.support,
+        support_at_drops=None if support_at is None else support_at.tolist(),
+        support_rel_diff_f0=rel["f0"],
+        support_rel_diff_f_effective=rel["f_effective"],
+        frames={"t": r.frame_t, "x": r.frame_x, "y": r.frame_y},
         energy_lost_at_09=None if t09 is None else float(np.interp(t09, t, lost)),
         success=t09 is not None,  # the measurement: the tip fell 0.9 L
         completed=ok,  # the whole run, to 1.2 times the free fall of the length

@@ -41,7 +41,7 @@ def catenary_line(n_links: int, length: float, height: float, fairlead: float, a
     arclength (the catenary's chords are a hair shorter than a link)."""
     positive("height", height, TouchdownError)
     positive("a", a, TouchdownError)
-    suspended = math.sqrt(height**2 + 2 * height * a)
+    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
     laid = length - suspended
     if laid <= 0:
         raise TouchdownError(f"a line of length {length} cannot reach height {height} with a = {a}: "
@@ -60,7 +60,7 @@ def lowering_velocity(n_links: int, length: float, height: float, speed: float, 
     tensioner at speed h/L_s; a suspended point at arclength u from the touchdown moves at
     -speed (-a/L_s + (h + a)/(L_s sqrt(1 + u^2/a^2)), (h + a) u / (L_s sqrt(a^2 + u^2))); zero
     vertical velocity at the touchdown, zero horizontal at the fairlead."""
-    suspended = math.sqrt(height**2 + 2 * height * a)
+    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - (length - suspended), 0.0)
     root = np.sqrt(a * a + u * u)

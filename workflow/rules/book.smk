@@ -12,7 +12,8 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "bubble": BUBBLE_FIGURES,
     "touchdown": TOUCHDOWN_FIGURES,
 }
-BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS}
+BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,
+                   "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}
 BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names] + [
     f"{scene}/{name}" for scene, names in BOOK_ANIMATIONS.items() for name in names
 ]

@@ -102,6 +102,12 @@ def contact_run_params(scene):
     return canonical({**physical(scene), **{k: numerics_block(scene)[k] for k in keys}})
 
 
+def folded_discrete_frames_run(suffix):
+    """The release whose frames the snapshots and the animation of the folded chain show."""
+    r = numerics_block("folded_discrete")["frames_run"]
+    return f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}{suffix}"
+
+
 def f_tokens():
     return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
 

@@ -1,6 +1,7 @@
 # Issue scene 1: the falling folded chain as a discrete chain, against the continuum f-family of
 # appendix B. One rule per release (N x gap x dt x scheme wildcards), run in parallel.
-FOLDED_DISCRETE_FIGURES = ["fall"]
+FOLDED_DISCRETE_FIGURES = ["fall", "snapshots"]
+FOLDED_DISCRETE_ANIMATIONS = ["animation"]
 
 
 rule folded_discrete_run:
@@ -8,6 +9,7 @@ rule folded_discrete_run:
         code=code("folded_discrete_run"),
     output:
         json="results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}.json",
+        frames="results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}_frames.csv",
     params:
         cfg=lambda w: {"max_halvings": numerics_block("folded_discrete")["max_halvings"]},
     wildcard_constraints:
@@ -41,10 +43,13 @@ rule folded_discrete_summary:
 rule folded_discrete_figures:
     input:
         fall="results/folded_discrete/fall.csv",
+        frames=lambda w: folded_discrete_frames_run("_frames.csv"),
+        shown=lambda w: folded_discrete_frames_run(".json"),
         code=code("folded_discrete_figures"),
     output:
         **figures("folded_discrete", FOLDED_DISCRETE_FIGURES),
-        meta=figure_meta("folded_discrete", FOLDED_DISCRETE_FIGURES),
+        **animations("folded_discrete", FOLDED_DISCRETE_ANIMATIONS),
+        meta=figure_meta("folded_discrete", FOLDED_DISCRETE_FIGURES + FOLDED_DISCRETE_ANIMATIONS),
     log:
         "logs/folded_discrete/figures.log",
     script:

@@ -184,8 +184,18 @@ $defs:
   folded_discrete_numerics:
     type: object
     additionalProperties: false
-    required: [n_values, gaps, dt_values, schemes, max_halvings]
+    required: [n_values, gaps, dt_values, schemes, max_halvings, frames_run]
     properties:
+      frames_run:
+        type: object
+        additionalProperties: false
+        required: [N, gap, dt, scheme]
+        description: the release whose frames the snapshots and the animation show (one of the sweep)
+        properties:
+          N: {$ref: "#/$defs/links"}
+          gap: {type: number, exclusiveMinimum: 0}
+          dt: {$ref: "#/$defs/time_step"}
+          scheme: {type: string, enum: [moreau, moreau-rigid, rattle]}
       n_values: {$ref: "#/$defs/link_counts"}
       gaps:
         type: array

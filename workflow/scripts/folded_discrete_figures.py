@@ -4,6 +4,7 @@ from replicate.plots.common import describe
 from replicate.plots.folded_discrete import plot_all
 
 with logged(snakemake.log[0]):
-    figures = {k: v for k, v in snakemake.output.items() if k != "meta"}
-    plot_all(snakemake.input.fall, figures)
-    describe(figures, snakemake.rule, snakemake.input)
+    out = snakemake.output
+    figures = {k: v for k, v in out.items() if k not in ("meta", "animation")}
+    plot_all(snakemake.input.fall, snakemake.input.frames, snakemake.input.shown, figures, out.animation)
+    describe({**figures, "animation": out.animation}, snakemake.rule, snakemake.input)

@@ -4,4 +4,5 @@ from replicate.scenes.folded_discrete import run_one
 
 with logged(snakemake.log[0]):
     w = snakemake.wildcards
-    run_one(int(w.N), float(w.gap), float(w.dt), w.scheme, snakemake.params.cfg, snakemake.output.json)
+    run_one(int(w.N), float(w.gap), float(w.dt), w.scheme, snakemake.params.cfg, snakemake.output.json,
+            snakemake.output.frames)

@@ -703,7 +703,8 @@ def _floor_projectors(minv, on, W):
 @njit(cache=True)
 def _shake(x, xn, d0, W, h, tol, total, lam, lower, diag, upper, rhs, cp, dp):
     """SHAKE: Newton on the link lengths of xn, moving node k by a_k W_k d0_k and node k+1 by
-    -a_k W_k+1 d0_k (the links' directions at the start of the step).  Returns converged."""
+    -a_k W_k+1 d0_k (the links' directions at the start of the step), until every
+    (|d|^2 - h^2)/2 is within ``tol`` (a length squared: tol/h in length).  Returns converged."""
     n = d0.shape[0]
     for _ in range(MAX_PROJECTION):
         worst = 0.0
@@ -798,7 +799,7 @@ def rattle_contact_run(x, v, model, run, rec):
                 xn[i, 0] = xfree[i, 0]
                 xn[i, 1] = floor_y if on[i] else xfree[i, 1]
             total[:] = 0.0
-            if not _shake(x, xn, d0, W, h, ptol, total, lam, lower, diag, upper, rhs, cp, dp):
+            if not _shake(x, xn, d0, W, h, ptol * h, total, lam, lower, diag, upper, rhs, cp, dp):
                 return PROJECTION_FAILED, step
             if not has_floor:
                 settled = True

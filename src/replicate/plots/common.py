@@ -75,13 +75,14 @@ def read_frames(frames_csv) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return t, np.asarray(cols["x"]).reshape(n, -1), np.asarray(cols["y"]).reshape(n, -1)
 
 
-def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: int = 12) -> Path:
+def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: int = 12,
+            size: tuple[float, float] = (6.4, 2.4)) -> Path:
     """A GIF (matplotlib's Pillow writer) of the chain at ``frames`` evenly spaced records;
     ``decorate(ax, k)`` draws what a scene adds at record k (a blade, reaction arrows)."""
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     picks = np.unique(np.linspace(0, t.size - 1, min(frames, t.size)).round().astype(int))
-    fig, ax = plt.subplots(figsize=(6.4, 2.4))
+    fig, ax = plt.subplots(figsize=size)
     ax.set(xlim=xlim, ylim=ylim, aspect="equal", xlabel="x", ylabel="y")
     (line,) = ax.plot([], [], "-", lw=1.2, color="C0")
     ax.axhline(0.0, color="0.4", lw=0.8)

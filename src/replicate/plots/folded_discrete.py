@@ -7,15 +7,41 @@ from pathlib import Path
 
 import numpy as np
 
-from ..provenance import read_csv
-from .common import plt, save, ticks_at
+from ..provenance import read_csv, read_json
+from .common import animate, plt, read_frames, save, ticks_at
 
 
-def plot_all(fall_csv, figures: Mapping[str, str | Path]) -> list[Path]:
-    """t(0.9 L) over free fall, and the effective f, against N for each scheme, dt and gap; the
-    continuum's f = 0 and f = 1 values (from the file's provenance) as lines."""
+def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path], animation_gif) -> list[Path]:
+    """The fall against N (see :func:`_fall`), snapshots and an animation of one release."""
+    t, x, y = read_frames(frames_csv)
+    shown = read_json(shown_json)["row"]
+    title = f"{shown['scheme']}, N = {shown['N']}, gap {shown['gap']:g} L, dt {shown['dt']:g}"
+    out = [_fall(fall_csv, figures["fall"]), _snapshots(t, x, y, title, figures["snapshots"])]
+    lim = (float(np.nanmin(x)) - 0.05, float(np.nanmax(x)) + 0.05)
+    out.append(animate(t, x, y, animation_gif, lim, (-1.05, 0.05), frames=50, fps=10, size=(2.6, 4.2)))
+    return out
+
+
+def _snapshots(t, x, y, title, path):
+    """Six frames of the release, from rest to past the whip."""
+    picks = np.linspace(0, t.size - 1, 6).round().astype(int)
+    fig, axs = plt.subplots(1, 6, figsize=(8.4, 3.6), sharey=True)
+    for ax, k in zip(axs, picks, strict=True):
+        ax.plot(x[k], y[k], "-", lw=1.0)
+        ax.plot(x[k, 0], y[k, 0], "k^", ms=5)
+        ax.set(xlim=(float(np.nanmin(x)) - 0.05, float(np.nanmax(x)) + 0.05), ylim=(-1.05, 0.05), aspect="equal",
+               title=f"t = {t[k]:.2f}")
+        ax.set_xticks([])
+    axs[0].set_ylabel("y / L")
+    fig.suptitle(title, fontsize=9)
+    return save(fig, path)
+
+
+def _fall(fall_csv, path) -> Path:
+    """t(0.9 L) over free fall, the effective f, and the support force against the continuum, against N
+    for each scheme, dt and gap; the continuum's f = 0 and f = 1 values (from the file's provenance)."""
     cols, _, prov = read_csv(fall_csv)
-    fig, axs = plt.subplots(1, 2, figsize=(8.5, 3.4))
+    fig, axs = plt.subplots(1, 3, figsize=(10.5, 3.4))
     schemes, dts, gaps = (sorted(set(cols[k])) for k in ("scheme", "dt", "gap"))
     markers = dict(zip(schemes, "os^", strict=False))
     cmap = plt.get_cmap("viridis")
@@ -32,11 +58,14 @@ def plot_all(fall_csv, figures: Mapping[str, str | Path]) -> list[Path]:
                 axs[0].semilogx(cols["N"][m], cols["t09_over_freefall"][m], label=label, **style)
                 pos = m & (cols["f_effective"] > 0)
                 axs[1].loglog(cols["N"][pos], cols["f_effective"][pos], **style)
+                sup = m & np.isfinite(cols["support_rel_diff_f0"])
+                axs[2].loglog(cols["N"][sup], cols["support_rel_diff_f0"][sup], **style)
     for f, ls in ((0.0, ":"), (1.0, "-.")):
         axs[0].axhline(prov[f"continuum_f{f:g}"], color="k", lw=0.8, ls=ls, label=f"continuum f = {f:g}")
     axs[0].set(xlabel="links N", ylabel="t(0.9 L) / free fall")
     axs[1].set(xlabel="links N", ylabel="effective f")
+    axs[2].set(xlabel="links N", ylabel="support force vs continuum f = 0 (worst rel.)")
     for ax in axs:
         ticks_at(ax, cols["N"])
     axs[0].legend(fontsize=6)
-    return [save(fig, figures["fall"])]
+    return save(fig, path)

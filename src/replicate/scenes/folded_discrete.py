@@ -7,6 +7,7 @@ from pathlib import Path
 from .. import folded_discrete as fd
 from ..chain.validation import order
 from ..provenance import provenance, read_json, write_csv, write_json
+from .contacts import frames_table
 
 COLUMNS = {
     "N": "1",
@@ -17,6 +18,8 @@ COLUMNS = {
     "t09_over_freefall": "1 (t(0.9 L) / sqrt(1.8 L/g))",
     "f_effective": "1 (the continuum f with the same t09)",
     "energy_lost_at_09": "1 (of the potential energy released)",
+    "support_rel_diff_f0": "1 (support force at tip drops 0.25, 0.5, 0.75 L against the continuum f = 0, worst)",
+    "support_rel_diff_f_effective": "1 (the same against the continuum at the effective f)",
     "success": "",
     "completed": "",
     "message": "",
@@ -27,12 +30,17 @@ COLUMNS = {
 }
 
 
-def run_one(n_links: int, gap: float, dt: float, scheme: str, params: dict, out_json: str | Path) -> dict:
-    """One release of the folded chain; a run that stops early is recorded with its message."""
+def run_one(n_links: int, gap: float, dt: float, scheme: str, params: dict, out_json: str | Path,
+            frames_csv: str | Path) -> dict:
+    """One release of the folded chain; a run that stops early is recorded with its message.
+    Its frames (every FRAME_DT) and the support force go to ``frames_csv``."""
     r = fd.fall(n_links, gap, dt, scheme, max_halvings=params["max_halvings"])
     row = {"N": n_links, "gap": gap, "dt": dt, "scheme": scheme, "links": fd.SCHEMES[scheme]}
     row.update({k: r[k] for k in COLUMNS if k in r})
-    write_json(out_json, {"row": row}, provenance(params, r.wall_time_s, N=n_links, gap=gap, dt=dt, scheme=scheme))
+    prov = provenance(params, r.wall_time_s, N=n_links, gap=gap, dt=dt, scheme=scheme)
+    write_json(out_json, {"row": row, "support_at_drops": r.support_at_drops,
+                          "support_drops": list(fd.SUPPORT_DROPS)}, prov)
+    write_csv(frames_csv, *frames_table(r.frames), prov)
     return row
 
 
@@ -63,8 +71,11 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
         "f_effective_order_in_n": orders,
         "runs": len(rows),
         "failed_runs": sum(not r["success"] for r in rows),
-        "finest": {s: {k: r[k] for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "energy_lost_at_09")}
+        "finest": {s: {k: r[k] for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "energy_lost_at_09",
+                                         "support_rel_diff_f0", "support_rel_diff_f_effective")}
                    for s, (_, r) in finest.items()},
+        "continuum_support_f0": dict(zip(map(str, fd.SUPPORT_DROPS),
+                                         fd.continuum_support(0.0, fd.SUPPORT_DROPS).tolist(), strict=True)),
         "wall_time_s": wall,
     }
     write_json(out_json, summary, prov)
