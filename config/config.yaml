@@ -126,12 +126,14 @@ fidelities:
         n_values: [10, 100, 1000]
         link_steps: 200000
         repeats: 2
-    folded_discrete:               # the folded chain as a discrete chain: one run per N x gap x dt x scheme
+    folded_discrete:               # the folded chain as a discrete chain: one job per release (N, gap, dt, scheme)
       n_values: [50, 100, 200]
       gaps: [0.01]                 # horizontal gap between the arms at release, a fraction of L
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]  # sqrt(L/g)
       schemes: [moreau, rattle]    # moreau (string links), moreau-rigid, rattle (rigid, conservative)
       max_halvings: 3              # a piece of the run that fails is redone with dt/2, dt/4, dt/8
+      n_fixed: 100                 # the dt series at this N and gap; the N series at the smallest dt, every gap
+      gap_fixed: 0.01
       frames_run: {N: 100, gap: 0.01, dt: 1.0e-4, scheme: rattle}   # shown in the snapshots and the animation
     peers:                         # this engine beside MuJoCo (hinge joints) on the folded chain
       n_values: [50]
@@ -210,6 +212,8 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, rattle]
       max_halvings: 3
+      n_fixed: 200
+      gap_fixed: 0.01
       frames_run: {N: 200, gap: 0.01, dt: 1.0e-4, scheme: rattle}
     peers:
       n_values: [100]
@@ -287,6 +291,8 @@ fidelities:
       dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
       schemes: [moreau, rattle]    # moreau-rigid gives moreau's t(0.9 L) to 1e-11 here
       max_halvings: 3
+      n_fixed: 400
+      gap_fixed: 0.01
       frames_run: {N: 400, gap: 0.01, dt: 1.0e-4, scheme: rattle}
     peers:
       n_values: [100, 400]

@@ -122,6 +122,17 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
             "fidelities.ci.chain.heap.dt_values",
             ["must fall"],
         ),
+        (lambda c: c["fidelities"]["ci"]["bubble"].__setitem__("n_fixed", 700), "fidelities.ci.bubble.n_fixed",
+         ["n_values"]),
+        (lambda c: c["fidelities"]["ci"]["lowering"].__setitem__("dt_fixed", 3e-3), "fidelities.ci.lowering.dt_fixed",
+         ["dt_values"]),
+        (lambda c: c["lowering"].__setitem__("speeds", [0.3, 0.9, 0.5]), "lowering.speeds", ["must rise"]),
+        (lambda c: c["lowering"].__setitem__("frames_speed", 0.55), "lowering.frames_speed", ["speeds"]),
+        (
+            lambda c: c["fidelities"]["ci"]["folded_discrete"]["frames_run"].update(N=50, dt=4e-4),
+            "fidelities.ci.folded_discrete.frames_run",
+            ["releases run"],
+        ),
     ],
 )
 def test_cross_key_constraints_are_named(cfg, edit, key, words):
@@ -134,3 +145,13 @@ def test_cross_key_constraints_are_named(cfg, edit, key, words):
     assert f"'{key}'" in msg
     for w in words:
         assert w in msg
+
+
+def test_the_folded_discrete_sweep_is_an_n_series_and_a_dt_series():
+    from replicate.config import folded_discrete_sweep
+
+    p = {"n_values": [50, 100, 200], "gaps": [0.02, 0.01], "dt_values": [4e-4, 2e-4, 1e-4], "schemes": ["rattle"],
+         "n_fixed": 100, "gap_fixed": 0.01}
+    runs = folded_discrete_sweep(p)
+    assert len(runs) == 3 * 2 + 2  # every N and gap at the smallest dt, and two more dt at (100, 0.01)
+    assert {(n, g) for n, g, dt, _ in runs if dt == 4e-4} == {(100, 0.01)}

@@ -116,6 +116,38 @@ def _series(where: str, node) -> list[str]:
 CONTACT_SCENES = ("bubble", "lowering", "vibration")
 
 
+def folded_discrete_sweep(p: Mapping) -> list[tuple[int, float, float, str]]:
+    """The releases of the discrete folded chain, (N, gap, dt, scheme): the N series at the
+    smallest dt for every gap, and the dt series at ``n_fixed`` and ``gap_fixed``, each once."""
+    dt_min = min(p["dt_values"])
+    runs = {(n, g, dt_min, s) for n in p["n_values"] for g in p["gaps"] for s in p["schemes"]}
+    runs |= {(p["n_fixed"], p["gap_fixed"], dt, s) for dt in p["dt_values"] for s in p["schemes"]}
+    return sorted(runs, key=lambda r: (r[3], -r[1], -r[2], r[0]))
+
+
+def _scene_runs(preset: str, settings: Mapping) -> list[str]:
+    """The runs a figure or a dt series reads must be among those a preset runs."""
+    msgs = []
+    for scene in CONTACT_SCENES:
+        p = settings.get(scene, {})
+        if "n_fixed" in p and p["n_fixed"] not in p.get("n_values", []):
+            msgs.append(f"config key 'fidelities.{preset}.{scene}.n_fixed' = {p['n_fixed']!r} must be one of its "
+                        "n_values: the dt series and the snapshots are drawn at it")
+        if "dt_fixed" in p and p["dt_fixed"] not in p.get("dt_values", []):
+            msgs.append(f"config key 'fidelities.{preset}.{scene}.dt_fixed' = {p['dt_fixed']!r} must be one of "
+                        "its dt_values")
+    fd = settings.get("folded_discrete", {})
+    if {"n_fixed", "gap_fixed", "n_values", "gaps"} <= set(fd):
+        if fd["n_fixed"] not in fd["n_values"] or fd["gap_fixed"] not in fd["gaps"]:
+            msgs.append(f"config keys 'fidelities.{preset}.folded_discrete.n_fixed' and 'gap_fixed' must be "
+                        "among its n_values and gaps")
+        run = fd.get("frames_run")
+        if run and (run["N"], run["gap"], run["dt"], run["scheme"]) not in folded_discrete_sweep(fd):
+            msgs.append(f"config key 'fidelities.{preset}.folded_discrete.frames_run' = {run!r} must be one of "
+                        "the releases run")
+    return msgs
+
+
 def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[str]:
     """Constraints between keys that a JSON Schema cannot state: each ``*_min`` below its
     ``*_max``; refinement series that can measure an order; and every value that a headline
@@ -130,20 +162,7 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
                     f"config key 'fidelities.{preset}.chain.benchmark.n_values' = {bench!r} must hold {n}: "
                     "a benchmark target reads it"
                 )
-        for scene in CONTACT_SCENES:
-            p = settings.get(scene, {})
-            if "n_fixed" in p and p["n_fixed"] not in p.get("n_values", []):
-                msgs.append(f"config key 'fidelities.{preset}.{scene}.n_fixed' = {p['n_fixed']!r} must be one of its "
-                            "n_values: the dt series and the snapshots are drawn at it")
-            if "dt_fixed" in p and p["dt_fixed"] not in p.get("dt_values", []):
-                msgs.append(f"config key 'fidelities.{preset}.{scene}.dt_fixed' = {p['dt_fixed']!r} must be one of "
-                            "its dt_values")
-        fd = settings.get("folded_discrete", {})
-        run = fd.get("frames_run")
-        if run and not (run["N"] in fd["n_values"] and run["gap"] in fd["gaps"] and run["dt"] in fd["dt_values"]
-                        and run["scheme"] in fd["schemes"]):
-            msgs.append(f"config key 'fidelities.{preset}.folded_discrete.frames_run' = {run!r} must be one of the "
-                        "releases run (its N, gap, dt and scheme among the sweep's)")
+        msgs += _scene_runs(preset, settings)
     speeds = config.get("lowering", {}).get("speeds", [])
     if not all(b > a for a, b in itertools.pairwise(speeds)):
         msgs.append(f"config key 'lowering.speeds' = {speeds!r} must rise: a threshold is read between them")

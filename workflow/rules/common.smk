@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from replicate.book import files_read as book_files
-from replicate.config import ConfigError, cross_key_errors, describe_errors, load_schema
+from replicate.config import ConfigError, cross_key_errors, describe_errors, folded_discrete_sweep, load_schema
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
 
@@ -73,14 +73,9 @@ def figure_meta(scene, names):
 
 
 def folded_discrete_runs():
-    p = numerics_block("folded_discrete")
-    return expand(
-        "results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}.json",
-        N=p["n_values"],
-        gap=[f"{g:g}" for g in p["gaps"]],
-        dt=[f"{d:g}" for d in p["dt_values"]],
-        scheme=p["schemes"],
-    )
+    """The releases: the N series at the smallest dt for every gap, the dt series at one N and gap."""
+    return [f"results/folded_discrete/runs/N{n}_gap{g:g}_dt{dt:g}_{s}.json"
+            for n, g, dt, s in folded_discrete_sweep(numerics_block("folded_discrete"))]
 
 
 def contact_runs(scene, pattern):

@@ -184,8 +184,10 @@ $defs:
   folded_discrete_numerics:
     type: object
     additionalProperties: false
-    required: [n_values, gaps, dt_values, schemes, max_halvings, frames_run]
+    required: [n_values, gaps, dt_values, schemes, max_halvings, n_fixed, gap_fixed, frames_run]
     properties:
+      n_fixed: {$ref: "#/$defs/links"}
+      gap_fixed: {type: number, exclusiveMinimum: 0, maximum: 0.2}
       frames_run:
         type: object
         additionalProperties: false
