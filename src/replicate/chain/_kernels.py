@@ -435,21 +435,24 @@ def review_contacts(e, minv, vstar, active, target, cand, on1, on2, ws, scale):
 def review_links(e, length, h, dt, ltol, active, ws, scale):
     """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
     tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
-    and of a run of compressed links only the most compressed goes, as a push on one end of a taut
-    run slackens the link it pushes on, not the whole run.  Otherwise a slack link that would
-    over-stretch within the step is engaged.  Returns whether anything changed."""
+    and of a run of compressed links only the local minima of the impulse go (the most compressed
+    of each stretch), as a push on one end of a taut run slackens the link it pushes on, not the
+    whole run, while a chain bunching everywhere releases many at once.  Otherwise a slack link
+    that would over-stretch within the step is engaged.  Returns whether anything changed."""
     W, base, f, lam = ws[0], ws[1], ws[2], ws[3]
     n = e.shape[0]
-    worst = -1
     released = False
-    for k in range(n + 1):
-        if k < n and active[k] and lam[k] < -RELEASE_TOL * scale:
-            if worst < 0 or lam[k] < lam[worst]:
-                worst = k
-        elif worst >= 0:
-            active[worst] = False
-            released = True
-            worst = -1
+    limit = -RELEASE_TOL * scale
+    prev_active = False  # active[k - 1] as it was before this pass
+    for k in range(n):
+        here = active[k]
+        if here and lam[k] < limit:
+            left = k == 0 or not prev_active or lam[k - 1] >= limit or lam[k] <= lam[k - 1]
+            right = k == n - 1 or not active[k + 1] or lam[k + 1] >= limit or lam[k] < lam[k + 1]
+            if left and right:
+                active[k] = False
+                released = True
+        prev_active = here
     if released:
         return True
     changed = False
