@@ -118,17 +118,7 @@ def run(scene: BubbleScene, n_links: int, dt: float, record_dt: float = 0.01, ma
     if not r.success:
         raise BubbleError(f"the bubble run at N = {n_links}, dt = {dt} failed: {r.message}")
     series = measure(m, r.t, r.x, r.tension, r.contact_impulse, scene.window)
-    stride = max(1, n_links // 600)
-    return {
-        "series": series,
-        "frames": {"t": r.t, "x": r.x[:, ::stride, 0], "y": r.x[:, ::stride, 1]},
-        "steps": r.steps,
-        "substepped_pieces": r.substepped_pieces,
-        "length_error": float(r.length_error.max()),
-        "engine_wall_time_s": r.wall_time_s,
-        "ns_per_link_step": r.ns_per_link_step,
-        "wall_time_s": time.perf_counter() - start,
-    }
+    return cp.run_summary(r, series, start)
 
 
 def bubble_run(y: np.ndarray, h: float, min_bubble: float = 0.05) -> tuple[int, int] | None:

@@ -19,6 +19,8 @@ The kink criterion of ``projection_momentum`` then reads |ds0/dt| > sqrt(sigma-/
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 
@@ -89,3 +91,19 @@ def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
         lo, hi = max(0, i - span), min(t.size, i + span + 1)
         out[i] = np.polyfit(t[lo:hi], s0[lo:hi], 1)[0]
     return out
+
+
+def run_summary(result, series: dict, wall_start: float, max_nodes: int = 600) -> dict:
+    """A contact scene's run as the workflow writes it: the per-record ``series``, frames of the
+    chain (every few nodes, at most ``max_nodes``) and the run's cost (from the engine's result)."""
+    stride = max(1, (result.x.shape[1] - 1) // max_nodes)
+    return {
+        "series": series,
+        "frames": {"t": result.t, "x": result.x[:, ::stride, 0], "y": result.x[:, ::stride, 1]},
+        "steps": result.steps,
+        "substepped_pieces": result.substepped_pieces,
+        "length_error": float(result.length_error.max()),
+        "engine_wall_time_s": result.wall_time_s,
+        "ns_per_link_step": result.ns_per_link_step,
+        "wall_time_s": time.perf_counter() - wall_start,
+    }

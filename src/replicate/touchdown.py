@@ -142,17 +142,7 @@ def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, recor
     series = measure(m, r.t, r.x, r.tension, r.contact_impulse, line.window)
     series["fairlead_x"], series["fairlead_y"] = fair[:, 0], fair[:, 1]
     series["fairlead_vy"] = np.gradient(fair[:, 1], r.t)
-    stride = max(1, n_links // 600)
-    return {
-        "series": series,
-        "frames": {"t": r.t, "x": r.x[:, ::stride, 0], "y": r.x[:, ::stride, 1]},
-        "steps": r.steps,
-        "substepped_pieces": r.substepped_pieces,
-        "length_error": float(r.length_error.max()),
-        "engine_wall_time_s": r.wall_time_s,
-        "ns_per_link_step": r.ns_per_link_step,
-        "wall_time_s": time.perf_counter() - start,
-    }
+    return cp.run_summary(r, series, start)
 
 
 def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
