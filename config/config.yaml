@@ -253,7 +253,7 @@ fidelities:
         repeats: 50
   publication:
     symbolic:
-      mutations_per_formula: 6      # typos planted in each derivable formula (mutation study)
+      mutations_per_formula: 3      # typos planted in each derivable formula (mutation study; 6 took 228 s)
     chain:
       hanging:
         n_values: [10, 20, 40, 80, 160, 320, 640, 1280]
@@ -283,8 +283,8 @@ fidelities:
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5, 2.5e-5]
       benchmark:
         n_values: [10, 30, 100, 300, 1000, 3000, 10000]
-        link_steps: 5000000
-        repeats: 5
+        link_steps: 2000000
+        repeats: 3
     folded_discrete:
       n_values: [50, 100, 200, 400, 800]
       gaps: [0.02, 0.01, 0.005]
@@ -297,12 +297,12 @@ fidelities:
     peers:
       n_values: [100, 400]
       gap: 0.01
-      dt_values: [4.0e-4, 2.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4
+      dt_values: [8.0e-4, 4.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4 (error 8.5e-6 there)
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
-    bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
+    bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 2.5e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
-    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 1600, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 400
       n_stiffness: 200
@@ -325,8 +325,8 @@ fidelities:
       reference_dps: 40
       pareto:                      # the speed/accuracy study: methods x tolerances x f values
         methods: [RK45, DOP853, LSODA, Radau]
-        rtols: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6, 1.0e-7, 1.0e-8, 1.0e-9, 1.0e-10, 1.0e-11, 1.0e-12]
-        f_values: [0.0, 0.25, 0.5, 0.75, 1.0]
-        repeats: 5
+        rtols: [1.0e-4, 1.0e-6, 1.0e-8, 1.0e-10, 1.0e-12]
+        f_values: [0.0, 0.5, 1.0]
+        repeats: 2                 # best of 2 wall times (10 rtols x 5 f x 5 repeats took 226 s)
       benchmark:
         repeats: 200

@@ -246,7 +246,7 @@ claims:
   pile-kinematics: reproduced
   bubble-blade-pickup: reproduced
   bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
-  bubble-impact: reproduced
+  bubble-impact: partly           # with the blade the impact reads 4-11 deg (0.02 window), not below 5 at every fidelity
   impact-force: reproduced
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
   vibrated-touchdown: partly       # no reaction at the upward pick-up, but its tangent jump grows with N
