@@ -300,9 +300,11 @@ fidelities:
       dt_values: [8.0e-4, 4.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4 (error 8.5e-6 there)
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
-    bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 2.5e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
+    bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
-    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
+    # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
+    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 400
       n_stiffness: 200
