@@ -81,3 +81,14 @@ def test_contact_angle_is_finite_and_exact_on_straight_runs(theta, w, h):
     got = cp.contact_angle(x, 40, 1, w, h)
     assert math.isfinite(got)
     assert got == pytest.approx(theta, abs=1e-9)
+
+
+def test_an_extrapolate_is_reported_only_where_the_values_converge():
+    from replicate.scenes.contacts import extrapolated
+
+    exact = [1.0 + 0.5 / n**2 for n in (100, 200, 400, 800)]  # converging at order 2 to 1
+    r = extrapolated([100, 200, 400, 800], exact)
+    assert r["value"] == pytest.approx(1.0, abs=1e-9)
+    assert r["order"] == pytest.approx(2.0, abs=1e-6)
+    assert extrapolated([450, 900, 1800, 3600], [20.2, 29.7, 32.5, 35.3]) is None  # not geometric
+    assert extrapolated([100, 200], [1.0, 1.1]) is None

@@ -6,9 +6,9 @@ import math
 from pathlib import Path
 
 from .. import bubble as bb
-from ..chain.validation import order, richardson
+from ..chain.validation import order
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import classify, frames_table, series_table
+from .contacts import classify, extrapolated, frames_table, series_table
 
 KINK_COLUMNS = {
     "N": "1",
@@ -80,7 +80,7 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
                 "finest": finest["phases"][phase][key],
                 "by_n": dict(zip(map(str, ns), vals, strict=True)),
                 "by_dt": {str(r["dt"]): r["phases"][phase][key] for r in by_dt},
-                "richardson": richardson(ns, vals) if len(ns) >= 3 and None not in vals else None,
+                "richardson": extrapolated(ns, vals),
             }
         for side in ("pickup", "impact"):
             q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"])

@@ -53,3 +53,18 @@ def classify(by_n: dict, smooth_deg: float, kink_deg: float) -> dict:
         call = "unclear"
     return {"call": call, "finest_deg": finest, "falling_with_n": falling, "smooth_deg": smooth_deg,
             "kink_deg": kink_deg}
+
+
+def extrapolated(ns, values) -> dict | None:
+    """Richardson in N from the three finest values (``chain.validation.richardson``), reported
+    only where it is one: an order between 0.3 and 10 and, where there are four values or more, an
+    error estimate below half the value; else None (the values are not converging geometrically,
+    and an extrapolate would mislead)."""
+    from ..chain.validation import richardson
+
+    if len(ns) < 3 or any(v is None for v in values):
+        return None
+    r = richardson(ns, values)
+    ok = (r["order"] is not None and 0.3 <= r["order"] <= 10
+          and (r["error_estimate"] is None or abs(r["error_estimate"]) < 0.5 * abs(r["value"])))
+    return r if ok else None

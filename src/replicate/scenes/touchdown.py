@@ -11,9 +11,8 @@ import numpy as np
 
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
-from ..chain.validation import richardson
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import frames_table, series_table
+from .contacts import extrapolated, frames_table, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
 
@@ -121,8 +120,7 @@ def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) 
            "wall_time_s": wall, "runs": len(rows)}
     for k in ("criterion_threshold", "force_threshold"):
         vals = [t[k] for t in by_n]
-        out[f"{k}_richardson"] = (richardson([t["N"] for t in by_n], vals)
-                                  if len(vals) >= 3 and None not in vals else None)
+        out[f"{k}_richardson"] = extrapolated([t["N"] for t in by_n], vals)
         out[f"{k}_rel_to_predicted"] = None if finest[k] is None else finest[k] / predicted - 1.0
     fin = [r for r in rows if r["N"] == finest["N"] and r["dt"] == dt_min]
     slow = [r for r in fin if r["speed"] < 0.8 * predicted]
@@ -198,6 +196,6 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     out["up_smooth"] = abs(up["force"]) <= th["force"] and up["criterion"] is not None and up["criterion"] < 1
     out["up_jump_below_smooth"] = up["jump_deg"] < th["smooth_deg"]
     vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
-    out["down_jump_richardson"] = richardson([r["N"] for r in by_n], vals) if len(vals) >= 3 else None
+    out["down_jump_richardson"] = extrapolated([r["N"] for r in by_n], vals)
     write_json(out_json, out, prov)
     return out
