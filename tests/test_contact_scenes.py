@@ -10,8 +10,6 @@ from hypothesis import strategies as st
 from replicate import bubble as bb
 from replicate import touchdown as td
 
-ANYTHING = st.one_of(st.none(), st.booleans(), st.text(max_size=3), st.floats(allow_nan=True), st.integers(-5, 5))
-
 
 # ------------------------------------------------------------------------------------------
 # the bubble
@@ -53,19 +51,6 @@ def test_a_coarse_bubble_kinks_at_the_blade_and_at_impact_once_free():
 def test_an_inadmissible_bubble_is_refused(kw, words):
     with pytest.raises(bb.BubbleError, match=words):
         bb.BubbleScene(**kw)
-
-
-@settings(max_examples=40, deadline=None)
-@given(value=ANYTHING, name=st.sampled_from(["back_tension", "blade_radius", "window", "t_end"]))
-def test_bubble_scene_domain(value, name):
-    try:
-        sc = bb.BubbleScene(**{name: value})
-    except bb.BubbleError as exc:
-        message = str(exc)
-    else:
-        assert math.isfinite(sc.flank_angle)
-        return
-    assert any(w in message for w in (name, "blade", "t_end", "chain")), message
 
 
 # ------------------------------------------------------------------------------------------
@@ -119,19 +104,6 @@ def test_catenary_line_domain(height, a):
     x = td.catenary_line(50, length, height, 0.0, a)
     assert np.all(np.isfinite(x))
     assert x[-1, 1] == pytest.approx(height, rel=1e-9)
-
-
-@settings(max_examples=40, deadline=None)
-@given(value=ANYTHING, name=st.sampled_from(["length", "height", "fairlead", "window", "anchored"]))
-def test_line_domain(value, name):
-    try:
-        line = td.Line(**{name: value})
-    except td.TouchdownError as exc:
-        message = str(exc)
-    else:
-        assert math.isfinite(line.length * line.height * line.window)
-        return
-    assert name in message or "reach" in message, message
 
 
 @pytest.mark.parametrize(

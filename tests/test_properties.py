@@ -13,9 +13,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from replicate import admissibility as ad
+from replicate import bubble as bb
 from replicate import folded_chain as fc
 from replicate import peeling as pe
 from replicate import steady_arch as sa
+from replicate import touchdown as td
 from replicate.chain import ChainError, ChainModel, simulate
 
 ANYTHING = st.one_of(
@@ -233,3 +235,19 @@ def test_chain_simulate(value, name):
     if r is not None:
         assert r.success
         assert _finite({k: r[k] for k in ("x", "v", "tension", "kinetic_energy")})
+
+
+# ------------------------------------------------------------------------------------------
+# the contact scenes
+# ------------------------------------------------------------------------------------------
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["back_tension", "blade_radius", "window", "t_end"]))
+def test_bubble_scene(value, name):
+    _holds(lambda: bb.BubbleScene(**{name: value}).flank_angle, bb.BubbleError, [name, "blade", "t_end", "chain"])
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["length", "height", "fairlead", "window", "anchored"]))
+def test_touchdown_line(value, name):
+    _holds(lambda: (lambda line: line.length * line.height * line.window)(td.Line(**{name: value})),
+           td.TouchdownError, [name, "reach"])

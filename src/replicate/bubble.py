@@ -153,23 +153,12 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float, min_bubble: fl
             out[f"{side}_sigma"][k] = cp.airborne_tension(tension[k], node, direction, window, h)
     out["t"] = np.asarray(t, float)
     for side in ("impact", "pickup"):
-        out[f"{side}_speed"] = _speed(out["t"], out[f"{side}_s"])
+        out[f"{side}_speed"] = cp.material_speed(out["t"], out[f"{side}_s"], span=3)
         sig = np.maximum(out[f"{side}_sigma"], 0.0)  # a slack side carries no tension
         with np.errstate(divide="ignore", invalid="ignore"):
             out[f"{side}_criterion"] = np.abs(out[f"{side}_speed"]) / np.sqrt(sig)  # inf where slack
         out[f"{side}_force_predicted"] = -(sig - out[f"{side}_speed"] ** 2) * np.sin(out[f"{side}_jump"])
     return out
-
-
-def _speed(t: np.ndarray, s0: np.ndarray, span: int = 3) -> np.ndarray:
-    """ds0/dt where the bubble exists, over runs of consecutive records."""
-    v = np.full_like(s0, np.nan)
-    ok = np.isfinite(s0)
-    edges = np.diff(np.concatenate([[0], ok.astype(np.int8), [0]]))
-    for lo, hi in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0], strict=True):
-        if hi - lo >= 2 * span + 1:
-            v[lo:hi] = cp.material_speed(t[lo:hi], s0[lo:hi], span)
-    return v
 
 
 def _mean(x: np.ndarray) -> float | None:

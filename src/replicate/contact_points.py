@@ -28,11 +28,15 @@ class ContactError(ValueError):
     """A measurement that cannot be made: a window without links, or too few records."""
 
 
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Runs (first, last) of consecutive True entries."""
+    edges = np.diff(np.concatenate([[0], np.asarray(mask).astype(np.int8), [0]]))
+    return [(int(a), int(b)) for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0] - 1, strict=True)]
+
+
 def airborne_runs(y: np.ndarray, height: float = 0.0, tol: float = 1e-9) -> list[tuple[int, int]]:
     """Runs (first, last) of consecutive nodes above the floor by more than ``tol``."""
-    air = np.asarray(y) > height + tol
-    edges = np.diff(np.concatenate([[0], air.astype(np.int8), [0]]))
-    return [(int(a), int(b)) for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0] - 1, strict=True)]
+    return _runs(np.asarray(y) > height + tol)
 
 
 def _window_links(contact: int, direction: int, window: float, h: float, n_links: int) -> np.ndarray:
@@ -82,14 +86,20 @@ def floor_reaction(impulse: np.ndarray, interval: float, contact: int, direction
 
 def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
     """ds0/dt by least-squares slopes over ``span`` records either side (the contact point moves
-    from node to node, so s0(t) is a staircase and a difference of two records is noisy)."""
+    from node to node, so s0(t) is a staircase and a difference of two records is noisy), over
+    each run of records where the contact exists (s0 finite); NaN elsewhere and on a run shorter
+    than 2 span + 1 records."""
     t, s0 = np.asarray(t, float), np.asarray(s0, float)
     if t.size < 2 * span + 1:
         raise ContactError(f"{t.size} records are too few for slopes over {2 * span + 1}")
-    out = np.empty_like(s0)
-    for i in range(t.size):
-        lo, hi = max(0, i - span), min(t.size, i + span + 1)
-        out[i] = np.polyfit(t[lo:hi], s0[lo:hi], 1)[0]
+    out = np.full_like(s0, np.nan)
+    for lo, last in _runs(np.isfinite(s0)):
+        hi = last + 1
+        if hi - lo < 2 * span + 1:
+            continue
+        for i in range(lo, hi):
+            a, b = max(lo, i - span), min(hi, i + span + 1)
+            out[i] = np.polyfit(t[a:b], s0[a:b], 1)[0]
     return out
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import bubble as bb
 from ..provenance import read_csv, read_json
 from .common import animate, plt, reaction_arrow, read_frames, save, ticks_at
 
@@ -15,15 +16,12 @@ ARROW = 0.05  # length per unit force (mu c^2) of the reaction arrows
 
 
 def _blade(ax, prov_scene, t):
-    """The blade's disc at time t, from the scene written in the series' provenance."""
-    r, b = prov_scene["blade_radius"], prov_scene["blade_protrusion"]
-    t_up, t_w, t_d = prov_scene["rise_time"], prov_scene["t_withdraw"], prov_scene["withdraw_time"]
-    if t >= t_w + t_d:
+    """The blade's disc at time t, placed by the scene written in the series' provenance."""
+    sc = bb.BubbleScene(**prov_scene)
+    if t >= sc.t_withdraw + sc.withdraw_time:
         return []
-    up, down = np.clip(t / t_up, 0, 1), np.clip((t - t_w) / t_d, 0, 1)
-    lift = up * up * (3 - 2 * up) - down * down * (3 - 2 * down)
-    yc = -r * (1 + 1e-3) + (b + 1e-3 * r) * lift
-    return [ax.add_patch(plt.Circle((0.0, yc), r, color="0.5", alpha=0.6, zorder=0))]
+    (xc, yc), = sc.blade_centre(np.array([t]))
+    return [ax.add_patch(plt.Circle((xc, yc), sc.blade_radius, color="0.5", alpha=0.6, zorder=0))]
 
 
 def plot_all(kinks_csv, summary_json, series_csvs, frames_csv, shown_csv, figures: Mapping[str, str | Path],
