@@ -161,17 +161,6 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float, min_bubble: fl
     return out
 
 
-def _mean(x: np.ndarray) -> float | None:
-    """The mean of the finite values; None if there are none."""
-    x = x[np.isfinite(x)]
-    return float(np.mean(x)) if x.size else None
-
-
-def _median(x: np.ndarray) -> float | None:
-    m = float(np.median(x[~np.isnan(x)]))
-    return m if np.isfinite(m) else None
-
-
 def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
     """Per phase (blade, free), the means over its window of the jumps (degrees), the reactions,
     and the criterion; raises :class:`BubbleError` if the bubble is missing in a window."""
@@ -181,7 +170,7 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         sel = (t >= lo) & (t <= hi) & np.isfinite(series["impact_jump"]) & np.isfinite(series["impact_speed"])
         if sel.sum() < 3:
             raise BubbleError(f"the bubble is not there for most of the {phase} window {lo}..{hi}")
-        mean = {k: _mean(v[sel]) for k, v in series.items() if k != "t" and not k.endswith("criterion")}
+        mean = {k: cp.finite_mean(v[sel]) for k, v in series.items() if k != "t" and not k.endswith("criterion")}
         out[phase] = {
             "pickup_jump_deg": math.degrees(mean["pickup_jump"]),
             "impact_jump_deg": math.degrees(mean["impact_jump"]),  # both exist on every record selected
@@ -196,8 +185,8 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
             "pickup_speed": mean["pickup_speed"],
             # the median: the criterion is infinite where the airborne side is slack (None if
             # it is slack most of the window)
-            "impact_criterion": _median(series["impact_criterion"][sel]),
-            "pickup_criterion": _median(series["pickup_criterion"][sel]),
+            "impact_criterion": cp.criterion_median(series["impact_criterion"][sel]),
+            "pickup_criterion": cp.criterion_median(series["pickup_criterion"][sel]),
             "impact_slack_fraction": float(np.mean(~np.isfinite(series["impact_criterion"][sel]))),
             "records": int(sel.sum()),
         }

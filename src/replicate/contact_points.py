@@ -103,6 +103,24 @@ def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
     return out
 
 
+def finite_mean(x: np.ndarray) -> float | None:
+    """The mean of the finite values; None if there are none."""
+    x = np.asarray(x, float)
+    x = x[np.isfinite(x)]
+    return float(np.mean(x)) if x.size else None
+
+
+def criterion_median(x: np.ndarray) -> float | None:
+    """The median of a criterion over records, NaN (no contact) left out; None where it is
+    infinite (the airborne side slack most of the time, so there is no wave speed)."""
+    x = np.asarray(x, float)
+    m = float(np.median(x[~np.isnan(x)]))
+    return m if np.isfinite(m) else None
+
+
+COST_KEYS = ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "ns_per_link_step", "wall_time_s")
+
+
 def run_summary(result, series: dict, wall_start: float, max_nodes: int = 600) -> dict:
     """A contact scene's run as the workflow writes it: the per-record ``series``, frames of the
     chain (every few nodes, at most ``max_nodes``) and the run's cost (from the engine's result)."""

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from .. import bubble as bb
 from ..chain.validation import order
+from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
 from .contacts import classify, extrapolated, frames_table, series_table
 
@@ -42,8 +43,7 @@ def run_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_j
     prov = provenance(params, r["wall_time_s"], N=n_links, dt=dt)
     write_csv(series_csv, *series_table(r["series"], "mu c^2", "c"), prov)
     write_csv(frames_csv, *frames_table(r["frames"]), prov)
-    cost = {k: r[k] for k in ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "ns_per_link_step",
-                              "wall_time_s")}
+    cost = {k: r[k] for k in COST_KEYS}
     write_json(out_json, {"N": n_links, "dt": dt, "phases": phases, "cost": cost,
                           "flank_angle_deg": math.degrees(sc.flank_angle)}, prov)
     return phases

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import contact_points as cp
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
@@ -24,8 +25,7 @@ def _line(params: dict) -> td.Line:
 def _write_run(r: dict, prov: dict, series_csv, frames_csv):
     write_csv(series_csv, *series_table(r["series"], FORCE, SPEED), prov)
     write_csv(frames_csv, *frames_table(r["frames"]), prov)
-    return {k: r[k] for k in ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "ns_per_link_step",
-                              "wall_time_s")}
+    return {k: r[k] for k in cp.COST_KEYS}
 
 
 def _means(series: dict, sel: np.ndarray) -> dict:
@@ -33,14 +33,11 @@ def _means(series: dict, sel: np.ndarray) -> dict:
         raise td.TouchdownError(f"only {int(sel.sum())} records in the measuring window")
     out = {}
     for k in ("jump", "force", "force_predicted", "sigma", "speed", "fairlead_vy"):
-        v = series[k][sel]
-        v = v[np.isfinite(v)]
-        if v.size == 0:
+        out[k] = cp.finite_mean(series[k][sel])
+        if out[k] is None:
             raise td.TouchdownError(f"no finite {k} in the measuring window")
-        out[k] = float(np.mean(v))
     out["jump_deg"] = math.degrees(out.pop("jump"))
-    c = float(np.median(series["criterion"][sel][~np.isnan(series["criterion"][sel])]))
-    out["criterion"] = c if np.isfinite(c) else None  # slack most of the window: no wave speed
+    out["criterion"] = cp.criterion_median(series["criterion"][sel])
     out["slack_fraction"] = float(np.mean(~np.isfinite(series["criterion"][sel])))
     return out
 
@@ -74,8 +71,7 @@ def lowering_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, 
         row.update(N=n_links, dt=dt, speed=speed, touchdown_speed=row.pop("speed"),
                    quasi_static_touchdown_speed=speed * (h_m + 1.0) / ls, wall_time_s=r["wall_time_s"])
         rows.append(row)
-        costs.append({k: r[k] for k in ("steps", "substepped_pieces", "length_error", "ns_per_link_step",
-                                        "wall_time_s")})
+        costs.append({k: r[k] for k in cp.COST_KEYS})
         if speed == params["frames_speed"]:
             shown = r
     if shown is None:
