@@ -253,7 +253,7 @@ fidelities:
         repeats: 50
   publication:
     symbolic:
-      mutations_per_formula: 3      # typos planted in each derivable formula (mutation study; 6 took 228 s)
+      mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)
     chain:
       hanging:
         n_values: [10, 20, 40, 80, 160, 320, 640, 1280]

@@ -202,6 +202,27 @@ def test_trig_reduction_decides_zero_exactly():
     assert simplify_residual(sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1 + sp.Rational(1, 10**12)) != 0
 
 
+def test_quick_residuals_keep_every_verdict():
+    # the mutation study skips simplify on a residual that random points show nonzero; a zero
+    # that only simplify (or the assumptions) can show must still come out zero
+    from replicate.symbolic.shock import READABLE, _probably_nonzero
+
+    x = sp.Symbol("x", positive=True)
+    y = sp.Symbol("y")
+    zeros = [sp.gamma(x + 1) - x * sp.gamma(x), sp.sinh(x) - (sp.exp(x) - sp.exp(-x)) / 2]
+    token = READABLE.set(False)
+    try:
+        for z in zeros:
+            assert simplify_residual(z) == 0, z
+        assert simplify_residual(sp.gamma(x + 1) + x * sp.gamma(x)) != 0
+        assert simplify_residual(sp.Rational(1, 10**9) * x) != 0
+        assert simplify_residual(sp.acos(y) + sp.asin(y) - sp.pi / 2 + y / 10**9) != 0
+    finally:
+        READABLE.reset(token)
+    assert not _probably_nonzero(sp.Function("f")(x) - 1)  # functions are left to simplify
+    assert _probably_nonzero(x - 1 + 10 ** -6 * y)
+
+
 def test_unit_tangent_identities_in_3d():
     S = Shock.build(3)
     assert simplify_residual(norm2(S.st) + norm2(S.jt) - 4) == 0

@@ -15,6 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 from ..paper import Paper
 from . import audit  # noqa: F401  (registers every check)
 from .checks.registry import CHECKS, Source, run_checks
+from .shock import READABLE
 
 MUTATION_FIELDS = ("formula", "record", "operator", "mutant", "verdict", "killed", "message", "seconds")
 
@@ -127,6 +128,7 @@ def derivable(paper: Paper) -> list[str]:
 def _one(args):
     paper, key, records, op, mutant = args
     start = time.perf_counter()
+    token = READABLE.set(False)  # only the verdict counts: a nonzero residual need not be simplified
     try:
         recs = run_checks(paper, records, {key: mutant})
         failed = [r.label for r in recs if r.verdict == "fails"]
@@ -134,6 +136,8 @@ def _one(args):
         message = ", ".join(failed)
     except Exception as exc:  # a mutant the parser or a model cannot read: reported, and killed
         verdict, message = "error", f"{type(exc).__name__}: {exc}"[:300]
+    finally:
+        READABLE.reset(token)
     return {"formula": key, "record": "; ".join(records), "operator": op, "mutant": mutant,
             "verdict": verdict, "killed": verdict != "passes", "message": message,
             "seconds": time.perf_counter() - start}

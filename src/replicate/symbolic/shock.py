@@ -9,9 +9,15 @@ Every other relation of the paper is then a statement about these expressions.
 
 from __future__ import annotations
 
+import contextvars
+import random
 from dataclasses import dataclass
 
 import sympy as sp
+
+# Whether a nonzero residual is simplified to be read (the audit), or only shown to be nonzero
+# (the mutation study, where only the verdict counts and simplify dominates the cost).
+READABLE = contextvars.ContextVar("readable_residuals", default=True)
 
 
 def jump(plus, minus):
@@ -146,7 +152,31 @@ def simplify_residual(expr) -> sp.Expr:
         return sp.Integer(0)
     if _trig_reduces_to_zero(num):
         return sp.Integer(0)
+    if not READABLE.get() and _probably_nonzero(num):
+        return num
     return sp.simplify(expr)
+
+
+def _probably_nonzero(num, probes: int = 3, seed: int = 0) -> bool:
+    """Whether ``num`` is nonzero at every one of a few random points, each value real and well
+    above roundoff.  Only expressions of symbols are probed (undefined functions and derivatives
+    are not); values in (0.2, 0.9), signed by each symbol's assumptions, keep square roots of
+    1 - x^2 and the like real, so that a branch cut cannot make an identity look nonzero."""
+    if num.atoms(sp.Derivative, sp.core.function.AppliedUndef):
+        return False
+    rng = random.Random(seed)
+    symbols = sorted(num.free_symbols, key=str)
+    terms = sp.Add.make_args(num)
+    for _ in range(probes):
+        at = {x: (-1 if x.is_negative else 1) * sp.Float(rng.uniform(0.2, 0.9), 30) for x in symbols}
+        try:
+            val = complex(num.evalf(30, subs=at))
+            size = sum(abs(complex(t.evalf(30, subs=at))) for t in terms)
+        except (TypeError, ValueError, ZeroDivisionError):  # not a number there: left to simplify
+            return False
+        if not (abs(val.imag) <= 1e-20 * (size + 1) and abs(val.real) > 1e-12 * size):
+            return False
+    return True
 
 
 def _trig_reduces_to_zero(num) -> bool:
