@@ -297,7 +297,7 @@ fidelities:
     peers:
       n_values: [100, 400]
       gap: 0.01
-      dt_values: [8.0e-4, 4.0e-4]  # MuJoCo's RK4 at N = 400 costs 35 s a run at 4e-4 (error 8.5e-6 there)
+      dt_values: [8.0e-4, 6.0e-4]  # MuJoCo's RK4 at N = 400: error 1.8e-4 at 8e-4 (17 s), 5.3e-5 at 6e-4 (23 s)
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
