@@ -857,6 +857,24 @@ pickup_finest_moreau:
 pickup_finest_rattle:
   source: {json: chain_validation/summary.json, path: [pickup, rattle_finest_error]}
   format: .1e
+pickup_energy_fit_rattle:
+  source: {json: chain_validation/summary.json, path: [pickup, energy_order_fit, rattle]}
+  format: .2f
+pickup_energy_fit_moreau:
+  source: {json: chain_validation/summary.json, path: [pickup, energy_order_fit, moreau]}
+  format: .2f
+pickup_energy_finest_rattle:
+  source: {json: chain_validation/summary.json, path: [pickup, rattle_finest_energy_error]}
+  format: .1e
+pickup_energy_finest_moreau:
+  source: {json: chain_validation/summary.json, path: [pickup, moreau_finest_energy_error]}
+  format: .1e
+pickup_energy_on_floor:
+  source: {json: chain_validation/summary.json, path: [pickup, energy_nodes_on_floor_at_end]}
+  format: d
+pickup_energy_load:
+  source: {json: chain_validation/summary.json, path: [pickup, energy_load]}
+  format: .2f
 continuum_support_f0:
   source: {json: folded_discrete/summary.json, path: [continuum_support_f0]}
   format: .4f

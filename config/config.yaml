@@ -117,6 +117,7 @@ fidelities:
         t_end: 1.0
         dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3]
         ref_factor: 16
+        load: 0.5                  # the energy case: the end pulled up by this force (x M g)
       heap:
         n_values: [50, 100, 200]
         n_fixed: 100
@@ -197,6 +198,7 @@ fidelities:
         t_end: 1.0
         dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3, 9.765625e-4, 4.8828125e-4]
         ref_factor: 16
+        load: 0.5                  # the energy case: the end pulled up by this force (x M g)
       heap:
         n_values: [50, 100, 200, 400]
         n_fixed: 100
@@ -276,6 +278,7 @@ fidelities:
         t_end: 1.0
         dt_values: [7.8125e-3, 3.90625e-3, 1.953125e-3, 9.765625e-4, 4.8828125e-4, 2.44140625e-4]
         ref_factor: 16
+        load: 0.5                  # the energy case: the end pulled up by this force (x M g)
       heap:
         n_values: [50, 100, 200, 400, 800]
         n_fixed: 200

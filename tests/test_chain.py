@@ -243,13 +243,20 @@ def test_rattle_with_the_floor_pulls_a_chain_straight_along_it():
 def test_rattle_with_contacts_is_second_order_and_agrees_with_moreau():
     # the ci preset's pick-up (50 links); other chains show the same accuracy, with an order that
     # scatters more as the floor's nodes are released between steps
-    p = {"n_links": 50, "t_end": 1.0, "dt_values": [2.0**-k for k in range(7, 12)], "ref_factor": 16}
+    p = {"n_links": 50, "t_end": 1.0, "dt_values": [2.0**-k for k in range(7, 12)], "ref_factor": 16, "load": 0.5}
     out = V.pickup(p)
     assert out["order_fit"]["rattle"] > 1.6
     assert out["order_fit"]["moreau"] < 1.1
     rows = {(r["method"], r["dt"]): r["tip_error"] for r in out["by_dt"]}
     assert all(rows[("rattle", dt)] < rows[("moreau", dt)] / 5 for dt in p["dt_values"])  # 9x at the coarsest
     assert out["rattle_vs_moreau"] < out["moreau_finest_error"]
+    # the energy with contacts: KE + PE - F dy is exact for a constant end force
+    assert abs(out["energy_order_fit"]["rattle"] - 2.0) < 0.1  # 2.00
+    assert out["energy_order_fit"]["moreau"] < 1.0
+    energy = {(r["method"], r["dt"]): r["max_energy_error"] for r in out["energy_by_dt"]}
+    assert energy[("rattle", 2.0**-11)] < 2e-6  # 9.0e-7
+    assert all(energy[("rattle", dt)] < energy[("moreau", dt)] / 100 for dt in p["dt_values"])
+    assert out["energy_nodes_on_floor_at_end"] >= 10  # the contacts change throughout
 
 
 @pytest.mark.parametrize(

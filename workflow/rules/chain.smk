@@ -85,6 +85,7 @@ rule chain_pickup:
         code=code("chain_study"),
     output:
         by_dt_csv="results/chain_validation/pickup_by_dt.csv",
+        energy_csv="results/chain_validation/pickup_energy_by_dt.csv",
         out_json="results/chain_validation/pickup.json",
     params:
         study="pickup",

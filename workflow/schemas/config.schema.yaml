@@ -129,13 +129,14 @@ $defs:
       pickup:
         type: object
         additionalProperties: false
-        required: [n_links, t_end, dt_values, ref_factor]
-        description: the smooth pick-up, RATTLE with the floor against Moreau-Jean, order in dt
+        required: [n_links, t_end, dt_values, ref_factor, load]
+        description: the smooth pick-up, RATTLE with the floor against Moreau-Jean, order in dt and energy error
         properties:
           n_links: {$ref: "#/$defs/links"}
           t_end: {type: number, exclusiveMinimum: 0, maximum: 10}
           dt_values: {$ref: "#/$defs/time_steps"}
           ref_factor: {type: integer, minimum: 2, maximum: 1024, description: "reference run at the finest dt over this"}
+          load: {type: number, exclusiveMinimum: 0, maximum: 0.9, description: "the energy case's end force over the chain's weight (below 1: part of the chain stays on the floor)"}
       heap:
         type: object
         additionalProperties: false

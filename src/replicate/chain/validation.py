@@ -381,13 +381,35 @@ def pickup_run(n_links: int, dt: float, method: str, t_end: float, speed: float 
             "wall_time_s": r["wall_time_s"], "length_error": r["length_error"]}
 
 
+def loaded_pickup_energy(n_links: int, dt: float, method: str, t_end: float, load: float = 0.5) -> dict:
+    """A straight chain (rigid links) on the floor, its end pulled up by a constant force ``load``
+    (in units of the chain's weight M g): it slides and leaves the floor node by node with no
+    impact, so that KE + PE - F.(x0(t) - x0(0)) is conserved exactly (a constant force's work
+    needs no quadrature).  Returns the largest deviation over the run, over M g L, and how many
+    nodes remain on the floor at the end (the contacts are still changing)."""
+    c = ChainModel(n_links, links="rigid").with_floor()
+    force = load * float(c.mass.sum()) * c.gravity
+    c = c.with_load((0.0, force), end=0)
+    s0 = c.state(np.column_stack([np.arange(n_links + 1) * c.h, np.zeros(n_links + 1)]))
+    keep = lambda r: {"ke": r.kinetic_energy, "pe": r.potential_energy, "y0": r.x[:, 0, 1]}  # noqa: E731
+    r = run_in_pieces(c, s0, round(t_end / dt), dt, keep, method=method)
+    ke0, pe0 = c.energies(s0.x, s0.v)
+    balance = r["ke"] + r["pe"] - force * (r["y0"] - s0.x[0, 1]) - (ke0 + pe0)
+    return {"n_links": n_links, "dt": dt, "method": method, "load": load,
+            "max_energy_error": float(np.max(np.abs(balance)) / (float(c.mass.sum()) * c.gravity * c.length)),
+            "nodes_on_floor_at_end": int(np.sum(r["final_state"].x[:, 1] <= c.floor.height + 1e-9)),
+            "wall_time_s": r["wall_time_s"], "length_error": r["length_error"]}
+
+
 def pickup(p: dict) -> dict:
     """Order in dt of RATTLE with the floor's active set against Moreau-Jean on the smooth
     pick-up, each against its own run at dt / ``ref_factor``: the stable local order (None where
     the local orders scatter, as the releases of the floor's nodes fall between steps) and the
     least-squares slope over the whole range; and the two schemes against each other at their
-    finest dt, an independent check."""
-    out = {"by_dt": [], "order_in_dt": {}, "order_fit": {}}
+    finest dt, an independent check.  Then the energy error with contacts, on the chain picked
+    up by a constant force ``p["load"]`` (:func:`loaded_pickup_energy`): its order in dt for
+    each scheme, against the exact balance."""
+    out = {"by_dt": [], "order_in_dt": {}, "order_fit": {}, "energy_by_dt": [], "energy_order_fit": {}}
     finest = {}
     for method in ("rattle", "moreau"):
         ref = pickup_run(p["n_links"], p["dt_values"][-1] / p["ref_factor"], method, p["t_end"])
@@ -401,7 +423,15 @@ def pickup(p: dict) -> dict:
         dts, errs = [r["dt"] for r in rows], [r["tip_error"] for r in rows]
         out["order_in_dt"][method] = order(dts, errs)
         out["order_fit"][method] = float(np.polyfit(np.log(dts), np.log(errs), 1)[0])
+        en = [loaded_pickup_energy(p["n_links"], dt, method, p["t_end"], p["load"]) for dt in p["dt_values"]]
+        out["energy_by_dt"] += en
+        out["energy_order_fit"][method] = float(
+            np.polyfit(np.log(p["dt_values"]), np.log([r["max_energy_error"] for r in en]), 1)[0])
     out["rattle_vs_moreau"] = float(np.hypot(*np.subtract(finest["rattle"]["tip"], finest["moreau"]["tip"])))
     for method in ("rattle", "moreau"):
         out[f"{method}_finest_error"] = min(r["tip_error"] for r in out["by_dt"] if r["method"] == method)
+        out[f"{method}_finest_energy_error"] = min(
+            r["max_energy_error"] for r in out["energy_by_dt"] if r["method"] == method)
+    out["energy_load"] = p["load"]
+    out["energy_nodes_on_floor_at_end"] = min(r["nodes_on_floor_at_end"] for r in out["energy_by_dt"])
     return out

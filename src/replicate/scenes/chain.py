@@ -123,15 +123,19 @@ def heap(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
     return summary
 
 
-def pickup(physical: dict, numerics: dict, by_dt_csv, out_json) -> dict:
-    """A smooth pick-up from the floor: RATTLE with the floor's active set against Moreau-Jean."""
+def pickup(physical: dict, numerics: dict, by_dt_csv, energy_csv, out_json) -> dict:
+    """A smooth pick-up from the floor: RATTLE with the floor's active set against Moreau-Jean,
+    the free end's position (driven end) and the energy balance (end pulled by a constant force)."""
     start = time.perf_counter()
     pk = V.pickup(numerics)
     prov = _timed_prov({**physical, **numerics}, start)
     t = _table(pk["by_dt"])
     write_csv(by_dt_csv, t, _units(t, dt="sqrt(L/g)", wall_time_s="s", tip="L", tip_error="L"), prov)
-    summary = {k: v for k, v in pk.items() if k != "by_dt"}
-    summary["length_error"] = max(r["length_error"] for r in pk["by_dt"])
+    t = _table(pk["energy_by_dt"])
+    units = _units(t, method="", dt="sqrt(L/g)", wall_time_s="s", load="M g", max_energy_error="M g L")
+    write_csv(energy_csv, t, units, prov)
+    summary = {k: v for k, v in pk.items() if k not in ("by_dt", "energy_by_dt")}
+    summary["length_error"] = max(r["length_error"] for r in pk["by_dt"] + pk["energy_by_dt"])
     summary["wall_time_s"] = time.perf_counter() - start
     write_json(out_json, summary, prov)
     return summary
