@@ -76,6 +76,55 @@ def test_obstacle_raises_the_chain_and_is_withdrawn():
     assert r.length_error.max() <= 1e-12
 
 
+def _draped(n_links: int, radius: float):
+    """A chain of an odd number of links draped over a disc at the origin: the middle link on top
+    of it, the two halves hanging straight down, at rest."""
+    c = ChainModel(n_links).with_disc(radius, (0.0, 0.0))
+    h, half = c.h, n_links // 2
+    k = np.arange(half + 1)
+    left = np.column_stack([np.full(half + 1, -h / 2), radius - (half - k) * h])
+    right = np.column_stack([np.full(half + 1, h / 2), radius - k * h])
+    return c, c.state(np.vstack([left, right]))
+
+
+def test_a_disc_thinner_than_a_link_carries_a_draped_chain_through_that_link():
+    # r < L/(2N): no node touches the disc; only the middle link's interior does, and it must carry
+    # the whole weight M g, shared equally by the link's two nodes, with the chain at rest
+    c, s0 = _draped(21, 0.01)
+    r = simulate(c, s0, 1.0, 1e-3, record_every=100)
+    assert r.success
+    assert np.abs(r.x - s0.x).max() < 1e-12
+    rate = r.contact_impulse / (100 * 1e-3)
+    weight = c.mass.sum() * c.gravity
+    assert rate.sum(axis=1) == pytest.approx(np.full(len(r.t), weight), rel=1e-9)
+    assert rate[:, 10] == pytest.approx(rate[:, 11], rel=1e-9)
+    assert np.abs(np.delete(rate, [10, 11], axis=1)).max() == 0.0
+    with pytest.raises(ChainError, match="thinner than a link"):
+        ChainModel(21).with_disc(0.01, (0.0, 0.0), contact="nodes")
+
+
+def test_a_chain_falling_onto_a_thin_disc_is_held_by_its_links():
+    # released flat just above a disc thinner than a link, across its middle link: the chain folds
+    # over the disc and never passes it; the disc's impulse is the chain's momentum balance
+    n, radius, dt = 21, 0.01, 1e-3
+    c = ChainModel(n).with_disc(radius, (0.5, 0.0))
+    r = simulate(c, c.straight((0.0, radius + 1e-3), 0.0), 1.0, dt, record_every=1)
+    assert r.success
+    a, d = r.x[:, :-1], r.x[:, 1:] - r.x[:, :-1]
+    s = np.clip(np.einsum("rki,rki->rk", np.array([0.5, 0.0]) - a, d) / np.einsum("rki,rki->rk", d, d), 0, 1)
+    gap = np.hypot(*(a + s[..., None] * d - np.array([0.5, 0.0])).transpose(2, 0, 1)) - radius
+    assert gap.min() > -1e-3 * radius  # 3.8e-4: a penetration is pushed back out within a step
+    assert r.x[-1, :, 1].min() < -0.4  # it folded: both halves hang
+    assert np.abs(r.x[-1, n // 2 + 1] - r.x[-1, n // 2]).max() < 0.06  # the middle link still on top
+    # the vertical momentum: M g t + P_y = the impulse the disc gave, while it pushes straight up
+    # (the fold is symmetric; only the middle link touches)
+    py = (r.v[:, :, 1] * c.mass).sum(axis=1)
+    pushed = np.cumsum(r.contact_impulse.sum(axis=1))
+    early = r.t <= 0.3
+    assert pushed[early] == pytest.approx(c.mass.sum() * c.gravity * r.t[early] + py[early], rel=1e-9, abs=1e-12)
+    assert pushed[early][-1] > 0.05
+
+
 def test_restitution():
     c = ChainModel(1).with_floor(restitution=0.5)
     r = simulate(c, c.straight((0.0, 0.5), 0.0), 1.5, 1e-5, record_every=10)
@@ -128,7 +177,8 @@ def test_a_load_is_a_back_tension():
         (lambda: ChainModel(5).with_disc(0.3, (0.5, 0.5), t_on=float("nan")), "t_on"),
         (lambda: ChainModel(5).with_disc(0.3, (0.5, 0.5), t_off=float("nan")), "t_on < t_off"),
         (lambda: ChainModel(5).with_disc(0.3, (float("nan"), 0.5)), "center"),
-        (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5)), "thinner than a link"),
+        (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5), contact="nodes"), "thinner than a link"),
+        (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5), contact="edges"), "contact"),
         (lambda: ChainModel(2).with_disc(0.5, (0.5, 0.1)).straight((0, 0), 0.0), "disc 0"),
         (lambda: ChainModel(2).state([[0, 0], [0.5, 0], [1.0, 0]], tol=float("nan")), "tol"),
         (lambda: _run(ChainModel(2), record_every=11), "record_every"),

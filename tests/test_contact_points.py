@@ -92,3 +92,23 @@ def test_an_extrapolate_is_reported_only_where_the_values_converge():
     assert r["order"] == pytest.approx(2.0, abs=1e-6)
     assert extrapolated([450, 900, 1800, 3600], [20.2, 29.7, 32.5, 35.3]) is None  # not geometric
     assert extrapolated([100, 200], [1.0, 1.1]) is None
+
+
+def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_read_high():
+    # a contact point stepping from node to node (s0 = h floor(s(t)/h)) at a decelerating speed,
+    # after a stretch of 8 h landed at once just before the window: one fit over the window's own
+    # records gets the mean s'^2 to 2 %; local slopes over 7 records reach back over the jump and,
+    # squared, read it high
+    h, t = 0.005, np.arange(-0.05, 0.3, 0.01)
+    s = 0.8 * t - 0.5 * t**2 + 8 * h * (t > -0.005)
+    stair = h * np.floor(s / h + 0.37)
+    window = t >= -1e-12
+    exact = (0.8 - t[window]) ** 2
+    fitted = cp.window_speed(t[window], stair[window]) ** 2
+    local = cp.material_speed(t, stair, span=3)[window] ** 2
+    assert np.mean(fitted) == pytest.approx(np.mean(exact), rel=0.02)
+    assert np.mean(local) > 1.2 * np.mean(exact)
+    with pytest.raises(cp.ContactError, match="exist on every record"):
+        cp.window_speed(t, np.where(t > 0.2, np.nan, stair))
+    with pytest.raises(cp.ContactError, match="at least 4 records"):
+        cp.window_speed(t[:3], stair[:3])

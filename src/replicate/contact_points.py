@@ -12,7 +12,9 @@ contact point we measure what section VI of the paper speaks of:
   the contact impulse on the floor nodes within the window, less the weight they rest under, per
   unit time;
 - :func:`airborne_tension`: the tension sigma- on the airborne side, read the same way;
-- :func:`material_speed`: ds0/dt, the material speed of the contact point.
+- :func:`material_speed`: ds0/dt, the material speed of the contact point, record by record;
+  :func:`window_speed`: the same from one smooth fit over a window, for what depends on its
+  square.
 
 The kink criterion of ``projection_momentum`` then reads |ds0/dt| > sqrt(sigma-/mu).
 """
@@ -101,6 +103,22 @@ def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
             a, b = max(lo, i - span), min(hi, i + span + 1)
             out[i] = np.polyfit(t[a:b], s0[a:b], 1)[0]
     return out
+
+
+def window_speed(t: np.ndarray, s0: np.ndarray, degree: int = 2) -> np.ndarray:
+    """ds0/dt at the times ``t`` of a window from one least-squares polynomial of ``degree``
+    through s0(t) over the window's own records.  A local slope (:func:`material_speed`) also
+    reaches records just outside the window, where the contact point may jump (a stretch of chain
+    landing at once); squared, as in ``projection_momentum``'s mu (ds0/dt)^2, such an error
+    biases the mean upward.  Raises :class:`ContactError` if s0 is not finite over the window
+    or it holds too few records."""
+    t, s0 = np.asarray(t, float), np.asarray(s0, float)
+    if t.shape != s0.shape or t.size < degree + 2:
+        raise ContactError(f"a fit of degree {degree} needs at least {degree + 2} records, got {t.size}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(s0))):
+        raise ContactError("the contact point must exist on every record of the window (s0 finite)")
+    c = np.polynomial.Polynomial.fit(t, s0, degree)
+    return c.deriv()(t)
 
 
 def finite_mean(x: np.ndarray) -> float | None:

@@ -29,6 +29,8 @@ COMPLIANCE = 1e-10  # relative compliance on the diagonal of the link solve
 PARALLEL_TOL = 1e-12  # two contact normals closer than this in angle are one direction
 JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its length joins
 DEGENERATE_TOL = 1e-14  # a link whose ends are immobile along it to this is not solved for
+MAX_LINK_CONTACTS = 8  # links one disc may touch in their interior within a step
+EDGE = 1e-3  # (x the link) a disc touching a link this near one of its ends touches that node instead
 
 
 @njit(cache=True)
@@ -469,9 +471,10 @@ def review_links(e, length, h, dt, ltol, active, ws, scale):
 
 @njit(cache=True)
 def settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, contacts, active, target, cand,
-           on1, on2, ws):
+           on1, on2, ws, m_links, lcand, lwork):
     """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
-    the contacts first, then, once they have settled, the slack links.  Returns the iterations
+    the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
+    settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
     taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
     ccount, cn1, cn2, ct1, ct2, _, _ = cand
     W, base, f, lam, lower, diag, upper, rhs, cp, dp, degen, ncount, n1, n2, t1, t2 = ws
@@ -485,6 +488,9 @@ def settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, 
         scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
         for k in range(e.shape[0]):
             scale = max(scale, abs(lam[k]))
+        if m_links > 0 and settle_link_contacts(e, W, base, active, lam, f, degen, lower, diag, upper, cp, dp,
+                                                m_links, lcand, lwork, scale) < 0:
+            return -1
         changed = contacts and review_contacts(e, minv, vstar, active, target, cand, on1, on2, ws, scale)
         if taut_only and not changed:
             changed = review_links(e, length, h, dt, ltol, active, ws, scale)
@@ -494,11 +500,16 @@ def settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, 
 
 
 @njit(cache=True)
-def apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor):
-    """Phase 5: the new velocities; the contact impulse per node (accumulated) and which nodes
-    rest on the floor.  Returns the kinetic energy the impulses removed."""
+def apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor, m_links, lcand, lwork):
+    """Phase 5: the new velocities; the contact impulse per node (accumulated; a link contact's
+    is shared by its two nodes as (1 - s, s)) and which nodes rest on the floor.  Returns the
+    kinetic energy the impulses removed."""
     ccount, _, _, _, _, ckind1, ckind2 = cand
     W, base, f, ncount = ws[0], ws[1], ws[2], ws[11]
+    lk, ls, p = lcand[0], lcand[1], lwork[3]
+    for j in range(m_links):
+        impulse[lk[j]] += (1.0 - ls[j]) * p[j]
+        impulse[lk[j] + 1] += ls[j] * p[j]
     de = 0.0
     for i in range(v.shape[0]):
         vx, vy = _velocity(W, base, f, i)
@@ -517,11 +528,189 @@ def apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor):
 
 
 @njit(cache=True)
+def link_contact_candidates(x, vstar, minv, obstacles, step, dt, ltol, lcand):
+    """Phase 3b: the links that a disc is predicted to touch within the step in their interior
+    (the closest point at a fraction s of the link, EDGE < s < 1 - EDGE; nearer an end, the node
+    is the contact), with the outward normal there and the target normal velocity of the point
+    (1 - s) v_k + s v_k+1: the disc's, less gap/dt, so that the link lands on the disc or is
+    pushed back out of it within the step.  Returns their number, or -1 if a disc touches more
+    than MAX_LINK_CONTACTS links."""
+    obs_c, obs_r, obs_on, obs_v, obs_links = obstacles
+    lk, ls, ln, lt = lcand
+    m = 0
+    for j in range(obs_r.size):
+        if not obs_links[j] or not (obs_on[j, step] and obs_on[j, step + 1]):
+            continue
+        cx, cy, r = obs_c[j, step, 0], obs_c[j, step, 1], obs_r[j]
+        found = 0
+        for k in range(x.shape[0] - 1):
+            if minv[k] == 0.0 and minv[k + 1] == 0.0:
+                continue
+            dx, dy = x[k + 1, 0] - x[k, 0], x[k + 1, 1] - x[k, 1]
+            d2 = dx * dx + dy * dy
+            if d2 == 0.0:
+                continue
+            s = ((cx - x[k, 0]) * dx + (cy - x[k, 1]) * dy) / d2
+            if s <= EDGE or s >= 1.0 - EDGE:
+                continue
+            qx, qy = x[k, 0] + s * dx - cx, x[k, 1] + s * dy - cy
+            rr = np.sqrt(qx * qx + qy * qy)
+            if rr == 0.0:
+                continue
+            nx, ny = qx / rr, qy / rr
+            gap = rr - r
+            vn = (nx * ((1.0 - s) * vstar[k, 0] + s * vstar[k + 1, 0] - obs_v[j, 0])
+                  + ny * ((1.0 - s) * vstar[k, 1] + s * vstar[k + 1, 1] - obs_v[j, 1]))
+            if gap + dt * vn > ltol:
+                continue
+            if found == MAX_LINK_CONTACTS:
+                return -1
+            lk[m], ls[m], ln[m, 0], ln[m, 1] = k, s, nx, ny
+            lt[m] = nx * obs_v[j, 0] + ny * obs_v[j, 1] - gap / dt
+            m += 1
+            found += 1
+    return m
+
+
+@njit(cache=True)
+def _solve_dense(S, b, idx, na, p):
+    """p[idx[:na]] = S[idx, idx]^-1 b[idx] by Gaussian elimination with partial pivoting (na is
+    a handful of contacts).  Returns False if the matrix is singular."""
+    a = np.empty((na, na + 1))
+    for r in range(na):
+        for c in range(na):
+            a[r, c] = S[idx[r], idx[c]]
+        a[r, na] = b[idx[r]]
+    for c in range(na):
+        piv = c
+        for r in range(c + 1, na):
+            if abs(a[r, c]) > abs(a[piv, c]):
+                piv = r
+        if a[piv, c] == 0.0:
+            return False
+        for q in range(na + 1):
+            a[c, q], a[piv, q] = a[piv, q], a[c, q]
+        for r in range(c + 1, na):
+            w = a[r, c] / a[c, c]
+            for q in range(c, na + 1):
+                a[r, q] -= w * a[c, q]
+    for r in range(na - 1, -1, -1):
+        acc = a[r, na]
+        for c in range(r + 1, na):
+            acc -= a[r, c] * p[idx[c]]
+        p[idx[r]] = acc / a[r, r]
+    return True
+
+
+@njit(cache=True)
+def _share(k, s, i):
+    """The share of node i in a unit impulse on link k at fraction s: 1 - s, s, or 0."""
+    return 1.0 - s if i == k else (s if i == k + 1 else 0.0)
+
+
+@njit(cache=True)
+def _response_at(W, e, y, normal, share, i, n):
+    """Velocity change of node i from a unit link contact (``share`` of its impulse along
+    ``normal`` on node i) and the links' response y: W_i (g_i + y_i e_i - y_i-1 e_i-1)."""
+    fx, fy = share * normal[0], share * normal[1]
+    if i < n:
+        fx += y[i] * e[i, 0]
+        fy += y[i] * e[i, 1]
+    if i > 0:
+        fx -= y[i - 1] * e[i - 1, 0]
+        fy -= y[i - 1] * e[i - 1, 1]
+    return W[i, 0] * fx + W[i, 1] * fy, W[i, 1] * fx + W[i, 2] * fy
+
+
+@njit(cache=True)
+def settle_link_contacts(e, W, base, active, lam, f, degen, lower, diag, upper, cp, dp, m, lcand, lwork, scale):
+    """Phase 4b: the impulses p >= 0 of the link contacts, once the link impulses lam and the net
+    link impulses f are known without them.  A unit impulse on contact j (n_j (1 - s_j) on node k_j,
+    n_j s_j on node k_j + 1) changes the link impulses by y_j = A^-1 D W g_j (one more tridiagonal
+    solve on the same operator A); the contacts' normal velocities then change by S p, with
+    S_ij = G_i W (g_j - D^T y_j), and the active contacts meet their targets: S_AA p_A = t_A - G_A u,
+    an active set over the contacts (release one that pulls, engage one that would be penetrated).
+    Then lam += Y p and f += the contacts' and the links' impulses.  Returns the iterations taken,
+    or -1 if the set did not settle or S was singular."""
+    lk, ls, ln, lt = lcand
+    Y, S, b, p, on, idx, rhs, u = lwork
+    n = e.shape[0]
+    for j in range(m):  # the links' response to a unit impulse on each contact
+        k, s = lk[j], ls[j]
+        gx0, gy0 = (1.0 - s) * ln[j, 0], (1.0 - s) * ln[j, 1]
+        gx1, gy1 = s * ln[j, 0], s * ln[j, 1]
+        wx0, wy0 = W[k, 0] * gx0 + W[k, 1] * gy0, W[k, 1] * gx0 + W[k, 2] * gy0
+        wx1, wy1 = W[k + 1, 0] * gx1 + W[k + 1, 1] * gy1, W[k + 1, 1] * gx1 + W[k + 1, 2] * gy1
+        rhs[:] = 0.0
+        if k > 0 and active[k - 1] and not degen[k - 1]:  # link k-1 ends at node k
+            rhs[k - 1] = e[k - 1, 0] * wx0 + e[k - 1, 1] * wy0
+        if active[k] and not degen[k]:
+            rhs[k] = e[k, 0] * (wx1 - wx0) + e[k, 1] * (wy1 - wy0)
+        if k + 1 < n and active[k + 1] and not degen[k + 1]:  # link k+1 starts at node k+1
+            rhs[k + 1] = -(e[k + 1, 0] * wx1 + e[k + 1, 1] * wy1)
+        thomas(lower, diag, upper, rhs, Y[j], cp, dp)
+    for i in range(m):  # S and the normal velocities without the contacts
+        ki, si = lk[i], ls[i]
+        u0x0, u0y0 = _velocity(W, base, f, ki)
+        u0x1, u0y1 = _velocity(W, base, f, ki + 1)
+        u[i] = ln[i, 0] * ((1.0 - si) * u0x0 + si * u0x1) + ln[i, 1] * ((1.0 - si) * u0y0 + si * u0y1)
+        for j in range(m):
+            ax, ay = _response_at(W, e, Y[j], ln[j], _share(lk[j], ls[j], ki), ki, n)
+            bx, by = _response_at(W, e, Y[j], ln[j], _share(lk[j], ls[j], ki + 1), ki + 1, n)
+            S[i, j] = ln[i, 0] * ((1.0 - si) * ax + si * bx) + ln[i, 1] * ((1.0 - si) * ay + si * by)
+        b[i] = lt[i] - u[i]
+        # a link immobile along the normal (both ends held) cannot be pushed: not a contact
+        on[i] = S[i, i] > DEGENERATE_TOL * (W[ki, 0] + W[ki, 2] + W[ki + 1, 0] + W[ki + 1, 2]) + 1e-300
+    ptol = CONTACT_TOL * scale
+    for it in range(4 * m + 10):
+        na = 0
+        for j in range(m):
+            p[j] = 0.0
+            if on[j]:
+                idx[na] = j
+                na += 1
+        if na > 0 and not _solve_dense(S, b, idx, na, p):
+            return -1
+        changed = False
+        worst, wj = -ptol, -1
+        for j in range(m):  # release the contact that pulls most
+            if on[j] and p[j] < worst:
+                worst, wj = p[j], j
+        if wj >= 0:
+            on[wj] = False
+            changed = True
+        else:
+            for i in range(m):  # engage a contact that would be penetrated
+                if not on[i] and S[i, i] > 0.0:
+                    vn = u[i]
+                    for j in range(m):
+                        vn += S[i, j] * p[j]
+                    if lt[i] - vn > ptol * S[i, i]:
+                        on[i] = True
+                        changed = True
+        if not changed:
+            for j in range(m):
+                if p[j] != 0.0:
+                    for q in range(n):
+                        lam[q] += p[j] * Y[j, q]
+            link_forces(e, lam, f)
+            for j in range(m):
+                if p[j] != 0.0:
+                    k, s = lk[j], ls[j]
+                    f[k, 0] += p[j] * (1.0 - s) * ln[j, 0]
+                    f[k, 1] += p[j] * (1.0 - s) * ln[j, 1]
+                    f[k + 1, 0] += p[j] * s * ln[j, 0]
+                    f[k + 1, 1] += p[j] * s * ln[j, 1]
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
 def moreau_run(x, v, model, run, rec):
     """Moreau-Jean time stepping (theta = 1) with exact links, unilateral contacts and projection.
 
     ``model`` = (minv, mass, h, gravity, taut_only, floor = (has_floor, y, e), drive_index,
-    drive_pos, obstacles = (centres, radii, present), load); ``run`` = (dt, n_steps,
+    drive_pos, obstacles = (centres, radii, present, link contact), load); ``run`` = (dt, n_steps,
     record_every); ``rec`` = the record arrays (x, v, tension, contact impulse, impact loss,
     active-set iterations).  Each step goes through the phases free_velocities, engage_links,
     contact_candidates (contacts start engaged except at a node whose link has just gone taut: a
@@ -530,7 +719,7 @@ def moreau_run(x, v, model, run, rec):
     minv, mass, h, gravity, taut_only, floor, drive_index, drive_pos, obstacles, load = model
     dt, n_steps, record_every = run
     rec_x, rec_v, rec_tension, rec_impulse, rec_loss, rec_iters = rec
-    obs_c, obs_r, obs_on = obstacles
+    obs_c, obs_r, obs_on, obs_links = obstacles
     N1 = x.shape[0]
     n = N1 - 1
     nobs = obs_r.size
@@ -554,6 +743,14 @@ def moreau_run(x, v, model, run, rec):
     on_floor = np.zeros(N1, dtype=np.bool_)
     impulse = np.zeros(N1)
     obs_v = np.zeros((max(nobs, 1), 2))
+    ml = MAX_LINK_CONTACTS * max(nobs, 1)
+    lcand = (np.zeros(ml, dtype=np.int64), np.zeros(ml), np.zeros((ml, 2)), np.zeros(ml))  # link, s, normal, target
+    lwork = (np.zeros((ml, n)), np.zeros((ml, ml)), np.zeros(ml), np.zeros(ml), np.zeros(ml, dtype=np.bool_),
+             np.zeros(ml, dtype=np.int64), np.zeros(n), np.zeros(ml))  # Y, S, b, p, on, idx, rhs, u
+    link_contacts = False
+    for j in range(nobs):
+        link_contacts = link_contacts or obs_links[j]
+    m_links = 0
     loss = 0.0
     r = 0
     iters = 0
@@ -567,18 +764,24 @@ def moreau_run(x, v, model, run, rec):
         engage_links(length, h, dt, taut_only, active, target)
         if contacts:
             contact_candidates(x, v, vstar, minv, floor, (obs_c, obs_r, obs_on, obs_v), step, dt, ltol, cand)
+        if link_contacts:
+            m_links = link_contact_candidates(x, vstar, minv, (obs_c, obs_r, obs_on, obs_v, obs_links), step, dt, ltol,
+                                              lcand)
+            if m_links < 0:
+                return ACTIVE_SET_FAILED, step
+            lwork[3][:] = 0.0
         for i in range(N1):
             jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
             on1[i] = cand[0][i] >= 1 and not jerk
             on2[i] = cand[0][i] >= 2 and not jerk
         it = settle(e, length, h, dt, ltol, minv, mass, vstar, vmax, gravity, taut_only, contacts, active, target,
-                    cand, on1, on2, ws)
+                    cand, on1, on2, ws, m_links, lcand, lwork)
         if it < 0:
             return ACTIVE_SET_FAILED, step
         iters = max(iters, it)
         for k in range(n):
             was_taut[k] = active[k]
-        loss += apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor)
+        loss += apply_impulses(v, vstar, minv, mass, cand, on1, on2, ws, impulse, on_floor, m_links, lcand, lwork)
         for i in range(N1):
             x[i, 0] += dt * v[i, 0]
             x[i, 1] += dt * v[i, 1]

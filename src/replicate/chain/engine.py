@@ -140,7 +140,8 @@ def _obstacles(model: ChainModel, times: np.ndarray):
     for j, d in enumerate(model.discs):
         centres[j] = path(f"disc {j} center", d.center, times)
         present[j] = (times >= d.t_on) & (times < d.t_off)
-    return centres, np.array([d.radius for d in model.discs], dtype=float), present
+    links = np.array([d.contact == "links" for d in model.discs], dtype=np.bool_)
+    return centres, np.array([d.radius for d in model.discs], dtype=float), present, links
 
 
 def _run(model: ChainModel, state: ChainState, t_end, dt, method, record_every) -> ChainResult:

@@ -7,7 +7,8 @@ each added by a method that returns a new model:
 - :meth:`ChainModel.with_floor`: a smooth rigid floor y = height (restitution e, default 0);
 - :meth:`ChainModel.with_pin`: a pinned end; :meth:`ChainModel.with_drive`: an end moved along a
   trajectory; :meth:`ChainModel.with_load`: a constant force on an end (a back tension);
-- :meth:`ChainModel.with_disc`: a rigid disc (a blade tip) on a trajectory, present for a window.
+- :meth:`ChainModel.with_disc`: a rigid disc (a blade tip) on a trajectory, present for a window,
+  touching the links anywhere along them (or only the nodes).
 
 A :class:`ChainState` is positions, velocities and the time, checked against a model by
 :meth:`ChainModel.state`.  Links are ``"string"`` (inextensible, tension only: a link may go
@@ -74,12 +75,15 @@ class Floor:
 @dataclass(frozen=True)
 class Disc:
     """A rigid disc of ``radius`` at ``center`` (a point, or t -> (x, y)), present for
-    t_on <= t < t_off.  Contact is with the nodes, so the radius must be at least L/N."""
+    t_on <= t < t_off.  ``contact="links"``: the disc touches the links, anywhere along them
+    (it holds the chain whatever its radius against L/N); ``"nodes"``: only the nodes (the
+    radius must then be at least L/N, or the disc could pass between two)."""
 
     radius: float
     center: Callable | tuple
     t_on: float = 0.0
     t_off: float = math.inf
+    contact: str = "links"
 
 
 @dataclass(frozen=True)
@@ -164,13 +168,17 @@ class ChainModel:
             raise ChainError(f"a load is a finite force (fx, fy), got {force!r}")
         return replace(self, loads=(*self.loads, (_end_index(self.n_links, end), (float(f[0]), float(f[1])))))
 
-    def with_disc(self, radius: float, center, t_on: float = 0.0, t_off: float = math.inf) -> ChainModel:
-        """A rigid disc (see :class:`Disc`); refused if thinner than a link, which it could pass."""
+    def with_disc(self, radius: float, center, t_on: float = 0.0, t_off: float = math.inf,
+                  contact: str = "links") -> ChainModel:
+        """A rigid disc (see :class:`Disc`).  With ``contact="nodes"``, refused if thinner than a
+        link, which it could pass."""
         r = _positive("disc radius", radius)
-        if r < self.h * (1 - 1e-12):
+        if contact not in ("links", "nodes"):
+            raise ChainError(f"disc contact must be 'links' or 'nodes', got {contact!r}")
+        if contact == "nodes" and r < self.h * (1 - 1e-12):
             raise ChainError(
-                f"a disc of radius {r:.3g} is thinner than a link (L/N = {self.h:.3g}): contact is with "
-                "the nodes, and it could pass between two; use more links or a larger disc"
+                f"a disc of radius {r:.3g} is thinner than a link (L/N = {self.h:.3g}): with contact at "
+                "the nodes it could pass between two; use contact='links', more links or a larger disc"
             )
         t_on = _finite("disc t_on", t_on)
         t_off = float(numbers("disc t_off", t_off, ChainError))
@@ -178,7 +186,7 @@ class ChainModel:
             raise ChainError(f"a disc must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
         if not callable(center):
             path("disc center", center, np.zeros(1))
-        return replace(self, discs=(*self.discs, Disc(r, center, t_on, t_off)))
+        return replace(self, discs=(*self.discs, Disc(r, center, t_on, t_off, contact)))
 
     # state --------------------------------------------------------------------------------
     def state(self, x, v=None, t: float = 0.0, tol: float = 1e-9) -> ChainState:
