@@ -1,6 +1,6 @@
 # Issue scene 1: the falling folded chain as a discrete chain, against the continuum f-family of
 # appendix B. One rule per release (N x gap x dt x scheme wildcards), run in parallel.
-FOLDED_DISCRETE_FIGURES = ["fall", "snapshots"]
+FOLDED_DISCRETE_FIGURES = ["fall", "snapshots", "pareto"]
 FOLDED_DISCRETE_ANIMATIONS = ["animation"]
 
 

@@ -5,7 +5,9 @@ k and k+1 and has rest length ``h``.  Link impulses lam_k >= 0 (tension) act as 
 k and -lam_k e_k on node k+1.  A node in contact with the floor or an obstacle has its velocity
 fixed along each active contact normal; its generalized inverse mass is then the projector
 W_i = minv_i (I - n n^T) (zero with two normals), so the link impulses always solve one
-symmetric tridiagonal system, with an active-set iteration over contacts and slack links.
+symmetric tridiagonal system, with an active-set iteration over contacts and slack links.  A
+disc touching a link in its interior (a link contact) couples the link's two nodes; its impulse is
+solved on top of that system by a Schur complement (settle_link_contacts).
 
 Status codes returned by the stepping loops: 0 ok, 1 active set did not settle, 2 position
 projection did not converge, 3 non-finite state.

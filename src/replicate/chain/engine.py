@@ -144,6 +144,22 @@ def _obstacles(model: ChainModel, times: np.ndarray):
     return centres, np.array([d.radius for d in model.discs], dtype=float), present, links
 
 
+def _kernel(model: ChainModel, method: str, x, v, kmodel, run, records) -> Callable[[int], tuple[int, int]]:
+    """The stepping loop for ``method`` on ``model``, as a function of the number of steps."""
+    dt, record_every = run
+    if method == "rattle":
+        if model.links != "rigid" or model.discs or (model.floor and model.floor.restitution > 0):
+            raise ChainError("RATTLE takes rigid links, pins, a drive, loads and an inelastic floor; no discs")
+        if model.floor or model.drive or model.loads:
+            return lambda steps: K.rattle_contact_run(x, v, kmodel, (dt, steps, record_every), records)
+        rec_x, rec_v, rec_t = records[:3]
+        return lambda steps: K.rattle_run(x, v, kmodel[0], model.mass, model.h, model.gravity, dt, steps,
+                                          record_every, rec_x, rec_v, rec_t)
+    if method == "moreau":
+        return lambda steps: K.moreau_run(x, v, kmodel, (dt, steps, record_every), records)
+    raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
+
+
 def _run(model: ChainModel, state: ChainState, t_end, dt, method, record_every) -> ChainResult:
     dt = _positive("time step dt", dt)
     t_end = _positive("end time", t_end)
@@ -181,18 +197,11 @@ def _run(model: ChainModel, state: ChainState, t_end, dt, method, record_every) 
     kmodel = (minv, model.mass, model.h, model.gravity, model.links == "string", floor, drive_index, drive_pos,
               _obstacles(model, times), load)
     records = (rec_x, rec_v, rec_t, rec_imp, rec_loss, rec_iters)
-    if method == "rattle":
-        if model.links != "rigid" or model.discs or (model.floor and model.floor.restitution > 0):
-            raise ChainError("RATTLE takes rigid links, pins, a drive, loads and an inelastic floor; no discs")
-        if model.floor or model.drive or model.loads:
-            status, step = K.rattle_contact_run(x, v, kmodel, (dt, n_steps, record_every), records)
-        else:
-            status, step = K.rattle_run(x, v, minv, model.mass, model.h, model.gravity, dt, n_steps, record_every,
-                                        rec_x, rec_v, rec_t)
-    elif method == "moreau":
-        status, step = K.moreau_run(x, v, kmodel, (dt, n_steps, record_every), records)
-    else:
-        raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
+    kernel = _kernel(model, method, x, v, kmodel, (dt, record_every), records)
+    warm = time.perf_counter()
+    kernel(0)  # compiles the kernel, or loads it from numba's cache: not the run's cost
+    start += time.perf_counter() - warm
+    status, step = kernel(n_steps)
     wall = time.perf_counter() - start
     message = "ok"
     if status != K.OK:

@@ -12,11 +12,13 @@ from .common import animate, plt, read_frames, save, ticks_at
 
 
 def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path], animation_gif) -> list[Path]:
-    """The fall against N (see :func:`_fall`), snapshots and an animation of one release."""
+    """The fall against N (see :func:`_fall`), snapshots and an animation of one release, and the
+    Pareto figure (:func:`_pareto`)."""
     t, x, y = read_frames(frames_csv)
     shown = read_json(shown_json)["row"]
     title = f"{shown['scheme']}, N = {shown['N']}, gap {shown['gap']:g} L, dt {shown['dt']:g}"
-    out = [_fall(fall_csv, figures["fall"]), _snapshots(t, x, y, title, figures["snapshots"])]
+    out = [_fall(fall_csv, figures["fall"]), _snapshots(t, x, y, title, figures["snapshots"]),
+           _pareto(fall_csv, figures["pareto"])]
     lim = (float(np.nanmin(x)) - 0.05, float(np.nanmax(x)) + 0.05)
     out.append(animate(t, x, y, animation_gif, lim, (-1.05, 0.05), frames=50, fps=10, size=(2.6, 4.2)))
     return out
@@ -68,4 +70,32 @@ def _fall(fall_csv, path) -> Path:
     for ax in axs:
         ticks_at(ax, cols["N"])
     axs[0].legend(fontsize=6)
+    return save(fig, path)
+
+
+def _pareto(fall_csv, path) -> Path:
+    """Speed against accuracy: each release's distance from the energy-conserving continuum,
+    |t(0.9 L) - t_f=0| / t_f=0 and the support force's worst relative difference from f = 0,
+    against its wall time, by scheme and N; the cheapest runs that no other beats on both are joined."""
+    cols, _, prov = read_csv(fall_csv)
+    ref = prov["continuum_f0"]
+    fig, axs = plt.subplots(1, 2, figsize=(9.0, 3.4))
+    schemes, ns = sorted(set(cols["scheme"])), sorted(set(cols["N"]))
+    cmap = plt.get_cmap("viridis")
+    errors = (np.abs(cols["t09_over_freefall"] - ref) / ref, cols["support_rel_diff_f0"])
+    labels = ("t(0.9 L) vs continuum f = 0 (rel.)", "support force vs continuum f = 0 (worst rel.)")
+    for ax, err, label in zip(axs, errors, labels, strict=True):
+        for scheme, marker in zip(schemes, "os^", strict=False):
+            for ni, n in enumerate(ns):
+                m = (np.array(cols["scheme"]) == scheme) & (cols["N"] == n) & np.isfinite(err) & (err > 0)
+                if m.any():
+                    ax.loglog(cols["wall_time_s"][m], err[m], marker, ms=4, ls="none",
+                              color=cmap(0.85 * ni / max(len(ns) - 1, 1)), label=f"{scheme}, N = {n:g}")
+            m = (np.array(cols["scheme"]) == scheme) & np.isfinite(err) & (err > 0)
+            order = np.argsort(cols["wall_time_s"][m])
+            w, e = cols["wall_time_s"][m][order], err[m][order]
+            front = e <= np.minimum.accumulate(e)
+            ax.loglog(w[front], e[front], "-", color="0.4", lw=0.8)
+        ax.set(xlabel="wall time of the release (s)", ylabel=label)
+    axs[0].legend(fontsize=6, ncol=2)
     return save(fig, path)
