@@ -166,8 +166,8 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
     support_at = _at_drops(tip, r.support) if t09 is not None else None
     rel = {}
     for name, f in (("f0", 0.0), ("f_effective", f_eff)):
-        ok = support_at is not None and f is not None
-        rel[name] = float(np.max(np.abs(support_at / continuum_support(f, SUPPORT_DROPS) - 1))) if ok else None
+        known = support_at is not None and f is not None
+        rel[name] = float(np.max(np.abs(support_at / continuum_support(f, SUPPORT_DROPS) - 1))) if known else None
     if t09 is None:
         message = f"the tip never fell {DROP} L ({message})"
     elif not ok:
