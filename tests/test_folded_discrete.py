@@ -41,7 +41,8 @@ def test_a_run_that_stops_after_the_measurement_says_so():
     # RATTLE at N = 400, dt = 8e-4 fails as the free end whips, after the tip has fallen 0.9 L:
     # t(0.9 L) stands, the run is not complete, and the message says why
     r = fd.fall(400, 0.01, 8e-4, "rattle", max_halvings=0)
-    assert r.success and r.t09_over_freefall == pytest.approx(0.8779, abs=2e-4)
+    assert r.success
+    assert r.t09_over_freefall == pytest.approx(0.8779, abs=2e-4)
     assert not r.completed
     assert r.message.startswith("t(0.9 L) measured; the run stopped later: step")
 

@@ -813,95 +813,6 @@ def moreau_run(x, v, model, run, rec):
 
 
 @njit(cache=True)
-def rattle_run(x, v, minv, mass, h, gravity, dt, n_steps, record_every, rec_x, rec_v, rec_tension):
-    """RATTLE (symplectic, second order) for bilateral links with pinned ends and no contacts."""
-    N1 = x.shape[0]
-    n = N1 - 1
-    d0 = np.empty((n, 2))
-    e = np.empty((n, 2))
-    length = np.empty(n)
-    W = np.zeros((N1, 3))
-    for i in range(N1):
-        W[i, 0] = minv[i]
-        W[i, 2] = minv[i]
-    lam = np.zeros(n)
-    mu = np.zeros(n)
-    lower = np.empty(n)
-    diag = np.empty(n)
-    upper = np.empty(n)
-    rhs = np.empty(n)
-    cp = np.empty(n)
-    dp = np.empty(n)
-    xn = np.empty_like(x)
-    total = np.zeros(n)
-    r = 0
-    for step in range(n_steps):
-        for k in range(n):
-            d0[k, 0] = x[k + 1, 0] - x[k, 0]
-            d0[k, 1] = x[k + 1, 1] - x[k, 1]
-        # unconstrained drift with a half kick
-        for i in range(N1):
-            vy = v[i, 1] - 0.5 * dt * gravity * (minv[i] > 0.0)
-            xn[i, 0] = x[i, 0] + dt * v[i, 0] * (minv[i] > 0.0)
-            xn[i, 1] = x[i, 1] + dt * vy * (minv[i] > 0.0)
-        total[:] = 0.0
-        converged = False
-        for _ in range(MAX_PROJECTION):
-            worst = 0.0
-            for k in range(n):
-                dx = xn[k + 1, 0] - xn[k, 0]
-                dy = xn[k + 1, 1] - xn[k, 1]
-                g = 0.5 * (dx * dx + dy * dy - h * h)
-                rhs[k] = g
-                worst = max(worst, abs(g))
-                # dg_k/dLam_j with x_new += W G(q_n)^T Lam, G rows built from d0 (SHAKE)
-                diag[k] = (dx * d0[k, 0] + dy * d0[k, 1]) * (minv[k] + minv[k + 1])
-                lower[k] = -(dx * d0[k - 1, 0] + dy * d0[k - 1, 1]) * minv[k] if k > 0 else 0.0
-                upper[k] = -(dx * d0[k + 1, 0] + dy * d0[k + 1, 1]) * minv[k + 1] if k < n - 1 else 0.0
-            if worst <= 1e-14 * h * h * n:  # link-length error below 1e-14 L
-                converged = True
-                break
-            thomas(lower, diag, upper, rhs, lam, cp, dp)
-            for k in range(n):
-                a = lam[k]
-                total[k] += a
-                xn[k, 0] += a * minv[k] * d0[k, 0]
-                xn[k, 1] += a * minv[k] * d0[k, 1]
-                xn[k + 1, 0] -= a * minv[k + 1] * d0[k, 0]
-                xn[k + 1, 1] -= a * minv[k + 1] * d0[k, 1]
-        if not converged:
-            return PROJECTION_FAILED, step
-        for i in range(N1):
-            v[i, 0] = (xn[i, 0] - x[i, 0]) / dt
-            v[i, 1] = (xn[i, 1] - x[i, 1]) / dt - 0.5 * dt * gravity * (minv[i] > 0.0)
-            x[i, 0] = xn[i, 0]
-            x[i, 1] = xn[i, 1]
-        # velocity constraint at the new positions: e_k.(v_{k+1} - v_k) = 0
-        unit_links(x, e, length)
-        for k in range(n):
-            ex, ey = e[k, 0], e[k, 1]
-            diag[k] = minv[k] + minv[k + 1]
-            lower[k] = -minv[k] * (ex * e[k - 1, 0] + ey * e[k - 1, 1]) if k > 0 else 0.0
-            upper[k] = -minv[k + 1] * (ex * e[k + 1, 0] + ey * e[k + 1, 1]) if k < n - 1 else 0.0
-            rhs[k] = ex * (v[k + 1, 0] - v[k, 0]) + ey * (v[k + 1, 1] - v[k, 1])
-        thomas(lower, diag, upper, rhs, mu, cp, dp)
-        for k in range(n):
-            a = mu[k]
-            v[k, 0] += a * minv[k] * e[k, 0]
-            v[k, 1] += a * minv[k] * e[k, 1]
-            v[k + 1, 0] -= a * minv[k + 1] * e[k, 0]
-            v[k + 1, 1] -= a * minv[k + 1] * e[k, 1]
-        if (step + 1) % record_every == 0:
-            rec_x[r] = x
-            rec_v[r] = v
-            for k in range(n):
-                # impulse over the step: position stage Lam |d0| / dt plus velocity stage mu
-                rec_tension[r, k] = (total[k] * h / dt + mu[k]) / dt
-            r += 1
-    return OK, n_steps
-
-
-@njit(cache=True)
 def _floor_projectors(minv, on, W):
     """W_i = minv_i (I - e_y e_y^T) on the floor (a node there moves only along it), minv_i I off it."""
     for i in range(minv.size):
@@ -942,9 +853,10 @@ def _shake(x, xn, d0, W, h, tol, total, lam, lower, diag, upper, rhs, cp, dp):
 
 
 @njit(cache=True)
-def rattle_contact_run(x, v, model, run, rec):
-    """RATTLE (second order in smooth motion) with rigid links, pinned and driven ends, loads and
-    a smooth inelastic floor held by an active set at the position stage.
+def rattle_run(x, v, model, run, rec):
+    """RATTLE (second order in smooth motion; symplectic with pinned ends alone) with rigid links,
+    pinned and driven ends, loads and a smooth inelastic floor held by an active set at the
+    position stage.
 
     Each step: half kick; drift (the driven node to its next position); nodes on the floor or
     predicted below it are held on it (they move only along it) while SHAKE restores the link
@@ -1002,7 +914,8 @@ def rattle_contact_run(x, v, model, run, rec):
                 on[i] = on[i] or (minv[i] > 0.0 and xfree[i, 1] < floor_y)
         settled = False
         for it in range(MAX_ACTIVE_SET):
-            _floor_projectors(minv, on, W)
+            if has_floor or step == 0:
+                _floor_projectors(minv, on, W)
             for i in range(N1):
                 xn[i, 0] = xfree[i, 0]
                 xn[i, 1] = floor_y if on[i] else xfree[i, 1]

@@ -150,11 +150,7 @@ def _kernel(model: ChainModel, method: str, x, v, kmodel, run, records) -> Calla
     if method == "rattle":
         if model.links != "rigid" or model.discs or (model.floor and model.floor.restitution > 0):
             raise ChainError("RATTLE takes rigid links, pins, a drive, loads and an inelastic floor; no discs")
-        if model.floor or model.drive or model.loads:
-            return lambda steps: K.rattle_contact_run(x, v, kmodel, (dt, steps, record_every), records)
-        rec_x, rec_v, rec_t = records[:3]
-        return lambda steps: K.rattle_run(x, v, kmodel[0], model.mass, model.h, model.gravity, dt, steps,
-                                          record_every, rec_x, rec_v, rec_t)
+        return lambda steps: K.rattle_run(x, v, kmodel, (dt, steps, record_every), records)
     if method == "moreau":
         return lambda steps: K.moreau_run(x, v, kmodel, (dt, steps, record_every), records)
     raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
