@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 
 from replicate import admissibility as ad
 from replicate import bubble as bb
+from replicate import contact_points as cp
 from replicate import folded_chain as fc
 from replicate import peeling as pe
 from replicate import steady_arch as sa
@@ -237,9 +238,37 @@ def test_chain_simulate(value, name):
         assert _finite({k: r[k] for k in ("x", "v", "tension", "kinetic_energy")})
 
 
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["radius", "center", "t_on", "t_off", "contact"]))
+def test_chain_disc(value, name):
+    kw = {"radius": 0.1, "center": (0.5, 0.5), "t_on": 0.0, "t_off": 1.0, "contact": "links"}
+    kw[name] = value
+    names = {"radius": ["disc radius", "thinner"], "center": ["center"], "t_on": ["t_on"],
+             "t_off": ["t_off", "t_on < t_off"], "contact": ["contact"]}[name]
+    c = _holds(lambda: ChainModel(4).with_disc(**kw), ChainError, names)
+    if c is not None:
+        assert c.discs[-1].contact in ("links", "nodes")
+
+
 # ------------------------------------------------------------------------------------------
 # the contact scenes
 # ------------------------------------------------------------------------------------------
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["degree", "t", "s0"]), at=st.integers(0, 9))
+def test_window_speed(value, name, at):
+    kw = {"t": np.linspace(0.0, 0.3, 10), "s0": np.linspace(0.0, 0.2, 10), "degree": 2}
+    if name == "degree":
+        kw["degree"] = value
+    else:
+        arr = kw[name].astype(object)
+        arr[at] = value
+        kw[name] = arr
+    names = {"degree": ["degree"], "t": ["t and s0", "times t", "records"],
+             "s0": ["t and s0", "s0 finite", "records"]}[name]
+    if name == "degree" and isinstance(value, int) and not isinstance(value, bool) and value > 8:
+        names.append("records")  # more coefficients than records
+    _holds(lambda: cp.window_speed(**kw), cp.ContactError, names)
+
 @FAST
 @given(value=ANYTHING, name=st.sampled_from(["back_tension", "blade_radius", "window", "t_end"]))
 def test_bubble_scene(value, name):

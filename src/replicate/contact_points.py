@@ -25,6 +25,8 @@ import time
 
 import numpy as np
 
+from .validate import count
+
 
 class ContactError(ValueError):
     """A measurement that cannot be made: a window without links, or too few records."""
@@ -112,10 +114,17 @@ def window_speed(t: np.ndarray, s0: np.ndarray, degree: int = 2) -> np.ndarray:
     landing at once); squared, as in ``projection_momentum``'s mu (ds0/dt)^2, such an error
     biases the mean upward.  Raises :class:`ContactError` if s0 is not finite over the window
     or it holds too few records."""
-    t, s0 = np.asarray(t, float), np.asarray(s0, float)
-    if t.shape != s0.shape or t.size < degree + 2:
-        raise ContactError(f"a fit of degree {degree} needs at least {degree + 2} records, got {t.size}")
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(s0))):
+    degree = count("degree", degree, 1, ContactError)
+    try:
+        t, s0 = np.asarray(t, float), np.asarray(s0, float)
+    except (TypeError, ValueError) as exc:
+        raise ContactError(f"t and s0 must be arrays of numbers: {exc}") from exc
+    if t.ndim != 1 or t.shape != s0.shape or t.size < degree + 2:
+        raise ContactError(f"a fit of degree {degree} needs at least {degree + 2} records of t and s0 alike, "
+                           f"got {t.shape} and {s0.shape}")
+    if not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0):
+        raise ContactError("the times t must be finite and increasing")
+    if not np.all(np.isfinite(s0)):
         raise ContactError("the contact point must exist on every record of the window (s0 finite)")
     c = np.polynomial.Polynomial.fit(t, s0, degree)
     return c.deriv()(t)

@@ -181,7 +181,10 @@ class ChainModel:
                 "the nodes it could pass between two; use contact='links', more links or a larger disc"
             )
         t_on = _finite("disc t_on", t_on)
-        t_off = float(numbers("disc t_off", t_off, ChainError))
+        t_off = numbers("disc t_off", t_off, ChainError)
+        if t_off.ndim != 0:
+            raise ChainError(f"disc t_off must be one number (inf: never withdrawn), got {t_off!r}")
+        t_off = float(t_off)
         if not t_off > t_on:  # NaN fails too; t_off may be inf
             raise ChainError(f"a disc must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
         if not callable(center):
