@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from replicate import bubble as bb
 from replicate import touchdown as td
+from replicate.chain import simulate
 
 
 # ------------------------------------------------------------------------------------------
@@ -117,3 +118,20 @@ def test_catenary_line_domain(height, a):
 def test_an_inadmissible_motion_is_refused(call, words):
     with pytest.raises(td.TouchdownError, match=words):
         call()
+
+
+@pytest.mark.parametrize("n_links", [56, 112])
+def test_the_blade_holds_a_chain_whose_links_are_longer_than_its_radius(n_links):
+    # L/N = 4 r and 2 r: the blade's top could pass between two nodes; it touches the links instead
+    scene = bb.BubbleScene()
+    m = bb.model(scene, n_links)
+    assert m.h > scene.blade_radius
+    s0 = m.state(np.column_stack([scene.chain_start + np.arange(n_links + 1) * m.h, np.zeros(n_links + 1)]))
+    r = simulate(m, s0, 1.5, 2.5e-4, record_every=40)
+    assert r.success
+    c = scene.blade_centre(r.t)
+    a, d = r.x[:, :-1], r.x[:, 1:] - r.x[:, :-1]
+    s = np.clip(np.einsum("rki,rki->rk", c[:, None] - a, d) / np.einsum("rki,rki->rk", d, d), 0, 1)
+    gap = np.hypot(*(a + s[..., None] * d - c[:, None]).transpose(2, 0, 1)) - scene.blade_radius
+    assert gap.min() > -1e-4 * scene.blade_radius  # measured -5.5e-6 and -1.7e-5
+    assert r.x[:, :, 1].max() > scene.blade_protrusion  # lifted over the blade
