@@ -29,3 +29,22 @@ def test_a_first_order_step_is_visibly_worse():
 def test_bad_input(kw, name):
     with pytest.raises(peers.PeerError, match=name):
         peers.mujoco_fall(**{"n_links": 10, "dt": 1e-3, "integrator": "RK4", **kw})
+
+
+def test_the_benchmark_gives_the_same_table_one_run_per_core(tmp_path):
+    from replicate.provenance import read_csv
+    from replicate.scenes.peers import benchmark
+
+    params = {"n_values": [20], "gap": 0.01, "dt_values": [8e-4, 4e-4], "integrators": ["RK4"],
+              "schemes": ["rattle", "moreau"]}
+    tables = []
+    for processes in (1, 2):
+        out = tmp_path / f"p{processes}"
+        data = benchmark({**params, "processes": processes}, out.with_suffix(".csv"), out.with_suffix(".json"))
+        cols, _, _ = read_csv(out.with_suffix(".csv"))
+        tables.append({(e, s, d): (t, r) for e, s, d, t, r in zip(cols["engine"], cols["scheme"], cols["dt"],
+                                                                   cols["t09_over_freefall"], cols["rel_error"],
+                                                                   strict=True)})
+        assert data["cheapest"]["replicate_N20"]["scheme"] == "rattle"
+    assert tables[0] == tables[1]  # each run lands in its own row, whichever process ran it
+    assert len({t for t, _ in tables[0].values()}) == len(tables[0])  # and no two runs alike

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from .. import folded_discrete as fd
@@ -27,16 +28,37 @@ UNITS = {
 TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
 
 
+def _one(job):
+    kind, n, dt, how, gap = job
+    if kind == "reference":
+        return fd.fall(n, gap, dt, "rattle").t09_over_freefall
+    return (peers.mujoco_fall if kind == "mujoco" else peers.engine_fall)(n, dt, how, gap)
+
+
 def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     """Every (engine, scheme, N, dt) of ``params``; for each N, each engine's cheapest run that
-    reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N."""
+    reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N.
+    With ``params["processes"]`` > 1 the runs go that many at a time, one per core (the rule
+    holds every core, so no other job shares them)."""
     start = time.perf_counter()
+    gap, dts = params["gap"], params["dt_values"]
+    jobs = [("reference", n, min(dts) / 2, "rattle", gap) for n in params["n_values"]]
+    jobs += [(kind, n, dt, how, gap) for n in params["n_values"] for dt in dts
+             for kind, hows in (("mujoco", params["integrators"]), ("replicate", params["schemes"]))
+             for how in hows]
+    jobs.sort(key=lambda j: -j[1] / j[2])  # the longest first, so that the cores finish together
+    processes = params.get("processes", 1)
+    if processes > 1:
+        with ProcessPoolExecutor(processes) as pool:
+            done = dict(zip(jobs, pool.map(_one, jobs), strict=True))
+    else:
+        done = {j: _one(j) for j in jobs}
     rows, cheapest = [], {}
     for n in params["n_values"]:
-        ref = fd.fall(n, params["gap"], min(params["dt_values"]) / 2, "rattle").t09_over_freefall
-        for dt in params["dt_values"]:
-            runs = [peers.mujoco_fall(n, dt, i, params["gap"]) for i in params["integrators"]]
-            runs += [peers.engine_fall(n, dt, s, params["gap"]) for s in params["schemes"]]
+        ref = done[("reference", n, min(dts) / 2, "rattle", gap)]
+        for dt in dts:
+            runs = [done[("mujoco", n, dt, i, gap)] for i in params["integrators"]]
+            runs += [done[("replicate", n, dt, s, gap)] for s in params["schemes"]]
             for r in runs:
                 t09 = r["t09_over_freefall"]
                 r["rel_error"] = None if t09 is None else abs(t09 - ref) / ref
