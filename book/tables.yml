@@ -661,3 +661,34 @@ lowering_touchdown:
   - header: quasi-static
     field: quasi_static_touchdown_speed
     format: .3f
+folded_discrete_cheapest:
+  json: folded_discrete/summary.json
+  path:
+  - cheapest_within
+  columns:
+  - header: tolerance on t(0.9 L)
+    field: tolerance
+    format: g
+  - header: cheapest release
+    field: scheme
+    default: none of the runs
+  - header: N
+    field: N
+    format: .0f
+    default: –
+  - header: gap (L)
+    field: gap
+    format: g
+    default: –
+  - header: dt
+    field: dt
+    format: g
+    default: –
+  - header: error
+    field: error
+    format: .1e
+    default: –
+  - header: wall time (s)
+    field: wall_time_s
+    format: .3f
+    default: –

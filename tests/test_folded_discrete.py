@@ -69,3 +69,16 @@ def test_the_discrete_support_force_tends_to_the_energy_conserving_continuum():
     assert fine.support_rel_diff_f0 < 0.03  # 1.9 % measured at N = 200 (18 % at N = 100)
     assert fine.support_rel_diff_f0 < coarse.support_rel_diff_f0 / 4
     assert fine.frames["x"].shape[1] <= fd.FRAME_NODES + 1
+
+
+def test_the_cheapest_release_within_each_tolerance():
+    from replicate.scenes.folded_discrete import cheapest_within
+
+    ref = 0.88
+    rows = [{"scheme": "rattle", "N": n, "gap": 0.01, "dt": 1e-4, "success": True, "wall_time_s": w,
+             "t09_over_freefall": ref * (1 + e)} for n, w, e in ((50, 0.1, 0.05), (100, 0.3, 0.004), (400, 2.0, -5e-4))]
+    rows.append({**rows[0], "N": 800, "wall_time_s": 0.01, "success": False, "t09_over_freefall": None})
+    out = cheapest_within(rows, ref, (1e-1, 1e-2, 1e-3, 1e-4))
+    assert [r["N"] for r in out] == [50, 100, 400, None]
+    assert out[1]["error"] == pytest.approx(0.004)
+    assert out[3]["scheme"] is None

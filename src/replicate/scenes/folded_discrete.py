@@ -44,10 +44,28 @@ def run_one(n_links: int, gap: float, dt: float, scheme: str, params: dict, out_
     return row
 
 
+TOLERANCES = (1e-2, 3e-3, 1e-3)  # on t(0.9 L) against the energy-conserving continuum, relative
+
+
+def cheapest_within(rows: list[dict], reference: float, tolerances=TOLERANCES) -> list[dict]:
+    """For each tolerance, the cheapest release (by wall time) whose t(0.9 L) / free fall is
+    within it of ``reference`` (the continuum's at f = 0, an independent answer), relative; its
+    fields None where no run is."""
+    keys = ("scheme", "N", "gap", "dt", "wall_time_s", "t09_over_freefall")
+    out = []
+    for tol in tolerances:
+        ok = [r for r in rows if r["success"] and abs(r["t09_over_freefall"] - reference) <= tol * reference]
+        best = min(ok, key=lambda r: r["wall_time_s"], default=None)
+        out.append({"tolerance": tol, **{k: None if best is None else best[k] for k in keys},
+                    "error": None if best is None else abs(best["t09_over_freefall"] - reference) / reference})
+    return out
+
+
 def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     """Every run in one tidy table, sorted by scheme, gap, dt and N; and a summary: the continuum's
-    t09 for f = 0, 1/2, 1 and, per scheme, the effective f of the finest run (largest N, then
-    smallest dt and gap) that reached 0.9 L."""
+    t09 for f = 0, 1/2, 1; per scheme, the effective f of the finest run (largest N, then
+    smallest dt and gap) that reached 0.9 L; and the cheapest run within each of TOLERANCES of
+    the f = 0 continuum (:func:`cheapest_within`)."""
     rows = sorted((read_json(p)["row"] for p in inputs), key=lambda r: (r["scheme"], -r["gap"], -r["dt"], r["N"]))
     cont = {f"continuum_f{f:g}": fd.continuum_t09_over_freefall(f) for f in (0.0, 0.5, 1.0)}
     wall = sum(r["wall_time_s"] for r in rows)
@@ -68,6 +86,7 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
             orders[scheme] = order([n for n, _ in series], [f for _, f in series]) if len(series) >= 3 else None
     summary = {
         **cont,
+        "cheapest_within": cheapest_within(rows, cont["continuum_f0"], TOLERANCES),
         "f_effective_order_in_n": orders,
         "runs": len(rows),
         "failed_runs": sum(not r["success"] for r in rows),
