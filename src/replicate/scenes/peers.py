@@ -28,6 +28,12 @@ UNITS = {
 TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
 
 
+def _warm():
+    """Load this engine's compiled kernels in a fresh worker, so no timed run pays for it."""
+    for scheme in ("rattle", "moreau"):
+        fd.fall(4, 0.05, 1e-2, scheme)
+
+
 def _one(job):
     kind, n, dt, how, gap = job
     if kind == "reference":
@@ -38,8 +44,8 @@ def _one(job):
 def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     """Every (engine, scheme, N, dt) of ``params``; for each N, each engine's cheapest run that
     reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N.
-    With ``params["processes"]`` > 1 the runs go that many at a time, one per core (the rule
-    holds every core, so no other job shares them)."""
+    With ``params["processes"]`` > 1 the runs go that many at a time, one per core, MuJoCo's
+    first and then this engine's (the rule holds every core, so no other job shares them)."""
     start = time.perf_counter()
     gap, dts = params["gap"], params["dt_values"]
     jobs = [("reference", n, min(dts) / 2, "rattle", gap) for n in params["n_values"]]
@@ -48,11 +54,17 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
              for how in hows]
     jobs.sort(key=lambda j: -j[1] / j[2])  # the longest first, so that the cores finish together
     processes = params.get("processes", 1)
-    if processes > 1:
-        with ProcessPoolExecutor(processes) as pool:
-            done = dict(zip(jobs, pool.map(_one, jobs), strict=True))
-    else:
-        done = {j: _one(j) for j in jobs}
+    done = {}
+    # each engine's timed runs share the machine only with runs of the same engine (and the
+    # untimed references go with MuJoCo's), so neither engine is timed beside the other
+    for group in (("mujoco", "reference"), ("replicate",)):
+        batch = [j for j in jobs if j[0] in group]
+        if processes > 1:
+            with ProcessPoolExecutor(processes, initializer=_warm) as pool:
+                done.update(zip(batch, pool.map(_one, batch), strict=True))
+        else:
+            _warm()
+            done.update((j, _one(j)) for j in batch)
     rows, cheapest = [], {}
     for n in params["n_values"]:
         ref = done[("reference", n, min(dts) / 2, "rattle", gap)]
