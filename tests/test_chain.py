@@ -178,6 +178,8 @@ def test_a_load_is_a_back_tension():
         (lambda: ChainModel(5).with_disc(0.3, (0.5, 0.5), t_off=float("nan")), "t_on < t_off"),
         (lambda: ChainModel(5).with_disc(0.3, (float("nan"), 0.5)), "center"),
         (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5), contact="nodes"), "thinner than a link"),
+        (lambda: ChainModel(4, length=5e-324), "underflows"),
+        (lambda: ChainModel(4, length=1e300, mass_per_length=1e300), "node masses"),
         (lambda: ChainModel(5).with_disc(0.1, (0.5, 0.5), contact="edges"), "contact"),
         (lambda: ChainModel(2).with_disc(0.5, (0.5, 0.1)).straight((0, 0), 0.0), "disc 0"),
         (lambda: ChainModel(2).state([[0, 0], [0.5, 0], [1.0, 0]], tol=float("nan")), "tol"),

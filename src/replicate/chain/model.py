@@ -135,8 +135,14 @@ class ChainModel:
         object.__setattr__(self, "gravity", g)
         if self.links not in ("string", "rigid"):
             raise ChainError(f"links must be 'string' (tension only) or 'rigid', got {self.links!r}")
+        tiny = np.finfo(float).tiny  # the smallest normal number: below it a link or a node is lost
+        if not self.length / n >= tiny:
+            raise ChainError(f"length L = {self.length!r} over N = {n} links underflows: each link would be 0 long")
         m = np.full(n + 1, self.mass_per_length * self.length / n)
         m[[0, -1]] *= 0.5
+        if not (np.all(np.isfinite(m)) and m.min() >= tiny):
+            raise ChainError(f"mass per length mu = {self.mass_per_length!r} times length L = {self.length!r} gives "
+                             f"node masses of {m.min():.3g}: outside the range of floating point")
         object.__setattr__(self, "mass", _frozen(m))
 
     @property
