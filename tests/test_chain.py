@@ -125,6 +125,49 @@ def test_a_chain_falling_onto_a_thin_disc_is_held_by_its_links():
     assert pushed[early][-1] > 0.05
 
 
+def test_rattle_counts_the_energy_of_landings_and_only_that():
+    c = ChainModel(40, links="rigid").with_floor()
+    rest = simulate(c, c.straight((0.0, 0.0), 0.0), 1.0, 1e-3, method="rattle", record_every=100)
+    assert rest.impact_loss[-1] == 0.0  # the floor under a resting chain does no work
+    flat = simulate(c, c.straight((0.0, 0.5), 0.0), 1.2, 1e-3, method="rattle", record_every=10)
+    assert flat.impact_loss[-1] == pytest.approx(0.5 * c.mass.sum() * c.gravity, rel=1e-9)  # all of M g d
+    # landing link by link: the links' jerk takes energy from the landing node's neighbours too;
+    # the energy plus what the landings took is conserved at second order in dt
+    s0 = c.straight((0.0, 0.3), -0.25)
+    e0 = sum(c.energies(s0.x, s0.v))
+    worst = []
+    for dt in (1e-3, 5e-4):
+        r = simulate(c, s0, 1.0, dt, method="rattle", record_every=10)
+        worst.append(np.max(np.abs(r.kinetic_energy + r.potential_energy + r.impact_loss - e0)))
+    assert worst[0] < 3e-6  # 1.5e-6
+    assert worst[1] < worst[0] / 3  # 4.3e-7
+
+
+def test_rattle_landings_under_a_drive_balance_the_drives_work():
+    # one end lifted smoothly and laid back down: the links land again; the drive's work, from the
+    # recorded tension of its link (a first-order quadrature), closes the balance as dt shrinks
+    def path_(t):
+        t = np.asarray(t, float)
+        return np.column_stack([np.zeros_like(t), 0.3 * np.sin(np.pi * np.clip(t, 0.0, 2.0) / 2.0) ** 2])
+
+    c = ChainModel(40, links="rigid").with_floor().with_drive(path_, end=0)
+    s0 = c.state(np.column_stack([np.arange(41) * c.h, np.zeros(41)]))
+    free = np.arange(41) != 0
+    gaps = []
+    for dt in (5e-4, 2.5e-4):
+        r = simulate(c, s0, 2.0, dt, method="rattle", record_every=1)
+        m = c.mass[free]
+        energy = (m * (0.5 * (r.v[:, free] ** 2).sum(-1) + c.gravity * r.x[:, free, 1])).sum(-1)
+        d = r.x[:, 1] - r.x[:, 0]
+        power = -(r.tension[:, 0, None] * d / np.linalg.norm(d, axis=1)[:, None]
+                  * np.gradient(path_(r.t), r.t, axis=0)).sum(-1)
+        work = np.sum(0.5 * (power[1:] + power[:-1])) * dt
+        gaps.append(abs(energy[-1] + r.impact_loss[-1] - energy[0] - r.impact_loss[0] - work))
+        assert r.impact_loss[-1] > 0.03  # the links landed: 0.036 and 0.037
+    assert gaps[1] < 0.003  # 4.2e-3, 1.9e-3 (with the drive's work of the wrong sign: 9.8e-3, 1.2e-2)
+    assert gaps[1] < gaps[0]
+
+
 def test_restitution():
     c = ChainModel(1).with_floor(restitution=0.5)
     r = simulate(c, c.straight((0.0, 0.5), 0.0), 1.5, 1e-5, record_every=10)

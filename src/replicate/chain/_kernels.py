@@ -853,6 +853,33 @@ def _shake(x, xn, d0, W, h, tol, total, lam, lower, diag, upper, rhs, cp, dp):
 
 
 @njit(cache=True)
+def _free_energy(x, v, minv, mass, gravity):
+    """Kinetic plus potential energy of the free nodes (a pinned or driven node's is not the chain's)."""
+    E = 0.0
+    for i in range(x.shape[0]):
+        if minv[i] > 0.0:
+            E += mass[i] * (0.5 * (v[i, 0] ** 2 + v[i, 1] ** 2) + gravity * x[i, 1])
+    return E
+
+
+@njit(cache=True)
+def _drive_work(d, dirs, amount, scale, step_dx):
+    """Work the driven node d does on the rest of the chain over a step, through its links: the
+    links' impulse on it, J = amount_k dirs_k / scale (+ on node k, - on node k+1), against its
+    displacement, -J.dx (a rigid link does no net work, so what its far node gains the driven
+    node gives)."""
+    n = dirs.shape[0]
+    jx, jy = 0.0, 0.0
+    if d < n:
+        jx += amount[d] * dirs[d, 0] / scale
+        jy += amount[d] * dirs[d, 1] / scale
+    if d > 0:
+        jx -= amount[d - 1] * dirs[d - 1, 0] / scale
+        jy -= amount[d - 1] * dirs[d - 1, 1] / scale
+    return -(jx * step_dx[0] + jy * step_dx[1])
+
+
+@njit(cache=True)
 def rattle_run(x, v, model, run, rec):
     """RATTLE (second order in smooth motion; symplectic with pinned ends alone) with rigid links,
     pinned and driven ends, loads and a smooth inelastic floor held by an active set at the
@@ -888,6 +915,7 @@ def rattle_run(x, v, model, run, rec):
     vh = np.empty_like(v)
     total = np.zeros(n)
     on = np.zeros(N1, dtype=np.bool_)
+    was_on = np.zeros(N1, dtype=np.bool_)  # the floor's set at the start of the step: a node not in it lands
     if has_floor:
         for i in range(N1):
             on[i] = minv[i] > 0.0 and x[i, 1] <= floor_y + LENGTH_TOL * h * n
@@ -900,6 +928,7 @@ def rattle_run(x, v, model, run, rec):
         for k in range(n):
             d0[k, 0] = x[k + 1, 0] - x[k, 0]
             d0[k, 1] = x[k + 1, 1] - x[k, 1]
+        e_start = _free_energy(x, v, minv, mass, gravity) if has_floor else 0.0
         for i in range(N1):
             free = minv[i] > 0.0
             vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * load[i, 0] * free
@@ -911,6 +940,7 @@ def rattle_run(x, v, model, run, rec):
             xfree[drive_index, 1] = drive_pos[step + 1, 1]
         if has_floor:
             for i in range(N1):
+                was_on[i] = on[i]
                 on[i] = on[i] or (minv[i] > 0.0 and xfree[i, 1] < floor_y)
         settled = False
         for it in range(MAX_ACTIVE_SET):
@@ -953,13 +983,17 @@ def rattle_run(x, v, model, run, rec):
                 dy = (total[i] * d0[i, 1] if i < n else 0.0) - (total[i - 1] * d0[i - 1, 1] if i > 0 else 0.0)
                 impulse[i] += mass[i] * max(floor_y - xfree[i, 1] - minv[i] * dy, 0.0) / dt
         # second half kick, then the velocity constraints at the new positions
-        de = 0.0
+        work = 0.0  # of the loads (exact for constant forces) and of the drive, over the step
+        landing = False
+        if drive_index >= 0:
+            work = _drive_work(drive_index, d0, total, dt, drive_pos[step + 1] - drive_pos[step])
         for i in range(N1):
             free = minv[i] > 0.0
+            work += (load[i, 0] * (xn[i, 0] - x[i, 0]) + load[i, 1] * (xn[i, 1] - x[i, 1])) * free
             vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * load[i, 0] * free
             vy = (xn[i, 1] - x[i, 1]) / dt + 0.5 * dt * (minv[i] * load[i, 1] - gravity) * free
             if on[i]:
-                de += 0.5 * mass[i] * vy * vy
+                landing = landing or not was_on[i]
                 impulse[i] += mass[i] * abs(vy)
                 vy = 0.0
             v[i, 0] = vx
@@ -969,7 +1003,6 @@ def rattle_run(x, v, model, run, rec):
         if drive_index >= 0:
             v[drive_index, 0] = (drive_pos[step + 1, 0] - drive_pos[step, 0]) / dt
             v[drive_index, 1] = (drive_pos[step + 1, 1] - drive_pos[step, 1]) / dt
-        loss += de
         unit_links(x, e, length)
         for k in range(n):
             ex, ey = e[k, 0], e[k, 1]
@@ -987,6 +1020,13 @@ def rattle_run(x, v, model, run, rec):
             v[k, 1] += a * (W[k, 1] * e[k, 0] + W[k, 2] * e[k, 1])
             v[k + 1, 0] -= a * (W[k + 1, 0] * e[k, 0] + W[k + 1, 1] * e[k, 1])
             v[k + 1, 1] -= a * (W[k + 1, 1] * e[k, 0] + W[k + 1, 2] * e[k, 1])
+        if landing:
+            # an inelastic landing: the energy it removes (from the landing nodes and, through the
+            # links' jerk, from their neighbours) is what the step's energy balance misses; on
+            # other steps the floor does no work (a resting node's reaction only cancels gravity)
+            if drive_index >= 0:
+                work += _drive_work(drive_index, e, mu, dt, drive_pos[step + 1] - drive_pos[step])  # its velocity stage
+            loss += e_start + work - _free_energy(x, v, minv, mass, gravity)
         if (step + 1) % record_every == 0:
             for i in range(N1):
                 if not (np.isfinite(x[i, 0]) and np.isfinite(x[i, 1])):
