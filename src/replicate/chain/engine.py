@@ -35,9 +35,9 @@ class ChainResult(OptimizeResult):
 
     Arrays at the recorded times ``t``: ``x``, ``v`` (n_rec, N+1, 2), ``tension`` (n_rec, N),
     ``contact_impulse`` (n_rec, N+1, impulse since the previous record), ``kinetic_energy``,
-    ``potential_energy``, ``impact_loss`` (energy removed by impulses so far; RATTLE: by landings on the floor, from
-    each landing step's energy balance),
-    ``length_error`` (worst link-length error over L), ``active_set_iterations`` (most in any
+    ``potential_energy``, ``impact_loss`` (energy removed by impulses so far; RATTLE: by landings
+    on the floor, from each landing step's energy balance), ``length_error`` (worst link-length
+    error over L), ``active_set_iterations`` (most in any
     step since the previous record).  ``final_state``: the state at the last record (the start
     if none), from which a run continues only when it is passed back explicitly.  Scalars:
     ``success``, ``message``, ``steps``, ``substepped_pieces``, ``wall_time_s``,
