@@ -112,3 +112,7 @@ def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_r
         cp.window_speed(t, np.where(t > 0.2, np.nan, stair))
     with pytest.raises(cp.ContactError, match="at least 4 records"):
         cp.window_speed(t[:3], stair[:3])
+    far = t.copy()
+    far[0] = -6.2e13  # hypothesis found it: the other times cluster, and the fit is ill-conditioned
+    with pytest.raises(cp.ContactError, match="ill-conditioned"):
+        cp.window_speed(far, stair)

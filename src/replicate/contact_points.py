@@ -22,6 +22,7 @@ The kink criterion of ``projection_momentum`` then reads |ds0/dt| > sqrt(sigma-/
 from __future__ import annotations
 
 import time
+import warnings
 
 import numpy as np
 
@@ -126,7 +127,13 @@ def window_speed(t: np.ndarray, s0: np.ndarray, degree: int = 2) -> np.ndarray:
         raise ContactError("the times t must be finite and increasing")
     if not np.all(np.isfinite(s0)):
         raise ContactError("the contact point must exist on every record of the window (s0 finite)")
-    c = np.polynomial.Polynomial.fit(t, s0, degree)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", np.exceptions.RankWarning)
+        try:
+            c = np.polynomial.Polynomial.fit(t, s0, degree)
+        except np.exceptions.RankWarning as exc:
+            raise ContactError(f"a fit of degree {degree} over these times t is ill-conditioned (they cluster): "
+                               f"{exc}") from exc
     return c.deriv()(t)
 
 
