@@ -928,7 +928,6 @@ def rattle_run(x, v, model, run, rec):
         for k in range(n):
             d0[k, 0] = x[k + 1, 0] - x[k, 0]
             d0[k, 1] = x[k + 1, 1] - x[k, 1]
-        e_start = _free_energy(x, v, minv, mass, gravity) if has_floor else 0.0
         for i in range(N1):
             free = minv[i] > 0.0
             vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * load[i, 0] * free
@@ -982,18 +981,24 @@ def rattle_run(x, v, model, run, rec):
             if on[i] and minv[i] > 0.0:
                 dy = (total[i] * d0[i, 1] if i < n else 0.0) - (total[i - 1] * d0[i - 1, 1] if i > 0 else 0.0)
                 impulse[i] += mass[i] * max(floor_y - xfree[i, 1] - minv[i] * dy, 0.0) / dt
+        # a landing step (a node newly held) is balanced for energy: its start, while x and v are
+        # still the step's, and the work of the loads (exact for constant forces) and of the drive
+        landing, e_start, work = False, 0.0, 0.0
+        for i in range(N1):
+            landing = landing or (on[i] and not was_on[i])
+        if landing:
+            e_start = _free_energy(x, v, minv, mass, gravity)
+            if drive_index >= 0:
+                work = _drive_work(drive_index, d0, total, dt, drive_pos[step + 1] - drive_pos[step])
+            for i in range(N1):
+                if minv[i] > 0.0:
+                    work += load[i, 0] * (xn[i, 0] - x[i, 0]) + load[i, 1] * (xn[i, 1] - x[i, 1])
         # second half kick, then the velocity constraints at the new positions
-        work = 0.0  # of the loads (exact for constant forces) and of the drive, over the step
-        landing = False
-        if drive_index >= 0:
-            work = _drive_work(drive_index, d0, total, dt, drive_pos[step + 1] - drive_pos[step])
         for i in range(N1):
             free = minv[i] > 0.0
-            work += (load[i, 0] * (xn[i, 0] - x[i, 0]) + load[i, 1] * (xn[i, 1] - x[i, 1])) * free
             vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * load[i, 0] * free
             vy = (xn[i, 1] - x[i, 1]) / dt + 0.5 * dt * (minv[i] * load[i, 1] - gravity) * free
             if on[i]:
-                landing = landing or not was_on[i]
                 impulse[i] += mass[i] * abs(vy)
                 vy = 0.0
             v[i, 0] = vx
