@@ -171,7 +171,7 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         if sel.sum() < 3:
             raise BubbleError(f"the bubble is not there for most of the {phase} window {lo}..{hi}")
         mean = {k: cp.finite_mean(v[sel]) for k, v in series.items() if k != "t" and not k.endswith("criterion")}
-        # the predicted force from ds0/dt fitted over the window: a local slope's noise, squared, biases it
+        # the predicted force from ds0/dt fitted over the window's own records (cp.window_speed)
         speed = cp.window_speed(t[sel], series["impact_s"][sel])
         sig = np.maximum(series["impact_sigma"][sel], 0.0)
         mean["impact_force_predicted"] = cp.finite_mean(-(sig - speed**2) * np.sin(series["impact_jump"][sel]))

@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 
+from ..chain.validation import richardson
+
 
 def finite_or_none(x):
     """A number, or None where it is not finite (a slack side's criterion is infinite)."""
@@ -60,8 +62,6 @@ def extrapolated(ns, values) -> dict | None:
     only where it is one: an order between 0.3 and 10 and, where there are four values or more, an
     error estimate below half the value; else None (the values are not converging geometrically,
     and an extrapolate would mislead)."""
-    from ..chain.validation import richardson
-
     if len(ns) < 3 or any(v is None for v in values):
         return None
     r = richardson(ns, values)
