@@ -734,6 +734,30 @@ bubble_force_ratio_by_n:
 bubble_wave_ratio_by_n:
   source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, by_n]}
   format: .3f
+bubble_free_over_blade_by_n:
+  source: {json: bubble/summary.json, path: [free_pickup_jump_over_blade_by_n]}
+  format: .2f
+bubble_carries_blade_kink:
+  source: {json: bubble/summary.json, path: [free_pickup_carries_blade_kink]}
+  style: yesno
+bubble_carried_tolerance:
+  source: {json: bubble/summary.json, path: [provenance, config, thresholds, carried_kink_rel_tolerance]}
+  format: .2f
+bubble_free_impact_change_in_n:
+  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, change_in_n]}
+  format: .1f
+bubble_free_impact_change_in_dt:
+  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, change_in_dt]}
+  format: .1f
+bubble_force_ratio_change_in_n:
+  source: {json: bubble/summary.json, path: [phases, free, impact_force_over_predicted, change_in_n]}
+  format: .3f
+bubble_force_ratio_change_in_dt:
+  source: {json: bubble/summary.json, path: [phases, free, impact_force_over_predicted, change_in_dt]}
+  format: .3f
+bubble_wave_ratio_change_in_n:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, change_in_n]}
+  format: .3f
 bubble_wave_ratio_by_dt:
   source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, by_dt]}
   format: .3f
@@ -817,6 +841,12 @@ vibration_by_n:
 vibration_by_dt:
   source: {json: vibration/summary.json, path: [by_dt]}
   format: .3g
+vibration_down_change_in_n:
+  source: {json: vibration/summary.json, path: [down_jump_change_in_n]}
+  format: .2f
+vibration_down_change_in_dt:
+  source: {json: vibration/summary.json, path: [down_jump_change_in_dt]}
+  format: .2f
 vibration_down_kinked:
   source: {json: vibration/summary.json, path: [down_kinked]}
   style: yesno

@@ -64,6 +64,7 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     kink_deg: 15.0             # above this, and not falling as N doubles, kinked
     blade_pickup_tolerance_deg: 3.0   # the preset's tolerance on the blade-phase pick-up angle
     force_rel_tolerance: 0.3   # impact force against -(sigma- - mu s0'^2) sin(theta)
+    carried_kink_rel_tolerance: 0.15  # free pick-up: jump over the blade's, and speed over the wave speed, near 1
 
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:

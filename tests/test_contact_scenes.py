@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from replicate import bubble as bb
 from replicate import touchdown as td
 from replicate.chain import simulate
+from replicate.scenes import bubble as scene_bubble
 
 
 # ------------------------------------------------------------------------------------------
@@ -135,3 +136,28 @@ def test_the_blade_holds_a_chain_whose_links_are_longer_than_its_radius(n_links)
     gap = np.hypot(*(a + s[..., None] * d - c[:, None]).transpose(2, 0, 1)) - scene.blade_radius
     assert gap.min() > -1e-4 * scene.blade_radius  # measured -5.5e-6 and -1.7e-5
     assert r.x[:, :, 1].max() > scene.blade_protrusion  # lifted over the blade
+
+
+def _bubble_summary(blade, free, wave, finest=1800):
+    ns = ("450", "900", str(finest))
+    return {"finest": {"N": finest},
+            "phases": {"blade": {"pickup_jump_deg": {"by_n": dict(zip(ns, blade, strict=True))}},
+                       "free": {"pickup_jump_deg": {"by_n": dict(zip(ns, free, strict=True))},
+                                "pickup_criterion": {"by_n": dict(zip(ns, wave, strict=True))}}}}
+
+
+@pytest.mark.parametrize(
+    ("free", "wave", "carried"),
+    [
+        ((9.9, 23.0, 31.6), (0.81, 0.84, 0.92), True),  # the ci bubble: the blade's kink, kept
+        ((9.9, 23.0, 24.0), (0.81, 0.84, 0.92), False),  # a jump that fell a quarter short of the blade's
+        ((9.9, 23.0, 31.6), (0.81, 0.84, 0.70), False),  # a pick-up slower than the wave speed
+        ((9.9, 23.0, 36.0), (0.81, 0.84, 1.10), True),  # 1.125 and 1.10: within 0.15
+    ],
+)
+def test_the_free_pickup_carries_the_blades_kink_only_if_both_readings_are_near_one(free, wave, carried):
+    s = _bubble_summary((22.4, 28.7, 32.0), free, wave)
+    out = scene_bubble.carried_kink(s, 0.15)
+    assert out["free_pickup_carries_blade_kink"] is carried
+    assert out["free_pickup_jump_over_blade_by_n"]["1800"] == pytest.approx(free[-1] / 32.0, rel=1e-12)
+    assert out["free_pickup_jump_over_blade_by_n"]["450"] == pytest.approx(9.9 / 22.4, rel=1e-12)

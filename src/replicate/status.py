@@ -331,10 +331,14 @@ def _bubble_free_pickup(results: Files):
     b = _bubble(results)
     call = b["phases"]["free"]["pickup_contact"]["call"]
     ratio = b["free_pickup_wave_speed_ratio"]
-    text = (f"after the blade withdraws, pick-up tangent jump {_jumps(b, 'free', 'pickup')}: {call}. "
-            f"The pick-up point moves through the chain at {ratio:.3f} of the transverse wave speed "
-            "sqrt(sigma-/mu) with no floor reaction: the discrete chain keeps the blade's kink as a free wave "
-            "riding on the contact point, the case sigma- = mu s0'^2 that projection_momentum leaves open")
+    kept = b["free_pickup_jump_over_blade_by_n"]
+    kept_text = ", ".join(f"{kept[n]:.2f}" for n in sorted(kept, key=int))
+    text = (f"after the blade withdraws, pick-up tangent jump {_jumps(b, 'free', 'pickup')}: {call}; "
+            f"over the blade phase's jump {kept_text}. The pick-up point moves through the chain at "
+            f"{ratio:.3f} of the transverse wave speed sqrt(sigma-/mu) with no floor reaction")
+    if b["free_pickup_carries_blade_kink"]:
+        text += (": the discrete chain keeps the blade's kink as a free wave riding on the contact point, "
+                 "the case sigma- = mu s0'^2 that projection_momentum leaves open")
     return text, REPRODUCED if call == "smooth" else PARTLY if call == "unclear" else NOT
 
 

@@ -397,12 +397,13 @@ properties:
           - {$ref: "#/$defs/contact_thresholds"}
           - type: object
             additionalProperties: false
-            required: [smooth_deg, kink_deg, blade_pickup_tolerance_deg, force_rel_tolerance]
+            required: [smooth_deg, kink_deg, blade_pickup_tolerance_deg, force_rel_tolerance, carried_kink_rel_tolerance]
             properties:
               smooth_deg: {}
               kink_deg: {}
               blade_pickup_tolerance_deg: {$ref: "#/$defs/positive_number"}
               force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+              carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
   lowering:
     type: object
     additionalProperties: false

@@ -9,7 +9,7 @@ from .. import bubble as bb
 from ..chain.validation import order
 from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import classify, extrapolated, frames_table, series_table
+from .contacts import classify, extrapolated, frames_table, last_change, series_table
 
 KINK_COLUMNS = {
     "N": "1",
@@ -49,6 +49,25 @@ def run_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_j
     return phases
 
 
+def carried_kink(summary: dict, tolerance: float) -> dict:
+    """Whether the free phase's pick-up kink is the blade's kink carried on as a free wave.
+
+    Two readings, each by N at ``dt_fixed``: the free phase's pick-up jump over the blade phase's
+    (the kink the blade made, kept), and the pick-up point's material speed over the wave speed
+    sqrt(sigma-/mu) (the only speed at which projection_momentum lets a kink travel with P = 0 and
+    the tension continuous). The verdict: both within ``tolerance`` of 1 at the finest N.
+    """
+    blade, free = (summary["phases"][p]["pickup_jump_deg"]["by_n"] for p in ("blade", "free"))
+    ratio = {n: free[n] / blade[n] for n in free if blade.get(n)}
+    wave = summary["phases"]["free"]["pickup_criterion"]["by_n"]
+    finest = str(summary["finest"]["N"])
+    kept, speed = ratio.get(finest), wave.get(finest)
+    carried = (kept is not None and speed is not None
+               and abs(kept - 1.0) <= tolerance and abs(speed - 1.0) <= tolerance)
+    return {"free_pickup_jump_over_blade_by_n": ratio, "free_pickup_wave_speed_ratio_by_n": wave,
+            "free_pickup_carries_blade_kink": carried}
+
+
 def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> dict:
     """Every run's phase means in one table; per phase and quantity, the finest run's value and
     its convergence in N (Richardson, order measured) at ``dt_fixed`` and in dt at ``n_fixed``;
@@ -81,6 +100,8 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
                 "by_n": dict(zip(map(str, ns), vals, strict=True)),
                 "by_dt": {str(r["dt"]): r["phases"][phase][key] for r in by_dt},
                 "richardson": extrapolated(ns, vals),
+                "change_in_n": last_change(vals),
+                "change_in_dt": last_change([r["phases"][phase][key] for r in by_dt]),
             }
         for side in ("pickup", "impact"):
             q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"])
@@ -96,6 +117,7 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
     force = out["phases"]["free"]["impact_force_over_predicted"]["finest"]
     out["impact_force_matches"] = force is not None and abs(force - 1.0) <= th["force_rel_tolerance"]
     out["free_pickup_wave_speed_ratio"] = out["phases"]["free"]["pickup_criterion"]["finest"]
+    out.update(carried_kink(out, th["carried_kink_rel_tolerance"]))
     out["ns_per_link_step_finest"] = finest["cost"]["ns_per_link_step"]
     write_json(out_json, out, prov)
     return out

@@ -57,6 +57,14 @@ def classify(by_n: dict, smooth_deg: float, kink_deg: float) -> dict:
             "kink_deg": kink_deg}
 
 
+def last_change(values) -> float | None:
+    """The change of a headline over its last refinement, |v[-1] - v[-2]|: the error estimate a
+    series gets where Richardson does not apply (None for fewer than two values or a missing one)."""
+    if len(values) < 2 or values[-1] is None or values[-2] is None:
+        return None
+    return float(abs(values[-1] - values[-2]))
+
+
 def extrapolated(ns, values) -> dict | None:
     """Richardson in N from the three finest values (``chain.validation.richardson``), reported
     only where it is one: an order between 0.3 and 10 and, where there are four values or more, an

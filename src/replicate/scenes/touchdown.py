@@ -13,7 +13,7 @@ from .. import contact_points as cp
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import extrapolated, frames_table, series_table
+from .contacts import extrapolated, frames_table, last_change, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
 
@@ -193,5 +193,8 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     out["up_jump_below_smooth"] = up["jump_deg"] < th["smooth_deg"]
     vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
     out["down_jump_richardson"] = extrapolated([r["N"] for r in by_n], vals)
+    out["down_jump_change_in_n"] = last_change(vals)
+    by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
+    out["down_jump_change_in_dt"] = last_change([r["parts"]["down"]["jump_deg"] for r in by_dt])
     write_json(out_json, out, prov)
     return out
