@@ -170,8 +170,10 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         sel = (t >= lo) & (t <= hi) & np.isfinite(series["impact_jump"]) & np.isfinite(series["impact_speed"])
         if sel.sum() < 3:
             raise BubbleError(f"the bubble is not there for most of the {phase} window {lo}..{hi}")
-        mean = {k: cp.finite_mean(v[sel]) for k, v in series.items() if k != "t" and not k.endswith("criterion")}
-        # the predicted force from ds0/dt fitted over the window's own records (cp.window_speed)
+        mean = {k: cp.finite_mean(v[sel]) for k, v in series.items()
+                if k not in ("t", "impact_force_predicted") and not k.endswith("criterion")}
+        # the predicted force from ds0/dt fitted over the window's own records (cp.window_speed),
+        # not the series' own, which takes it from local slopes
         speed = cp.window_speed(t[sel], series["impact_s"][sel])
         sig = np.maximum(series["impact_sigma"][sel], 0.0)
         mean["impact_force_predicted"] = cp.finite_mean(-(sig - speed**2) * np.sin(series["impact_jump"][sel]))
