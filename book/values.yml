@@ -758,6 +758,42 @@ bubble_force_ratio_change_in_dt:
 bubble_wave_ratio_change_in_n:
   source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, change_in_n]}
   format: .3f
+bubble_blade_pickup_bend_by_n:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_bend, by_n]}
+  format: .2g
+bubble_blade_pickup_narrowing:
+  source: {json: bubble/summary.json, path: [phases, blade, pickup_bend, narrowing]}
+  format: .2f
+bubble_free_pickup_bend_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_bend, by_n]}
+  format: .2g
+bubble_free_pickup_narrowing:
+  source: {json: bubble/summary.json, path: [phases, free, pickup_bend, narrowing]}
+  format: .2f
+bubble_blade_impact_bend_by_n:
+  source: {json: bubble/summary.json, path: [phases, blade, impact_bend, by_n]}
+  format: .2g
+bubble_blade_impact_narrowing:
+  source: {json: bubble/summary.json, path: [phases, blade, impact_bend, narrowing]}
+  format: .2f
+bubble_free_impact_bend_by_n:
+  source: {json: bubble/summary.json, path: [phases, free, impact_bend, by_n]}
+  format: .2g
+bubble_free_impact_narrowing:
+  source: {json: bubble/summary.json, path: [phases, free, impact_bend, narrowing]}
+  format: .2f
+vibration_up_bend_by_n:
+  source: {json: vibration/summary.json, path: [up_bend_by_n]}
+  format: .2g
+vibration_up_narrowing:
+  source: {json: vibration/summary.json, path: [up_bend_narrowing]}
+  format: .2f
+vibration_down_bend_by_n:
+  source: {json: vibration/summary.json, path: [down_bend_by_n]}
+  format: .2g
+vibration_down_narrowing:
+  source: {json: vibration/summary.json, path: [down_bend_narrowing]}
+  format: .2f
 bubble_wave_ratio_by_dt:
   source: {json: bubble/summary.json, path: [phases, free, pickup_criterion, by_dt]}
   format: .3f

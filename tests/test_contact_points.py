@@ -36,6 +36,41 @@ def test_a_smooth_contact_reads_kappa_w_over_2():
     assert cp.contact_angle(x, 100, 1, w, h) == pytest.approx(kappa * w / 2, rel=1e-3)
 
 
+@pytest.mark.parametrize("h", [2e-3, 1e-3, 5e-4])
+@pytest.mark.parametrize(("theta", "kappa"), [(0.4, 0.0), (0.4, 5.0), (1.1, -3.0), (-0.5, 2.0)])
+def test_a_kink_bends_within_its_first_link_at_any_curvature(theta, kappa, h):
+    w = 0.02
+    s = (np.arange(200) + 0.5) * h
+    x = _chain(np.r_[np.zeros(100), theta + kappa * s], h)  # a kink theta, then curvature kappa
+    # it turns within the first link (angle theta + kappa h/2): at h/4 of the angle beyond over its
+    beyond, first = theta + kappa * 1.5 * w, theta + kappa * h / 2
+    assert cp.bend_length(x, 100, 1, w, h) == pytest.approx(h / 4 * beyond / first, rel=1e-9)
+    xm = x[::-1].copy()  # mirrored: the pick-up side, airborne toward -s
+    xm[:, 0] *= -1
+    assert cp.bend_length(xm, 200, -1, w, h) == pytest.approx(h / 4 * beyond / first, rel=1e-9)
+
+
+@pytest.mark.parametrize("h", [1e-3, 5e-4, 2.5e-4])
+def test_a_chain_wrapped_on_a_circle_bends_over_three_quarters_of_the_window_at_any_n(h):
+    # nodes on a circle of radius r touching the floor at the contact: smooth, so the window's mean
+    # angle reads w / (2 r) and the bend length 3 w / 4 (to O(h)), however fine the links
+    r, w = 0.1, 0.02
+    phi = np.arange(1, round(3 * w / h)) * h / r
+    arc = np.column_stack([r * np.sin(phi), r * (1 - np.cos(phi))])
+    x = np.vstack([np.column_stack([np.arange(-50, 1) * h, np.zeros(51)]), arc])
+    assert cp.contact_angle(x, 50, 1, w, h) == pytest.approx(w / (2 * r), rel=2e-2)
+    assert cp.bend_length(x, 50, 1, w, h) == pytest.approx(0.75 * w, abs=h)
+
+
+def test_a_flat_chain_has_no_bend_to_read():
+    x = _chain(np.zeros(100), 1e-3)
+    with pytest.raises(cp.ContactError, match="no bend"):
+        cp.bend_length(x, 10, 1, 0.02, 1e-3)
+    assert math.isnan(cp.bend_length_or_nan(x, 10, 1, 0.02, 1e-3))
+    with pytest.raises(cp.ContactError, match="beyond the window"):
+        cp.bend_length(_chain(np.full(15, 0.3), 1e-3), 0, 1, 0.02, 1e-3)
+
+
 def test_airborne_runs_and_the_contact_nodes():
     y = np.array([0, 0, 1e-3, 2e-3, 0, 0, 5e-10, 0, 1.0, 1.0])
     assert cp.airborne_runs(y) == [(2, 3), (8, 9)]
@@ -116,3 +151,33 @@ def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_r
     far[0] = -6.2e13  # hypothesis found it: the other times cluster, and the fit is ill-conditioned
     with pytest.raises(cp.ContactError, match="ill-conditioned"):
         cp.window_speed(far, stair)
+
+
+def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
+    from replicate.scenes.contacts import narrowing
+
+    ns = [450, 900, 1800]
+    assert narrowing(ns, [4.5 / n / 4 for n in ns]) == pytest.approx([1.0, 1.0], abs=1e-12)  # h/4
+    assert narrowing(ns, [0.015, 0.015, 0.015]) == pytest.approx([0.0, 0.0], abs=1e-12)
+    assert narrowing(ns, [0.0176, 0.0106, 0.0066]) == pytest.approx([0.7316, 0.6835], abs=1e-4)
+    assert narrowing(ns, [0.01, None, 0.005]) is None
+    assert narrowing([450], [0.01]) is None
+
+
+@pytest.mark.parametrize(
+    ("jumps", "orders", "call"),
+    [
+        ((9.0, 7.0, 4.0), None, "smooth"),  # below the smooth threshold at the finest N
+        ((8.9, 7.8, 6.0), [-0.6, -0.8], "smooth"),  # between the thresholds, its bend widening
+        ((8.9, 7.8, 6.0), [0.9, 0.6], "unclear"),  # between the thresholds, its bend narrowing
+        ((8.9, 7.8, 6.0), None, "unclear"),
+        ((22.0, 29.0, 32.0), [0.8, 0.5], "kinked"),
+        ((22.0, 29.0, 32.0), [-0.2, -0.1], "kinked"),  # above the kink threshold, not falling
+        ((40.0, 30.0, 20.0), None, "unclear"),  # above the kink threshold but falling with N
+    ],
+)
+def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
+    from replicate.scenes.contacts import classify
+
+    out = classify(dict(zip(("450", "900", "1800"), jumps, strict=True)), 5.0, 15.0, orders)
+    assert out["call"] == call

@@ -137,8 +137,8 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float, min_bubble: fl
     h = m.h
     weight = m.mass * m.gravity
     interval = float(t[1] - t[0]) if len(t) > 1 else 1.0
-    keys = ("impact_x", "pickup_x", "impact_s", "pickup_s", "impact_jump", "pickup_jump", "impact_force",
-            "pickup_force", "impact_sigma", "pickup_sigma")
+    keys = ("impact_x", "pickup_x", "impact_s", "pickup_s", "impact_jump", "pickup_jump", "impact_bend",
+            "pickup_bend", "impact_force", "pickup_force", "impact_sigma", "pickup_sigma")
     out = {k: np.full(len(t), np.nan) for k in keys}
     for k in range(len(t)):
         run_ = bubble_run(x[k, :, 1], h, min_bubble)
@@ -149,6 +149,7 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float, min_bubble: fl
             out[f"{side}_x"][k] = x[k, node, 0]
             out[f"{side}_s"][k] = node * h
             out[f"{side}_jump"][k] = cp.contact_angle(x[k], node, direction, window, h)
+            out[f"{side}_bend"][k] = cp.bend_length_or_nan(x[k], node, direction, window, h)
             out[f"{side}_force"][k] = cp.floor_reaction(impulse[k], interval, node, direction, window, h, weight)
             out[f"{side}_sigma"][k] = cp.airborne_tension(tension[k], node, direction, window, h)
     out["t"] = np.asarray(t, float)
@@ -180,6 +181,9 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         out[phase] = {
             "pickup_jump_deg": math.degrees(mean["pickup_jump"]),
             "impact_jump_deg": math.degrees(mean["impact_jump"]),  # both exist on every record selected
+            # the arclength over which the tangent turns: shrinking with N at a kink
+            "pickup_bend": mean["pickup_bend"],
+            "impact_bend": mean["impact_bend"],
             "impact_force": mean["impact_force"],
             "impact_force_predicted": mean["impact_force_predicted"],
             "impact_force_over_predicted": mean["impact_force"] / mean["impact_force_predicted"]

@@ -7,7 +7,8 @@ contact point we measure what section VI of the paper speaks of:
 - :func:`contact_angle`: the jump in tangent angle across it (a kink), as the mean angle from the
   floor of the airborne side's links within a fixed physical ``window`` of arclength: a smooth
   contact of curvature kappa reads kappa window / 2, a kink theta + kappa window / 2, and the value
-  converges as N grows at a fixed window;
+  converges as N grows at a fixed window; :func:`bend_length`, the arclength over which the
+  tangent turns, tells the two apart: it shrinks with the links at a kink, not at a smooth contact;
 - :func:`floor_reaction`: the floor's concentrated reaction there, P.N (``projection_momentum``):
   the contact impulse on the floor nodes within the window, less the weight they rest under, per
   unit time;
@@ -21,6 +22,7 @@ The kink criterion of ``projection_momentum`` then reads |ds0/dt| > sqrt(sigma-/
 
 from __future__ import annotations
 
+import math
 import time
 import warnings
 
@@ -68,6 +70,36 @@ def contact_angle(x: np.ndarray, contact: int, direction: int, window: float, h:
     d = x[ks + 1] - x[ks]
     # leaving toward +s the tangent is d, toward -s it is -d; measured from the floor's direction
     return float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))))
+
+
+def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: float,
+                min_angle: float = 0.035) -> float:
+    """Arclength from node ``contact`` at which the airborne side has turned half-way to its angle
+    beyond the window (the mean link angle over [window, 2 window]).  A kink reads h/4 (it turns
+    within the first link), so it shrinks as N grows; a smooth contact of curvature kappa reads
+    3 window / 4 at any N.  Raises :class:`ContactError` where there is no bend (that angle below
+    ``min_angle`` rad) or no link beyond the window."""
+    ks = _window_links(contact, direction, 2.0 * window, h, len(x) - 1)
+    m = max(2, round(window / h))
+    if ks.size <= m:
+        raise ContactError(f"no link beyond the window {window} of node {contact} to read the bend against")
+    d = x[ks + 1] - x[ks]
+    angle = np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))
+    beyond = float(np.mean(angle[m:]))
+    if not abs(beyond) >= min_angle:
+        raise ContactError(f"no bend at node {contact}: the chain beyond the window lies at {beyond:.3g} rad")
+    s = np.r_[0.0, (np.arange(ks.size) + 0.5) * h]  # the contact node itself lies at angle 0
+    frac = np.r_[0.0, angle / beyond]
+    i = int(np.argmax(frac >= 0.5))
+    return float(s[i - 1] + (0.5 - frac[i - 1]) * (s[i] - s[i - 1]) / (frac[i] - frac[i - 1]))
+
+
+def bend_length_or_nan(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
+    """:func:`bend_length` for a series: NaN on a record where there is no bend to read."""
+    try:
+        return bend_length(x, contact, direction, window, h)
+    except ContactError:
+        return math.nan
 
 
 def airborne_tension(tension: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:

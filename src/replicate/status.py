@@ -311,6 +311,13 @@ def _bubble(results: Files) -> dict:
     return read_json(_file(results, "bubble/summary.json"))
 
 
+def _bend(by_n: dict, narrowing) -> str:
+    """Bend lengths by N and the orders at which they narrow (1 at a kink, 0 at a smooth contact)."""
+    lengths = ", ".join("n/a" if by_n[n] is None else f"{by_n[n]:.2g}" for n in sorted(by_n, key=int))
+    orders = "not measured" if narrowing is None else ", ".join(f"{p:.2f}" for p in narrowing)
+    return f"bend length {lengths} for N = {', '.join(sorted(by_n, key=int))}, narrowing at order {orders}"
+
+
 def _jumps(b: dict, phase: str, side: str) -> str:
     by_n = b["phases"][phase][f"{side}_jump_deg"]["by_n"]
     return ", ".join(f"{v:.1f}" for _, v in sorted(by_n.items(), key=lambda kv: int(kv[0]))) + " deg for N = " + (
@@ -331,11 +338,12 @@ def _bubble_free_pickup(results: Files):
     b = _bubble(results)
     call = b["phases"]["free"]["pickup_contact"]["call"]
     ratio = b["free_pickup_wave_speed_ratio"]
-    kept = b["free_pickup_jump_over_blade_by_n"]
+    kept, bend = b["free_pickup_jump_over_blade_by_n"], b["phases"]["free"]["pickup_bend"]
     kept_text = ", ".join(f"{kept[n]:.2f}" for n in sorted(kept, key=int))
     text = (f"after the blade withdraws, pick-up tangent jump {_jumps(b, 'free', 'pickup')}: {call}; "
             f"over the blade phase's jump {kept_text}. The pick-up point moves through the chain at "
-            f"{ratio:.3f} of the transverse wave speed sqrt(sigma-/mu) with no floor reaction")
+            f"{ratio:.3f} of the transverse wave speed sqrt(sigma-/mu) with no floor reaction; its "
+            f"{_bend(bend['by_n'], bend['narrowing'])} (a kink narrows at 1, a smooth contact at 0)")
     if b["free_pickup_carries_blade_kink"]:
         text += (": the discrete chain keeps the blade's kink as a free wave riding on the contact point, "
                  "the case sigma- = mu s0'^2 that projection_momentum leaves open")
@@ -345,8 +353,10 @@ def _bubble_free_pickup(results: Files):
 def _bubble_impact(results: Files):
     b = _bubble(results)
     blade, free = (b["phases"][p]["impact_contact"]["call"] for p in ("blade", "free"))
-    text = (f"impact tangent jump with the blade {_jumps(b, 'blade', 'impact')} ({blade}); after it withdraws "
-            f"{_jumps(b, 'free', 'impact')} ({free})")
+    bends = {p: b["phases"][p]["impact_bend"] for p in ("blade", "free")}
+    text = (f"impact tangent jump with the blade {_jumps(b, 'blade', 'impact')}, "
+            f"{_bend(bends['blade']['by_n'], bends['blade']['narrowing'])} ({blade}); after it withdraws "
+            f"{_jumps(b, 'free', 'impact')}, {_bend(bends['free']['by_n'], bends['free']['narrowing'])} ({free})")
     ok = blade == "smooth" and free == "kinked"
     return text, REPRODUCED if ok else PARTLY if free == "kinked" else NOT
 
@@ -387,7 +397,8 @@ def _vibrated(results: Files):
             f"criterion {crit} (kinked: {v['down_kinked']}); fast upward motion: jump {u['jump_deg']:.1f} deg, "
             f"reaction {u['force']:.4f}, criterion {u['criterion']:.2f} (no reaction, criterion below 1: "
             f"{v['up_smooth']}; jump below {v['provenance']['config']['thresholds']['smooth_deg']:g} deg: "
-            f"{v['up_jump_below_smooth']})")
+            f"{v['up_jump_below_smooth']}); upward, its {_bend(v['up_bend_by_n'], v['up_bend_narrowing'])}; "
+            f"downward, {_bend(v['down_bend_by_n'], v['down_bend_narrowing'])}")
     ok = v["down_kinked"] and v["up_smooth"]
     return text, REPRODUCED if ok and v["up_jump_below_smooth"] else PARTLY if ok else NOT
 

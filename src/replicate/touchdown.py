@@ -150,7 +150,7 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
     h = m.h
     weight = m.mass * m.gravity
     interval = float(t[1] - t[0]) if len(t) > 1 else 1.0
-    keys = ("touchdown_x", "touchdown_s", "jump", "force", "sigma")
+    keys = ("touchdown_x", "touchdown_s", "jump", "bend", "force", "sigma")
     out = {k: np.full(len(t), np.nan) for k in keys}
     for k in range(len(t)):
         air = np.nonzero(x[k, :, 1] > 1e-9)[0]
@@ -160,6 +160,7 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
         out["touchdown_x"][k] = x[k, node, 0]
         out["touchdown_s"][k] = node * h
         out["jump"][k] = cp.contact_angle(x[k], node, 1, window, h)
+        out["bend"][k] = cp.bend_length_or_nan(x[k], node, 1, window, h)
         out["force"][k] = cp.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
         out["sigma"][k] = cp.airborne_tension(tension[k], node, 1, window, h)
     out["t"] = np.asarray(t, float)

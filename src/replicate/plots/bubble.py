@@ -88,18 +88,27 @@ def _history(s, scene, path):
 
 
 def _convergence(cols, summary, path):
-    """The phase means of both jumps against N (at dt_fixed), with the flank angle acos(1 - b/r)."""
-    fig, ax = plt.subplots(figsize=(5.6, 3.4))
+    """Against N (at dt_fixed): left, the phase means of both jumps, with the flank angle
+    acos(1 - b/r); right, their bend lengths, with a kink's h/4 (narrowing at order 1)."""
+    fig, axs = plt.subplots(1, 2, figsize=(9.6, 3.6))
     dt = summary["provenance"]["config"]["dt_fixed"]
+    length = summary["provenance"]["config"]["scene"]["length"]
     for phase, ls in (("blade", "-"), ("free", "--")):
         m = (np.array(cols["phase"]) == phase) & (cols["dt"] == dt)
         for side, mk in (("pickup", "o"), ("impact", "s")):
-            ax.semilogx(cols["N"][m], cols[f"{side}_jump_deg"][m], ls=ls, marker=mk, ms=4,
-                        label=f"{side}, {phase} phase")
-    ax.axhline(summary["flank_angle_deg"], color="k", lw=0.8, ls=":", label="blade flank acos(1 - b/r)")
-    ticks_at(ax, cols["N"])
-    ax.set(xlabel="links N", ylabel="tangent jump over the window (deg)")
-    ax.legend(fontsize=7)
+            label = f"{side}, {phase} phase"
+            axs[0].semilogx(cols["N"][m], cols[f"{side}_jump_deg"][m], ls=ls, marker=mk, ms=4, label=label)
+            axs[1].loglog(cols["N"][m], cols[f"{side}_bend"][m], ls=ls, marker=mk, ms=4, label=label)
+    axs[0].axhline(summary["flank_angle_deg"], color="k", lw=0.8, ls=":", label="blade flank acos(1 - b/r)")
+    n = np.unique(cols["N"])
+    axs[1].loglog(n, length / n / 4, color="k", lw=0.8, ls=":", label="a kink: h/4")
+    for ax in axs:
+        ticks_at(ax, cols["N"])
+        ax.set(xlabel="links N")
+        ax.legend(fontsize=7)
+    axs[0].set(ylabel="tangent jump over the window (deg)")
+    axs[1].set(ylabel="bend length (c²/g)")
+    fig.tight_layout()
     return save(fig, path)
 
 

@@ -60,7 +60,7 @@ def ticks_at(ax, values):
     """Major x ticks at the values run (a series of N or dt spans a decade or two), no minor labels."""
     vals = sorted(set(float(v) for v in values))
     ax.xaxis.set_major_locator(FixedLocator(vals))
-    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.3g}"))
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.tick_params(axis="x", labelrotation=30)
 

@@ -9,7 +9,7 @@ from .. import bubble as bb
 from ..chain.validation import order
 from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import classify, extrapolated, frames_table, last_change, series_table
+from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
 
 KINK_COLUMNS = {
     "N": "1",
@@ -17,6 +17,8 @@ KINK_COLUMNS = {
     "phase": "",
     "pickup_jump_deg": "deg",
     "impact_jump_deg": "deg",
+    "pickup_bend": "c^2/g (arclength of half the turn, contact_points.bend_length)",
+    "impact_bend": "c^2/g (arclength of half the turn, contact_points.bend_length)",
     "impact_force": "mu c^2",
     "impact_force_predicted": "mu c^2 (-(sigma- - mu s0'^2) sin theta, projection_momentum)",
     "impact_force_over_predicted": "1",
@@ -91,8 +93,8 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
            "wall_time_s": wall, "runs": len(runs)}
     for phase in bb.PHASES:
         q = {}
-        for key in ("pickup_jump_deg", "impact_jump_deg", "impact_force_over_predicted", "pickup_criterion",
-                    "pickup_force"):
+        for key in ("pickup_jump_deg", "impact_jump_deg", "pickup_bend", "impact_bend",
+                    "impact_force_over_predicted", "pickup_criterion", "pickup_force"):
             ns = [r["N"] for r in by_n]
             vals = [r["phases"][phase][key] for r in by_n]
             q[key] = {
@@ -104,7 +106,10 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
                 "change_in_dt": last_change([r["phases"][phase][key] for r in by_dt]),
             }
         for side in ("pickup", "impact"):
-            q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"])
+            bend = q[f"{side}_bend"]
+            bend["narrowing"] = narrowing([r["N"] for r in by_n], list(bend["by_n"].values()))
+            q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"],
+                                            bend["narrowing"])
         out["phases"][phase] = q
     errs = [abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) for r in by_n]
     out["blade_pickup_error_order_in_n"] = order([r["N"] for r in by_n], errs)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -39,22 +40,36 @@ def frames_table(frames: dict) -> tuple[dict, dict]:
     return cols, {"t": "time unit", "node": "(every few nodes)", "x": "length unit", "y": "length unit"}
 
 
-def classify(by_n: dict, smooth_deg: float, kink_deg: float) -> dict:
+def classify(by_n: dict, smooth_deg: float, kink_deg: float, narrowing_orders=None) -> dict:
     """A contact's tangent jump against N: ``smooth`` if the finest N reads below ``smooth_deg``,
+    or below ``kink_deg`` with a bend that does not narrow as N grows (the finest of
+    ``narrowing_orders`` at most 0: the turn keeps its length, as a smooth contact's does);
     ``kinked`` if it reads above ``kink_deg`` and does not fall as N doubles (it is not tending to
-    zero), else ``unclear``."""
+    zero); else ``unclear``."""
     ns = sorted(by_n, key=float)
     vals = [abs(by_n[n]) for n in ns]
     finest = vals[-1]
     falling = len(vals) >= 2 and finest < 0.8 * vals[-2]
-    if finest < smooth_deg:
+    widening = bool(narrowing_orders) and narrowing_orders[-1] <= 0.0
+    if finest < smooth_deg or (finest < kink_deg and widening):
         call = "smooth"
     elif finest > kink_deg and not falling:
         call = "kinked"
     else:
         call = "unclear"
-    return {"call": call, "finest_deg": finest, "falling_with_n": falling, "smooth_deg": smooth_deg,
-            "kink_deg": kink_deg}
+    return {"call": call, "finest_deg": finest, "falling_with_n": falling, "bend_not_narrowing": widening,
+            "smooth_deg": smooth_deg, "kink_deg": kink_deg}
+
+
+def narrowing(ns, bends) -> list[float] | None:
+    """How fast a contact's bend length narrows as N grows: the local orders
+    -log(b_i+1/b_i)/log(N_i+1/N_i) of consecutive refinements (``contact_points.bend_length``).
+    A kink narrows with its links, at order 1; a smooth contact keeps its bend, order 0.  None if
+    fewer than two lengths or one missing or not positive."""
+    if len(ns) < 2 or any(b is None or not b > 0 for b in bends):
+        return None
+    return [float(-math.log(b1 / b0) / math.log(n1 / n0))
+            for (n0, b0), (n1, b1) in itertools.pairwise(zip(ns, bends, strict=True))]
 
 
 def last_change(values) -> float | None:

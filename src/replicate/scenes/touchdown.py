@@ -13,7 +13,7 @@ from .. import contact_points as cp
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import extrapolated, frames_table, last_change, series_table
+from .contacts import extrapolated, frames_table, last_change, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
 
@@ -37,6 +37,7 @@ def _means(series: dict, sel: np.ndarray) -> dict:
         if out[k] is None:
             raise td.TouchdownError(f"no finite {k} in the measuring window")
     out["jump_deg"] = math.degrees(out.pop("jump"))
+    out["bend"] = cp.finite_mean(series["bend"][sel])  # None if no record had a bend to read
     out["criterion"] = cp.criterion_median(series["criterion"][sel])
     out["slack_fraction"] = float(np.mean(~np.isfinite(series["criterion"][sel])))
     return out
@@ -46,7 +47,8 @@ def _means(series: dict, sel: np.ndarray) -> dict:
 # lowering
 # ------------------------------------------------------------------------------------------
 LOWERING_COLUMNS = {
-    "N": "1", "dt": "sqrt(a/g)", "speed": SPEED + " (lowering speed V)", "jump_deg": "deg", "force": FORCE,
+    "N": "1", "dt": "sqrt(a/g)", "speed": SPEED + " (lowering speed V)", "jump_deg": "deg",
+    "bend": "a (arclength of half the turn, contact_points.bend_length)", "force": FORCE,
     "force_predicted": FORCE + " (-(sigma- - mu s0'^2) sin theta)", "sigma": FORCE, "touchdown_speed": SPEED,
     "quasi_static_touchdown_speed": SPEED + " (V (h + a)/L_s)", "criterion": "1 (|s0'| / sqrt(sigma-/mu), median)",
     "wall_time_s": "s",
@@ -131,7 +133,8 @@ def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) 
 # ------------------------------------------------------------------------------------------
 PHASE_COLUMNS = {
     "N": "1", "dt": "sqrt(a/g)", "phase_deg": "deg (of the fairlead's motion h0 - A sin(omega t), bin centre)",
-    "fairlead_vy": SPEED, "jump_deg": "deg", "force": FORCE, "force_predicted": FORCE, "sigma": FORCE,
+    "fairlead_vy": SPEED, "jump_deg": "deg", "bend": "a (arclength of half the turn, contact_points.bend_length)",
+    "force": FORCE, "force_predicted": FORCE, "sigma": FORCE,
     "speed": SPEED + " (ds0/dt)", "criterion": "1 (median)", "records": "1",
 }
 
@@ -181,9 +184,9 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     th = params["thresholds"]
     out = {"finest": {"N": finest["N"], "dt": finest["dt"]}, "parts": finest["parts"], "wall_time_s": wall,
            "criterion_agrees_with_force": finest["criterion_agrees_with_force"], "runs": len(runs),
-           "by_dt": {str(r["dt"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "force", "criterion")}
+           "by_dt": {str(r["dt"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "bend", "force", "criterion")}
                                     for p in r["parts"]} for r in runs if r["N"] == params["n_fixed"]},
-           "by_n": {str(r["N"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "force", "criterion")}
+           "by_n": {str(r["N"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "bend", "force", "criterion")}
                                   for p in r["parts"]} for r in by_n}}
     down, up = finest["parts"]["down"], finest["parts"]["up"]
     # a criterion of None: the suspended side slack most of the time, so |s0'| exceeds the wave speed 0
@@ -194,6 +197,10 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
     out["down_jump_richardson"] = extrapolated([r["N"] for r in by_n], vals)
     out["down_jump_change_in_n"] = last_change(vals)
+    for part in ("down", "up"):
+        bends = [r["parts"][part]["bend"] for r in by_n]
+        out[f"{part}_bend_by_n"] = {str(r["N"]): b for r, b in zip(by_n, bends, strict=True)}
+        out[f"{part}_bend_narrowing"] = narrowing([r["N"] for r in by_n], bends)
     by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
     out["down_jump_change_in_dt"] = last_change([r["parts"]["down"]["jump_deg"] for r in by_dt])
     write_json(out_json, out, prov)
