@@ -889,9 +889,15 @@ vibration_down_kinked:
 vibration_up_smooth:
   source: {json: vibration/summary.json, path: [up_smooth]}
   style: yesno
-vibration_up_jump_small:
-  source: {json: vibration/summary.json, path: [up_jump_below_smooth]}
-  style: yesno
+vibration_up_call:
+  source: {json: vibration/summary.json, path: [up_contact, call]}
+  style: bold
+bubble_smooth_narrowing:
+  source: {json: bubble/summary.json, path: [provenance, config, thresholds, smooth_narrowing]}
+  format: .2f
+vibration_smooth_narrowing:
+  source: {json: vibration/summary.json, path: [provenance, config, thresholds, smooth_narrowing]}
+  format: .2f
 vibration_agree:
   scale: 100
   format: .0f

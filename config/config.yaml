@@ -62,6 +62,7 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
   thresholds:
     smooth_deg: 5.0            # a contact reading below this at the finest N is smooth
     kink_deg: 15.0             # above this, and not falling as N doubles, kinked
+    smooth_narrowing: 0.25     # below kink_deg, a bend narrowing at a lower order in N (a kink's is 1): smooth
     blade_pickup_tolerance_deg: 3.0   # the preset's tolerance on the blade-phase pick-up angle
     force_rel_tolerance: 0.3   # impact force against -(sigma- - mu s0'^2) sin(theta)
     carried_kink_rel_tolerance: 0.15  # free pick-up: jump over the blade's, and speed over the wave speed, near 1
@@ -89,7 +90,7 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
   periods: 4
   bins: 12                     # phase bins
   force_tolerance: 0.005       # a concentrated floor force above this counts, mu g a
-  thresholds: {kink_deg: 15.0, smooth_deg: 5.0, force: 0.005}
+  thresholds: {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, force: 0.005}
 
 # Numerical parameters, by fidelity preset and scene.
 fidelities:

@@ -262,7 +262,7 @@ claims:
   pile-kinematics: reproduced
   bubble-blade-pickup: reproduced
   bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
-  bubble-impact: partly           # with the blade the impact reads 4-11 deg (0.02 window), not below 5 at every fidelity
+  bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
-  vibrated-touchdown: partly       # no reaction at the upward pick-up, but its tangent jump grows with N
+  vibrated-touchdown: partly       # no reaction at the upward pick-up; its bend keeps its length at publication, still narrows at ci

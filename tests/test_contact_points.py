@@ -169,6 +169,7 @@ def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
     [
         ((9.0, 7.0, 4.0), None, "smooth"),  # below the smooth threshold at the finest N
         ((8.9, 7.8, 6.0), [-0.6, -0.8], "smooth"),  # between the thresholds, its bend widening
+        ((8.9, 7.8, 6.0), [0.9, 0.2], "smooth"),  # its bend kept to within order 0.25
         ((8.9, 7.8, 6.0), [0.9, 0.6], "unclear"),  # between the thresholds, its bend narrowing
         ((8.9, 7.8, 6.0), None, "unclear"),
         ((22.0, 29.0, 32.0), [0.8, 0.5], "kinked"),
@@ -179,5 +180,5 @@ def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
 def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
     from replicate.scenes.contacts import classify
 
-    out = classify(dict(zip(("450", "900", "1800"), jumps, strict=True)), 5.0, 15.0, orders)
+    out = classify(dict(zip(("450", "900", "1800"), jumps, strict=True)), 5.0, 15.0, orders, 0.25)
     assert out["call"] == call

@@ -396,11 +396,10 @@ def _vibrated(results: Files):
     text = (f"fast downward motion: touchdown jump {d['jump_deg']:.1f} deg, floor reaction {d['force']:.3f} mu g a, "
             f"criterion {crit} (kinked: {v['down_kinked']}); fast upward motion: jump {u['jump_deg']:.1f} deg, "
             f"reaction {u['force']:.4f}, criterion {u['criterion']:.2f} (no reaction, criterion below 1: "
-            f"{v['up_smooth']}; jump below {v['provenance']['config']['thresholds']['smooth_deg']:g} deg: "
-            f"{v['up_jump_below_smooth']}); upward, its {_bend(v['up_bend_by_n'], v['up_bend_narrowing'])}; "
-            f"downward, {_bend(v['down_bend_by_n'], v['down_bend_narrowing'])}")
+            f"{v['up_smooth']}); upward, its {_bend(v['up_bend_by_n'], v['up_bend_narrowing'])}: the pick-up "
+            f"is {v['up_contact']['call']}; downward, {_bend(v['down_bend_by_n'], v['down_bend_narrowing'])}")
     ok = v["down_kinked"] and v["up_smooth"]
-    return text, REPRODUCED if ok and v["up_jump_below_smooth"] else PARTLY if ok else NOT
+    return text, REPRODUCED if ok and v["up_contact"]["call"] == "smooth" else PARTLY if ok else NOT
 
 
 CLAIMS = [

@@ -172,6 +172,8 @@ $defs:
     properties:
       smooth_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
       kink_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+      smooth_narrowing: {type: number, minimum: -1, maximum: 1,
+                         description: "a bend narrowing in N at an order below this keeps its length: smooth"}
   line:
     type: object
     additionalProperties: false
@@ -397,10 +399,12 @@ properties:
           - {$ref: "#/$defs/contact_thresholds"}
           - type: object
             additionalProperties: false
-            required: [smooth_deg, kink_deg, blade_pickup_tolerance_deg, force_rel_tolerance, carried_kink_rel_tolerance]
+            required: [smooth_deg, kink_deg, smooth_narrowing, blade_pickup_tolerance_deg, force_rel_tolerance,
+                       carried_kink_rel_tolerance]
             properties:
               smooth_deg: {}
               kink_deg: {}
+              smooth_narrowing: {}
               blade_pickup_tolerance_deg: {$ref: "#/$defs/positive_number"}
               force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
               carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -434,10 +438,11 @@ properties:
           - {$ref: "#/$defs/contact_thresholds"}
           - type: object
             additionalProperties: false
-            required: [smooth_deg, kink_deg, force]
+            required: [smooth_deg, kink_deg, smooth_narrowing, force]
             properties:
               smooth_deg: {}
               kink_deg: {}
+              smooth_narrowing: {}
               force: {$ref: "#/$defs/positive_number"}
   fidelities:
     type: object

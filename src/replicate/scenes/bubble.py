@@ -109,7 +109,7 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
             bend = q[f"{side}_bend"]
             bend["narrowing"] = narrowing([r["N"] for r in by_n], list(bend["by_n"].values()))
             q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"],
-                                            bend["narrowing"])
+                                            bend["narrowing"], th["smooth_narrowing"])
         out["phases"][phase] = q
     errs = [abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) for r in by_n]
     out["blade_pickup_error_order_in_n"] = order([r["N"] for r in by_n], errs)

@@ -40,24 +40,25 @@ def frames_table(frames: dict) -> tuple[dict, dict]:
     return cols, {"t": "time unit", "node": "(every few nodes)", "x": "length unit", "y": "length unit"}
 
 
-def classify(by_n: dict, smooth_deg: float, kink_deg: float, narrowing_orders=None) -> dict:
+def classify(by_n: dict, smooth_deg: float, kink_deg: float, narrowing_orders=None,
+             smooth_narrowing: float = 0.0) -> dict:
     """A contact's tangent jump against N: ``smooth`` if the finest N reads below ``smooth_deg``,
-    or below ``kink_deg`` with a bend that does not narrow as N grows (the finest of
-    ``narrowing_orders`` at most 0: the turn keeps its length, as a smooth contact's does);
-    ``kinked`` if it reads above ``kink_deg`` and does not fall as N doubles (it is not tending to
-    zero); else ``unclear``."""
+    or below ``kink_deg`` with a bend that keeps its length as N grows (the finest of
+    ``narrowing_orders`` below ``smooth_narrowing``; a kink's narrows at order 1); ``kinked`` if it
+    reads above ``kink_deg`` and does not fall as N doubles (it is not tending to zero); else
+    ``unclear``."""
     ns = sorted(by_n, key=float)
     vals = [abs(by_n[n]) for n in ns]
     finest = vals[-1]
     falling = len(vals) >= 2 and finest < 0.8 * vals[-2]
-    widening = bool(narrowing_orders) and narrowing_orders[-1] <= 0.0
-    if finest < smooth_deg or (finest < kink_deg and widening):
+    keeps = bool(narrowing_orders) and narrowing_orders[-1] < smooth_narrowing
+    if finest < smooth_deg or (finest < kink_deg and keeps):
         call = "smooth"
     elif finest > kink_deg and not falling:
         call = "kinked"
     else:
         call = "unclear"
-    return {"call": call, "finest_deg": finest, "falling_with_n": falling, "bend_not_narrowing": widening,
+    return {"call": call, "finest_deg": finest, "falling_with_n": falling, "bend_keeps_its_length": keeps,
             "smooth_deg": smooth_deg, "kink_deg": kink_deg}
 
 

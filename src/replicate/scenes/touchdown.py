@@ -13,7 +13,7 @@ from .. import contact_points as cp
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import extrapolated, frames_table, last_change, narrowing, series_table
+from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
 
@@ -193,7 +193,6 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     out["down_kinked"] = (down["jump_deg"] > th["kink_deg"] and down["force"] > th["force"]
                           and (down["criterion"] is None or down["criterion"] > 1))
     out["up_smooth"] = abs(up["force"]) <= th["force"] and up["criterion"] is not None and up["criterion"] < 1
-    out["up_jump_below_smooth"] = up["jump_deg"] < th["smooth_deg"]
     vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
     out["down_jump_richardson"] = extrapolated([r["N"] for r in by_n], vals)
     out["down_jump_change_in_n"] = last_change(vals)
@@ -201,6 +200,9 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
         bends = [r["parts"][part]["bend"] for r in by_n]
         out[f"{part}_bend_by_n"] = {str(r["N"]): b for r, b in zip(by_n, bends, strict=True)}
         out[f"{part}_bend_narrowing"] = narrowing([r["N"] for r in by_n], bends)
+        out[f"{part}_contact"] = classify({str(r["N"]): r["parts"][part]["jump_deg"] for r in by_n},
+                                          th["smooth_deg"], th["kink_deg"], out[f"{part}_bend_narrowing"],
+                                          th["smooth_narrowing"])
     by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
     out["down_jump_change_in_dt"] = last_change([r["parts"]["down"]["jump_deg"] for r in by_dt])
     write_json(out_json, out, prov)
