@@ -182,3 +182,19 @@ def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
 
     out = classify(dict(zip(("450", "900", "1800"), jumps, strict=True)), 5.0, 15.0, orders, 0.25)
     assert out["call"] == call
+
+
+@settings(max_examples=40, deadline=None)
+@given(theta=st.floats(-1.5, 1.5), w=st.floats(0.02, 0.2), h=st.sampled_from([0.001, 0.005, 0.01]))
+def test_bend_length_is_a_quarter_link_on_straight_runs_or_refused_where_flat(theta, w, h):
+    x = _chain(np.r_[np.zeros(40), np.full(600, theta)], h)
+    if abs(theta) < 0.035:
+        with pytest.raises(cp.ContactError, match="no bend"):
+            cp.bend_length(x, 40, 1, w, h)
+    else:
+        assert cp.bend_length(x, 40, 1, w, h) == pytest.approx(h / 4, rel=1e-9)
+
+
+def test_finite_median_leaves_out_what_is_not_finite_and_an_outlier_does_not_move_it():
+    assert cp.finite_median(np.array([4e-4, 5e-4, np.nan, 2e-2, 4.5e-4])) == pytest.approx(4.75e-4)
+    assert cp.finite_median(np.array([np.nan, np.inf])) is None

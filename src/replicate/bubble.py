@@ -181,9 +181,9 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         out[phase] = {
             "pickup_jump_deg": math.degrees(mean["pickup_jump"]),
             "impact_jump_deg": math.degrees(mean["impact_jump"]),  # both exist on every record selected
-            # the arclength over which the tangent turns: shrinking with N at a kink
-            "pickup_bend": mean["pickup_bend"],
-            "impact_bend": mean["impact_bend"],
+            # the arclength over which the tangent turns, shrinking with N at a kink: the median
+            "pickup_bend": cp.finite_median(series["pickup_bend"][sel]),
+            "impact_bend": cp.finite_median(series["impact_bend"][sel]),
             "impact_force": mean["impact_force"],
             "impact_force_predicted": mean["impact_force_predicted"],
             "impact_force_over_predicted": mean["impact_force"] / mean["impact_force_predicted"]

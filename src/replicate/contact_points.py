@@ -176,6 +176,14 @@ def finite_mean(x: np.ndarray) -> float | None:
     return float(np.mean(x)) if x.size else None
 
 
+def finite_median(x: np.ndarray) -> float | None:
+    """The median of the finite values; None if there are none.  For the bend length, where a
+    record on which a stretch of chain lands at once reads a turn ten times wider than the rest."""
+    x = np.asarray(x, float)
+    x = x[np.isfinite(x)]
+    return float(np.median(x)) if x.size else None
+
+
 def criterion_median(x: np.ndarray) -> float | None:
     """The median of a criterion over records, NaN (no contact) left out; None where it is
     infinite (the airborne side slack most of the time, so there is no wave speed)."""

@@ -37,7 +37,7 @@ def _means(series: dict, sel: np.ndarray) -> dict:
         if out[k] is None:
             raise td.TouchdownError(f"no finite {k} in the measuring window")
     out["jump_deg"] = math.degrees(out.pop("jump"))
-    out["bend"] = cp.finite_mean(series["bend"][sel])  # None if no record had a bend to read
+    out["bend"] = cp.finite_median(series["bend"][sel])  # None if no record had a bend to read
     out["criterion"] = cp.criterion_median(series["criterion"][sel])
     out["slack_fraction"] = float(np.mean(~np.isfinite(series["criterion"][sel])))
     return out
