@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from replicate import contact_points as cp
@@ -187,6 +187,7 @@ def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
 @settings(max_examples=40, deadline=None)
 @given(theta=st.floats(-1.5, 1.5), w=st.floats(0.02, 0.2), h=st.sampled_from([0.001, 0.005, 0.01]))
 def test_bend_length_is_a_quarter_link_on_straight_runs_or_refused_where_flat(theta, w, h):
+    assume(abs(abs(theta) - 0.035) > 1e-9)  # at the threshold itself, the mean's roundoff decides
     x = _chain(np.r_[np.zeros(40), np.full(600, theta)], h)
     if abs(theta) < 0.035:
         with pytest.raises(cp.ContactError, match="no bend"):
