@@ -172,7 +172,7 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         if sel.sum() < 3:
             raise BubbleError(f"the bubble is not there for most of the {phase} window {lo}..{hi}")
         mean = {k: cp.finite_mean(v[sel]) for k, v in series.items()
-                if k not in ("t", "impact_force_predicted") and not k.endswith("criterion")}
+                if k not in ("t", "impact_force_predicted") and not k.endswith(("criterion", "bend"))}
         # the predicted force from ds0/dt fitted over the window's own records (cp.window_speed),
         # not the series' own, which takes it from local slopes
         speed = cp.window_speed(t[sel], series["impact_s"][sel])

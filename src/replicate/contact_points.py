@@ -169,19 +169,21 @@ def window_speed(t: np.ndarray, s0: np.ndarray, degree: int = 2) -> np.ndarray:
     return c.deriv()(t)
 
 
-def finite_mean(x: np.ndarray) -> float | None:
-    """The mean of the finite values; None if there are none."""
+def _of_finite(reduce, x: np.ndarray) -> float | None:
     x = np.asarray(x, float)
     x = x[np.isfinite(x)]
-    return float(np.mean(x)) if x.size else None
+    return float(reduce(x)) if x.size else None
+
+
+def finite_mean(x: np.ndarray) -> float | None:
+    """The mean of the finite values; None if there are none."""
+    return _of_finite(np.mean, x)
 
 
 def finite_median(x: np.ndarray) -> float | None:
     """The median of the finite values; None if there are none.  For the bend length, where a
     record on which a stretch of chain lands at once reads a turn ten times wider than the rest."""
-    x = np.asarray(x, float)
-    x = x[np.isfinite(x)]
-    return float(np.median(x)) if x.size else None
+    return _of_finite(np.median, x)
 
 
 def criterion_median(x: np.ndarray) -> float | None:

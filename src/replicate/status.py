@@ -311,17 +311,21 @@ def _bubble(results: Files) -> dict:
     return read_json(_file(results, "bubble/summary.json"))
 
 
+def _by_n(by_n: dict, fmt: str, unit: str = "") -> str:
+    """Values keyed by N, in rising N: "v1, v2 ... [unit] for N = n1, n2 ..." (n/a where missing)."""
+    ns = sorted(by_n, key=int)
+    values = ", ".join("n/a" if by_n[n] is None else format(by_n[n], fmt) for n in ns)
+    return f"{values}{' ' + unit if unit else ''} for N = {', '.join(ns)}"
+
+
 def _bend(by_n: dict, narrowing) -> str:
     """Bend lengths by N and the orders at which they narrow (1 at a kink, 0 at a smooth contact)."""
-    lengths = ", ".join("n/a" if by_n[n] is None else f"{by_n[n]:.2g}" for n in sorted(by_n, key=int))
     orders = "not measured" if narrowing is None else ", ".join(f"{p:.2f}" for p in narrowing)
-    return f"bend length {lengths} for N = {', '.join(sorted(by_n, key=int))}, narrowing at order {orders}"
+    return f"bend length {_by_n(by_n, '.2g')}, narrowing at order {orders}"
 
 
 def _jumps(b: dict, phase: str, side: str) -> str:
-    by_n = b["phases"][phase][f"{side}_jump_deg"]["by_n"]
-    return ", ".join(f"{v:.1f}" for _, v in sorted(by_n.items(), key=lambda kv: int(kv[0]))) + " deg for N = " + (
-        ", ".join(sorted(by_n, key=int)))
+    return _by_n(b["phases"][phase][f"{side}_jump_deg"]["by_n"], ".1f", "deg")
 
 
 def _bubble_blade_pickup(results: Files):

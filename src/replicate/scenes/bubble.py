@@ -66,8 +66,7 @@ def carried_kink(summary: dict, tolerance: float) -> dict:
     kept, speed = ratio.get(finest), wave.get(finest)
     carried = (kept is not None and speed is not None
                and abs(kept - 1.0) <= tolerance and abs(speed - 1.0) <= tolerance)
-    return {"free_pickup_jump_over_blade_by_n": ratio, "free_pickup_wave_speed_ratio_by_n": wave,
-            "free_pickup_carries_blade_kink": carried}
+    return {"free_pickup_jump_over_blade_by_n": ratio, "free_pickup_carries_blade_kink": carried}
 
 
 def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> dict:
@@ -91,11 +90,11 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
     th = params["thresholds"]
     out = {"flank_angle_deg": flank, "finest": {"N": finest["N"], "dt": finest["dt"]}, "phases": {},
            "wall_time_s": wall, "runs": len(runs)}
+    ns = [r["N"] for r in by_n]
     for phase in bb.PHASES:
         q = {}
         for key in ("pickup_jump_deg", "impact_jump_deg", "pickup_bend", "impact_bend",
                     "impact_force_over_predicted", "pickup_criterion", "pickup_force"):
-            ns = [r["N"] for r in by_n]
             vals = [r["phases"][phase][key] for r in by_n]
             q[key] = {
                 "finest": finest["phases"][phase][key],
@@ -107,12 +106,12 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
             }
         for side in ("pickup", "impact"):
             bend = q[f"{side}_bend"]
-            bend["narrowing"] = narrowing([r["N"] for r in by_n], list(bend["by_n"].values()))
+            bend["narrowing"] = narrowing(ns, [r["phases"][phase][f"{side}_bend"] for r in by_n])
             q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"],
                                             bend["narrowing"], th["smooth_narrowing"])
         out["phases"][phase] = q
     errs = [abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) for r in by_n]
-    out["blade_pickup_error_order_in_n"] = order([r["N"] for r in by_n], errs)
+    out["blade_pickup_error_order_in_n"] = order(ns, errs)
     out["blade_pickup_error_finest_deg"] = errs[-1]
     tol = th["blade_pickup_tolerance_deg"]
     ok = [r for r in runs if abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) <= tol]
