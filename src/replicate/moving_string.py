@@ -290,7 +290,10 @@ def compare_pickup(t, s0, x0, theta, sigma_minus, end_x, length, back_tension, m
         raise MovingStringError("t, s0, x0, theta, sigma_minus and end_x must have one shape")
     vf = local_slope(t, arrays["end_x"], span)
     af = local_slope(t, vf, span)
-    sigma = pickup_tension(back_tension, positive("length", length, MovingStringError) - arrays["s0"], af, mu)
+    floor_length = positive("length", length, MovingStringError) - arrays["s0"]
+    sigma = np.full(t.shape, np.nan)
+    known = np.isfinite(af) & np.isfinite(floor_length)
+    sigma[known] = pickup_tension(back_tension, floor_length[known], af[known], mu)
     with np.errstate(invalid="ignore"):
         sdot_pred = np.where(sigma >= 0, np.sqrt(np.maximum(sigma, 0.0) / mu), np.nan)
     sdot = local_slope(t, arrays["s0"], span)
