@@ -18,6 +18,7 @@ include: "workflow/rules/chain.smk"
 include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
 include: "workflow/rules/touchdown.smk"
+include: "workflow/rules/moving_string.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -34,6 +35,7 @@ rule all:
         "results/folded_discrete/fall.csv",
         "results/benchmarks/peers.json",
         "results/bubble/kinks.csv",
+        "results/bubble/characteristics.json",
         "results/lowering/touchdown.csv",
         "results/vibration/phases.csv",
         "results/status/status.json",

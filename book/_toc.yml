@@ -15,3 +15,4 @@ chapters:
   - file: appD_pile
   - file: discrete_chain
   - file: contact_scenes
+  - file: bubble_characteristics

@@ -38,7 +38,8 @@ def test_characteristic_speeds_are_flow_plus_minus_wave_speed(chars):
 
 
 def test_riemann_invariants_and_dalembert_solve_the_equation(chars):
-    assert chars["fast_residual"] == 0 and chars["slow_residual"] == 0
+    assert chars["fast_residual"] == 0
+    assert chars["slow_residual"] == 0
     assert chars["dalembert_residual"] == 0
     # a wrong invariant is not transported: y_t + (U + a) y_x on the fast characteristic
     s = chars["symbols"]
@@ -63,7 +64,8 @@ def test_a_kink_without_reaction_rides_a_characteristic(jumps):
     assert all(sol[s["sigma_plus"]] == s["sigma_minus"] for sol in jumps["free_solutions"])
     a = sp.sqrt(s["sigma_minus"] / s["mu"])
     assert {sp.simplify(v - a) == 0 or sp.simplify(v + a) == 0 for v in speeds} == {True}
-    assert len(speeds) == 2 and jumps["free_energy"] == [0, 0]
+    assert len(speeds) == 2
+    assert jumps["free_energy"] == [0, 0]
 
 
 def test_numeric_reaction_matches_the_symbolic_one(jumps):
@@ -77,7 +79,8 @@ def test_numeric_reaction_matches_the_symbolic_one(jumps):
 # --- (c) ---------------------------------------------------------------------------------------
 
 def test_transport_of_the_kink_angle(transport):
-    assert transport["rate_residual"] == 0 and transport["xss_free"]
+    assert transport["rate_residual"] == 0
+    assert transport["xss_free"]
     s = transport["symbols"]
     v, J = s["v"], s["J"]
     lin = -(s["g"] + (sp.diff(v, s["t"]) + s["A"]) * J) / (2 * v)
@@ -101,7 +104,7 @@ def _obstacle_string(y0, v0, ds, t_end, speed, g, left, cfl=0.5):
     """Leapfrog for y_tt = a(t)^2 y_ss - g in the material frame, the floor y >= 0 as an obstacle
     (a node pushed below it is put back on it at rest); ``left`` gives y at the left end."""
     dt = cfl * ds / max(speed(0.0), speed(t_end))
-    n = int(math.ceil(t_end / dt))
+    n = math.ceil(t_end / dt)
     dt = t_end / n
 
     def lap(y):
@@ -162,7 +165,8 @@ def test_a_released_kink_splits_onto_both_characteristics():
     front, back = ms.withdrawal_split(jb, v, a)
     i, k = np.searchsorted(s, [-0.1, 0.1])
     assert (y[i] - y[k]) / (s[k] - s[i]) == pytest.approx(front, rel=2e-3)
-    assert front + back == pytest.approx(jb) and front > jb
+    assert front + back == pytest.approx(jb)
+    assert front > jb
     i, k = np.searchsorted(s, [-0.7, -0.5])
     assert (y[i] - y[k]) / (s[k] - s[i]) == pytest.approx(jb, rel=1e-6)  # beyond the back kink
 
@@ -263,7 +267,8 @@ def test_layer_needs_an_effective_tension():
 @given(st.floats(0, 1e6), st.floats(1e-6, 1e6))
 def test_wave_speed_domain(sigma, mu):
     a = ms.wave_speed(sigma, mu)
-    assert a >= 0 and a * a * mu == pytest.approx(sigma, rel=1e-12, abs=1e-300)
+    assert a >= 0
+    assert a * a * mu == pytest.approx(sigma, rel=1e-12, abs=1e-300)
 
 
 @settings(max_examples=60, deadline=None)
@@ -271,10 +276,11 @@ def test_wave_speed_domain(sigma, mu):
 def test_gravity_alone_always_flattens_the_kink(theta, sdot, acc, g):
     rate = ms.kink_angle_rate(theta, sdot, acc, g)
     assert rate <= 0 if theta <= math.pi / 2 else True
-    assert ms.kink_angle_rate(theta, sdot, ms.holding_acceleration(theta, g), g) == pytest.approx(0.0, abs=1e-9 * g / sdot)
+    held = ms.kink_angle_rate(theta, sdot, ms.holding_acceleration(theta, g), g)
+    assert held == pytest.approx(0.0, abs=1e-9 * g / sdot)
 
 
-@pytest.mark.parametrize("call, match", [
+@pytest.mark.parametrize(("call", "match"), [
     (lambda: ms.wave_speed(-0.1), "sigma must be >= 0"),
     (lambda: ms.wave_speed(0.5, 0.0), "mu"),
     (lambda: ms.kink_angle_rate(0.0, 0.5, 0.0), "theta"),

@@ -282,7 +282,7 @@ def compare_pickup(t, s0, x0, theta, sigma_minus, end_x, length, back_tension, m
     ``length``).  The floor segment's velocity v_f and acceleration come from end_x; the
     predicted tension at the contact is :func:`pickup_tension`; the predicted material speed is
     sqrt(that/mu), the lab speed v_f plus it; the predicted angle rate is :func:`kink_angle_rate`
-    with the measured x0''.  Arrays (NaN where a prediction cannot be made)."""
+    at that speed with the measured x0''.  Arrays (NaN where a prediction cannot be made)."""
     t = _finite("t", t)
     arrays = {k: numbers(k, v, MovingStringError) for k, v in
               {"s0": s0, "x0": x0, "theta": theta, "sigma_minus": sigma_minus, "end_x": end_x}.items()}
@@ -300,9 +300,9 @@ def compare_pickup(t, s0, x0, theta, sigma_minus, end_x, length, back_tension, m
     xdot = local_slope(t, arrays["x0"], span)
     xddot = local_slope(t, xdot, span)
     th = arrays["theta"]
-    ok = (th > 0) & (th < math.pi) & (sdot > 0) & np.isfinite(xddot)
-    rate = np.full(t.shape, np.nan)
-    rate[ok] = kink_angle_rate(th[ok], sdot[ok], xddot[ok], g)
+    ok = (th > 0) & (th < math.pi) & (sdot_pred > 0) & np.isfinite(xddot)
+    rate = np.full(t.shape, np.nan)  # on the characteristic: s0' = sqrt(sigma/mu) from the floor side
+    rate[ok] = kink_angle_rate(th[ok], sdot_pred[ok], xddot[ok], g)
     return {"t": t, "floor_velocity": vf, "floor_acceleration": af, "sigma_predicted": sigma,
             "sigma_measured": arrays["sigma_minus"], "sdot_predicted": sdot_pred, "sdot_measured": sdot,
             "lab_speed_predicted": vf + sdot_pred, "lab_speed_measured": xdot, "contact_acceleration": xddot,

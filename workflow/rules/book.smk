@@ -38,6 +38,7 @@ rule status:
 rule book:
     input:
         files=[f"results/{name}" for name in BOOK_FILES],
+        characteristics="results/bubble/characteristics.json",
         figures=[png for scene, names in BOOK_FIGURES.items() for png in figures(scene, names).values()]
         + [gif for scene, names in BOOK_ANIMATIONS.items() for gif in animations(scene, names).values()],
         meta=[meta for scene, names in BOOK_FIGURES.items() for meta in figure_meta(scene, names)]

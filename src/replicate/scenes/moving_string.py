@@ -1,0 +1,139 @@
+"""Workflow task: the bubble's free pick-up against the moving-string theory
+(:mod:`replicate.moving_string`), run by run, and the symbolic derivations' verdicts."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .. import moving_string as ms
+from ..chain.validation import order
+from ..provenance import provenance, read_csv, read_json, write_json
+from .contacts import extrapolated, finite_or_none
+
+
+def _mean(x) -> float | None:
+    x = np.asarray(x, float)
+    x = x[np.isfinite(x)]
+    return float(np.mean(x)) if x.size else None
+
+
+def _end_x(frames: dict, t: np.ndarray) -> np.ndarray:
+    """The floor end's lab x at the series' times, from the frames' last node."""
+    ft, node, x = (np.asarray(frames[k], float) for k in ("t", "node", "x"))
+    times = np.unique(ft)
+    last = np.array([x[(ft == tt)][np.argmax(node[ft == tt])] for tt in times])
+    return np.interp(t, times, last, left=np.nan, right=np.nan)
+
+
+def derivations() -> dict:
+    """Each derivation of the module, and whether it holds (computed from its residuals)."""
+    c, k, tr = ms.derive_characteristics(), ms.derive_kink_conditions(), ms.derive_kink_transport()
+    s = k["symbols"]
+    free_speeds = sorted(str(sol[s["v"]]) for sol in k["free_solutions"])
+    return {
+        "characteristic_speeds": [str(v) for v in c["speeds"]],
+        "riemann_invariants_transported": c["fast_residual"] == 0 and c["slow_residual"] == 0,
+        "dalembert_solves": c["dalembert_residual"] == 0,
+        "momentum_jump_modified_holds": all(v == 0 for v in k["modified_residual"]),
+        "momentum_jump_basis_holds": all(v == 0 for v in k["basis_residual"]),
+        "energy_measure_final_holds": k["energy_residual"] == 0,
+        "free_kink_speeds": free_speeds,
+        "free_kink_tension_continuous": all(sol[s["sigma_plus"]] == s["sigma_minus"] for sol in k["free_solutions"]),
+        "free_kink_energy_zero": all(e == 0 for e in k["free_energy"]),
+        "kink_angle_rate": str(tr["theta_rate"]),
+        "kink_angle_rate_holds": tr["rate_residual"] == 0 and tr["xss_free"],
+    }
+
+
+def run_comparison(run: dict, series: dict, frames: dict) -> dict:
+    """The free window's prediction against one run (means over the window's records)."""
+    sc = run["provenance"]["config"]["scene"]
+    t = np.asarray(series["t"], float)
+    theta = np.radians(np.asarray(series["pickup_jump_deg"], float))
+    r = ms.compare_pickup(t, series["pickup_s"], series["pickup_x"], theta, series["pickup_sigma"],
+                          _end_x(frames, t), sc["length"], sc["back_tension"])
+    lo, hi = sc["free_window"]
+    w = (t >= lo) & (t <= hi)
+    airborne_wave = np.sqrt(np.clip(np.asarray(series["pickup_sigma"], float), 0.0, None))
+    m = {k: _mean(v[w]) for k, v in r.items() if k != "t"}
+    m["airborne_wave_speed"] = _mean(airborne_wave[w])
+    gravity_alone = np.where(r["sdot_predicted"] > 0, -np.cos(theta) / (2 * r["sdot_predicted"]), np.nan)
+    dt = float(np.median(np.diff(t)))
+    # the blade's kink released: tan of the blade-phase angle (and of the flank's), the blade's
+    # material speed, and the floor side's wave speed at the end of the withdrawal
+    end = sc["t_withdraw"] + sc["withdraw_time"]
+    i_end = int(np.argmin(np.abs(t - end)))
+    a_end = r["sdot_predicted"][i_end]
+    blade = run["phases"]["blade"]
+    split = {}
+    if np.isfinite(a_end) and a_end > 0:
+        for name, angle in (("measured", math.radians(blade["pickup_jump_deg"])),
+                            ("flank", math.radians(run["flank_angle_deg"]))):
+            front, back = ms.withdrawal_split(math.tan(angle), blade["pickup_speed"], float(a_end))
+            split[name] = {"free_angle_deg": math.degrees(math.atan(front)),
+                           "back_angle_deg": math.degrees(math.atan(back))}
+    return {
+        "N": run["N"], "dt": run["dt"],
+        "sdot_measured": m["sdot_measured"],
+        "sdot_predicted": m["sdot_predicted"],
+        "sdot_over_predicted": m["sdot_measured"] / m["sdot_predicted"] if m["sdot_predicted"] else None,
+        "sdot_over_airborne_wave": m["sdot_measured"] / m["airborne_wave_speed"] if m["airborne_wave_speed"] else None,
+        "sigma_predicted": m["sigma_predicted"], "sigma_measured": m["sigma_measured"],
+        "sigma_over_predicted": m["sigma_measured"] / m["sigma_predicted"] if m["sigma_predicted"] else None,
+        "lab_speed_predicted": m["lab_speed_predicted"], "lab_speed_measured": m["lab_speed_measured"],
+        "floor_velocity": m["floor_velocity"], "contact_acceleration": m["contact_acceleration"],
+        "theta_rate_predicted": m["theta_rate_predicted"], "theta_rate_measured": m["theta_rate_measured"],
+        "theta_change_predicted_deg": finite_or_none(math.degrees(np.nansum(r["theta_rate_predicted"][w]) * dt)),
+        "theta_change_gravity_alone_deg": finite_or_none(math.degrees(np.nansum(gravity_alone[w]) * dt)),
+        "theta_change_measured_deg": finite_or_none(math.degrees(theta[w][-1] - theta[w][0])),
+        "free_angle_deg": math.degrees(_mean(theta[w])),
+        "blade_speed": blade["pickup_speed"], "wave_speed_at_release": finite_or_none(a_end),
+        "release_split": split,
+    }
+
+
+def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dict, out_json) -> dict:
+    """Every run's comparison, by N at dt_fixed and by dt at n_fixed, and the verdicts."""
+    rows = []
+    for rj, sc, fc in zip(run_jsons, series_csvs, frames_csvs, strict=True):
+        run = read_json(rj)
+        for path in (sc, fc):
+            if f"N{run['N']}_dt{run['dt']:g}_" not in Path(path).name:
+                raise ValueError(f"{path} is not a file of the run N = {run['N']}, dt = {run['dt']}")
+        rows.append(run_comparison(run, read_csv(sc)[0], read_csv(fc)[0]))
+    by_n = sorted((r for r in rows if r["dt"] == params["dt_fixed"]), key=lambda r: r["N"])
+    by_dt = sorted((r for r in rows if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
+    finest = by_n[-1]
+    ns = [r["N"] for r in by_n]
+    tol = params["thresholds"]["carried_kink_rel_tolerance"]
+    out = {"derivations": derivations(), "runs": rows, "finest": {"N": finest["N"], "dt": finest["dt"]},
+           "tolerance": tol}
+    for key in ("sdot_over_predicted", "sdot_over_airborne_wave", "sigma_over_predicted", "sdot_measured",
+                "sdot_predicted", "lab_speed_measured", "lab_speed_predicted", "theta_change_predicted_deg",
+                "theta_change_gravity_alone_deg", "theta_change_measured_deg", "free_angle_deg",
+                "contact_acceleration"):
+        vals = [r[key] for r in by_n]
+        out[key] = {"finest": finest[key], "by_n": {str(n): v for n, v in zip(ns, vals, strict=True)},
+                    "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": extrapolated(ns, vals)}
+    deficit = [1 - r["sdot_over_predicted"] for r in by_n]
+    out["speed_deficit_order_in_n"] = order(ns, deficit) if all(d > 0 for d in deficit) else None
+    out["speed_deficit_local_orders"] = [math.log(d0 / d1) / math.log(n1 / n0) for d0, d1, n0, n1
+                                         in zip(deficit, deficit[1:], ns, ns[1:], strict=False) if d0 > 0 and d1 > 0]
+    rich = out["sdot_over_predicted"]["richardson"]
+    out["speed_extrapolated"] = rich["value"] if rich else None
+    out["release_split_finest"] = finest["release_split"]
+    ratio = finest["sdot_over_predicted"]
+    out["speed_on_characteristic_finest"] = ratio is not None and abs(ratio - 1) <= tol
+    out["speed_tends_to_characteristic"] = rich is not None and abs(rich["value"] - 1) <= tol
+    sig = finest["sigma_over_predicted"]
+    out["tension_continuous_finest"] = sig is not None and abs(sig - 1) <= tol
+    out["gravity_alone_would_flatten_deg"] = finest["theta_change_gravity_alone_deg"]
+    out["acceleration_keeps_kink"] = (finest["theta_change_gravity_alone_deg"] is not None
+                                      and finest["theta_change_predicted_deg"] is not None
+                                      and abs(finest["theta_change_predicted_deg"])
+                                      < 0.5 * abs(finest["theta_change_gravity_alone_deg"]))
+    write_json(out_json, out, provenance(params, 0.0))
+    return out
