@@ -956,3 +956,120 @@ support_finest_rattle:
 support_finest_moreau:
   source: {json: folded_discrete/summary.json, path: [finest, moreau, support_rel_diff_f0]}
   format: .1e
+ms_speeds:
+  source: {json: bubble/characteristics.json, path: [derivations, characteristic_speeds]}
+  style: math
+ms_invariants_hold:
+  source: {json: bubble/characteristics.json, path: [derivations, riemann_invariants_transported]}
+  style: yesno
+ms_dalembert_holds:
+  source: {json: bubble/characteristics.json, path: [derivations, dalembert_solves]}
+  style: yesno
+ms_modified_holds:
+  source: {json: bubble/characteristics.json, path: [derivations, momentum_jump_modified_holds]}
+  style: yesno
+ms_basis_holds:
+  source: {json: bubble/characteristics.json, path: [derivations, momentum_jump_basis_holds]}
+  style: yesno
+ms_energy_holds:
+  source: {json: bubble/characteristics.json, path: [derivations, energy_measure_final_holds]}
+  style: yesno
+ms_free_speeds:
+  source: {json: bubble/characteristics.json, path: [derivations, free_kink_speeds]}
+  style: math
+ms_free_tension_continuous:
+  source: {json: bubble/characteristics.json, path: [derivations, free_kink_tension_continuous]}
+  style: yesno
+ms_free_energy_zero:
+  source: {json: bubble/characteristics.json, path: [derivations, free_kink_energy_zero]}
+  style: yesno
+ms_rate_holds:
+  source: {json: bubble/characteristics.json, path: [derivations, kink_angle_rate_holds]}
+  style: yesno
+ms_blade_speed:
+  source: {json: bubble/characteristics.json, path: [blade_speed_finest]}
+  format: .3f
+ms_wave_at_release:
+  source: {json: bubble/characteristics.json, path: [wave_speed_at_release_finest]}
+  format: .3f
+ms_split_flank:
+  source: {json: bubble/characteristics.json, path: [release_split_finest, flank, free_angle_deg]}
+  format: .1f
+ms_split_measured:
+  source: {json: bubble/characteristics.json, path: [release_split_finest, measured, free_angle_deg]}
+  format: .1f
+ms_split_back_flank:
+  source: {json: bubble/characteristics.json, path: [release_split_finest, flank, back_angle_deg]}
+  format: .1f
+ms_withdraw_time:
+  source: {json: bubble/characteristics.json, path: [withdraw_time]}
+  format: .3g
+ms_fan_width:
+  source: {json: bubble/characteristics.json, path: [release_fan_width]}
+  format: .4f
+ms_bend_by_n:
+  source: {json: bubble/characteristics.json, path: [free_pickup_bend, by_n]}
+  format: .4f
+ms_sigma_ratio_by_n:
+  source: {json: bubble/characteristics.json, path: [sigma_over_predicted, by_n]}
+  format: .3f
+ms_tolerance:
+  source: {json: bubble/characteristics.json, path: [tolerance]}
+  format: .2f
+ms_tension_continuous:
+  source: {json: bubble/characteristics.json, path: [tension_continuous_finest]}
+  style: yesno
+ms_sdot_measured_by_n:
+  source: {json: bubble/characteristics.json, path: [sdot_measured, by_n]}
+  format: .3f
+ms_sdot_predicted_by_n:
+  source: {json: bubble/characteristics.json, path: [sdot_predicted, by_n]}
+  format: .3f
+ms_sdot_ratio_by_n:
+  source: {json: bubble/characteristics.json, path: [sdot_over_predicted, by_n]}
+  format: .3f
+ms_sdot_ratio_by_dt:
+  source: {json: bubble/characteristics.json, path: [sdot_over_predicted, by_dt]}
+  format: .3f
+ms_sdot_airborne_by_n:
+  source: {json: bubble/characteristics.json, path: [sdot_over_airborne_wave, by_n]}
+  format: .3f
+ms_lab_measured_by_n:
+  source: {json: bubble/characteristics.json, path: [lab_speed_measured, by_n]}
+  format: .3f
+ms_lab_predicted_by_n:
+  source: {json: bubble/characteristics.json, path: [lab_speed_predicted, by_n]}
+  format: .3f
+ms_deficit_orders:
+  source: {json: bubble/characteristics.json, path: [speed_deficit_local_orders]}
+  format: .2f
+ms_speed_extrapolated:
+  source: {json: bubble/characteristics.json, path: [speed_extrapolated]}
+  format: .3f
+ms_on_characteristic:
+  source: {json: bubble/characteristics.json, path: [speed_on_characteristic_finest]}
+  style: yesno
+ms_tends:
+  source: {json: bubble/characteristics.json, path: [speed_tends_to_characteristic]}
+  style: yesno
+ms_gravity_alone_by_n:
+  source: {json: bubble/characteristics.json, path: [theta_change_gravity_alone_deg, by_n]}
+  format: .1f
+ms_acc_by_n:
+  source: {json: bubble/characteristics.json, path: [contact_acceleration, by_n]}
+  format: .2f
+ms_theta_predicted_by_n:
+  source: {json: bubble/characteristics.json, path: [theta_change_predicted_deg, by_n]}
+  format: .1f
+ms_theta_measured_by_n:
+  source: {json: bubble/characteristics.json, path: [theta_change_measured_deg, by_n]}
+  format: .1f
+ms_free_angle_by_n:
+  source: {json: bubble/characteristics.json, path: [free_angle_deg, by_n]}
+  format: .1f
+ms_keeps:
+  source: {json: bubble/characteristics.json, path: [acceleration_keeps_kink]}
+  style: yesno
+ms_sdot_ratio_change_in_dt:
+  source: {json: bubble/characteristics.json, path: [sdot_over_predicted, change_in_dt]}
+  format: .3f

@@ -7,11 +7,12 @@ import math
 from pathlib import Path
 
 import numpy as np
+import sympy as sp
 
 from .. import moving_string as ms
 from ..chain.validation import order
 from ..provenance import provenance, read_csv, read_json, write_json
-from .contacts import extrapolated, finite_or_none
+from .contacts import extrapolated, finite_or_none, last_change
 
 
 def _mean(x) -> float | None:
@@ -32,15 +33,15 @@ def derivations() -> dict:
     """Each derivation of the module, and whether it holds (computed from its residuals)."""
     c, k, tr = ms.derive_characteristics(), ms.derive_kink_conditions(), ms.derive_kink_transport()
     s = k["symbols"]
-    free_speeds = sorted(str(sol[s["v"]]) for sol in k["free_solutions"])
+    free_speeds = sorted((sol[s["v"]] for sol in k["free_solutions"]), key=sp.default_sort_key)
     return {
-        "characteristic_speeds": [str(v) for v in c["speeds"]],
+        "characteristic_speeds": [sp.latex(v) for v in c["speeds"]],
         "riemann_invariants_transported": c["fast_residual"] == 0 and c["slow_residual"] == 0,
         "dalembert_solves": c["dalembert_residual"] == 0,
         "momentum_jump_modified_holds": all(v == 0 for v in k["modified_residual"]),
         "momentum_jump_basis_holds": all(v == 0 for v in k["basis_residual"]),
         "energy_measure_final_holds": k["energy_residual"] == 0,
-        "free_kink_speeds": free_speeds,
+        "free_kink_speeds": [sp.latex(v) for v in free_speeds],
         "free_kink_tension_continuous": all(sol[s["sigma_plus"]] == s["sigma_minus"] for sol in k["free_solutions"]),
         "free_kink_energy_zero": all(e == 0 for e in k["free_energy"]),
         "kink_angle_rate": str(tr["theta_rate"]),
@@ -91,6 +92,7 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
         "theta_change_measured_deg": finite_or_none(math.degrees(theta[w][-1] - theta[w][0])),
         "free_angle_deg": math.degrees(_mean(theta[w])),
         "blade_speed": blade["pickup_speed"], "wave_speed_at_release": finite_or_none(a_end),
+        "free_pickup_bend": run["phases"]["free"]["pickup_bend"],
         "release_split": split,
     }
 
@@ -114,10 +116,11 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
     for key in ("sdot_over_predicted", "sdot_over_airborne_wave", "sigma_over_predicted", "sdot_measured",
                 "sdot_predicted", "lab_speed_measured", "lab_speed_predicted", "theta_change_predicted_deg",
                 "theta_change_gravity_alone_deg", "theta_change_measured_deg", "free_angle_deg",
-                "contact_acceleration"):
+                "contact_acceleration", "free_pickup_bend"):
         vals = [r[key] for r in by_n]
         out[key] = {"finest": finest[key], "by_n": {str(n): v for n, v in zip(ns, vals, strict=True)},
-                    "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": extrapolated(ns, vals)}
+                    "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": extrapolated(ns, vals),
+                    "change_in_dt": last_change([r[key] for r in by_dt])}
     deficit = [1 - r["sdot_over_predicted"] for r in by_n]
     out["speed_deficit_order_in_n"] = order(ns, deficit) if all(d > 0 for d in deficit) else None
     out["speed_deficit_local_orders"] = [math.log(d0 / d1) / math.log(n1 / n0) for d0, d1, n0, n1
@@ -125,9 +128,16 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
     rich = out["sdot_over_predicted"]["richardson"]
     out["speed_extrapolated"] = rich["value"] if rich else None
     out["release_split_finest"] = finest["release_split"]
+    out["blade_speed_finest"] = finest["blade_speed"]
+    out["wave_speed_at_release_finest"] = finest["wave_speed_at_release"]
+    sc = read_json(run_jsons[0])["provenance"]["config"]["scene"]
+    out["withdraw_time"] = sc["withdraw_time"]
+    a_rel = finest["wave_speed_at_release"]
+    # a withdrawal over a time tau spreads the released kink over (s0'_blade - a) tau of material
+    out["release_fan_width"] = (finest["blade_speed"] - a_rel) * sc["withdraw_time"] if a_rel else None
     ratio = finest["sdot_over_predicted"]
     out["speed_on_characteristic_finest"] = ratio is not None and abs(ratio - 1) <= tol
-    out["speed_tends_to_characteristic"] = rich is not None and abs(rich["value"] - 1) <= tol
+    out["speed_tends_to_characteristic"] = None if rich is None else abs(rich["value"] - 1) <= tol
     sig = finest["sigma_over_predicted"]
     out["tension_continuous_finest"] = sig is not None and abs(sig - 1) <= tol
     out["gravity_alone_would_flatten_deg"] = finest["theta_change_gravity_alone_deg"]
