@@ -1073,3 +1073,6 @@ ms_keeps:
 ms_sdot_ratio_change_in_dt:
   source: {json: bubble/characteristics.json, path: [sdot_over_predicted, change_in_dt]}
   format: .3f
+ms_blade_effective_tension:
+  source: {json: bubble/characteristics.json, path: [blade_effective_tension_finest]}
+  format: .2f

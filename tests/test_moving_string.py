@@ -294,3 +294,22 @@ def test_gravity_alone_always_flattens_the_kink(theta, sdot, acc, g):
 def test_inadmissible_arguments_raise(call, match):
     with pytest.raises(ms.MovingStringError, match=match):
         call()
+
+
+def test_a_stiff_string_spreads_a_travelling_kink_like_airy():
+    """The exact Fourier solution of mu u_tt = sigma u_ss - B u_ssss for the slope u, right-going
+    from a (slightly smoothed) step: near the front it is the Airy integral of width lambda."""
+    jump, a, bending, t, length, n = 0.5, 1.0, 1e-6, 1.0, 4.0, 8192
+    ds = length / n
+    s = np.arange(n) * ds - length / 2
+    u0 = -jump * 0.25 * (1 - np.tanh(s / (2 * ds))) * (1 + np.tanh((s + 1.5) / (2 * ds)))
+    k = 2 * np.pi * np.fft.fftfreq(n, ds)
+    omega = np.sign(k) * np.sqrt(a * a * k * k + bending * k**4)
+    u = np.real(np.fft.ifft(np.fft.fft(u0) * np.exp(-1j * omega * t)))
+    xi = ((s - a * t + length / 2) % length) - length / 2
+    lam = ms.dispersive_width(bending, a, t)
+    assert lam > 10 * math.sqrt(bending / a**2)
+    near = np.abs(xi) < 6 * lam
+    assert u[near] == pytest.approx(ms.dispersive_kink_slope(xi[near], t, jump, bending, a), abs=0.02 * jump)
+    wider = ms.dispersive_kink_slope(xi[near], 2 * t, jump, bending, a)  # a width off by 2^(1/3)
+    assert np.max(np.abs(u[near] - wider)) > 0.1 * jump

@@ -29,7 +29,8 @@ acceleration.  :func:`compare_pickup` sets the prediction against a run's series
 
 Bending (:func:`boundary_layer_length`).  A chain with bending stiffness B turns over
 ell = sqrt(B/(sigma - mu s0'^2)) at a concentrated force; a chain of links h with joints of
-stiffness k has B = k h.
+stiffness k has B = k h.  On a characteristic sigma - mu s0'^2 = 0 and that layer does not exist:
+the kink spreads instead by dispersion, over (3 B t/(2 mu a))^(1/3) (:func:`dispersive_width`).
 """
 
 from __future__ import annotations
@@ -357,3 +358,32 @@ def lock_turn_length(turn, link_length, lock_angle) -> float:
     turn = positive("turn", turn, MovingStringError)
     lock = positive("lock_angle", lock_angle, MovingStringError)
     return math.ceil(turn / lock - 1e-12) * positive("link_length", link_length, MovingStringError)
+
+
+def _airy_integral(x: np.ndarray) -> np.ndarray:
+    """int_{-inf}^x Ai(w) dw (int_{-inf}^0 Ai = 2/3, int_0^inf Ai = 1/3)."""
+    from scipy.special import itairy
+
+    x = np.asarray(x, float)
+    out = np.empty_like(x)
+    pos = x >= 0
+    out[pos] = 2.0 / 3.0 + itairy(x[pos])[0]
+    out[~pos] = 2.0 / 3.0 - itairy(-x[~pos])[2]
+    return out
+
+
+def dispersive_width(bending_stiffness, wave_speed_, t, mu=1.0) -> float:
+    """lambda = (3 B t / (2 mu a))^(1/3): the width over which a bending-stiff string spreads a
+    kink riding its characteristic a for a time t (omega = a k + B k^3/(2 mu a) + ...)."""
+    b = positive("bending_stiffness", bending_stiffness, MovingStringError)
+    a = positive("wave_speed", wave_speed_, MovingStringError)
+    t = positive("t", t, MovingStringError)
+    return (3.0 * b * t / (2.0 * positive("mu", mu, MovingStringError) * a)) ** (1.0 / 3.0)
+
+
+def dispersive_kink_slope(xi, t, slope_jump, bending_stiffness, wave_speed_, mu=1.0) -> np.ndarray:
+    """The slope about a kink of slope ``slope_jump`` (slope -J behind, 0 ahead) released at t = 0
+    on a free beam-string and carried at +a: -J int_{-inf}^{-xi/lambda} Ai, xi = s - a t (the
+    Airy precursor runs ahead, lambda = :func:`dispersive_width`; valid while lambda >> sqrt(B/sigma))."""
+    lam = dispersive_width(bending_stiffness, wave_speed_, t, mu)
+    return -float(_finite("slope_jump", slope_jump)) * _airy_integral(-_finite("xi", xi) / lam)

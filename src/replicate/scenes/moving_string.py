@@ -69,6 +69,8 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
     i_end = int(np.argmin(np.abs(t - end)))
     a_end = r["sdot_predicted"][i_end]
     blade = run["phases"]["blade"]
+    b_lo, b_hi = sc["blade_window"]
+    sigma_blade = _mean(r["sigma_predicted"][(t >= b_lo) & (t <= b_hi)])
     split = {}
     if np.isfinite(a_end) and a_end > 0:
         for name, angle in (("measured", math.radians(blade["pickup_jump_deg"])),
@@ -93,6 +95,8 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
         "free_angle_deg": math.degrees(_mean(theta[w])),
         "blade_speed": blade["pickup_speed"], "wave_speed_at_release": finite_or_none(a_end),
         "free_pickup_bend": run["phases"]["free"]["pickup_bend"],
+        # sigma - mu s0'^2 on the floor side of the blade's kink: negative, the chain passes faster than a
+        "blade_effective_tension": sigma_blade - blade["pickup_speed"] ** 2 if sigma_blade is not None else None,
         "release_split": split,
     }
 
@@ -129,6 +133,7 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
     out["speed_extrapolated"] = rich["value"] if rich else None
     out["release_split_finest"] = finest["release_split"]
     out["blade_speed_finest"] = finest["blade_speed"]
+    out["blade_effective_tension_finest"] = finest["blade_effective_tension"]
     out["wave_speed_at_release_finest"] = finest["wave_speed_at_release"]
     sc = read_json(run_jsons[0])["provenance"]["config"]["scene"]
     out["withdraw_time"] = sc["withdraw_time"]
