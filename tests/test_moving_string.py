@@ -313,3 +313,48 @@ def test_a_stiff_string_spreads_a_travelling_kink_like_airy():
     assert u[near] == pytest.approx(ms.dispersive_kink_slope(xi[near], t, jump, bending, a), abs=0.02 * jump)
     wider = ms.dispersive_kink_slope(xi[near], 2 * t, jump, bending, a)  # a width off by 2^(1/3)
     assert np.max(np.abs(u[near] - wider)) > 0.1 * jump
+
+
+def _synthetic_run(tmp_path, n_links, dt, lag=1.0):
+    """Files of a bubble run whose pick-up moves at ``lag`` times the floor side's wave speed."""
+    from replicate.provenance import write_csv, write_json
+
+    scene = {"length": 4.0, "back_tension": 0.5, "free_window": [0.3, 0.8], "blade_window": [0.0, 0.2],
+             "t_withdraw": 0.2, "withdraw_time": 0.05}
+    t = np.round(np.arange(0.0, 1.0 + 1e-9, 0.01), 10)
+    acc, v0 = 0.2, -1.0
+    end_x = 3.0 + v0 * t + acc * t**2 / 2
+    s0 = np.empty_like(t)
+    s0[0] = 2.0
+    for i in range(1, t.size):
+        x = s0[i - 1]
+        for _ in range(50):
+            x += 0.01 / 50 * lag * math.sqrt(0.5 - (4.0 - x) * acc)
+        s0[i] = x
+    series = {"t": t, "pickup_s": s0, "pickup_x": end_x - (4.0 - s0), "pickup_jump_deg": np.full_like(t, 30.0),
+              "pickup_sigma": 0.5 - (4.0 - s0) * acc}
+    name = f"N{n_links}_dt{dt:g}"
+    write_csv(tmp_path / f"{name}_series.csv", series, dict.fromkeys(series, ""), {})
+    frames = {"t": np.repeat(t, 2), "node": np.tile([0, 10], t.size),
+              "x": np.ravel(np.column_stack([end_x - 4, end_x]))}
+    write_csv(tmp_path / f"{name}_frames.csv", frames, dict.fromkeys(frames, ""), {})
+    run = {"N": n_links, "dt": dt, "flank_angle_deg": 36.87,
+           "phases": {"blade": {"pickup_jump_deg": 32.0, "pickup_speed": 1.06}, "free": {"pickup_bend": 0.01}}}
+    write_json(tmp_path / f"{name}.json", run, {"config": {"scene": scene}})
+    return [tmp_path / f"{name}{suffix}" for suffix in (".json", "_series.csv", "_frames.csv")]
+
+
+def test_task_compares_runs_with_the_prediction(tmp_path):
+    from replicate.scenes import moving_string as task
+
+    files = [_synthetic_run(tmp_path, n, 1e-3, lag=1 - 0.8 / n) for n in (100, 200, 400)]
+    params = {"dt_fixed": 1e-3, "n_fixed": 200, "thresholds": {"carried_kink_rel_tolerance": 0.15}}
+    out = task.summarize(*(list(f) for f in zip(*files, strict=True)), params, tmp_path / "c.json")
+    ratios = out["sdot_over_predicted"]["by_n"]
+    assert [ratios[n] for n in ("100", "200", "400")] == pytest.approx([0.992, 0.996, 0.998], abs=5e-4)
+    assert out["speed_deficit_local_orders"] == pytest.approx([1.0, 1.0], abs=0.05)
+    assert out["speed_on_characteristic_finest"] is True
+    assert out["sigma_over_predicted"]["finest"] == pytest.approx(1.0, abs=1e-6)
+    assert out["derivations"]["kink_angle_rate_holds"] is True
+    with pytest.raises(ValueError, match="not a file of the run"):
+        task.summarize([files[0][0]], [files[1][1]], [files[0][2]], params, tmp_path / "d.json")
