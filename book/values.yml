@@ -1076,3 +1076,15 @@ ms_sdot_ratio_change_in_dt:
 ms_blade_effective_tension:
   source: {json: bubble/characteristics.json, path: [blade_effective_tension_finest]}
   format: .2f
+ms_angle_band:
+  source: {json: bubble/characteristics.json, path: [angle_band]}
+  format: .3f
+ms_free_window_angle_by_n:
+  source: {json: bubble/characteristics.json, path: [free_window_angle_deg, by_n]}
+  format: .1f
+ms_theta_error:
+  source: {json: bubble/characteristics.json, path: [theta_change_error_deg]}
+  format: .1f
+ms_law_explains:
+  source: {json: bubble/characteristics.json, path: [transport_law_explains_kept_angle]}
+  style: yesno

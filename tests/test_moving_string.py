@@ -336,7 +336,7 @@ def _synthetic_run(tmp_path, n_links, dt, lag=1.0):
     name = f"N{n_links}_dt{dt:g}"
     write_csv(tmp_path / f"{name}_series.csv", series, dict.fromkeys(series, ""), {})
     frames = {"t": np.repeat(t, 2), "node": np.tile([0, 10], t.size),
-              "x": np.ravel(np.column_stack([end_x - 4, end_x]))}
+              "x": np.ravel(np.column_stack([end_x - 4, end_x])), "y": np.zeros(2 * t.size)}
     write_csv(tmp_path / f"{name}_frames.csv", frames, dict.fromkeys(frames, ""), {})
     run = {"N": n_links, "dt": dt, "flank_angle_deg": 36.87,
            "phases": {"blade": {"pickup_jump_deg": 32.0, "pickup_speed": 1.06}, "free": {"pickup_bend": 0.01}}}
@@ -358,3 +358,20 @@ def test_task_compares_runs_with_the_prediction(tmp_path):
     assert out["derivations"]["kink_angle_rate_holds"] is True
     with pytest.raises(ValueError, match="not a file of the run"):
         task.summarize([files[0][0]], [files[1][1]], [files[0][2]], params, tmp_path / "d.json")
+
+
+def test_angle_behind_turn_reads_a_kink_polyline():
+    """A chain of 400 links of 0.005, airborne at 0.7 rad up to s0 = 1.0 and on the floor after,
+    framed every fourth node: the band behind the contact reads 0.7 exactly."""
+    from replicate.scenes.moving_string import angle_behind_turn
+
+    n, h, s0, theta = 400, 0.005, 1.0, 0.7
+    s = np.arange(n + 1) * h
+    x = np.where(s < s0, (s - s0) * math.cos(theta), s - s0)
+    y = np.where(s < s0, (s0 - s) * math.sin(theta), 0.0)
+    nodes = np.arange(0, n + 1, 4)
+    frames = {"t": np.zeros(nodes.size), "node": nodes / 4, "x": x[nodes], "y": y[nodes]}
+    got = angle_behind_turn(frames, np.array([0.0]), np.array([s0]), n, n * h, 0.015, 0.035)
+    assert got[0] == pytest.approx(theta, rel=1e-12)
+    got = angle_behind_turn(frames, np.array([0.0]), np.array([s0 + 0.2]), n, n * h, 0.015, 0.035)
+    assert got[0] == pytest.approx(0.0, abs=1e-12)  # on the floor

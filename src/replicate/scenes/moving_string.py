@@ -21,12 +21,49 @@ def _mean(x) -> float | None:
     return float(np.mean(x)) if x.size else None
 
 
+BEHIND_TURN = (0.015, 0.035)  # arclength band behind the pick-up where its kink angle is read
+
+
+def _degrees(x) -> float | None:
+    return None if x is None else math.degrees(x)
+
+
+def _change_deg(t: np.ndarray, theta: np.ndarray) -> float | None:
+    """The change of an angle over a window, from a least-squares line through its records."""
+    ok = np.isfinite(theta)
+    if ok.sum() < 3:
+        return None
+    return math.degrees(np.polyfit(t[ok], theta[ok], 1)[0] * (t[ok][-1] - t[ok][0]))
+
+
 def _end_x(frames: dict, t: np.ndarray) -> np.ndarray:
     """The floor end's lab x at the series' times, from the frames' last node."""
     ft, node, x = (np.asarray(frames[k], float) for k in ("t", "node", "x"))
     times = np.unique(ft)
     last = np.array([x[(ft == tt)][np.argmax(node[ft == tt])] for tt in times])
     return np.interp(t, times, last, left=np.nan, right=np.nan)
+
+
+def angle_behind_turn(frames: dict, t: np.ndarray, s0: np.ndarray, n_links: int, length: float,
+                      near: float, far: float) -> np.ndarray:
+    """The airborne side's angle from the floor just behind the pick-up's turn: the mean angle of
+    the frames' links whose midpoints lie ``near`` to ``far`` (arclength) behind the contact s0.
+    The contact's own window reading also spans the turn, which a few links smooth; this one is
+    the kink angle theta of the transport law.  NaN where no link lies in the band."""
+    ft, node, x, y = (np.asarray(frames[k], float) for k in ("t", "node", "x", "y"))
+    out = np.full(t.shape, np.nan)
+    for i, (ti, si) in enumerate(zip(t, s0, strict=True)):
+        at = np.abs(ft - ti) < 1e-9
+        if not at.any() or not np.isfinite(si):
+            continue
+        k = np.argsort(node[at])
+        nodes, xs, ys = node[at][k], x[at][k], y[at][k]
+        s = nodes * (n_links / nodes[-1]) * (length / n_links)
+        mid = si - (s[1:] + s[:-1]) / 2
+        band = (mid >= near) & (mid <= far)
+        if band.any():
+            out[i] = float(np.mean(np.arctan2(-np.diff(ys)[band], np.diff(xs)[band])))
+    return out
 
 
 def derivations() -> dict:
@@ -53,7 +90,9 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
     """The free window's prediction against one run (means over the window's records)."""
     sc = run["provenance"]["config"]["scene"]
     t = np.asarray(series["t"], float)
-    theta = np.radians(np.asarray(series["pickup_jump_deg"], float))
+    window_theta = np.radians(np.asarray(series["pickup_jump_deg"], float))
+    theta = angle_behind_turn(frames, t, np.asarray(series["pickup_s"], float), run["N"], sc["length"],
+                              *BEHIND_TURN)
     r = ms.compare_pickup(t, series["pickup_s"], series["pickup_x"], theta, series["pickup_sigma"],
                           _end_x(frames, t), sc["length"], sc["back_tension"])
     lo, hi = sc["free_window"]
@@ -91,8 +130,9 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
         "theta_rate_predicted": m["theta_rate_predicted"], "theta_rate_measured": m["theta_rate_measured"],
         "theta_change_predicted_deg": finite_or_none(math.degrees(np.nansum(r["theta_rate_predicted"][w]) * dt)),
         "theta_change_gravity_alone_deg": finite_or_none(math.degrees(np.nansum(gravity_alone[w]) * dt)),
-        "theta_change_measured_deg": finite_or_none(math.degrees(theta[w][-1] - theta[w][0])),
-        "free_angle_deg": math.degrees(_mean(theta[w])),
+        "theta_change_measured_deg": _change_deg(t[w], theta[w]),
+        "free_angle_deg": _degrees(_mean(theta[w])),
+        "free_window_angle_deg": _degrees(_mean(window_theta[w])),
         "blade_speed": blade["pickup_speed"], "wave_speed_at_release": finite_or_none(a_end),
         "free_pickup_bend": run["phases"]["free"]["pickup_bend"],
         # sigma - mu s0'^2 on the floor side of the blade's kink: negative, the chain passes faster than a
@@ -120,7 +160,7 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
     for key in ("sdot_over_predicted", "sdot_over_airborne_wave", "sigma_over_predicted", "sdot_measured",
                 "sdot_predicted", "lab_speed_measured", "lab_speed_predicted", "theta_change_predicted_deg",
                 "theta_change_gravity_alone_deg", "theta_change_measured_deg", "free_angle_deg",
-                "contact_acceleration", "free_pickup_bend"):
+                "free_window_angle_deg", "contact_acceleration", "free_pickup_bend"):
         vals = [r[key] for r in by_n]
         out[key] = {"finest": finest[key], "by_n": {str(n): v for n, v in zip(ns, vals, strict=True)},
                     "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": extrapolated(ns, vals),
@@ -150,5 +190,14 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
                                       and finest["theta_change_predicted_deg"] is not None
                                       and abs(finest["theta_change_predicted_deg"])
                                       < 0.5 * abs(finest["theta_change_gravity_alone_deg"]))
+    out["angle_band"] = list(BEHIND_TURN)
+    measured, predicted = finest["theta_change_measured_deg"], finest["theta_change_predicted_deg"]
+    out["theta_change_error_deg"] = None if measured is None or predicted is None else measured - predicted
+    # the transport law accounts for the kink's survival if it misses the measured change by less
+    # than a quarter of what gravity alone would do over the window
+    out["transport_law_explains_kept_angle"] = (out["theta_change_error_deg"] is not None
+                                                and out["acceleration_keeps_kink"]
+                                                and abs(out["theta_change_error_deg"])
+                                                < 0.25 * abs(finest["theta_change_gravity_alone_deg"]))
     write_json(out_json, out, provenance(params, 0.0))
     return out
