@@ -1088,3 +1088,9 @@ ms_theta_error:
 ms_law_explains:
   source: {json: bubble/characteristics.json, path: [transport_law_explains_kept_angle]}
   style: yesno
+ms_keeps_fraction:
+  source: {json: bubble/characteristics.json, path: [keeps_fraction]}
+  format: .2f
+ms_law_fraction:
+  source: {json: bubble/characteristics.json, path: [law_fraction]}
+  format: .2f

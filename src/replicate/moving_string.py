@@ -123,7 +123,7 @@ def derive_kink_conditions() -> dict:
     paper's norm ||.|| is the squared length), all 0 when they hold; ``sigma_plus_smooth_floor``
     (sigma+ with P.e_x = 0), ``reaction_normal`` (P.N then, `projection_momentum`),
     ``free_solutions`` (every (sigma+, v) with P = 0) and ``free_energy`` (E on each)."""
-    sp_, sm, v, u1, u2 = sp.symbols("sigma_plus sigma_minus v u1 u2", real=True)
+    sp_, sm, v, u1, u2 = sp.symbols("sigma^+ sigma^- v u1 u2", real=True)
     mu = sp.Symbol("mu", positive=True)
     th = sp.Symbol("theta", positive=True)
     tp, tm = sp.Matrix([1, 0]), sp.Matrix([sp.cos(th), -sp.sin(th)])
