@@ -38,6 +38,12 @@ def _change_deg(t: np.ndarray, theta: np.ndarray) -> float | None:
     return math.degrees(np.polyfit(t[ok], theta[ok], 1)[0] * (t[ok][-1] - t[ok][0]))
 
 
+def _integrated_deg(t: np.ndarray, rate: np.ndarray) -> float | None:
+    """A rate's mean over the window's records times the window's length, in degrees."""
+    m = _mean(rate)
+    return None if m is None else math.degrees(m * (t[-1] - t[0]))
+
+
 def _end_x(frames: dict, t: np.ndarray) -> np.ndarray:
     """The floor end's lab x at the series' times, from the frames' last node."""
     ft, node, x = (np.asarray(frames[k], float) for k in ("t", "node", "x"))
@@ -103,7 +109,6 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
     m = {k: _mean(v[w]) for k, v in r.items() if k != "t"}
     m["airborne_wave_speed"] = _mean(airborne_wave[w])
     gravity_alone = np.where(r["sdot_predicted"] > 0, -np.cos(theta) / (2 * r["sdot_predicted"]), np.nan)
-    dt = float(np.median(np.diff(t)))
     # the blade's kink released: tan of the blade-phase angle (and of the flank's), the blade's
     # material speed, and the floor side's wave speed at the end of the withdrawal
     end = sc["t_withdraw"] + sc["withdraw_time"]
@@ -130,8 +135,8 @@ def run_comparison(run: dict, series: dict, frames: dict) -> dict:
         "lab_speed_predicted": m["lab_speed_predicted"], "lab_speed_measured": m["lab_speed_measured"],
         "floor_velocity": m["floor_velocity"], "contact_acceleration": m["contact_acceleration"],
         "theta_rate_predicted": m["theta_rate_predicted"], "theta_rate_measured": m["theta_rate_measured"],
-        "theta_change_predicted_deg": finite_or_none(math.degrees(np.nansum(r["theta_rate_predicted"][w]) * dt)),
-        "theta_change_gravity_alone_deg": finite_or_none(math.degrees(np.nansum(gravity_alone[w]) * dt)),
+        "theta_change_predicted_deg": _integrated_deg(t[w], r["theta_rate_predicted"][w]),
+        "theta_change_gravity_alone_deg": _integrated_deg(t[w], gravity_alone[w]),
         "theta_change_measured_deg": _change_deg(t[w], theta[w]),
         "free_angle_deg": _degrees(_mean(theta[w])),
         "free_window_angle_deg": _degrees(_mean(window_theta[w])),
