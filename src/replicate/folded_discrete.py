@@ -93,10 +93,40 @@ def effective_f(t09_over_freefall: float) -> float | None:
     return float(brentq(lambda f: continuum_t09_over_freefall(f) - t09_over_freefall, 0.0, 1.0, xtol=1e-12))
 
 
+def family_note(t09_over_freefall: float) -> str | None:
+    """Why the effective f is None: the time lies outside the family [f = 0, f = 1] of
+    :func:`continuum_t09_over_freefall` (by how much, signed); None inside it."""
+    lo, hi = continuum_t09_over_freefall(0.0), continuum_t09_over_freefall(1.0)
+    if t09_over_freefall < lo:
+        return f"faster than f = 0 by {lo - t09_over_freefall:.3g} (t09/t_ff): outside the f-family"
+    if t09_over_freefall > hi:
+        return f"slower than f = 1 (free fall) by {t09_over_freefall - hi:.3g} (t09/t_ff): outside the f-family"
+    return None
+
+
+def release_acceleration(n_links: int, gap: float, t_fit: float = 0.004, dt: float = 1e-5) -> float:
+    """The free end's acceleration at release over g, minus 1, of the discrete chain (RATTLE):
+    the t^2 coefficient of a fit of the tip drop by t^2, t^3, t^4 over the first ``t_fit``
+    (short beside the fold's time sqrt(gap/2g)).  The continuum's value is
+    :func:`replicate.folded_gap.release_pull`; Calkin and March's is 0."""
+    x0 = folded_positions(n_links, gap)
+    t_fit, dt = positive("t_fit", t_fit, FoldedDiscreteError), positive("dt", dt, FoldedDiscreteError)
+    if t_fit < 10 * dt:
+        raise FoldedDiscreteError(f"t_fit = {t_fit} must hold at least 10 steps of dt = {dt}")
+    model = ChainModel(n_links, links="rigid").with_pin(0)
+    r = simulate(model, model.state(x0), t_fit, dt, method="rattle")
+    if not r.success:
+        raise FoldedDiscreteError(f"the release did not step to t_fit = {t_fit}: {r.message}")
+    t, drop = r.t, x0[-1, 1] - r.x[:, -1, 1]
+    coef = np.linalg.lstsq(np.stack([t**2, t**3, t**4], axis=1), drop, rcond=None)[0]
+    return float(2.0 * coef[0] / model.gravity - 1.0)
+
+
 class FallResult(OptimizeResult):
     """Result of :func:`fall`: ``t``, ``tip_drop`` (fraction of L), ``energy_lost`` (fraction of
     the potential energy released so far); ``t09_over_freefall`` and ``f_effective`` (None if the
-    tip never fell 0.9 L); ``success`` (t09 was measured), ``completed`` (the run reached its end;
+    tip never fell 0.9 L, or outside the family: ``f_effective_note`` says why); ``success`` (t09
+    was measured), ``completed`` (the run reached its end;
     the chain whips as the tip reaches the bottom), ``message``, ``steps``, ``substepped_pieces``,
     ``wall_time_s``, ``length_error`` (worst); ``support_force`` at the records (the pinned
     link's tension and the pinned node's weight, units mu g L), ``support_at_drops`` (at
@@ -163,6 +193,7 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
         t09 = float(t_prev + (DROP - d_prev) * (t[i] - t_prev) / (tip[i] - d_prev))
     ratio = None if t09 is None else t09 / FREEFALL_09
     f_eff = None if ratio is None else effective_f(ratio)
+    note = "the tip never fell 0.9 L" if ratio is None else family_note(ratio)
     support_at = _at_drops(tip, r.support) if t09 is not None else None
     rel = {}
     for name, f in (("f0", 0.0), ("f_effective", f_eff)):
@@ -178,6 +209,7 @@ def fall(n_links: int, gap: float, dt: float, scheme: str = "moreau", max_halvin
         energy_lost=lost,
         t09_over_freefall=ratio,
         f_effective=f_eff,
+        f_effective_note=note,
         support_force=r.support,
         support_at_drops=None if support_at is None else support_at.tolist(),
         support_rel_diff_f0=rel["f0"],

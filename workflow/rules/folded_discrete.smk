@@ -1,7 +1,16 @@
 # Issue scene 1: the falling folded chain as a discrete chain, against the continuum f-family of
 # appendix B. One rule per release (N x gap x dt x scheme wildcards), run in parallel.
-FOLDED_DISCRETE_FIGURES = ["fall", "snapshots", "pareto"]
+FOLDED_DISCRETE_FIGURES = ["fall", "snapshots", "pareto", "gap"]
 FOLDED_DISCRETE_ANIMATIONS = ["animation"]
+
+
+def folded_discrete_gap_runs():
+    """The finite-gap releases: RATTLE N series at one dt for every gap, and the dt check (the
+    second-finest N, the smallest gap); runs shared with the sweep are the same files."""
+    p = numerics_block("folded_discrete")["finite_gap"]
+    runs = {(n, g, p["dt"]) for n in p["n_values"] for g in p["gaps"]}
+    runs.add((sorted(p["n_values"])[-2], min(p["gaps"]), p["dt_check"]))
+    return [f"results/folded_discrete/runs/N{n}_gap{g:g}_dt{dt:g}_rattle.json" for n, g, dt in sorted(runs)]
 
 
 rule folded_discrete_run:
@@ -28,10 +37,12 @@ rule folded_discrete_run:
 rule folded_discrete_summary:
     input:
         runs=folded_discrete_runs(),
+        gap_runs=folded_discrete_gap_runs(),
         code=code("folded_discrete_summary"),
     output:
         csv="results/folded_discrete/fall.csv",
         json="results/folded_discrete/summary.json",
+        gap_csv="results/folded_discrete/gap_offsets.csv",
     params:
         cfg=lambda w: numerics_block("folded_discrete"),
     log:
@@ -43,6 +54,7 @@ rule folded_discrete_summary:
 rule folded_discrete_figures:
     input:
         fall="results/folded_discrete/fall.csv",
+        gap="results/folded_discrete/gap_offsets.csv",
         frames=lambda w: folded_discrete_frames_run("_frames.csv"),
         shown=lambda w: folded_discrete_frames_run(".json"),
         code=code("folded_discrete_figures"),

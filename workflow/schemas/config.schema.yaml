@@ -187,8 +187,22 @@ $defs:
   folded_discrete_numerics:
     type: object
     additionalProperties: false
-    required: [n_values, gaps, dt_values, schemes, max_halvings, n_fixed, gap_fixed, frames_run]
+    required: [n_values, gaps, dt_values, schemes, max_halvings, n_fixed, gap_fixed, frames_run, finite_gap]
     properties:
+      finite_gap:
+        type: object
+        additionalProperties: false
+        required: [gaps, n_values, dt, dt_check, order_tolerance]
+        description: the offset of t(0.9 L)/t_ff from the f = 0 continuum against the gap (RATTLE N series)
+        properties:
+          gaps:
+            type: array
+            minItems: 3
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.2}
+          n_values: {$ref: "#/$defs/link_counts"}
+          dt: {$ref: "#/$defs/time_step"}
+          dt_check: {$ref: "#/$defs/time_step"}
+          order_tolerance: {type: number, exclusiveMinimum: 0, description: "|measured p - derived p| within which they agree"}
       n_fixed: {$ref: "#/$defs/links"}
       gap_fixed: {type: number, exclusiveMinimum: 0, maximum: 0.2}
       frames_run:

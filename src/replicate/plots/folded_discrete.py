@@ -11,9 +11,10 @@ from ..provenance import read_csv, read_json
 from .common import animate, plt, read_frames, save, ticks_at
 
 
-def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path], animation_gif) -> list[Path]:
-    """The fall against N (see :func:`_fall`), snapshots and an animation of one release, and the
-    Pareto figure (:func:`_pareto`)."""
+def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path], animation_gif,
+             gap_csv=None) -> list[Path]:
+    """The fall against N (see :func:`_fall`), snapshots and an animation of one release, the
+    Pareto figure (:func:`_pareto`) and, from ``gap_csv``, the offset against the gap (:func:`_gap`)."""
     t, x, y = read_frames(frames_csv)
     shown = read_json(shown_json)["row"]
     title = f"{shown['scheme']}, N = {shown['N']}, gap {shown['gap']:g} L, dt {shown['dt']:g}"
@@ -21,7 +22,35 @@ def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path]
            _pareto(fall_csv, figures["pareto"])]
     lim = (float(np.nanmin(x)) - 0.05, float(np.nanmax(x)) + 0.05)
     out.append(animate(t, x, y, animation_gif, lim, (-1.05, 0.05), frames=50, fps=10, size=(2.6, 4.2)))
+    if gap_csv is not None:
+        out.append(_gap(gap_csv, figures["gap"]))
     return out
+
+
+def _gap(gap_csv, path) -> Path:
+    """The offset of t(0.9 L)/t_ff below the f = 0 continuum, extrapolated in N, against the gap
+    (log-log; open markers: not resolved, left out of the fit), with the fit a gap^p and the
+    derived estimate (both from the file)."""
+    cols, _, prov = read_csv(gap_csv)
+    gap, off, err = cols["gap"], -cols["offset_extrapolated"], cols["offset_error"]
+    fit = np.array([str(v) == "True" for v in cols["in_fit"]])
+    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+    ok = np.isfinite(off) & (off > 0)
+    ax.errorbar(gap[ok & fit], off[ok & fit], yerr=err[ok & fit], fmt="o", ms=5, capsize=3, label="RATTLE, N -> inf")
+    if (ok & ~fit).any():
+        ax.errorbar(gap[ok & ~fit], off[ok & ~fit], yerr=np.minimum(err[ok & ~fit], 0.9 * off[ok & ~fit]), fmt="o",
+                    mfc="none", ms=5, capsize=3, color="C0", label="not resolved in N")
+    fin = np.isfinite(cols["offset_finest"]) & (cols["offset_finest"] < 0)
+    ax.loglog(gap[fin], -cols["offset_finest"][fin], "x", color="0.5", ms=4, label="finest N")
+    grid = np.geomspace(gap.min(), gap.max(), 50)
+    if prov.get("fit_a") is not None:
+        ax.loglog(grid, -prov["fit_a"] * grid ** prov["fit_p"], "-", color="C0", lw=1,
+                  label=f"fit {-prov['fit_a']:.3g} gap^{prov['fit_p']:.2f}")
+    ax.loglog(gap, -cols["predicted_offset"], "--", color="C3", lw=1,
+              label=f"release transient (order {prov['predicted_order']:g})")
+    ax.set(xlabel="gap / L", ylabel="f = 0 value minus t(0.9 L)/t_ff")
+    ax.legend(fontsize=7)
+    return save(fig, path)
 
 
 def _snapshots(t, x, y, title, path):
