@@ -692,3 +692,32 @@ folded_discrete_cheapest:
     field: wall_time_s
     format: .3f
     default: –
+folded_discrete_gap:
+  csv: folded_discrete/gap_offsets.csv
+  columns:
+  - header: gap / L
+    field: gap
+    format: g
+  - header: offset, N -> infinity
+    field: offset_extrapolated
+    format: .3e
+    default: no asymptotic order
+  - header: its error
+    field: offset_error
+    format: .1e
+    default: –
+  - header: order in N
+    field: order_in_n
+    format: .2f
+    default: –
+  - header: finest N
+    field: n_finest
+    format: .0f
+  - header: offset at the finest N
+    field: offset_finest
+    format: .3e
+  - header: in the fit
+    field: in_fit
+  - header: release transient (estimate)
+    field: predicted_offset
+    format: .2e

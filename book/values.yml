@@ -956,3 +956,75 @@ support_finest_rattle:
 support_finest_moreau:
   source: {json: folded_discrete/summary.json, path: [finest, moreau, support_rel_diff_f0]}
   format: .1e
+gap_rigid_speed:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, rigid_fold_speed_squared]}
+  style: code
+gap_rigid_offset:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, rigid_fold_offset_worst]}
+  format: .1e
+gap_release_pull:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, release_pull]}
+  style: code
+gap_pull_gap:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, release_pull_check, gap]}
+  format: g
+gap_pull_continuum:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, release_pull_check, continuum]}
+  format: .5f
+gap_pull_discrete:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, release_pull_check, extrapolated]}
+  format: .5f
+gap_pull_difference:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, release_pull_check, relative_difference]}
+  format: .1e
+gap_predicted_order:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, predicted_order]}
+  format: g
+gap_predicted_coefficient:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, predicted_coefficient_small_gap]}
+  format: .4f
+gap_fit_a:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit, a]}
+  format: .3f
+gap_fit_a_error:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit, a_error]}
+  format: .3f
+gap_fit_p:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit, p]}
+  format: .3f
+gap_fit_p_error:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit, p_error]}
+  format: .3f
+gap_fit_gaps:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit, gaps]}
+  format: g
+gap_order_tolerance:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, order_tolerance]}
+  format: g
+gap_order_agrees:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, order_agrees]}
+  style: bold
+gap_order_within:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, order_within_bounds]}
+  style: bold
+gap_dt_check:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, dt_check, t09_difference]}
+  format: .1e
+gap_dt_check_n:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, dt_check, N]}
+  format: d
+gap_dt_check_gap:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, dt_check, gap]}
+  format: g
+gap_runs:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, runs]}
+  format: d
+gap_wall:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, wall_time_s]}
+  format: .0f
+gap_order_excess:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, order_excess]}
+  format: .2f
+gap_estimate_ratio:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, estimate_over_measured]}
+  format: .2f

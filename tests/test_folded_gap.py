@@ -89,7 +89,8 @@ def test_the_effective_f_is_reported_only_inside_the_family():
     lo = fd.continuum_t09_over_freefall(0.0)
     assert fd.family_note(lo + 1e-3) is None
     note = fd.family_note(lo - 2.17e-4)
-    assert note.startswith("faster than f = 0 by 0.000217") and "outside the f-family" in note
+    assert note.startswith("faster than f = 0 by 0.000217")
+    assert "outside the f-family" in note
     assert fd.family_note(1.01).startswith("slower than f = 1")
     assert fd.effective_f(lo - 2.17e-4) is None
 
@@ -110,5 +111,8 @@ def test_the_finite_gap_block_from_synthetic_runs():
     assert all(e["f_effective"] is None and e["f_effective_note"].startswith("faster") for e in block["per_gap"])
     assert block["derived"]["rigid_fold_offset_worst"] < 1e-12
     assert block["derived"]["release_pull_check"]["relative_difference"] < 2e-3
+    ratio = gp.predicted_offset(0.16) / (-0.2 * 0.16**1.6)
+    assert max(block["estimate_over_measured"]) == pytest.approx(ratio, rel=1e-5)
+    assert block["order_excess"] == pytest.approx(0.1, abs=1e-6)
     tight = finite_gap(rows, {**cfg, "order_tolerance": 0.05}, f0)[0]
     assert tight["order_agrees"] is False

@@ -153,6 +153,7 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
         for k in GAP_COLUMNS:
             table[k].append(entry[k])
     fitted = [e for e in per_gap if e["in_fit"]]
+    ratios = [e["predicted_offset"] / e["offset_extrapolated"] for e in fitted]
     fit = (gp.fit_power(*zip(*((e["gap"], e["offset_extrapolated"], e["offset_error"]) for e in fitted), strict=True))
            if len(fitted) >= 3 else None)
     if fit is not None:
@@ -181,6 +182,8 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
         "order_tolerance": tol,
         "order_agrees": None if fit is None else bool(abs(fit["p"] - gp.PREDICTED_ORDER) <= tol),
         "order_within_bounds": None if fit is None else bool(gp.PREDICTED_ORDER - tol <= fit["p"] < 2.0),
+        "order_excess": None if fit is None else fit["p"] - gp.PREDICTED_ORDER,
+        "estimate_over_measured": [min(ratios), max(ratios)] if ratios else None,
         "dt_check": {"N": check_n, "gap": check_gap, "dt": cfg["dt"], "dt_check": cfg["dt_check"],
                      "t09_difference": abs(pair[cfg["dt_check"]] - pair[cfg["dt"]]) if both else None},
         "runs": len(ok),
