@@ -1004,9 +1004,6 @@ gap_order_tolerance:
 gap_order_agrees:
   source: {json: folded_discrete/summary.json, path: [finite_gap, order_agrees]}
   style: bold
-gap_order_within:
-  source: {json: folded_discrete/summary.json, path: [finite_gap, order_within_bounds]}
-  style: bold
 gap_dt_check:
   source: {json: folded_discrete/summary.json, path: [finite_gap, dt_check, t09_difference]}
   format: .1e

@@ -53,6 +53,7 @@ def test_the_predicted_offset_is_of_order_three_halves():
     small = [gp.predicted_offset(g) for g in (1e-5, 2e-5)]
     assert math.log(small[1] / small[0]) / math.log(2.0) == pytest.approx(gp.PREDICTED_ORDER, abs=1e-4)
     assert small[0] < 0  # the string falls faster
+    assert small[0] / 1e-5**1.5 == pytest.approx(gp.predicted_coefficient(), rel=1e-4)
 
 
 def test_richardson_in_n():
@@ -111,8 +112,8 @@ def test_the_finite_gap_block_from_synthetic_runs():
     assert all(e["f_effective"] is None and e["f_effective_note"].startswith("faster") for e in block["per_gap"])
     assert block["derived"]["rigid_fold_offset_worst"] < 1e-12
     assert block["derived"]["release_pull_check"]["relative_difference"] < 2e-3
-    ratio = gp.predicted_offset(0.16) / (-0.2 * 0.16**1.6)
-    assert max(block["estimate_over_measured"]) == pytest.approx(ratio, rel=1e-5)
+    ratios = [gp.predicted_offset(g) / (-0.2 * g**1.6) for g in cfg["gaps"]]
+    assert block["estimate_over_measured"] == pytest.approx([min(ratios), max(ratios)], rel=1e-5)
     assert block["order_excess"] == pytest.approx(0.1, abs=1e-6)
     tight = finite_gap(rows, {**cfg, "order_tolerance": 0.05}, f0)[0]
     assert tight["order_agrees"] is False

@@ -16,12 +16,13 @@ apart, joined by a half circle of radius r = delta/2.  Two results, derived with
   g (1 + r/(b0 sinh(pi) + r cosh(pi))), where Calkin and March's starts with g.
 
 The excess pull is of order r/L and lasts for the fold's own time sqrt(r/g) (its tension mu g r
-over its wave speed); the velocity it gives, of order r^(3/2), saves the time Delta v/g
-(:func:`predicted_offset`).  The offset of t(0.9 L)/t_ff from the f = 0 value is then of order
-delta^(3/2) (PREDICTED_ORDER) if the fold relaxes within its own time; if the excess decays in
-time only as a power t^(-q), q < 1, the order is 1 + q/2, between 3/2 and 2.  The coefficient of
-:func:`predicted_offset` takes the duration as exactly sqrt(r/g): an estimate of the size, not an
-exact constant.
+against its inertia); the speed it adds, of order r^(3/2), saves the time Delta v/g near the start
+(:func:`predicted_offset`), and an energy gained while the speed is of order sqrt(g r) saves a
+time of the same order later.  The offset of t(0.9 L)/t_ff from the f = 0 value is then of
+order delta^(3/2) (PREDICTED_ORDER).  A pull (or a distortion of the fold) that outlasts the
+fold's time would lower the order towards 1; an order above 3/2 needs the transient's net effect
+to cancel at order 3/2.  The coefficient of :func:`predicted_offset` takes the duration as
+exactly sqrt(r/g): an estimate of the size, not an exact constant.
 """
 
 from __future__ import annotations
@@ -126,6 +127,11 @@ def predicted_offset(gap: float) -> float:
     r = positive("gap", gap, FoldedGapError) / 2.0
     dv = release_pull(gap) * math.sqrt(r)
     return -dv / math.sqrt(2.0 * DROP)
+
+
+def predicted_coefficient() -> float:
+    """The small-gap limit of predicted_offset(gap) / gap^(3/2): -1/(sqrt(2) sinh(pi) sqrt(1.8))."""
+    return -1.0 / (math.sqrt(2.0) * math.sinh(math.pi) * math.sqrt(2.0 * DROP))
 
 
 def extrapolate_in_n(ns, values) -> dict:

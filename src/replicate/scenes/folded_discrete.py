@@ -162,7 +162,7 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
     pair = {r["dt"]: r["t09_over_freefall"] for r in ok if r["N"] == check_n and r["gap"] == check_gap}
     both = cfg["dt"] in pair and cfg["dt_check"] in pair
     tol = cfg["order_tolerance"]
-    small, big = min(cfg["gaps"]), max(cfg["gaps"])
+    big = max(cfg["gaps"])
     pulls = [fd.release_acceleration(n, big) for n in RELEASE_CHECK_N]
     pull = gp.extrapolate_in_n(RELEASE_CHECK_N, pulls)
     block = {
@@ -171,7 +171,7 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
             "rigid_fold_offset_worst": max(abs(gp.rigid_fold_t09_over_freefall(g) - f0) for g in cfg["gaps"]),
             "release_pull": str(gp.release_pull_symbolic()),
             "predicted_order": gp.PREDICTED_ORDER,
-            "predicted_coefficient_small_gap": gp.predicted_offset(small) / small**gp.PREDICTED_ORDER,
+            "predicted_coefficient_small_gap": gp.predicted_coefficient(),
             "release_pull_check": {"gap": big, "N": list(RELEASE_CHECK_N), "discrete": pulls,
                                    "extrapolated": pull["value"], "continuum": gp.release_pull(big),
                                    "relative_difference": None if pull["value"] is None
@@ -181,7 +181,6 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
         "fit": fit,
         "order_tolerance": tol,
         "order_agrees": None if fit is None else bool(abs(fit["p"] - gp.PREDICTED_ORDER) <= tol),
-        "order_within_bounds": None if fit is None else bool(gp.PREDICTED_ORDER - tol <= fit["p"] < 2.0),
         "order_excess": None if fit is None else fit["p"] - gp.PREDICTED_ORDER,
         "estimate_over_measured": [min(ratios), max(ratios)] if ratios else None,
         "dt_check": {"N": check_n, "gap": check_gap, "dt": cfg["dt"], "dt_check": cfg["dt_check"],
