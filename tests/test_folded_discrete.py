@@ -35,6 +35,16 @@ def test_a_short_conservative_fall():
     assert 0.0 < r.f_effective < 1.0
     assert abs(r.energy_lost_at_09) < 1e-4  # RATTLE conserves energy
     assert r.length_error < 1e-12
+    assert r.f_effective_note is None
+
+
+def test_a_wide_fold_falls_faster_than_f0_and_has_no_effective_f():
+    # at gap 0.16 L the chain falls faster than the f = 0 continuum (by 8.0e-3 as N -> infinity)
+    r = fd.fall(100, 0.16, 4e-4, "rattle")
+    lo = fd.continuum_t09_over_freefall(0.0)
+    assert r.t09_over_freefall == pytest.approx(lo - 7.6e-3, abs=3e-4)
+    assert r.f_effective is None
+    assert r.f_effective_note.startswith(f"faster than f = 0 by {lo - r.t09_over_freefall:.3g}")
 
 
 def test_a_run_that_stops_after_the_measurement_says_so():
