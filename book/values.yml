@@ -1025,3 +1025,21 @@ gap_order_excess:
 gap_estimate_ratio:
   source: {json: folded_discrete/summary.json, path: [finite_gap, estimate_over_measured]}
   format: .2f
+gap_next_order:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, derived, next_order]}
+  format: g
+gap_two_coefficients:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit_derived_orders, coefficients]}
+  format: .4f
+gap_two_errors:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit_derived_orders, errors]}
+  format: .4f
+gap_two_chi2:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit_derived_orders, chi2_per_dof]}
+  format: .2g
+gap_alt_chi2:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, fit_without_leading_order, chi2_per_dof]}
+  format: .2g
+gap_leading_supported:
+  source: {json: folded_discrete/summary.json, path: [finite_gap, leading_order_supported]}
+  style: bold

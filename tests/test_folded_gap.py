@@ -86,6 +86,21 @@ def test_the_power_fit():
         gp.fit_power(gaps[:2], [-1.0, -1.0], [1.0, 1.0])
 
 
+def test_the_fit_in_the_derived_orders():
+    gaps = np.array([0.16, 0.08, 0.04, 0.02])
+    offsets = -0.06 * gaps**1.5 - 0.15 * gaps**2
+    two = gp.fit_orders(gaps, offsets, 1e-6 * np.ones(4))
+    assert two["coefficients"] == pytest.approx([-0.06, -0.15], rel=1e-9)
+    assert two["chi2_per_dof"] < 1e-12
+    assert two["errors"][0] == pytest.approx(float(np.sqrt(np.linalg.inv(
+        (np.stack([gaps**1.5, gaps**2], 1) / 1e-6).T @ (np.stack([gaps**1.5, gaps**2], 1) / 1e-6))[0, 0])))
+    alt = gp.fit_orders(gaps, offsets, 1e-6 * np.ones(4), orders=(2.0, 2.5))
+    assert alt["chi2_per_dof"] > 1.0  # without the order 3/2 the same data do not fit
+    assert gp.fit_orders(gaps[:2], offsets[:2], [1.0, 1.0])["chi2_per_dof"] is None
+    with pytest.raises(gp.FoldedGapError, match="at least 2"):
+        gp.fit_orders(gaps[:1], offsets[:1], [1.0])
+
+
 def test_the_effective_f_is_reported_only_inside_the_family():
     lo = fd.continuum_t09_over_freefall(0.0)
     assert fd.family_note(lo + 1e-3) is None
@@ -115,5 +130,11 @@ def test_the_finite_gap_block_from_synthetic_runs():
     ratios = [gp.predicted_offset(g) / (-0.2 * g**1.6) for g in cfg["gaps"]]
     assert block["estimate_over_measured"] == pytest.approx([min(ratios), max(ratios)], rel=1e-5)
     assert block["order_excess"] == pytest.approx(0.1, abs=1e-6)
+    assert block["fit_derived_orders"]["orders"] == [1.5, 2.0]
+    assert block["leading_order_supported"] is True  # a gap^1.6 is nearer 3/2 and 2 than 2 and 5/2
     tight = finite_gap(rows, {**cfg, "order_tolerance": 0.05}, f0)[0]
     assert tight["order_agrees"] is False
+    square = [{**r, "t09_over_freefall": f0 - 0.5 * r["gap"] ** 2 + 3.0 / r["N"] ** 2} for r in rows]
+    block = finite_gap(square, cfg, f0)[0]
+    assert block["fit"]["p"] == pytest.approx(2.0, abs=1e-6)
+    assert block["leading_order_supported"] is False  # no term of order 3/2 in these data

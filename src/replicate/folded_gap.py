@@ -23,6 +23,12 @@ order delta^(3/2) (PREDICTED_ORDER).  A pull (or a distortion of the fold) that 
 fold's time would lower the order towards 1; an order above 3/2 needs the transient's net effect
 to cancel at order 3/2.  The coefficient of :func:`predicted_offset` takes the duration as
 exactly sqrt(r/g): an estimate of the size, not an exact constant.
+
+The next order (NEXT_ORDER) comes from the end of the fall: in the fold's frame the effective
+gravity g - ds0'/dt grows without bound as the free arm b shortens, the fold distorts by a
+fraction of order r/b and the energy it holds differs from the rigid fold's by (r/b)^2 of the
+free arm's, a relative change of order delta^2 in the time to fall 0.9 L (its coefficient grows
+as the drop timed nears L).  :func:`fit_orders` fits offset = A delta^(3/2) + B delta^2.
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ import sympy as sp
 from .validate import positive
 
 PREDICTED_ORDER = 1.5  # the offset's order in delta from the release transient (see the module docstring)
+NEXT_ORDER = 2.0  # the next: the fold against the short free arm at the end of the fall
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
 
 
@@ -188,3 +195,21 @@ def fit_power(gaps, offsets, errors) -> dict:
     a = float(sign[0] * math.exp(coef[0]))
     return {"a": a, "a_error": float(abs(a) * math.sqrt(cov[0, 0])), "p": float(coef[1]),
             "p_error": float(math.sqrt(cov[1, 1])), "points": int(g.size)}
+
+
+def fit_orders(gaps, offsets, errors, orders=(PREDICTED_ORDER, NEXT_ORDER)) -> dict:
+    """offset = sum_k c_k gap^(orders_k) by weighted linear least squares (weights 1/error):
+    the coefficients, their standard errors (from the errors alone), and chi^2 per degree of
+    freedom (None without one); at least as many gaps as orders."""
+    g, o, e = (np.asarray(x, float) for x in (gaps, offsets, errors))
+    if g.size < len(orders):
+        raise FoldedGapError(f"fit_orders needs at least {len(orders)} gaps, got {g.size}")
+    if not np.all(e > 0):
+        raise FoldedGapError(f"fit_orders needs positive errors, got {e.tolist()}")
+    design = np.stack([g**p for p in orders], axis=1) / e[:, None]
+    coef, *_ = np.linalg.lstsq(design, o / e, rcond=None)
+    cov = np.linalg.inv(design.T @ design)
+    dof = g.size - len(orders)
+    chi2 = float(np.sum((design @ coef - o / e) ** 2))
+    return {"orders": list(orders), "coefficients": coef.tolist(), "errors": np.sqrt(np.diag(cov)).tolist(),
+            "chi2_per_dof": chi2 / dof if dof > 0 else None}

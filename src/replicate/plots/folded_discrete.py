@@ -29,8 +29,8 @@ def plot_all(fall_csv, frames_csv, shown_json, figures: Mapping[str, str | Path]
 
 def _gap(gap_csv, path) -> Path:
     """The offset of t(0.9 L)/t_ff below the f = 0 continuum, extrapolated in N, against the gap
-    (log-log; open markers: not resolved, left out of the fit), with the fit a gap^p and the
-    derived estimate (both from the file)."""
+    (log-log; open markers: not resolved, left out of the fit), with the fit a gap^p, the fit in
+    the derived orders and the derived estimate of the leading term (all from the file)."""
     cols, _, prov = read_csv(gap_csv)
     gap, off, err = cols["gap"], -cols["offset_extrapolated"], cols["offset_error"]
     fit = np.array([str(v) == "True" for v in cols["in_fit"]])
@@ -46,6 +46,10 @@ def _gap(gap_csv, path) -> Path:
     if prov.get("fit_a") is not None:
         ax.loglog(grid, -prov["fit_a"] * grid ** prov["fit_p"], "-", color="C0", lw=1,
                   label=f"fit {-prov['fit_a']:.3g} gap^{prov['fit_p']:.2f}")
+    if prov.get("fit_leading") is not None:
+        p1, p2 = prov["predicted_order"], prov["next_order"]
+        ax.loglog(grid, -(prov["fit_leading"] * grid**p1 + prov["fit_next"] * grid**p2), ":", color="k", lw=1,
+                  label=f"fit {-prov['fit_leading']:.3g} gap^{p1:g} + {-prov['fit_next']:.3g} gap^{p2:g}")
     ax.loglog(gap, -cols["predicted_offset"], "--", color="C3", lw=1,
               label=f"release transient (order {prov['predicted_order']:g})")
     ax.set(xlabel="gap / L", ylabel="f = 0 value minus t(0.9 L)/t_ff")

@@ -107,9 +107,11 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
         summary["finite_gap"], table = finite_gap(gap_rows, params["finite_gap"], cont["continuum_f0"])
         if gap_csv is not None:
             fit = summary["finite_gap"]["fit"] or {}
+            two = (summary["finite_gap"]["fit_derived_orders"] or {}).get("coefficients", [None, None])
             gap_prov = provenance(params["finite_gap"], summary["finite_gap"]["wall_time_s"],
                                   continuum_f0=cont["continuum_f0"], fit_a=fit.get("a"), fit_p=fit.get("p"),
-                                  predicted_order=gp.PREDICTED_ORDER)
+                                  fit_leading=two[0], fit_next=two[1], predicted_order=gp.PREDICTED_ORDER,
+                                  next_order=gp.NEXT_ORDER)
             write_csv(gap_csv, table, GAP_COLUMNS, gap_prov)
     write_json(out_json, summary, prov)
     return summary
@@ -156,8 +158,12 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
     ratios = [e["predicted_offset"] / e["offset_extrapolated"] for e in fitted]
     fit = (gp.fit_power(*zip(*((e["gap"], e["offset_extrapolated"], e["offset_error"]) for e in fitted), strict=True))
            if len(fitted) >= 3 else None)
+    two = alt = None
     if fit is not None:
         fit["gaps"] = [e["gap"] for e in fitted]
+        data = [[e[k] for e in fitted] for k in ("gap", "offset_extrapolated", "offset_error")]
+        two = gp.fit_orders(*data)
+        alt = gp.fit_orders(*data, orders=(gp.NEXT_ORDER, gp.NEXT_ORDER + 0.5))  # no term of order 3/2
     check_n, check_gap = sorted(cfg["n_values"])[-2], min(cfg["gaps"])
     pair = {r["dt"]: r["t09_over_freefall"] for r in ok if r["N"] == check_n and r["gap"] == check_gap}
     both = cfg["dt"] in pair and cfg["dt_check"] in pair
@@ -171,6 +177,7 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
             "rigid_fold_offset_worst": max(abs(gp.rigid_fold_t09_over_freefall(g) - f0) for g in cfg["gaps"]),
             "release_pull": str(gp.release_pull_symbolic()),
             "predicted_order": gp.PREDICTED_ORDER,
+            "next_order": gp.NEXT_ORDER,
             "predicted_coefficient_small_gap": gp.predicted_coefficient(),
             "release_pull_check": {"gap": big, "N": list(RELEASE_CHECK_N), "discrete": pulls,
                                    "extrapolated": pull["value"], "continuum": gp.release_pull(big),
@@ -182,6 +189,10 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float) -> tuple[dict, dict]:
         "order_tolerance": tol,
         "order_agrees": None if fit is None else bool(abs(fit["p"] - gp.PREDICTED_ORDER) <= tol),
         "order_excess": None if fit is None else fit["p"] - gp.PREDICTED_ORDER,
+        "fit_derived_orders": two,
+        "fit_without_leading_order": alt,
+        "leading_order_supported": None if two is None or two["chi2_per_dof"] is None else bool(
+            abs(two["coefficients"][0]) >= 3 * two["errors"][0] and two["chi2_per_dof"] < alt["chi2_per_dof"]),
         "estimate_over_measured": [min(ratios), max(ratios)] if ratios else None,
         "dt_check": {"N": check_n, "gap": check_gap, "dt": cfg["dt"], "dt_check": cfg["dt_check"],
                      "t09_difference": abs(pair[cfg["dt_check"]] - pair[cfg["dt"]]) if both else None},
