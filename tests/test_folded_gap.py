@@ -44,7 +44,7 @@ def test_the_discrete_chain_starts_with_the_continuum_pull():
     ns = (400, 800, 1600)
     pulls = [fd.release_acceleration(n, 0.16) for n in ns]
     ext = gp.extrapolate_in_n(ns, pulls)
-    assert ext["value"] == pytest.approx(gp.release_pull(0.16), rel=2e-3)  # 5e-4 measured
+    assert ext["value"] == pytest.approx(gp.release_pull(0.16), rel=2e-3)  # 6.7e-4 measured
     assert 0.5 < ext["order"] < 1.5  # first order in 1/N (the lumped masses at the ends)
     assert pulls[-1] > 0.99 * gp.release_pull(0.16)  # not Calkin and March's 0
 
