@@ -139,8 +139,8 @@ fidelities:
       gap_fixed: 0.01
       frames_run: {N: 100, gap: 0.01, dt: 1.0e-4, scheme: rattle}   # shown in the snapshots and the animation
       # the finite gap: RATTLE N series at dt for each gap (the offset of t(0.9 L)/t_ff from f = 0,
-      # extrapolated in N, fitted by a gap^p); one dt_check run at the second-finest N and the smallest
-      # gap; the measured p agrees with the derived order within order_tolerance
+      # extrapolated in N, fitted by a gap^p); the dt check compares dt and dt_check at n_fixed and
+      # gap_fixed (runs of the sweep); the measured p agrees with the derived order within order_tolerance
       finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15}
     peers:                         # this engine beside MuJoCo (hinge joints) on the folded chain
       n_values: [50]

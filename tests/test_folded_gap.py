@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from replicate import folded_discrete as fd
 from replicate import folded_gap as gp
-from replicate.scenes.folded_discrete import finite_gap
+from replicate.scenes.folded_gap import finite_gap
 
 
 def test_the_rigid_fold_obeys_calkin_march_whatever_its_radius():
@@ -118,7 +118,7 @@ def test_the_finite_gap_block_from_synthetic_runs():
     rows = [{"scheme": "rattle", "success": True, "N": n, "gap": g, "dt": 1e-4, "wall_time_s": 1.0,
              "t09_over_freefall": f0 - 0.2 * g**1.6 + 3.0 / n**2} for g in cfg["gaps"] for n in cfg["n_values"]]
     rows.append({**rows[-2], "dt": 2e-4, "t09_over_freefall": rows[-2]["t09_over_freefall"] + 1e-7})
-    block, table = finite_gap(rows, cfg, f0)
+    block, table = finite_gap(rows, cfg, f0, (200, 0.02))
     assert block["fit"]["p"] == pytest.approx(1.6, abs=1e-6)
     assert block["fit"]["a"] == pytest.approx(-0.2, rel=1e-5)
     assert block["order_agrees"] is True  # |1.6 - 1.5| <= 0.15
@@ -132,9 +132,9 @@ def test_the_finite_gap_block_from_synthetic_runs():
     assert block["order_excess"] == pytest.approx(0.1, abs=1e-6)
     assert block["fit_derived_orders"]["orders"] == [1.5, 2.0]
     assert block["leading_order_supported"] is True  # a gap^1.6 is nearer 3/2 and 2 than 2 and 5/2
-    tight = finite_gap(rows, {**cfg, "order_tolerance": 0.05}, f0)[0]
+    tight = finite_gap(rows, {**cfg, "order_tolerance": 0.05}, f0, (200, 0.02))[0]
     assert tight["order_agrees"] is False
     square = [{**r, "t09_over_freefall": f0 - 0.5 * r["gap"] ** 2 + 3.0 / r["N"] ** 2} for r in rows]
-    block = finite_gap(square, cfg, f0)[0]
+    block = finite_gap(square, cfg, f0, (200, 0.02))[0]
     assert block["fit"]["p"] == pytest.approx(2.0, abs=1e-6)
     assert block["leading_order_supported"] is False  # no term of order 3/2 in these data

@@ -5,11 +5,12 @@ FOLDED_DISCRETE_ANIMATIONS = ["animation"]
 
 
 def folded_discrete_gap_runs():
-    """The finite-gap releases: RATTLE N series at one dt for every gap, and the dt check (the
-    second-finest N, the smallest gap); runs shared with the sweep are the same files."""
-    p = numerics_block("folded_discrete")["finite_gap"]
+    """The finite-gap releases: RATTLE N series at one dt for every gap, and the dt check at the
+    sweep's n_fixed and gap_fixed; runs shared with the sweep are the same files."""
+    fd = numerics_block("folded_discrete")
+    p = fd["finite_gap"]
     runs = {(n, g, p["dt"]) for n in p["n_values"] for g in p["gaps"]}
-    runs.add((sorted(p["n_values"])[-2], min(p["gaps"]), p["dt_check"]))
+    runs |= {(fd["n_fixed"], fd["gap_fixed"], dt) for dt in (p["dt"], p["dt_check"])}
     return [f"results/folded_discrete/runs/N{n}_gap{g:g}_dt{dt:g}_rattle.json" for n, g, dt in sorted(runs)]
 
 

@@ -1,8 +1,10 @@
-"""Rule folded_discrete_summary: every release in one table, results/folded_discrete/fall.csv; the finite gap,
-results/folded_discrete/gap_offsets.csv."""
+"""Rule folded_discrete_summary: every release in one table, results/folded_discrete/fall.csv, and
+the folded chain at a finite gap, results/folded_discrete/gap_offsets.csv (the summary's finite_gap)."""
 from replicate.logs import logged
 from replicate.scenes.folded_discrete import summarize
+from replicate.scenes.folded_gap import summarize_gap
 
 with logged(snakemake.log[0]):
-    summarize(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json,
-              snakemake.input.gap_runs, snakemake.output.gap_csv)
+    cfg, out = snakemake.params.cfg, snakemake.output
+    gap = summarize_gap(snakemake.input.gap_runs, cfg, out.gap_csv)
+    summarize(snakemake.input.runs, cfg, out.csv, out.json, blocks={"finite_gap": gap})
