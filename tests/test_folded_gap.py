@@ -138,3 +138,30 @@ def test_the_finite_gap_block_from_synthetic_runs():
     block = finite_gap(square, cfg, f0, (200, 0.02))[0]
     assert block["fit"]["p"] == pytest.approx(2.0, abs=1e-6)
     assert block["leading_order_supported"] is False  # no term of order 3/2 in these data
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.floats(min_value=1e-6, max_value=0.6))
+def test_the_pull_is_positive_and_below_its_small_gap_form(gap):
+    b0 = (1 - math.pi * gap / 2) / 2
+    pull = gp.release_pull(gap)
+    assert 0 < pull < gap / 2 / (b0 * math.sinh(math.pi))
+    assert gp.predicted_offset(gap) < 0
+
+
+@pytest.mark.parametrize(
+    ("call", "words"),
+    [(lambda: gp.release_pull(0.0), "gap"), (lambda: gp.release_pull(0.7), "no arms"),
+     (lambda: gp.rigid_fold_t09_over_freefall(-0.1), "gap"), (lambda: gp.rigid_fold_t09_over_freefall(0.7), "no arms"),
+     (lambda: gp.predicted_offset(float("nan")), "gap")],
+)
+def test_bad_gaps_are_named(call, words):
+    with pytest.raises(gp.FoldedGapError, match=words):
+        call()
+
+
+def test_the_discrete_release_needs_steps_to_fit():
+    with pytest.raises(fd.FoldedDiscreteError, match="t_fit"):
+        fd.release_acceleration(20, 0.1, t_fit=5e-5, dt=1e-5)
+    with pytest.raises(fd.FoldedDiscreteError, match="gap"):
+        fd.release_acceleration(20, 0.0)
