@@ -17,6 +17,7 @@ COLUMNS = {
     "links": "",
     "t09_over_freefall": "1 (t(0.9 L) / sqrt(1.8 L/g))",
     "f_effective": "1 (the continuum f with the same t09)",
+    "f_effective_note": "(why f_effective is None)",
     "energy_lost_at_09": "1 (of the potential energy released)",
     "support_rel_diff_f0": "1 (support force at tip drops 0.25, 0.5, 0.75 L against the continuum f = 0, worst)",
     "support_rel_diff_f_effective": "1 (the same against the continuum at the effective f)",
@@ -61,11 +62,13 @@ def cheapest_within(rows: list[dict], reference: float, tolerances=TOLERANCES) -
     return out
 
 
-def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
+def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_json: str | Path,
+              blocks: dict | None = None) -> dict:
     """Every run in one tidy table, sorted by scheme, gap, dt and N; and a summary: the continuum's
     t09 for f = 0, 1/2, 1; per scheme, the effective f of the finest run (largest N, then
-    smallest dt and gap) that reached 0.9 L; and the cheapest run within each of TOLERANCES of
-    the f = 0 continuum (:func:`cheapest_within`)."""
+    smallest dt and gap) that reached 0.9 L; the cheapest run within each of TOLERANCES of
+    the f = 0 continuum (:func:`cheapest_within`); and ``blocks`` (such as ``finite_gap``, from
+    :mod:`replicate.scenes.folded_gap`) as they are."""
     rows = sorted((read_json(p)["row"] for p in inputs), key=lambda r: (r["scheme"], -r["gap"], -r["dt"], r["N"]))
     cont = {f"continuum_f{f:g}": fd.continuum_t09_over_freefall(f) for f in (0.0, 0.5, 1.0)}
     wall = sum(r["wall_time_s"] for r in rows)
@@ -90,12 +93,15 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
         "f_effective_order_in_n": orders,
         "runs": len(rows),
         "failed_runs": sum(not r["success"] for r in rows),
-        "finest": {s: {k: r[k] for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "energy_lost_at_09",
+        "finest": {s: {k: r.get(k) for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "f_effective_note",
+                                             "energy_lost_at_09",
                                          "support_rel_diff_f0", "support_rel_diff_f_effective")}
                    for s, (_, r) in finest.items()},
         "continuum_support_f0": dict(zip(map(str, fd.SUPPORT_DROPS),
                                          fd.continuum_support(0.0, fd.SUPPORT_DROPS).tolist(), strict=True)),
         "wall_time_s": wall,
     }
+    summary.update(blocks or {})
     write_json(out_json, summary, prov)
     return summary
+
