@@ -66,6 +66,7 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     blade_pickup_tolerance_deg: 3.0   # the preset's tolerance on the blade-phase pick-up angle
     force_rel_tolerance: 0.3   # impact force against -(sigma- - mu s0'^2) sin(theta)
     carried_kink_rel_tolerance: 0.15  # free pick-up: jump over the blade's, and speed over the wave speed, near 1
+    falling_ratio: 0.8         # a jump reading below this fraction of the previous N's is falling: not a kink
 
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
@@ -89,8 +90,13 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
   omega: 2.0                   # its angular frequency, sqrt(g/a): peak speed 0.6 sqrt(g a)
   periods: 4
   bins: 12                     # phase bins
-  force_tolerance: 0.005       # a concentrated floor force above this counts, mu g a
-  thresholds: {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, force: 0.005}
+  thresholds:                  # as the bubble's; force: a concentrated floor force above this counts, mu g a
+    {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, falling_ratio: 0.8, force: 0.005}
+
+# When a summary reports a Richardson extrapolate in N (replicate.refinement.study): its measured
+# order within [order_min, order_max] and, with four values or more, its error estimate below
+# error_fraction of the value; else the values are not converging geometrically.
+refinement: {order_min: 0.3, order_max: 10.0, error_fraction: 0.5}
 
 # Numerical parameters, by fidelity preset and scene.
 fidelities:

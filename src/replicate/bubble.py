@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import contact_points as cp
+from . import contact_points
 from .chain import ChainModel, simulate
 from .validate import numbers, positive
 
@@ -118,14 +118,14 @@ def run(scene: BubbleScene, n_links: int, dt: float, record_dt: float = 0.01, ma
     if not r.success:
         raise BubbleError(f"the bubble run at N = {n_links}, dt = {dt} failed: {r.message}")
     series = measure(m, r.t, r.x, r.tension, r.contact_impulse, scene.window)
-    return cp.run_summary(r, series, start)
+    return contact_points.run_summary(r, series, start)
 
 
 def bubble_run(y: np.ndarray, h: float, min_bubble: float = 0.05) -> tuple[int, int] | None:
     """The bubble: the airborne run that holds the highest node (not a ripple beside it), with
     floor nodes on both sides and at least ``min_bubble`` long; None if there is none."""
     top = int(np.argmax(y))
-    for a, b in cp.airborne_runs(y):
+    for a, b in contact_points.airborne_runs(y):
         if a <= top <= b:
             return (a, b) if a > 0 and b < len(y) - 1 and (b - a + 2) * h >= min_bubble else None
     return None
@@ -148,13 +148,14 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float, min_bubble: fl
         for side, node, direction in (("impact", a - 1, 1), ("pickup", b + 1, -1)):
             out[f"{side}_x"][k] = x[k, node, 0]
             out[f"{side}_s"][k] = node * h
-            out[f"{side}_jump"][k] = cp.contact_angle(x[k], node, direction, window, h)
-            out[f"{side}_bend"][k] = cp.bend_length_or_nan(x[k], node, direction, window, h)
-            out[f"{side}_force"][k] = cp.floor_reaction(impulse[k], interval, node, direction, window, h, weight)
-            out[f"{side}_sigma"][k] = cp.airborne_tension(tension[k], node, direction, window, h)
+            out[f"{side}_jump"][k] = contact_points.contact_angle(x[k], node, direction, window, h)
+            out[f"{side}_bend"][k] = contact_points.bend_length_or_nan(x[k], node, direction, window, h)
+            out[f"{side}_force"][k] = contact_points.floor_reaction(impulse[k], interval, node, direction, window, h,
+                                                                     weight)
+            out[f"{side}_sigma"][k] = contact_points.airborne_tension(tension[k], node, direction, window, h)
     out["t"] = np.asarray(t, float)
     for side in ("impact", "pickup"):
-        out[f"{side}_speed"] = cp.material_speed(out["t"], out[f"{side}_s"], span=3)
+        out[f"{side}_speed"] = contact_points.material_speed(out["t"], out[f"{side}_s"], span=3)
         sig = np.maximum(out[f"{side}_sigma"], 0.0)  # a slack side carries no tension
         with np.errstate(divide="ignore", invalid="ignore"):
             out[f"{side}_criterion"] = np.abs(out[f"{side}_speed"]) / np.sqrt(sig)  # inf where slack
@@ -171,19 +172,20 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
         sel = (t >= lo) & (t <= hi) & np.isfinite(series["impact_jump"]) & np.isfinite(series["impact_speed"])
         if sel.sum() < 3:
             raise BubbleError(f"the bubble is not there for most of the {phase} window {lo}..{hi}")
-        mean = {k: cp.finite_mean(v[sel]) for k, v in series.items()
+        mean = {k: contact_points.finite_mean(v[sel]) for k, v in series.items()
                 if k not in ("t", "impact_force_predicted") and not k.endswith(("criterion", "bend"))}
-        # the predicted force from ds0/dt fitted over the window's own records (cp.window_speed),
+        # the predicted force from ds0/dt fitted over the window's own records (contact_points.window_speed),
         # not the series' own, which takes it from local slopes
-        speed = cp.window_speed(t[sel], series["impact_s"][sel])
+        speed = contact_points.window_speed(t[sel], series["impact_s"][sel])
         sig = np.maximum(series["impact_sigma"][sel], 0.0)
-        mean["impact_force_predicted"] = cp.finite_mean(-(sig - speed**2) * np.sin(series["impact_jump"][sel]))
+        predicted = -(sig - speed**2) * np.sin(series["impact_jump"][sel])
+        mean["impact_force_predicted"] = contact_points.finite_mean(predicted)
         out[phase] = {
             "pickup_jump_deg": math.degrees(mean["pickup_jump"]),
             "impact_jump_deg": math.degrees(mean["impact_jump"]),  # both exist on every record selected
             # the arclength over which the tangent turns, shrinking with N at a kink: the median
-            "pickup_bend": cp.finite_median(series["pickup_bend"][sel]),
-            "impact_bend": cp.finite_median(series["impact_bend"][sel]),
+            "pickup_bend": contact_points.finite_median(series["pickup_bend"][sel]),
+            "impact_bend": contact_points.finite_median(series["impact_bend"][sel]),
             "impact_force": mean["impact_force"],
             "impact_force_predicted": mean["impact_force_predicted"],
             "impact_force_over_predicted": mean["impact_force"] / mean["impact_force_predicted"]
@@ -195,8 +197,8 @@ def phase_summary(scene: BubbleScene, series: dict) -> dict[str, dict]:
             "pickup_speed": mean["pickup_speed"],
             # the median: the criterion is infinite where the airborne side is slack (None if
             # it is slack most of the window)
-            "impact_criterion": cp.criterion_median(series["impact_criterion"][sel]),
-            "pickup_criterion": cp.criterion_median(series["pickup_criterion"][sel]),
+            "impact_criterion": contact_points.criterion_median(series["impact_criterion"][sel]),
+            "pickup_criterion": contact_points.criterion_median(series["pickup_criterion"][sel]),
             "impact_slack_fraction": float(np.mean(~np.isfinite(series["impact_criterion"][sel]))),
             "records": int(sel.sum()),
         }

@@ -1,18 +1,24 @@
 """The workflow's configuration: JSON-Schema validation with plain messages, and fidelity presets.
 
 ``config/config.yaml`` holds every physical and numerical parameter.  The numerical ones sit in
-``fidelities.<preset>.<scene>`` and the user picks a preset with ``--config fidelity=...``;
-:func:`scene_settings` merges the physical settings of a scene with its preset.
+``fidelities.<preset>.<scene>`` and the user picks a preset with ``--config fidelity=...``.
+:func:`check_config` fills the schema's defaults and validates (the workflow runs it before any
+job); :func:`job_params` gives each rule exactly the settings its job reads (:data:`JOB_PARAMS`),
+so that a change reruns only the jobs that read it; :func:`contact_sweep` and
+:func:`folded_discrete_sweep` give the runs of a refinement study (:mod:`replicate.refinement`).
 """
 
 from __future__ import annotations
 
 import itertools
+import json
 from collections.abc import Mapping
 from pathlib import Path
 
 import jsonschema
 import yaml
+
+from .refinement import RefinementError, Sweep, sweep_of
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -48,6 +54,27 @@ def _allowed(error: jsonschema.ValidationError) -> str:
         if key in schema:
             bits.append(f"{key} {schema[key]}")
     return "; ".join(bits)
+
+
+def _with_defaults(validator_class):
+    """A validator that fills in every ``default`` of the schema where the config has no value."""
+    properties = validator_class.VALIDATORS["properties"]
+
+    def fill(validator, props, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in props.items():
+                if isinstance(sub, Mapping) and "default" in sub:
+                    instance.setdefault(name, sub["default"])
+        yield from properties(validator, props, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": fill})
+
+
+def fill_defaults(config: dict, schema: Mapping) -> dict:
+    """Fill in, in place, the schema's defaults where ``config`` has no value; return it."""
+    for _ in _with_defaults(jsonschema.Draft202012Validator)(schema).iter_errors(config):
+        pass
+    return config
 
 
 def describe_errors(config: Mapping, schema: Mapping) -> list[str]:
@@ -116,13 +143,17 @@ def _series(where: str, node) -> list[str]:
 CONTACT_SCENES = ("bubble", "lowering", "vibration")
 
 
-def folded_discrete_sweep(p: Mapping) -> list[tuple[int, float, float, str]]:
-    """The releases of the discrete folded chain, (N, gap, dt, scheme): the N series at the
-    smallest dt for every gap, and the dt series at ``n_fixed`` and ``gap_fixed``, each once."""
-    dt_min = min(p["dt_values"])
-    runs = {(n, g, dt_min, s) for n in p["n_values"] for g in p["gaps"] for s in p["schemes"]}
-    runs |= {(p["n_fixed"], p["gap_fixed"], dt, s) for dt in p["dt_values"] for s in p["schemes"]}
-    return sorted(runs, key=lambda r: (r[3], -r[1], -r[2], r[0]))
+def contact_sweep(p: Mapping) -> Sweep:
+    """A contact scene's runs from its preset ``p``: the N series (``n_values``) at ``dt_fixed``
+    and the dt series (``dt_values``) at ``n_fixed`` (:func:`replicate.refinement.sweep_of`)."""
+    return sweep_of(p)
+
+
+def folded_discrete_sweep(p: Mapping) -> Sweep:
+    """The releases of the discrete folded chain: the N series at the smallest dt for every gap,
+    and the dt series at ``n_fixed`` and ``gap_fixed``, each for every scheme."""
+    return Sweep({"N": p["n_values"], "dt": p["dt_values"], "gap": p["gaps"], "scheme": p["schemes"]},
+                 {"N": p["n_fixed"], "dt": min(p["dt_values"]), "gap": p["gap_fixed"]}, across={"N": ["gap"]})
 
 
 def _scene_runs(preset: str, settings: Mapping) -> list[str]:
@@ -136,15 +167,20 @@ def _scene_runs(preset: str, settings: Mapping) -> list[str]:
         if "dt_fixed" in p and p["dt_fixed"] not in p.get("dt_values", []):
             msgs.append(f"config key 'fidelities.{preset}.{scene}.dt_fixed' = {p['dt_fixed']!r} must be one of "
                         "its dt_values")
-    fd = settings.get("folded_discrete", {})
-    if {"n_fixed", "gap_fixed", "n_values", "gaps"} <= set(fd):
-        if fd["n_fixed"] not in fd["n_values"] or fd["gap_fixed"] not in fd["gaps"]:
+    discrete = settings.get("folded_discrete", {})
+    if {"n_fixed", "gap_fixed", "n_values", "gaps"} <= set(discrete):
+        if discrete["n_fixed"] not in discrete["n_values"] or discrete["gap_fixed"] not in discrete["gaps"]:
             msgs.append(f"config keys 'fidelities.{preset}.folded_discrete.n_fixed' and 'gap_fixed' must be "
                         "among its n_values and gaps")
-        run = fd.get("frames_run")
-        if run and (run["N"], run["gap"], run["dt"], run["scheme"]) not in folded_discrete_sweep(fd):
-            msgs.append(f"config key 'fidelities.{preset}.folded_discrete.frames_run' = {run!r} must be one of "
-                        "the releases run")
+        run = discrete.get("frames_run")
+        try:
+            held = run is None or folded_discrete_sweep(discrete).holds(run)
+        except RefinementError as exc:
+            msgs.append(f"config key 'fidelities.{preset}.folded_discrete' does not make a sweep: {exc}")
+        else:
+            if not held:
+                msgs.append(f"config key 'fidelities.{preset}.folded_discrete.frames_run' = {run!r} must be one "
+                            "of the releases run")
     return msgs
 
 
@@ -181,13 +217,18 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
     return msgs
 
 
-def check_config(config: Mapping, schema: Mapping | None = None, expected: Mapping | None = None) -> None:
-    """Raise :class:`ConfigError` listing every violation; return None if the config is valid."""
-    msgs = describe_errors(config, schema or load_schema())
+def check_config(config: dict, schema: Mapping | None = None, expected: Mapping | None = None) -> dict:
+    """The one merge-and-validate, the one the workflow runs: fill in the schema's defaults (in
+    place), then raise :class:`ConfigError` listing every violation of the schema or, if none,
+    of :func:`cross_key_errors`; return the config."""
+    schema = schema or load_schema()
+    fill_defaults(config, schema)
+    msgs = describe_errors(config, schema)
     if not msgs:
         msgs = cross_key_errors(config, expected)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+    return config
 
 
 def load_config(path: str | Path = CONFIG, expected: str | Path | None = EXPECTED, **overrides) -> dict:
@@ -195,17 +236,120 @@ def load_config(path: str | Path = CONFIG, expected: str | Path | None = EXPECTE
     cfg = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     cfg.update(overrides)
     exp = yaml.safe_load(Path(expected).read_text(encoding="utf-8")) if expected else None
-    check_config(cfg, expected=exp)
-    return cfg
+    return check_config(cfg, expected=exp)
 
 
-def scene_settings(config: Mapping, scene: str) -> dict:
-    """A scene's physical settings merged with its numerical settings at the chosen fidelity."""
+# ------------------------------------------------------------------------------------------
+# what each job is given: one getter per rule, each job's params what it reads
+# ------------------------------------------------------------------------------------------
+def fidelity_block(config: Mapping, scene: str) -> dict:
+    """A scene's numerical settings at the chosen fidelity."""
     fid = config["fidelity"]
     presets = config["fidelities"]
     if fid not in presets:
         raise ConfigError(f"config key 'fidelity' = {fid!r} is not allowed: choose one of {sorted(presets)}")
-    merged = dict(config.get(scene, {}))
-    merged.update(presets[fid].get(scene, {}))
-    merged["fidelity"] = fid
-    return merged
+    if scene not in presets[fid]:
+        raise ConfigError(f"config key 'fidelities.{fid}' has no block '{scene}'")
+    return dict(presets[fid][scene])
+
+
+def _pick(node: Mapping, *keys: str) -> dict:
+    return {k: node[k] for k in keys}
+
+
+SWEEP_KEYS = ("n_values", "n_fixed", "dt_fixed", "dt_values")  # a contact scene's refinement study
+
+
+def _with_fidelity(config: Mapping, params: Mapping) -> dict:
+    return {**params, "fidelity": config["fidelity"]}
+
+
+def _folded_chain_solve(c):
+    return _with_fidelity(c, {**_pick(c["folded_chain"], "length", "gravity", "mass_per_length"),
+                              **_pick(fidelity_block(c, "folded_chain"), "route", "n_output", "n_end", "y_min",
+                                      "reference_dps")})
+
+
+def _folded_chain_pareto(c):
+    """The routes' study, and the tolerance of every preset (it names the cheapest route of each)."""
+    tolerances = {name: p["folded_chain"]["tolerance"] for name, p in c["fidelities"].items()}
+    study = _pick(fidelity_block(c, "folded_chain"), "route", "n_output", "n_end", "y_min", "pareto")
+    return _with_fidelity(c, {**study, "tolerances": tolerances})
+
+
+def _folded_chain_benchmark(c):
+    p = fidelity_block(c, "folded_chain")
+    return _with_fidelity(c, {**_pick(p, "route", "n_output", "benchmark"),
+                              "pareto": _pick(p["pareto"], "f_values")})
+
+
+def _chain_study(study: str, *physical: str):
+    def get(c):
+        return {**fidelity_block(c, "chain")[study], **_pick(c["chain"], *physical)}
+
+    return get
+
+
+def _contact_run(scene: str, *physical: str):
+    def get(c):
+        return {**_pick(c[scene], *physical), **_pick(fidelity_block(c, scene), "record_dt", "max_halvings")}
+
+    return get
+
+
+def _contact_summary(scene: str):
+    """A contact scene's summary: its refinement study, the refinement gate and the thresholds;
+    with the scene's physical settings, which the book quotes from the summary's provenance."""
+    def get(c):
+        return _with_fidelity(c, {**c[scene], **_pick(fidelity_block(c, scene), *SWEEP_KEYS),
+                                  "refinement": c["refinement"]})
+
+    return get
+
+
+def _vibration_run(c):
+    p = _contact_run("vibration", "line", "amplitude", "omega", "periods", "bins")(c)
+    return {**p, "thresholds": _pick(c["vibration"]["thresholds"], "force")}
+
+
+JOB_PARAMS = {
+    "audit": lambda c: _pick(c, "paper"),
+    "audit_mutations": lambda c: _with_fidelity(c, fidelity_block(c, "symbolic")),
+    "folded_chain_solve": _folded_chain_solve,
+    "folded_chain_summary": lambda c: _with_fidelity(c, _pick(fidelity_block(c, "folded_chain"), "reference_dps")),
+    "folded_chain_pareto": _folded_chain_pareto,
+    "folded_chain_benchmark": _folded_chain_benchmark,
+    "peeling": lambda c: _with_fidelity(c, {**c["peeling"], **fidelity_block(c, "peeling")}),
+    "admissibility": lambda c: _with_fidelity(c, {**c["admissibility"], **fidelity_block(c, "admissibility")}),
+    "chain_hanging": _chain_study("hanging", "mode_amplitude"),
+    "chain_falling": _chain_study("falling", "falling_fraction"),
+    "chain_energy": _chain_study("energy", "swing_angle_deg"),
+    "chain_heap": _chain_study("heap", "lift_speed", "pull_speed"),
+    "chain_pickup": _chain_study("pickup"),
+    "chain_benchmark": lambda c: fidelity_block(c, "chain")["benchmark"],
+    "folded_discrete_run": lambda c: _pick(fidelity_block(c, "folded_discrete"), "max_halvings"),
+    "folded_discrete_summary": lambda c: _with_fidelity(c, _pick(
+        fidelity_block(c, "folded_discrete"), "n_values", "gaps", "dt_values", "schemes", "n_fixed", "gap_fixed")),
+    "peers_benchmark": lambda c: fidelity_block(c, "peers"),
+    "bubble_run": _contact_run("bubble", "scene"),
+    "bubble_summary": _contact_summary("bubble"),
+    "lowering_run": _contact_run("lowering", "line", "measure_height", "band", "speeds", "frames_speed"),
+    "lowering_summary": _contact_summary("lowering"),
+    "vibration_run": _vibration_run,
+    "vibration_summary": _contact_summary("vibration"),
+    "status": lambda c: _with_fidelity(c, {}),
+    "book": lambda c: _with_fidelity(c, {}),
+}
+
+
+def canonical(value):
+    """Keys sorted at every level: Snakemake compares params as text, so the order in which a
+    config file happens to list its keys must not rerun a rule."""
+    return json.loads(json.dumps(value, sort_keys=True))
+
+
+def job_params(config: Mapping, rule: str) -> dict:
+    """What the job of ``rule`` reads of the (validated) config, keys sorted (:data:`JOB_PARAMS`)."""
+    if rule not in JOB_PARAMS:
+        raise ConfigError(f"rule = {rule!r} has no params getter: the rules given params are {sorted(JOB_PARAMS)}")
+    return canonical(JOB_PARAMS[rule](config))

@@ -21,7 +21,7 @@ import time
 import numpy as np
 from scipy.optimize import OptimizeResult, brentq
 
-from . import folded_chain as fc
+from . import folded_chain
 from .chain import ChainError, ChainModel, simulate
 from .validate import count, positive
 
@@ -73,7 +73,7 @@ def folded_positions(n_links: int, gap: float) -> np.ndarray:
 def continuum_t09_over_freefall(f: float) -> float:
     """t(0.9 L)/t_freefall(0.9 L) of the continuum with dissipation f: the tip drop l - 2y reaches
     0.9 l at falling length y = 0.05 l (shock_governing_equation, closed form)."""
-    t = fc.exact_at_falling_length(f, np.array([(1.0 - DROP) / 2.0]))["t"][0]
+    t = folded_chain.exact_at_falling_length(f, np.array([(1.0 - DROP) / 2.0]))["t"][0]
     return float(t / FREEFALL_09)
 
 
@@ -81,7 +81,7 @@ def continuum_support(f: float, drops) -> np.ndarray:
     """The continuum's force on the support (units mu g L) where the tip has dropped ``drops``
     (fractions of L): (1 + f) u^2 + s0 at falling length (1 - drop)/2 (appendix B)."""
     y = (1.0 - np.asarray(drops, float)) / 2.0
-    return fc.exact_at_falling_length(f, y)["support_force"]
+    return folded_chain.exact_at_falling_length(f, y)["support_force"]
 
 
 def effective_f(t09_over_freefall: float) -> float | None:

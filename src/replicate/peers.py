@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from . import folded_discrete as fd
+from . import folded_discrete
 from .validate import count, positive
 
 INTEGRATORS = ("Euler", "RK4", "implicitfast")
@@ -58,7 +58,7 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
         raise PeerError(f"integrator must be one of {INTEGRATORS}, got {integrator!r}")
     model = mujoco.MjModel.from_xml_string(mujoco_model_xml(n, dt, integrator))
     data = mujoco.MjData(model)
-    x = fd.folded_positions(n, gap)
+    x = folded_discrete.folded_positions(n, gap)
     d = np.diff(x, axis=0)
     angle = -np.arctan2(d[:, 0], -d[:, 1])  # each link's angle from hanging straight down
     data.qpos[:] = np.concatenate([[angle[0]], np.diff(angle)])  # hinges hold relative angles
@@ -77,8 +77,8 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
         if bad.number or not math.isfinite(drop):  # MuJoCo resets an unstable state and goes on
             ok = False
             break
-        if drop >= fd.DROP:
-            t09 = prev_t + (fd.DROP - prev_drop) * (data.time - prev_t) / (drop - prev_drop)
+        if drop >= folded_discrete.DROP:
+            t09 = prev_t + (folded_discrete.DROP - prev_drop) * (data.time - prev_t) / (drop - prev_drop)
             break
         prev_t, prev_drop = data.time, drop
     wall = time.perf_counter() - start
@@ -91,19 +91,19 @@ def mujoco_fall(n_links: int, dt: float, integrator: str = "RK4", gap: float = 0
         "steps": i + 1,
         "us_per_step": wall / (i + 1) * 1e6,
         "wall_time_s": wall,
-        "t09_over_freefall": None if t09 is None else t09 / fd.FREEFALL_09,
+        "t09_over_freefall": None if t09 is None else t09 / folded_discrete.FREEFALL_09,
         "link_error_max": 0.0,  # joint coordinates: the links cannot stretch
         "energy_drift": (float(data.energy.sum()) - e0) / max(abs(released), 1e-300) if ok else None,
         "success": ok and t09 is not None,
         "message": "ok" if ok and t09 is not None else (
             f"unstable at step {i + 1} (t = {(i + 1) * dt:.4g}; MuJoCo's bad-acceleration warning)" if not ok
-            else f"the tip never fell {fd.DROP} L"),
+            else f"the tip never fell {folded_discrete.DROP} L"),
     }
 
 
 def engine_fall(n_links: int, dt: float, scheme: str = "rattle", gap: float = 0.01) -> dict:
     """The same release with this engine (``replicate.folded_discrete.fall``), timed the same way."""
-    r = fd.fall(n_links, gap, dt, scheme)
+    r = folded_discrete.fall(n_links, gap, dt, scheme)
     return {
         "engine": "replicate",
         "scheme": scheme,

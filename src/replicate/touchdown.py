@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import contact_points as cp
+from . import contact_points
 from .chain import ChainModel, simulate
 from .validate import numbers, positive
 
@@ -142,7 +142,7 @@ def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, recor
     series = measure(m, r.t, r.x, r.tension, r.contact_impulse, line.window)
     series["fairlead_x"], series["fairlead_y"] = fair[:, 0], fair[:, 1]
     series["fairlead_vy"] = np.gradient(fair[:, 1], r.t)
-    return cp.run_summary(r, series, start)
+    return contact_points.run_summary(r, series, start)
 
 
 def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
@@ -159,12 +159,12 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
         node = int(air[0]) - 1  # the last floor node
         out["touchdown_x"][k] = x[k, node, 0]
         out["touchdown_s"][k] = node * h
-        out["jump"][k] = cp.contact_angle(x[k], node, 1, window, h)
-        out["bend"][k] = cp.bend_length_or_nan(x[k], node, 1, window, h)
-        out["force"][k] = cp.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
-        out["sigma"][k] = cp.airborne_tension(tension[k], node, 1, window, h)
+        out["jump"][k] = contact_points.contact_angle(x[k], node, 1, window, h)
+        out["bend"][k] = contact_points.bend_length_or_nan(x[k], node, 1, window, h)
+        out["force"][k] = contact_points.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
+        out["sigma"][k] = contact_points.airborne_tension(tension[k], node, 1, window, h)
     out["t"] = np.asarray(t, float)
-    out["speed"] = cp.material_speed(out["t"], out["touchdown_s"], span=3)
+    out["speed"] = contact_points.material_speed(out["t"], out["touchdown_s"], span=3)
     sig = np.maximum(out["sigma"], 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         out["criterion"] = np.abs(out["speed"]) / np.sqrt(sig)

@@ -13,7 +13,7 @@ rule admissibility:
         lowering="results/admissibility/lowering.csv",
         checks="results/admissibility/checks.json",
     params:
-        cfg=lambda w: settings("admissibility"),
+        cfg=job("admissibility"),
     log:
         "logs/admissibility/admissibility.log",
     benchmark:

@@ -28,7 +28,7 @@ rule status:
         json="results/status/status.json",
     params:
         names=STATUS_FILES,
-        cfg=lambda w: {"fidelity": config["fidelity"]},
+        cfg=job("status"),
     log:
         "logs/book/status.log",
     script:
@@ -51,7 +51,7 @@ rule book:
         src=lambda w: BOOK_SRC,
         names=BOOK_FILES,
         figure_names=BOOK_FIGURE_KEYS,
-        cfg=lambda w: {"fidelity": config["fidelity"]},
+        cfg=job("book"),
     log:
         "logs/book/book.log",
     benchmark:

@@ -12,7 +12,7 @@ rule bubble_run:
         frames="results/bubble/runs/N{N}_dt{dt}_frames.csv",
         json="results/bubble/runs/N{N}_dt{dt}.json",
     params:
-        cfg=lambda w: contact_run_params("bubble"),
+        cfg=job("bubble_run"),
     wildcard_constraints:
         N=r"\d+",
         dt=r"[0-9.e+-]+",
@@ -32,7 +32,7 @@ rule bubble_summary:
         csv="results/bubble/kinks.csv",
         json="results/bubble/summary.json",
     params:
-        cfg=lambda w: settings("bubble"),
+        cfg=job("bubble_summary"),
     log:
         "logs/bubble/summary.log",
     script:

@@ -12,8 +12,7 @@ rule chain_hanging:
         out_json="results/chain_validation/hanging.json",
     params:
         study="hanging",
-        physical=lambda w: physical("chain"),
-        numerics=lambda w: numerics("chain", "hanging"),
+        cfg=job("chain_hanging"),
     log:
         "logs/chain/hanging.log",
     benchmark:
@@ -32,8 +31,7 @@ rule chain_falling:
         out_json="results/chain_validation/falling.json",
     params:
         study="falling",
-        physical=lambda w: physical("chain"),
-        numerics=lambda w: numerics("chain", "falling"),
+        cfg=job("chain_falling"),
     log:
         "logs/chain/falling.log",
     benchmark:
@@ -51,8 +49,7 @@ rule chain_energy:
         out_json="results/chain_validation/energy.json",
     params:
         study="energy",
-        physical=lambda w: physical("chain"),
-        numerics=lambda w: numerics("chain", "energy"),
+        cfg=job("chain_energy"),
     log:
         "logs/chain/energy.log",
     benchmark:
@@ -70,8 +67,7 @@ rule chain_heap:
         out_json="results/chain_validation/heap.json",
     params:
         study="heap",
-        physical=lambda w: physical("chain"),
-        numerics=lambda w: numerics("chain", "heap"),
+        cfg=job("chain_heap"),
     log:
         "logs/chain/heap.log",
     benchmark:
@@ -89,8 +85,7 @@ rule chain_pickup:
         out_json="results/chain_validation/pickup.json",
     params:
         study="pickup",
-        physical=lambda w: physical("chain"),
-        numerics=lambda w: numerics("chain", "pickup"),
+        cfg=job("chain_pickup"),
     log:
         "logs/chain/pickup.log",
     benchmark:
@@ -123,7 +118,7 @@ rule chain_benchmark:
         csv="results/benchmarks/chain_cost.csv",
         json="results/benchmarks/chain.json",
     params:
-        cfg=lambda w: numerics("chain", "benchmark"),
+        cfg=job("chain_benchmark"),
     log:
         "logs/chain/benchmark.log",
     benchmark:

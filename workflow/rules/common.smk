@@ -1,54 +1,23 @@
 # Shared set-up: validate the config before any job runs, and the helpers of thin rules.
-import json
 from pathlib import Path
 
 import yaml
-from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
 from replicate.book import files_read as book_files
-from replicate.config import ConfigError, cross_key_errors, describe_errors, folded_discrete_sweep, load_schema
+from replicate.config import check_config, contact_sweep, folded_discrete_sweep, fidelity_block, job_params, load_schema
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
 
-try:
-    validate(config, SCHEMA, set_default=True)  # the schema holds the defaults
-except WorkflowError:
-    raise ConfigError(
-        "invalid configuration:\n  " + "\n  ".join(describe_errors(config, load_schema(SCHEMA)))
-    ) from None
-_cross = cross_key_errors(config, yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
-if _cross:
-    raise ConfigError("invalid configuration:\n  " + "\n  ".join(_cross))
+# the one merge-and-validate: the schema's defaults filled in, every violation named
+check_config(config, load_schema(SCHEMA), yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
 
 
-def canonical(value):
-    """Keys sorted at every level: Snakemake compares params as text, so the order in which a
-    config file happens to list its keys must not rerun a rule."""
-    return json.loads(json.dumps(value, sort_keys=True))
-
-
-def settings(scene):
-    """A scene's physical settings merged with its numerical ones at the chosen fidelity."""
-    return canonical({**config.get(scene, {}), **numerics_block(scene), "fidelity": config["fidelity"]})
-
-
-def physical(scene):
-    """A scene's physical settings."""
-    return canonical(config[scene])
-
-
-def numerics(scene, study):
-    """The numerical settings of one study of a scene at the chosen fidelity."""
-    return canonical(lookup(dpath=f"fidelities/{config['fidelity']}/{scene}/{study}", within=config))
-
-
-def numerics_block(scene):
-    """The numerical settings of a scene at the chosen fidelity."""
-    return canonical(lookup(dpath=f"fidelities/{config['fidelity']}/{scene}", within=config))
+def job(rule):
+    """What the job of ``rule`` reads of the config (replicate.config.job_params)."""
+    return lambda wildcards: job_params(config, rule)
 
 
 def code(script):
@@ -74,41 +43,30 @@ def figure_meta(scene, names):
 
 def folded_discrete_runs():
     """The releases: the N series at the smallest dt for every gap, the dt series at one N and gap."""
-    return [f"results/folded_discrete/runs/N{n}_gap{g:g}_dt{dt:g}_{s}.json"
-            for n, g, dt, s in folded_discrete_sweep(numerics_block("folded_discrete"))]
+    return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
+            for r in folded_discrete_sweep(fidelity_block(config, "folded_discrete")).runs()]
 
 
 def contact_runs(scene, pattern):
     """A contact scene's runs: the N series at dt_fixed and the dt series at n_fixed, each once."""
-    p = numerics_block(scene)
-    pairs = {(n, p["dt_fixed"]) for n in p["n_values"]} | {(p["n_fixed"], dt) for dt in p["dt_values"]}
-    return [pattern.format(N=n, dt=f"{dt:g}") for n, dt in sorted(pairs, key=lambda nd: (-nd[1], nd[0]))]
+    return [pattern.format(N=r["N"], dt=f"{r['dt']:g}") for r in contact_sweep(fidelity_block(config, scene)).runs()]
 
 
 def shown_run(scene, pattern):
     """The run of a contact scene whose frames the snapshots and the animation show."""
-    p = numerics_block(scene)
+    p = fidelity_block(config, scene)
     return pattern.format(N=p["n_fixed"], dt=f"{p['dt_fixed']:g}")
-
-
-def contact_run_params(scene):
-    """What one run of a contact scene depends on (not the list of runs)."""
-    keys = ("record_dt", "max_halvings")
-    return canonical({**physical(scene), **{k: numerics_block(scene)[k] for k in keys}})
 
 
 def folded_discrete_frames_run(suffix):
     """The release whose frames the snapshots and the animation of the folded chain show."""
-    r = numerics_block("folded_discrete")["frames_run"]
+    r = fidelity_block(config, "folded_discrete")["frames_run"]
     return f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}{suffix}"
 
 
 def f_tokens():
+    """The f values as the solves' file names spell them (``0.25``, ``1e-12``)."""
     return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
-
-
-def fidelity_tolerances(scene):
-    return canonical({name: preset[scene]["tolerance"] for name, preset in config["fidelities"].items()})
 
 
 STATUS_FILES = files_read(load_expected(EXPECTED))  # results files the status reads, by name

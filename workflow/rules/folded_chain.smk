@@ -9,7 +9,7 @@ rule folded_chain_solve:
         history="results/folded_chain/history_f{f}.csv",
         summary="results/folded_chain/summary_f{f}.json",
     params:
-        cfg=lambda w: settings("folded_chain"),
+        cfg=job("folded_chain_solve"),
     wildcard_constraints:
         f=r"[0-9.e+-]+",
     log:
@@ -28,7 +28,7 @@ rule folded_chain_summary:
         summary="results/folded_chain/summary.csv",
         curve="results/folded_chain/fall_time_vs_f.csv",
     params:
-        cfg=lambda w: settings("folded_chain"),
+        cfg=job("folded_chain_summary"),
     log:
         "logs/folded_chain/summary.log",
     script:
@@ -42,8 +42,7 @@ rule folded_chain_pareto:
         table="results/folded_chain/pareto.csv",
         choice="results/folded_chain/pareto_choice.json",
     params:
-        cfg=lambda w: settings("folded_chain"),
-        tolerances=lambda w: fidelity_tolerances("folded_chain"),
+        cfg=job("folded_chain_pareto"),
     log:
         "logs/folded_chain/pareto.log",
     benchmark:
@@ -59,7 +58,7 @@ rule folded_chain_benchmark:
     output:
         json="results/benchmarks/folded_chain.json",
     params:
-        cfg=lambda w: settings("folded_chain"),
+        cfg=job("folded_chain_benchmark"),
     log:
         "logs/folded_chain/benchmark.log",
     benchmark:

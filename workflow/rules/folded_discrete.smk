@@ -11,7 +11,7 @@ rule folded_discrete_run:
         json="results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}.json",
         frames="results/folded_discrete/runs/N{N}_gap{gap}_dt{dt}_{scheme}_frames.csv",
     params:
-        cfg=lambda w: {"max_halvings": numerics_block("folded_discrete")["max_halvings"]},
+        cfg=job("folded_discrete_run"),
     wildcard_constraints:
         N=r"\d+",
         gap=r"[0-9.e+-]+",
@@ -33,7 +33,7 @@ rule folded_discrete_summary:
         csv="results/folded_discrete/fall.csv",
         json="results/folded_discrete/summary.json",
     params:
-        cfg=lambda w: numerics_block("folded_discrete"),
+        cfg=job("folded_discrete_summary"),
     log:
         "logs/folded_discrete/summary.log",
     script:
@@ -64,7 +64,7 @@ rule peers_benchmark:
         csv="results/benchmarks/peers.csv",
         json="results/benchmarks/peers.json",
     params:
-        cfg=lambda w: numerics_block("peers"),
+        cfg=job("peers_benchmark"),
     log:
         "logs/folded_discrete/peers.log",
     benchmark:

@@ -12,7 +12,7 @@ rule peeling:
         wave="results/peeling/wave_speed.csv",
         checks="results/peeling/checks.json",
     params:
-        cfg=lambda w: settings("peeling"),
+        cfg=job("peeling"),
     log:
         "logs/peeling/peeling.log",
     benchmark:

@@ -9,7 +9,7 @@ rule audit:
         json="results/symbolic/audit.json",
         csv="results/symbolic/audit.csv",
     params:
-        cfg={"paper": config["paper"]},
+        cfg=job("audit"),
     log:
         "logs/symbolic/audit.log",
     benchmark:
@@ -27,7 +27,7 @@ rule audit_mutations:
         csv="results/symbolic/mutations.csv",
         json="results/symbolic/mutations.json",
     params:
-        cfg=lambda w: settings("symbolic"),
+        cfg=job("audit_mutations"),
     threads: workflow.cores
     log:
         "logs/symbolic/mutations.log",

@@ -12,7 +12,7 @@ rule lowering_run:
         frames="results/lowering/runs/N{N}_dt{dt}_frames.csv",
         json="results/lowering/runs/N{N}_dt{dt}.json",
     params:
-        cfg=lambda w: contact_run_params("lowering"),
+        cfg=job("lowering_run"),
     wildcard_constraints:
         N=r"\d+",
         dt=r"[0-9.e+-]+",
@@ -32,7 +32,7 @@ rule lowering_summary:
         csv="results/lowering/touchdown.csv",
         json="results/lowering/summary.json",
     params:
-        cfg=lambda w: settings("lowering"),
+        cfg=job("lowering_summary"),
     log:
         "logs/lowering/summary.log",
     script:
@@ -47,7 +47,7 @@ rule vibration_run:
         frames="results/vibration/runs/N{N}_dt{dt}_frames.csv",
         json="results/vibration/runs/N{N}_dt{dt}.json",
     params:
-        cfg=lambda w: contact_run_params("vibration"),
+        cfg=job("vibration_run"),
     wildcard_constraints:
         N=r"\d+",
         dt=r"[0-9.e+-]+",
@@ -67,7 +67,7 @@ rule vibration_summary:
         csv="results/vibration/phases.csv",
         json="results/vibration/summary.json",
     params:
-        cfg=lambda w: settings("vibration"),
+        cfg=job("vibration_summary"),
     log:
         "logs/vibration/summary.log",
     script:

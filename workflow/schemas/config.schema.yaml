@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, refinement, fidelities]
 
 $defs:
   tolerance:
@@ -174,6 +174,8 @@ $defs:
       kink_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
       smooth_narrowing: {type: number, minimum: -1, maximum: 1,
                          description: "a bend narrowing in N at an order below this keeps its length: smooth"}
+      falling_ratio: {type: number, exclusiveMinimum: 0, maximum: 1,
+                      description: "a jump reading below this fraction of the previous N's is falling, in (0, 1]"}
   line:
     type: object
     additionalProperties: false
@@ -399,12 +401,13 @@ properties:
           - {$ref: "#/$defs/contact_thresholds"}
           - type: object
             additionalProperties: false
-            required: [smooth_deg, kink_deg, smooth_narrowing, blade_pickup_tolerance_deg, force_rel_tolerance,
-                       carried_kink_rel_tolerance]
+            required: [smooth_deg, kink_deg, smooth_narrowing, falling_ratio, blade_pickup_tolerance_deg,
+                       force_rel_tolerance, carried_kink_rel_tolerance]
             properties:
               smooth_deg: {}
               kink_deg: {}
               smooth_narrowing: {}
+              falling_ratio: {}
               blade_pickup_tolerance_deg: {$ref: "#/$defs/positive_number"}
               force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
               carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -425,25 +428,40 @@ properties:
   vibration:
     type: object
     additionalProperties: false
-    required: [line, amplitude, omega, periods, bins, force_tolerance, thresholds]
+    required: [line, amplitude, omega, periods, bins, thresholds]
     properties:
       line: {$ref: "#/$defs/line"}
       amplitude: {$ref: "#/$defs/positive_number"}
       omega: {$ref: "#/$defs/positive_number"}
       periods: {type: integer, minimum: 1, maximum: 100}
       bins: {type: integer, minimum: 4, maximum: 360}
-      force_tolerance: {$ref: "#/$defs/positive_number"}
       thresholds:
         allOf:
           - {$ref: "#/$defs/contact_thresholds"}
           - type: object
             additionalProperties: false
-            required: [smooth_deg, kink_deg, smooth_narrowing, force]
+            required: [smooth_deg, kink_deg, smooth_narrowing, falling_ratio, force]
             properties:
               smooth_deg: {}
               kink_deg: {}
               smooth_narrowing: {}
-              force: {$ref: "#/$defs/positive_number"}
+              falling_ratio: {}
+              force:
+                $ref: "#/$defs/positive_number"
+                description: "a concentrated floor force above this counts (mu g a): the run's agreement and the calls"
+  refinement:
+    type: object
+    additionalProperties: false
+    required: [order_min, order_max, error_fraction]
+    description: when a summary reports a Richardson extrapolate (replicate.refinement.Gate)
+    properties:
+      order_min: {type: number, exclusiveMinimum: 0, description: "lowest measured order of an extrapolate, > 0"}
+      order_max: {type: number, exclusiveMinimum: 0, description: "highest measured order of an extrapolate"}
+      error_fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: "an extrapolate's error estimate must lie below this fraction of its value, in (0, 1]"
   fidelities:
     type: object
     additionalProperties: false

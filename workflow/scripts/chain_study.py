@@ -4,4 +4,4 @@ from replicate.scenes import chain
 
 with logged(snakemake.log[0]):
     study = getattr(chain, snakemake.params.study)
-    study(snakemake.params.physical, snakemake.params.numerics, **dict(snakemake.output.items()))
+    study(snakemake.params.cfg, **dict(snakemake.output.items()))

@@ -3,4 +3,5 @@ from replicate.logs import logged
 from replicate.scenes.folded_chain import pareto
 
 with logged(snakemake.log[0]):
-    pareto(snakemake.params.cfg, snakemake.params.tolerances, snakemake.output.table, snakemake.output.choice)
+    cfg = snakemake.params.cfg
+    pareto(cfg, cfg["tolerances"], snakemake.output.table, snakemake.output.choice)

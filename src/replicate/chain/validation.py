@@ -19,6 +19,7 @@ import numpy as np
 from scipy.linalg import eigh_tridiagonal
 from scipy.special import jn_zeros
 
+from ..refinement import Series, order, study, sweep_of
 from . import ChainError, ChainModel, ChainState, simulate
 
 
@@ -30,50 +31,6 @@ def run_in_pieces(model: ChainModel, state: ChainState, n_steps: int, dt: float,
     if not r.success:
         raise ChainError(r.message)
     return {**r, "length_error": float(r.length_error.max(initial=0.0)), "wall_time_s": r.wall_time_s}
-
-
-def order(xs, errs, spread: float = 0.15) -> float | None:
-    """The order of convergence, measured only where it is stable; None where it is not.
-
-    The local orders log(e_i+1/e_i)/log(x_i+1/x_i) of consecutive pairs are read from the
-    finest pair back while they stay within ``spread`` of the finest one; with at least two
-    such pairs (three points), the order is the least-squares slope of log e against log x
-    over that range.  A pre-asymptotic coarse point or a single pair gives no order.
-    """
-    xs, errs = np.asarray(xs, float), np.asarray(errs, float)
-    if xs.size < 3 or not np.all(errs > 0) or not np.all(np.isfinite(errs)):
-        return None
-    local = np.diff(np.log(errs)) / np.diff(np.log(xs))
-    k = local.size - 1
-    while k > 0 and abs(local[k - 1] - local[-1]) <= spread:
-        k -= 1
-    if local.size - k < 2:
-        return None
-    return float(np.polyfit(np.log(xs[k:]), np.log(errs[k:]), 1)[0])
-
-
-def richardson(ns, values) -> dict:
-    """Extrapolate ``values`` measured at resolutions ``ns`` (rising) to N -> infinity.
-
-    The order p comes from the three finest values, p = log(d1/d2)/log(r) with d the successive
-    differences and r the (constant) refinement ratio, so the limit is not assumed; the error
-    estimate is the change of the extrapolate when the triple is moved one step coarser.
-    """
-    ns, v = np.asarray(ns, float), np.asarray(values, float)
-    if ns.size < 3:
-        return {"value": None, "order": None, "error_estimate": None}
-
-    def extrapolate(a, b, c, na, nb, nc):
-        r = nc / nb
-        if not math.isclose(nb / na, r, rel_tol=1e-9) or (b - a) * (c - b) <= 0:
-            return None, None
-        p = math.log((b - a) / (c - b)) / math.log(r)
-        return float(c + (c - b) / (r**p - 1.0)), float(p)
-
-    value, p = extrapolate(*v[-3:], *ns[-3:])
-    prev = extrapolate(*v[-4:-1], *ns[-4:-1])[0] if ns.size >= 4 else None
-    err = None if value is None or prev is None else float(abs(value - prev))
-    return {"value": value, "order": p, "error_estimate": err}
 
 
 # ------------------------------------------------------------------------------------------
@@ -233,16 +190,22 @@ def falling_onto_floor(n_links: int, dt: float, fraction: float = 0.8) -> dict:
 
 
 def falling(p: dict) -> dict:
-    fr = p["fraction"]
-    by_n = [falling_onto_floor(N, p["dt_fixed"], fr) for N in p["n_values"]]
-    by_dt = [falling_onto_floor(p["n_fixed"], dt, fr) for dt in p["dt_values"]]
+    """The N series at ``dt_fixed`` and the dt series at ``n_fixed`` (``refinement.sweep_of``):
+    orders against the exact answers, and the force ratio extrapolated in N (every extrapolate
+    Richardson gives: its order is reported beside it)."""
+    sweep, fr = sweep_of(p), p["fraction"]
+    by_n = [falling_onto_floor(r["N"], r["dt"], fr) for r in sweep.series("N")]
+    by_dt = [falling_onto_floor(r["N"], r["dt"], fr) for r in sweep.series("dt")]
+    ns, dts = [r["n_links"] for r in by_n], [r["dt"] for r in by_dt]
+    force = study(Series("N", ns, [r["force_ratio"] for r in by_n]), gate=None)
     return {
         "by_n": by_n,
         "by_dt": by_dt,
-        "order_in_n": order([r["n_links"] for r in by_n], [r["impulse_rel_error"] for r in by_n]),
-        "order_in_n_force_ratio": order([r["n_links"] for r in by_n], [r["force_ratio_error"] for r in by_n]),
-        "order_in_dt": order([r["dt"] for r in by_dt], [r["top_free_fall_error"] for r in by_dt]),
-        "force_ratio_richardson": richardson([r["n_links"] for r in by_n], [r["force_ratio"] for r in by_n]),
+        "order_in_n": order(ns, [r["impulse_rel_error"] for r in by_n]),
+        "order_in_n_force_ratio": order(ns, [r["force_ratio_error"] for r in by_n]),
+        "order_in_dt": order(dts, [r["top_free_fall_error"] for r in by_dt]),
+        "force_ratio_richardson": {"value": force.extrapolated, "order": force.order,
+                                   "error_estimate": force.extrapolation_error},
     }
 
 
@@ -329,9 +292,11 @@ def pulled_along_floor(n_links: int, dt: float, speed: float = 2.0, t_end: float
 
 
 def driven(p: dict) -> dict:
-    U = p["lift_speed"]
-    by_n = [heap_lift(N, p["dt_fixed"], U) for N in p["n_values"]]
-    by_dt = [heap_lift(p["n_fixed"], dt, U) for dt in p["dt_values"]]
+    """The heap lifted, the N series at ``dt_fixed`` and the dt series at ``n_fixed``
+    (``refinement.sweep_of``), with their orders; and the chain pulled along the floor."""
+    sweep, U = sweep_of(p), p["lift_speed"]
+    by_n = [heap_lift(r["N"], r["dt"], U) for r in sweep.series("N")]
+    by_dt = [heap_lift(r["N"], r["dt"], U) for r in sweep.series("dt")]
     return {
         "heap_by_n": by_n,
         "heap_by_dt": by_dt,

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import bubble as bb
+from .. import bubble
 from ..provenance import read_csv, read_json
 from .common import animate, plt, reaction_arrow, read_frames, save, ticks_at
 
@@ -17,7 +17,7 @@ ARROW = 0.05  # length per unit force (mu c^2) of the reaction arrows
 
 def _blade(ax, prov_scene, t):
     """The blade's disc at time t, placed by the scene written in the series' provenance."""
-    sc = bb.BubbleScene(**prov_scene)
+    sc = bubble.BubbleScene(**prov_scene)
     if t >= sc.t_withdraw + sc.withdraw_time:
         return []
     (xc, yc), = sc.blade_centre(np.array([t]))

@@ -9,8 +9,7 @@ import time
 import numpy as np
 from scipy.optimize import brentq
 
-from .. import admissibility as ad
-from .. import steady_arch
+from .. import admissibility, steady_arch
 from ..provenance import provenance, write_csv, write_json
 
 
@@ -22,13 +21,13 @@ def kinematics_check(n: int = 2000, seed: int = 1) -> dict:
     for kind in ("impact", "pickup"):
         th = rng.uniform(0.01, np.pi - 0.01, n)
         a, V = rng.uniform(0, 3, n), rng.uniform(0, 3, n)
-        t_m, t_p = ad.tangents(kind, th)
+        t_m, t_p = admissibility.tangents(kind, th)
         if kind == "impact":
-            k = ad.impact_kinematics(a, V)
+            k = admissibility.impact_kinematics(a, V)
             v_m = k["T1"][:, None] * t_m - V[:, None] * t_p
             v_p = k["T2"][:, None] * t_p
         else:
-            k = ad.pickup_kinematics(a, V)
+            k = admissibility.pickup_kinematics(a, V)
             v_m = k["T1"][:, None] * t_m
             v_p = k["T2"][:, None] * t_p - V[:, None] * t_m
         jv, st, jt = v_p - v_m, t_p + t_m, t_p - t_m
@@ -64,9 +63,9 @@ def diagrams(p: dict) -> dict[str, list]:
     }
     for kind in ("impact", "pickup"):
         for th in p["diagram_angles"]:
-            t_m, t_p = ad.tangents(kind, th)
+            t_m, t_p = admissibility.tangents(kind, th)
             st = t_m + t_p
-            proj = float(st @ ad.N)  # P = p N
+            proj = float(st @ admissibility.N)  # P = p N
             for key, val in zip(
                 ("tm_x", "tm_y", "tp_x", "tp_y", "sum_x", "sum_y"), (*t_m, *t_p, *st), strict=True
             ):
@@ -81,7 +80,7 @@ def diagrams(p: dict) -> dict[str, list]:
 def sign_maps(p: dict) -> dict[str, list]:
     rows = {k: [] for k in ("kind", "alpha_minus", "alpha_plus", "P_dot_sum_over_p", "allowed")}
     for kind in ("impact", "pickup"):
-        a, proj, allowed = ad.sign_map(kind, p["n_angles"])
+        a, proj, allowed = admissibility.sign_map(kind, p["n_angles"])
         am, ap = np.meshgrid(a, a, indexing="ij")
         rows["kind"] += [kind] * am.size
         rows["alpha_minus"] += list(am.ravel())
@@ -99,8 +98,8 @@ def kink_map(p: dict) -> tuple[dict[str, list], dict]:
     }
     summary = {}
     for kind in ("impact", "pickup"):
-        s = ad.supplies(kind, th[:, None], r[None, :])
-        cls = ad.classify(s)
+        s = admissibility.supplies(kind, th[:, None], r[None, :])
+        cls = admissibility.classify(s)
         for key in ("theta", "speed_ratio", "p", "jump_sigma", "E", "E_compatibility"):
             rows[key] += list(np.ravel(s[key]))
         rows["class"] += list(cls.ravel())
@@ -108,11 +107,12 @@ def kink_map(p: dict) -> tuple[dict[str, list], dict]:
         reaction = s["p"] > 1e-12
         summary[kind] = {
             "points": int(cls.size),
-            "admissible_fraction_where_reaction": float(np.mean(cls[reaction] == ad.ADMISSIBLE)),
-            "admissible_points": int(np.sum(cls == ad.ADMISSIBLE)),
+            "admissible_fraction_where_reaction": float(np.mean(cls[reaction] == admissibility.ADMISSIBLE)),
+            "admissible_points": int(np.sum(cls == admissibility.ADMISSIBLE)),
             "E_two_ways_max_difference": float(np.nanmax(np.abs(s["E"] - s["E_compatibility"]))),
             "jump_sigma_min_where_admissible": (
-                float(s["jump_sigma"][cls == ad.ADMISSIBLE].min()) if np.any(cls == ad.ADMISSIBLE) else None
+                float(s["jump_sigma"][cls == admissibility.ADMISSIBLE].min())
+                if np.any(cls == admissibility.ADMISSIBLE) else None
             ),
             "reaction_iff_supersonic": bool(np.all(reaction == (s["speed_ratio"] > 1 + 1e-12))),
             "tangential_reaction_max": float(np.abs(s["P_tangential"]).max()),
@@ -144,7 +144,7 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
                 ratio = margin = None
             closed = None
             if ratio is not None:
-                closed = float(ad.catenary_arch_criterion(c * c / a, arch.contact_angle))
+                closed = float(admissibility.catenary_arch_criterion(c * c / a, arch.contact_angle))
                 closed_err = max(closed_err, abs(ratio - closed) / closed)
             values = (H, c, arch.contact_angle, ratio is not None, ratio, margin, closed)
             for k, v in zip(rows, values, strict=True):
@@ -189,7 +189,7 @@ def lowering(p: dict) -> tuple[dict[str, list], dict]:
     """Quasi-static lowering at the configured speeds: a kink at touchdown iff |s0'| > sqrt(H/mu),
     with H = mu g a the tension at the touchdown; |s0'| from the geometry of the line."""
     r = np.geomspace(p["a_over_h_min"], p["a_over_h_max"], p["n_a_over_h"])
-    crit = ad.lowering_critical_speed(r)
+    crit = admissibility.lowering_critical_speed(r)
     # the critical speed again, as the root of the criterion with |s0'| from the geometry
     numeric = [brentq(lambda v, x=x: _touchdown_speed(x, 1.0, v) ** 2 - x, 1e-9, 10.0, xtol=1e-15) for x in r]
     rows = {"a_over_h": list(r), "critical_speed": list(crit), "critical_speed_from_geometry": numeric}
@@ -200,7 +200,7 @@ def lowering(p: dict) -> tuple[dict[str, list], dict]:
             examples.append({"a_over_h": x, "speed": v, "touchdown_speed": s0, "wave_speed": math.sqrt(x),
                              "kink": bool(s0 > math.sqrt(x))})
     summary = {
-        "critical_speed_at_a_over_h_1": float(ad.lowering_critical_speed(1.0)),
+        "critical_speed_at_a_over_h_1": float(admissibility.lowering_critical_speed(1.0)),
         "closed_form_vs_geometry_rel_error_max": float(np.max(np.abs(np.asarray(numeric) - crit) / crit)),
         "examples": examples,
         "smooth_touchdowns": sum(not e["kink"] for e in examples),

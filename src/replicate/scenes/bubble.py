@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .. import bubble as bb
-from ..chain.validation import order
+from .. import bubble
 from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
+from ..refinement import order, study, sweep_of
+from .contacts import contact_call, frames_table, gate, narrowing, series_table
 
 KINK_COLUMNS = {
     "N": "1",
@@ -32,16 +32,16 @@ KINK_COLUMNS = {
 }
 
 
-def scene(params: dict) -> bb.BubbleScene:
+def scene(params: dict) -> bubble.BubbleScene:
     s = params["scene"]
-    return bb.BubbleScene(**{k: tuple(v) if isinstance(v, list) else v for k, v in s.items()})
+    return bubble.BubbleScene(**{k: tuple(v) if isinstance(v, list) else v for k, v in s.items()})
 
 
 def run_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, out_json) -> dict:
     """One bubble run: its series and frames (tidy CSV) and its phase means (JSON)."""
     sc = scene(params)
-    r = bb.run(sc, n_links, dt, record_dt=params["record_dt"], max_halvings=params["max_halvings"])
-    phases = bb.phase_summary(sc, r["series"])
+    r = bubble.run(sc, n_links, dt, record_dt=params["record_dt"], max_halvings=params["max_halvings"])
+    phases = bubble.phase_summary(sc, r["series"])
     prov = provenance(params, r["wall_time_s"], N=n_links, dt=dt)
     write_csv(series_csv, *series_table(r["series"], "mu c^2", "c"), prov)
     write_csv(frames_csv, *frames_table(r["frames"]), prov)
@@ -84,31 +84,33 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
     wall = sum(r["cost"]["wall_time_s"] for r in runs)
     prov = provenance(params, wall, flank_angle_deg=flank)
     write_csv(kinks_csv, {k: [row.get(k) for row in rows] for k in KINK_COLUMNS}, KINK_COLUMNS, prov)
-    by_n = [r for r in runs if r["dt"] == params["dt_fixed"]]
-    by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
-    finest = max(by_n, key=lambda r: r["N"])
+    sweep, limit = sweep_of(params), gate(params)
+    by_n, by_dt = sweep.along(runs, "N"), sweep.along(runs, "dt")
+    finest = by_n[-1]
     th = params["thresholds"]
     out = {"flank_angle_deg": flank, "finest": {"N": finest["N"], "dt": finest["dt"]}, "phases": {},
            "wall_time_s": wall, "runs": len(runs)}
     ns = [r["N"] for r in by_n]
-    for phase in bb.PHASES:
+    for phase in bubble.PHASES:
         q = {}
         for key in ("pickup_jump_deg", "impact_jump_deg", "pickup_bend", "impact_bend",
                     "impact_force_over_predicted", "pickup_criterion", "pickup_force"):
-            vals = [r["phases"][phase][key] for r in by_n]
+            def value(r, key=key, phase=phase):
+                return r["phases"][phase][key]
+
+            s = study(sweep.along(runs, "N", value), sweep.along(runs, "dt", value), gate=limit)
             q[key] = {
-                "finest": finest["phases"][phase][key],
-                "by_n": dict(zip(map(str, ns), vals, strict=True)),
-                "by_dt": {str(r["dt"]): r["phases"][phase][key] for r in by_dt},
-                "richardson": extrapolated(ns, vals),
-                "change_in_n": last_change(vals),
-                "change_in_dt": last_change([r["phases"][phase][key] for r in by_dt]),
+                "finest": value(finest),
+                "by_n": {str(r["N"]): value(r) for r in by_n},
+                "by_dt": {str(r["dt"]): value(r) for r in by_dt},
+                "richardson": s.richardson,
+                "change_in_n": s.change_in_n,
+                "change_in_dt": s.change_in_dt,
             }
         for side in ("pickup", "impact"):
             bend = q[f"{side}_bend"]
             bend["narrowing"] = narrowing(ns, [r["phases"][phase][f"{side}_bend"] for r in by_n])
-            q[f"{side}_contact"] = classify(q[f"{side}_jump_deg"]["by_n"], th["smooth_deg"], th["kink_deg"],
-                                            bend["narrowing"], th["smooth_narrowing"])
+            q[f"{side}_contact"] = contact_call(q[f"{side}_jump_deg"]["by_n"], th, bend["narrowing"])
         out["phases"][phase] = q
     errs = [abs(r["phases"]["blade"]["pickup_jump_deg"] - flank) for r in by_n]
     out["blade_pickup_error_order_in_n"] = order(ns, errs)

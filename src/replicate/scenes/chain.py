@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from ..chain import validation as V
+from ..chain import validation
 from ..provenance import provenance, read_json, write_csv, write_json
 
 
@@ -23,11 +23,15 @@ def _timed_prov(params: dict, start: float) -> dict:
     return provenance(params, time.perf_counter() - start)
 
 
-def hanging(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
+# Each study is given its block of fidelities.<preset>.chain and the physical setting it reads
+# (replicate.config.JOB_PARAMS), in one dict.
+
+
+def hanging(params: dict, by_n_csv, by_dt_csv, out_json) -> dict:
     """Hanging chain: mode frequencies against the continuum (in N) and the discrete modes (in dt)."""
     start = time.perf_counter()
-    hang = V.hanging_chain({**numerics, "mode_amplitude": physical["mode_amplitude"]})
-    prov = _timed_prov({**physical, **numerics}, start)
+    hang = validation.hanging_chain(params)
+    prov = _timed_prov(params, start)
     t = _table(hang["by_n"])
     write_csv(by_n_csv, t, _units(t, omega_discrete="sqrt(g/L)", omega_continuum="sqrt(g/L)"), prov)
     t = _table(hang["by_dt"])
@@ -38,7 +42,7 @@ def hanging(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> di
         "order_in_dt": hang["order_in_dt"],
         "finest_n_rel_error": {
             str(k + 1): [r["rel_error"] for r in hang["by_n"] if r["mode"] == k + 1][-1]
-            for k in range(numerics["modes"])
+            for k in range(params["modes"])
         },
         "finest_dt_rel_error": {
             m: [r["rel_error"] for r in hang["by_dt"] if r["method"] == m][-1] for m in ("rattle", "moreau")
@@ -50,11 +54,11 @@ def hanging(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> di
     return summary
 
 
-def falling(physical: dict, numerics: dict, by_n_csv, by_dt_csv, force_csv, out_json) -> dict:
+def falling(params: dict, by_n_csv, by_dt_csv, force_csv, out_json) -> dict:
     """A vertical chain falling onto the floor: impulse, floor force over landed weight, free fall."""
     start = time.perf_counter()
-    fall = V.falling({**numerics, "fraction": physical["falling_fraction"]})
-    prov = _timed_prov({**physical, **numerics}, start)
+    fall = validation.falling({**params, "fraction": params["falling_fraction"]})
+    prov = _timed_prov(params, start)
     for path, rows in ((by_n_csv, fall["by_n"]), (by_dt_csv, fall["by_dt"])):
         t = _table(rows, drop=("force_ratio_series", "force_times"))
         write_csv(path, t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
@@ -82,11 +86,11 @@ def falling(physical: dict, numerics: dict, by_n_csv, by_dt_csv, force_csv, out_
     return summary
 
 
-def energy(physical: dict, numerics: dict, run_csv, by_dt_csv, out_json) -> dict:
+def energy(params: dict, run_csv, by_dt_csv, out_json) -> dict:
     """The conservative (RATTLE) swinging chain: energy error and its order in dt."""
     start = time.perf_counter()
-    en = V.energy({**numerics, "angle_deg": physical["swing_angle_deg"]})
-    prov = _timed_prov({**physical, **numerics}, start)
+    en = validation.energy({**params, "angle_deg": params["swing_angle_deg"]})
+    prov = _timed_prov(params, start)
     run = en["run"]
     write_csv(
         run_csv,
@@ -102,11 +106,11 @@ def energy(physical: dict, numerics: dict, run_csv, by_dt_csv, out_json) -> dict
     return summary
 
 
-def heap(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
+def heap(params: dict, by_n_csv, by_dt_csv, out_json) -> dict:
     """A chain lifted from a heap at constant speed, and one pulled straight along the floor."""
     start = time.perf_counter()
-    dr = V.driven({**numerics, "lift_speed": physical["lift_speed"], "pull_speed": physical["pull_speed"]})
-    prov = _timed_prov({**physical, **numerics}, start)
+    dr = validation.driven(params)
+    prov = _timed_prov(params, start)
     for path, rows in ((by_n_csv, dr["heap_by_n"]), (by_dt_csv, dr["heap_by_dt"])):
         t = _table(rows)
         write_csv(path, t, _units(t, dt="sqrt(L/g)", wall_time_s="s"), prov)
@@ -123,12 +127,12 @@ def heap(physical: dict, numerics: dict, by_n_csv, by_dt_csv, out_json) -> dict:
     return summary
 
 
-def pickup(physical: dict, numerics: dict, by_dt_csv, energy_csv, out_json) -> dict:
+def pickup(params: dict, by_dt_csv, energy_csv, out_json) -> dict:
     """A smooth pick-up from the floor: RATTLE with the floor's active set against Moreau-Jean,
     the free end's position (driven end) and the energy balance (end pulled by a constant force)."""
     start = time.perf_counter()
-    pk = V.pickup(numerics)
-    prov = _timed_prov({**physical, **numerics}, start)
+    pk = validation.pickup(params)
+    prov = _timed_prov(params, start)
     t = _table(pk["by_dt"])
     write_csv(by_dt_csv, t, _units(t, dt="sqrt(L/g)", wall_time_s="s", tip="L", tip_error="L"), prov)
     t = _table(pk["energy_by_dt"])
@@ -162,7 +166,7 @@ def benchmark(p: dict, out_csv, out_json) -> dict:
     for floor in (False, True):
         for N in p["n_values"]:
             steps = max(200, int(p["link_steps"] // N))
-            s = V.cost_per_step(N, floor, steps, p["repeats"])
+            s = validation.cost_per_step(N, floor, steps, p["repeats"])
             rows.append(
                 {
                     "n_links": N,

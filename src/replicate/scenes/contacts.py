@@ -1,4 +1,5 @@
-"""Shared by the contact scenes (bubble, lowering, vibration): tidy tables and the smooth/kinked call."""
+"""Shared by the contact scenes (bubble, lowering, vibration): tidy tables, the smooth/kinked call,
+and the refinement gate of their summaries (``config.yaml``'s ``refinement`` block)."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import math
 
 import numpy as np
 
-from ..chain.validation import richardson
+from ..refinement import Gate
 
 
 def finite_or_none(x):
@@ -41,16 +42,16 @@ def frames_table(frames: dict) -> tuple[dict, dict]:
 
 
 def classify(by_n: dict, smooth_deg: float, kink_deg: float, narrowing_orders=None,
-             smooth_narrowing: float = 0.0) -> dict:
+             smooth_narrowing: float = 0.0, *, falling_ratio: float) -> dict:
     """A contact's tangent jump against N: ``smooth`` if the finest N reads below ``smooth_deg``,
     or below ``kink_deg`` with a bend that keeps its length as N grows (the finest of
     ``narrowing_orders`` below ``smooth_narrowing``; a kink's narrows at order 1); ``kinked`` if it
-    reads above ``kink_deg`` and does not fall as N doubles (it is not tending to zero); else
-    ``unclear``."""
+    reads above ``kink_deg`` and does not fall as N doubles (it is not tending to zero: the
+    finest reads at least ``falling_ratio`` of the one before); else ``unclear``."""
     ns = sorted(by_n, key=float)
     vals = [abs(by_n[n]) for n in ns]
     finest = vals[-1]
-    falling = len(vals) >= 2 and finest < 0.8 * vals[-2]
+    falling = len(vals) >= 2 and finest < falling_ratio * vals[-2]
     keeps = bool(narrowing_orders) and narrowing_orders[-1] < smooth_narrowing
     if finest < smooth_deg or (finest < kink_deg and keeps):
         call = "smooth"
@@ -62,6 +63,18 @@ def classify(by_n: dict, smooth_deg: float, kink_deg: float, narrowing_orders=No
             "smooth_deg": smooth_deg, "kink_deg": kink_deg}
 
 
+def contact_call(by_n: dict, thresholds: dict, narrowing_orders) -> dict:
+    """:func:`classify` with a scene's ``thresholds`` block."""
+    return classify(by_n, thresholds["smooth_deg"], thresholds["kink_deg"], narrowing_orders,
+                    thresholds["smooth_narrowing"], falling_ratio=thresholds["falling_ratio"])
+
+
+def gate(params: dict) -> Gate:
+    """The refinement gate of a summary's ``params`` (``refinement``: order_min, order_max,
+    error_fraction): when a Richardson extrapolate is reported (``refinement.study``)."""
+    return Gate(**params["refinement"])
+
+
 def narrowing(ns, bends) -> list[float] | None:
     """How fast a contact's bend length narrows as N grows: the local orders
     -log(b_i+1/b_i)/log(N_i+1/N_i) of consecutive refinements (``contact_points.bend_length``).
@@ -71,24 +84,3 @@ def narrowing(ns, bends) -> list[float] | None:
         return None
     return [float(-math.log(b1 / b0) / math.log(n1 / n0))
             for (n0, b0), (n1, b1) in itertools.pairwise(zip(ns, bends, strict=True))]
-
-
-def last_change(values) -> float | None:
-    """The change of a headline over its last refinement, |v[-1] - v[-2]|: the error estimate a
-    series gets where Richardson does not apply (None for fewer than two values or a missing one)."""
-    if len(values) < 2 or values[-1] is None or values[-2] is None:
-        return None
-    return float(abs(values[-1] - values[-2]))
-
-
-def extrapolated(ns, values) -> dict | None:
-    """Richardson in N from the three finest values (``chain.validation.richardson``), reported
-    only where it is one: an order between 0.3 and 10 and, where there are four values or more, an
-    error estimate below half the value; else None (the values are not converging geometrically,
-    and an extrapolate would mislead)."""
-    if len(ns) < 3 or any(v is None for v in values):
-        return None
-    r = richardson(ns, values)
-    ok = (r["order"] is not None and 0.3 <= r["order"] <= 10
-          and (r["error_estimate"] is None or abs(r["error_estimate"]) < 0.5 * abs(r["value"])))
-    return r if ok else None

@@ -11,16 +11,11 @@ from pathlib import Path
 import mpmath as mp
 import numpy as np
 
-from .. import folded_chain as fc
+from .. import folded_chain
 from ..provenance import provenance, read_json, write_csv, write_json
 
 CROSS_CHECK_ROUTE = "regularized:DOP853"
 CROSS_CHECK_RTOL = 1e-12
-
-
-def f_token(f: float) -> str:
-    """The wildcard spelling of an f value in file names (``0.25``, ``1e-12``)."""
-    return f"{float(f):g}"
 
 
 def _speed_exponent(res) -> float:
@@ -34,9 +29,9 @@ def _speed_exponent(res) -> float:
 
 def solve_one(f: float, params: dict, history_csv: str | Path, summary_json: str | Path) -> dict:
     """Solve for one f, check it against every exact or independent answer, write both files."""
-    f = fc.check_f(f)
+    f = folded_chain.check_f(f)
     phys = {k: params[k] for k in ("length", "gravity", "mass_per_length")}
-    res = fc.solve(
+    res = folded_chain.solve(
         f,
         **phys,
         route=params["route"],
@@ -46,11 +41,11 @@ def solve_one(f: float, params: dict, history_csv: str | Path, summary_json: str
     )
     t_check = time.perf_counter()
     dps = params["reference_dps"]
-    T_beta = fc.fall_time_beta_mp(f, dps)
-    T_quad = fc.fall_time_quadrature(f, dps)
+    T_beta = folded_chain.fall_time_beta_mp(f, dps)
+    T_quad = folded_chain.fall_time_quadrature(f, dps)
     scale = math.sqrt(phys["length"] / phys["gravity"])
     T = res.fall_time / scale
-    ode = fc.solve(
+    ode = folded_chain.solve(
         f,
         **phys,
         route=CROSS_CHECK_ROUTE,
@@ -68,12 +63,12 @@ def solve_one(f: float, params: dict, history_csv: str | Path, summary_json: str
         "fall_time_rel_error": float(abs(mp.mpf(T) - T_beta) / T_beta),
         "fall_time_quadrature_rel_error": float(abs(T_quad - T_beta) / T_beta),
         "fall_time_freefall_ratio": T / math.sqrt(2.0),
-        "history_error": fc.history_error(res),
+        "history_error": folded_chain.history_error(res),
         "ode_route": CROSS_CHECK_ROUTE,
         "ode_fall_time_rel_error": float(abs(mp.mpf(ode.fall_time / scale) - T_beta) / T_beta),
-        "ode_history_error": fc.history_error(ode),
-        "calkin_march_error": fc.calkin_march_error(res) if f == 0.0 else None,
-        "free_fall_error": fc.free_fall_error(res) if f == 1.0 else None,
+        "ode_history_error": folded_chain.history_error(ode),
+        "calkin_march_error": folded_chain.calkin_march_error(res) if f == 0.0 else None,
+        "free_fall_error": folded_chain.free_fall_error(res) if f == 1.0 else None,
         "energy_residual_max": res.energy_residual_max,
         "energy_budget_residual_max": res.energy_budget_residual_max,
         "speed_exponent": _speed_exponent(res),
@@ -92,9 +87,9 @@ def solve_one(f: float, params: dict, history_csv: str | Path, summary_json: str
     }
     prov = provenance(params, res.wall_time_s, f=f)
     weight = phys["mass_per_length"] * phys["gravity"] * phys["length"]
-    columns = {k: res[k] for k in fc.UNITS}
+    columns = {k: res[k] for k in folded_chain.UNITS}
     columns["support_force_over_weight"] = res.support_force / weight
-    units = dict(fc.UNITS, support_force_over_weight="1")
+    units = dict(folded_chain.UNITS, support_force_over_weight="1")
     write_csv(history_csv, columns, units, prov)
     write_json(summary_json, {"summary": row}, prov)
     return row
@@ -161,18 +156,18 @@ def pareto(params: dict, tolerances: dict[str, float], out_csv: str | Path, out_
     for route, rtol in configs:
         for f in params["pareto"]["f_values"]:
             kw = {} if rtol is None else {"rtol": rtol, "atol": rtol * 1e-3}
-            T = fc.fall_time_exact(f)
+            T = folded_chain.fall_time_exact(f)
             try:
                 res, wall = _timed(
-                    lambda f=f, kw=kw, route=route: fc.solve(
+                    lambda f=f, kw=kw, route=route: folded_chain.solve(
                         f, route=route, n_output=n_output, n_end=n_end, y_min=y_min, **kw
                     ),
                     params["pareto"]["repeats"],
                 )
                 err_T = abs(res.fall_time - T) / T
-                err_h = fc.history_error(res)
+                err_h = folded_chain.history_error(res)
                 ok, msg, nfev = True, "", res.nfev
-            except fc.FoldedChainError as exc:
+            except folded_chain.FoldedChainError as exc:
                 wall, err_T, err_h, ok, msg, nfev = None, None, None, False, str(exc), 0
             rows.append(
                 {
@@ -236,11 +231,11 @@ def benchmark(params: dict, out_json: str | Path) -> dict:
     n = max(1000, params["n_output"])
     figures = []
     for f in params["pareto"]["f_values"]:
-        fc.solve(f, route=params["route"], n_output=n)  # warm caches
+        folded_chain.solve(f, route=params["route"], n_output=n)  # warm caches
         times = []
         for _ in range(params["benchmark"]["repeats"]):
             t0 = time.perf_counter()
-            res = fc.solve(f, route=params["route"], n_output=n)
+            res = folded_chain.solve(f, route=params["route"], n_output=n)
             times.append(time.perf_counter() - t0)
         figures.append(
             {
@@ -248,7 +243,7 @@ def benchmark(params: dict, out_json: str | Path) -> dict:
                 "n_output": int(res.t.size),
                 "best_s": min(times),
                 "median_s": statistics.median(times),
-                "history_error": fc.history_error(res),
+                "history_error": folded_chain.history_error(res),
             }
         )
     target = {"max_time_s": 0.05, "max_error": 1e-10, "min_outputs": 1000}
@@ -273,8 +268,8 @@ def fall_time_curve(params: dict, out_csv: str | Path, n: int = 201) -> None:
     """The closed-form fall time on a fine grid of f, with its error against mpmath."""
     start = time.perf_counter()
     fs = np.linspace(0.0, 1.0, n)
-    T = np.array([fc.fall_time_exact(f) for f in fs])
-    ref = [fc.fall_time_beta_mp(f, params["reference_dps"]) for f in fs]
+    T = np.array([folded_chain.fall_time_exact(f) for f in fs])
+    ref = [folded_chain.fall_time_beta_mp(f, params["reference_dps"]) for f in fs]
     err = [float(abs(mp.mpf(t) - r) / r) for t, r in zip(T, ref, strict=True)]
     write_csv(
         out_csv,

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import folded_discrete as fd
-from ..chain.validation import order
+from .. import folded_discrete
+from ..config import folded_discrete_sweep
 from ..provenance import provenance, read_json, write_csv, write_json
+from ..refinement import order
 from .contacts import frames_table
 
 COLUMNS = {
@@ -34,12 +35,12 @@ def run_one(n_links: int, gap: float, dt: float, scheme: str, params: dict, out_
             frames_csv: str | Path) -> dict:
     """One release of the folded chain; a run that stops early is recorded with its message.
     Its frames (every FRAME_DT) and the support force go to ``frames_csv``."""
-    r = fd.fall(n_links, gap, dt, scheme, max_halvings=params["max_halvings"])
-    row = {"N": n_links, "gap": gap, "dt": dt, "scheme": scheme, "links": fd.SCHEMES[scheme]}
+    r = folded_discrete.fall(n_links, gap, dt, scheme, max_halvings=params["max_halvings"])
+    row = {"N": n_links, "gap": gap, "dt": dt, "scheme": scheme, "links": folded_discrete.SCHEMES[scheme]}
     row.update({k: r[k] for k in COLUMNS if k in r})
     prov = provenance(params, r.wall_time_s, N=n_links, gap=gap, dt=dt, scheme=scheme)
     write_json(out_json, {"row": row, "support_at_drops": r.support_at_drops,
-                          "support_drops": list(fd.SUPPORT_DROPS)}, prov)
+                          "support_drops": list(folded_discrete.SUPPORT_DROPS)}, prov)
     write_csv(frames_csv, *frames_table(r.frames), prov)
     return row
 
@@ -67,7 +68,7 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
     smallest dt and gap) that reached 0.9 L; and the cheapest run within each of TOLERANCES of
     the f = 0 continuum (:func:`cheapest_within`)."""
     rows = sorted((read_json(p)["row"] for p in inputs), key=lambda r: (r["scheme"], -r["gap"], -r["dt"], r["N"]))
-    cont = {f"continuum_f{f:g}": fd.continuum_t09_over_freefall(f) for f in (0.0, 0.5, 1.0)}
+    cont = {f"continuum_f{f:g}": folded_discrete.continuum_t09_over_freefall(f) for f in (0.0, 0.5, 1.0)}
     wall = sum(r["wall_time_s"] for r in rows)
     prov = provenance(params, wall, **cont)
     write_csv(out_csv, {k: [r.get(k) for r in rows] for k in COLUMNS}, COLUMNS, prov)
@@ -77,13 +78,14 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
             key = (r["N"], -r["dt"], -r["gap"])
             if r["scheme"] not in finest or key > finest[r["scheme"]][0]:
                 finest[r["scheme"]] = (key, r)
-    orders = {}
-    for scheme in {r["scheme"] for r in rows}:
-        ok = [r for r in rows if r["scheme"] == scheme and r["success"] and r["f_effective"]]
-        if ok:
-            dt, gap = min(r["dt"] for r in ok), min(r["gap"] for r in ok)
-            series = sorted((r["N"], r["f_effective"]) for r in ok if r["dt"] == dt and r["gap"] == gap)
-            orders[scheme] = order([n for n, _ in series], [f for _, f in series]) if len(series) >= 3 else None
+    # per scheme, the order in N of the effective f (against the f = 0 continuum) at the
+    # smallest dt and gap, over the releases that reached 0.9 L
+    sweep, orders = folded_discrete_sweep(params), {}
+    for scheme in params["schemes"]:
+        ok = [r for r in sweep.along(rows, "N", gap=min(params["gaps"]), scheme=scheme)
+              if r["success"] and r["f_effective"]]
+        orders[scheme] = order([r["N"] for r in ok], [r["f_effective"] for r in ok]) if len(ok) >= 3 else None
+    drops = folded_discrete.SUPPORT_DROPS
     summary = {
         **cont,
         "cheapest_within": cheapest_within(rows, cont["continuum_f0"], TOLERANCES),
@@ -93,8 +95,8 @@ def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, out_j
         "finest": {s: {k: r[k] for k in ("N", "dt", "gap", "t09_over_freefall", "f_effective", "energy_lost_at_09",
                                          "support_rel_diff_f0", "support_rel_diff_f_effective")}
                    for s, (_, r) in finest.items()},
-        "continuum_support_f0": dict(zip(map(str, fd.SUPPORT_DROPS),
-                                         fd.continuum_support(0.0, fd.SUPPORT_DROPS).tolist(), strict=True)),
+        "continuum_support_f0": dict(zip(map(str, drops), folded_discrete.continuum_support(0.0, drops).tolist(),
+                                         strict=True)),
         "wall_time_s": wall,
     }
     write_json(out_json, summary, prov)

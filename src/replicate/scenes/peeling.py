@@ -11,7 +11,7 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
-from .. import peeling as pl
+from .. import peeling
 from ..provenance import provenance, read_json, write_csv, write_json
 
 
@@ -36,11 +36,11 @@ def curves(p: dict) -> dict[str, list]:
         rows["value"] += [value] * n
         rows["force"] += list(force)
 
-    add("rivlin", "", None, pl.rivlin_force(th))
+    add("rivlin", "", None, peeling.rivlin_force(th))
     for lam in p["stiffness_values"]:
-        add("kendall", "stiffness", lam, pl.kendall_force(th, lam))
+        add("kendall", "stiffness", lam, peeling.kendall_force(th, lam))
     for m in p["kinetic_values"]:
-        add("inertial", "kinetic", m, pl.inertial_force(th, m))
+        add("inertial", "kinetic", m, peeling.inertial_force(th, m))
     return rows
 
 
@@ -48,10 +48,10 @@ def gap(p: dict) -> dict[str, list]:
     lam = np.geomspace(p["stiffness_min"], p["stiffness_max"], p["n_stiffness"])
     rows = {"stiffness": [], "theta": [], "gap": [], "gap_asymptotic": []}
     for th in p["gap_angles"]:
-        a = float(pl.one_minus_cos(th))
+        a = float(peeling.one_minus_cos(th))
         rows["stiffness"] += list(lam)
         rows["theta"] += [th] * lam.size
-        rows["gap"] += list(pl.kendall_gap(th, lam))
+        rows["gap"] += list(peeling.kendall_gap(th, lam))
         rows["gap_asymptotic"] += list(1.0 / (2.0 * lam * a * a))
     return rows
 
@@ -62,8 +62,8 @@ def wave_speed(p: dict) -> dict[str, list]:
     for th in p["pull_angles"]:
         for b in beta:
             try:
-                val, ok = float(pl.adhesion_at_given_pull(th, b)), True
-            except pl.InadmissiblePeel:
+                val, ok = float(peeling.adhesion_at_given_pull(th, b)), True
+            except peeling.InadmissiblePeel:
                 val, ok = None, False
             rows["theta"].append(th)
             rows["beta"].append(float(b))
@@ -85,8 +85,8 @@ def checks(p: dict, audit_json: str | Path) -> dict:
         (1.0, 1e12),
         (1e-4, 1e12),
     ]:
-        num = float(pl.kendall_force(th, lam))
-        ref = pl.kendall_force_mp(th, lam, dps)
+        num = float(peeling.kendall_force(th, lam))
+        ref = peeling.kendall_force_mp(th, lam, dps)
         extremes.append(
             {
                 "theta": th,
@@ -99,10 +99,10 @@ def checks(p: dict, audit_json: str | Path) -> dict:
     gap_refs = []
     for th, lam in [(1e-8, 1e12), (1.0, 1e12), (math.pi, 1e3)]:
         with mp.workdps(dps):
-            g_ref = pl.kendall_force_mp(th, math.inf, dps) / pl.kendall_force_mp(th, lam, dps) - 1
-        g = float(pl.kendall_gap(th, lam))
+            g_ref = peeling.kendall_force_mp(th, math.inf, dps) / peeling.kendall_force_mp(th, lam, dps) - 1
+        g = float(peeling.kendall_gap(th, lam))
         gap_refs.append({"theta": th, "stiffness": lam, "gap": g, "rel_error": float(abs(g - g_ref) / g_ref)})
-    d = pl.derive()
+    d = peeling.derive()
     th, dd, mu, Gam = sp.symbols("theta d mu Gamma", positive=True)
     sd = sp.Symbol("sdot", real=True, nonzero=True)
     law = mu * sd**2 + Gam / (dd * (1 - sp.cos(th)))
@@ -112,12 +112,12 @@ def checks(p: dict, audit_json: str | Path) -> dict:
         "extremes": extremes,
         "gap_against_mpmath": gap_refs,
         "max_rel_error": max(x["rel_error"] for x in extremes + gap_refs),
-        "small_angle_coefficient": float(theta_small**2 * pl.rivlin_force(theta_small)),
-        "force_at_pi": float(pl.rivlin_force(math.pi)),
+        "small_angle_coefficient": float(theta_small**2 * peeling.rivlin_force(theta_small)),
+        "force_at_pi": float(peeling.rivlin_force(math.pi)),
         "angle_as_adhesion_vanishes": [
             {
                 "force_over_adhesion": phi,
-                "theta": float(pl.rivlin_angle(phi)),
+                "theta": float(peeling.rivlin_angle(phi)),
                 "sqrt_2_over_phi": math.sqrt(2 / phi),
             }
             for phi in (1e2, 1e6, 1e12)

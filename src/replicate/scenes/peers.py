@@ -7,8 +7,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from .. import folded_discrete as fd
-from .. import peers
+from .. import folded_discrete, peers
 from ..provenance import provenance, write_csv, write_json
 
 UNITS = {
@@ -31,13 +30,13 @@ TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
 def _warm():
     """Load this engine's compiled kernels in a fresh worker, so no timed run pays for it."""
     for scheme in ("rattle", "moreau"):
-        fd.fall(4, 0.05, 1e-2, scheme)
+        folded_discrete.fall(4, 0.05, 1e-2, scheme)
 
 
 def _one(job):
     kind, n, dt, how, gap = job
     if kind == "reference":
-        return fd.fall(n, gap, dt, "rattle").t09_over_freefall
+        return folded_discrete.fall(n, gap, dt, "rattle").t09_over_freefall
     return (peers.mujoco_fall if kind == "mujoco" else peers.engine_fall)(n, dt, how, gap)
 
 
@@ -75,7 +74,7 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
                 t09 = r["t09_over_freefall"]
                 r["rel_error"] = None if t09 is None else abs(t09 - ref) / ref
                 r["cost_to_t09_s"] = None if t09 is None else (
-                    r["us_per_step"] * 1e-6 * math.ceil(t09 * fd.FREEFALL_09 / dt))
+                    r["us_per_step"] * 1e-6 * math.ceil(t09 * folded_discrete.FREEFALL_09 / dt))
                 rows.append(r)
                 if r["success"] and r["rel_error"] is not None and r["rel_error"] <= TARGET["rel_error"]:
                     key = (n, r["engine"])

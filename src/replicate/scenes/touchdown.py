@@ -9,36 +9,36 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import contact_points as cp
-from .. import touchdown as td
+from .. import contact_points, touchdown
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
-from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
+from ..refinement import study, sweep_of
+from .contacts import contact_call, frames_table, gate, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
 
 
-def _line(params: dict) -> td.Line:
-    return td.Line(**params["line"])
+def _line(params: dict) -> touchdown.Line:
+    return touchdown.Line(**params["line"])
 
 
 def _write_run(r: dict, prov: dict, series_csv, frames_csv):
     write_csv(series_csv, *series_table(r["series"], FORCE, SPEED), prov)
     write_csv(frames_csv, *frames_table(r["frames"]), prov)
-    return {k: r[k] for k in cp.COST_KEYS}
+    return {k: r[k] for k in contact_points.COST_KEYS}
 
 
 def _means(series: dict, sel: np.ndarray) -> dict:
     if sel.sum() < 3:
-        raise td.TouchdownError(f"only {int(sel.sum())} records in the measuring window")
+        raise touchdown.TouchdownError(f"only {int(sel.sum())} records in the measuring window")
     out = {}
     for k in ("jump", "force", "force_predicted", "sigma", "speed", "fairlead_vy"):
-        out[k] = cp.finite_mean(series[k][sel])
+        out[k] = contact_points.finite_mean(series[k][sel])
         if out[k] is None:
-            raise td.TouchdownError(f"no finite {k} in the measuring window")
+            raise touchdown.TouchdownError(f"no finite {k} in the measuring window")
     out["jump_deg"] = math.degrees(out.pop("jump"))
-    out["bend"] = cp.finite_median(series["bend"][sel])  # None if no record had a bend to read
-    out["criterion"] = cp.criterion_median(series["criterion"][sel])
+    out["bend"] = contact_points.finite_median(series["bend"][sel])  # None if no record had a bend to read
+    out["criterion"] = contact_points.criterion_median(series["criterion"][sel])
     out["slack_fraction"] = float(np.mean(~np.isfinite(series["criterion"][sel])))
     return out
 
@@ -64,20 +64,21 @@ def lowering_one(n_links: int, dt: float, params: dict, series_csv, frames_csv, 
     ls = math.sqrt(h_m**2 + 2 * h_m)
     rows, costs, shown = [], [], None
     for speed in params["speeds"]:
-        path = td.lowering_path(line.fairlead, line.height, speed)
+        path = touchdown.lowering_path(line.fairlead, line.height, speed)
         t_end = (line.height - (h_m - 2 * band)) / speed
-        r = td.run(line, path, n_links, dt, t_end, record_dt=params["record_dt"],
+        r = touchdown.run(line, path, n_links, dt, t_end, record_dt=params["record_dt"],
                    max_halvings=params["max_halvings"], lowering_speed=speed)
         s = r["series"]
         row = _means(s, np.abs(s["fairlead_y"] - h_m) <= band)
         row.update(N=n_links, dt=dt, speed=speed, touchdown_speed=row.pop("speed"),
                    quasi_static_touchdown_speed=speed * (h_m + 1.0) / ls, wall_time_s=r["wall_time_s"])
         rows.append(row)
-        costs.append({k: r[k] for k in cp.COST_KEYS})
+        costs.append({k: r[k] for k in contact_points.COST_KEYS})
         if speed == params["frames_speed"]:
             shown = r
     if shown is None:
-        raise td.TouchdownError(f"frames_speed {params['frames_speed']} is not among the speeds {params['speeds']}")
+        raise touchdown.TouchdownError(f"frames_speed {params['frames_speed']} is not among the speeds "
+                                       f"{params['speeds']}")
     prov = provenance(params, sum(c["wall_time_s"] for c in costs), N=n_links, dt=dt)
     _write_run(shown, prov, series_csv, frames_csv)
     write_json(out_json, {"rows": rows, "cost": costs}, prov)
@@ -110,17 +111,15 @@ def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) 
             "criterion_threshold": _crossing(v, [r["criterion"] for r in rr], 1.0),
             "force_threshold": _crossing(v, [r["force"] for r in rr], 0.0),
         })
-    dt_min = params["dt_fixed"]
-    by_n = [t for t in thresholds if t["dt"] == dt_min]
-    finest = max(by_n, key=lambda t: t["N"])
+    sweep, limit = sweep_of(params), gate(params)
+    finest = sweep.along(thresholds, "N")[-1]
     out = {"predicted_critical_speed": predicted, "thresholds": thresholds, "finest": finest,
-           "by_dt": [t for t in thresholds if t["N"] == params["n_fixed"]],
+           "by_dt": sorted(sweep.along(thresholds, "dt"), key=lambda t: t["dt"]),  # as the table: dt rising
            "wall_time_s": wall, "runs": len(rows)}
     for k in ("criterion_threshold", "force_threshold"):
-        vals = [t[k] for t in by_n]
-        out[f"{k}_richardson"] = extrapolated([t["N"] for t in by_n], vals)
+        out[f"{k}_richardson"] = study(sweep.along(thresholds, "N", lambda t, k=k: t[k]), gate=limit).richardson
         out[f"{k}_rel_to_predicted"] = None if finest[k] is None else finest[k] / predicted - 1.0
-    fin = [r for r in rows if r["N"] == finest["N"] and r["dt"] == dt_min]
+    fin = [r for r in rows if r["N"] == finest["N"] and r["dt"] == finest["dt"]]
     slow = [r for r in fin if r["speed"] < 0.8 * predicted]
     out["quasi_static_speed_error_below_threshold"] = (
         max(abs(r["touchdown_speed"] / r["quasi_static_touchdown_speed"] - 1) for r in slow) if slow else None)
@@ -146,8 +145,8 @@ def vibration_one(n_links: int, dt: float, params: dict, series_csv, frames_csv,
     line = _line(params)
     amp, omega, periods = params["amplitude"], params["omega"], params["periods"]
     period = 2 * math.pi / omega
-    path = td.vibration_path(line.fairlead, line.height, amp, omega, period)
-    r = td.run(line, path, n_links, dt, period * (1 + periods), record_dt=params["record_dt"],
+    path = touchdown.vibration_path(line.fairlead, line.height, amp, omega, period)
+    r = touchdown.run(line, path, n_links, dt, period * (1 + periods), record_dt=params["record_dt"],
                max_halvings=params["max_halvings"])
     s = r["series"]
     late = s["t"] >= 1.25 * period  # after the ramp and a quarter period
@@ -161,7 +160,7 @@ def vibration_one(n_links: int, dt: float, params: dict, series_csv, frames_csv,
     parts = {name: _means(s, late & sel & np.isfinite(s["jump"]))
              for name, sel in (("down", s["fairlead_vy"] < -0.5 * peak), ("up", s["fairlead_vy"] > 0.5 * peak))}
     ok = late & np.isfinite(s["force"]) & np.isfinite(s["criterion"])
-    force_tol = params["force_tolerance"]
+    force_tol = params["thresholds"]["force"]
     agree = (s["force"][ok] > force_tol) == (s["criterion"][ok] > 1.0)
     prov = provenance(params, r["wall_time_s"], N=n_links, dt=dt)
     cost = _write_run(r, prov, series_csv, frames_csv)
@@ -179,13 +178,14 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     wall = sum(r["cost"]["wall_time_s"] for r in runs)
     prov = provenance(params, wall)
     write_csv(out_csv, {k: [row[k] for row in rows] for k in PHASE_COLUMNS}, PHASE_COLUMNS, prov)
-    by_n = [r for r in runs if r["dt"] == params["dt_fixed"]]
-    finest = max(by_n, key=lambda r: r["N"])
+    sweep, limit = sweep_of(params), gate(params)
+    by_n, by_dt = sweep.along(runs, "N"), sweep.along(runs, "dt")
+    finest = by_n[-1]
     th = params["thresholds"]
     out = {"finest": {"N": finest["N"], "dt": finest["dt"]}, "parts": finest["parts"], "wall_time_s": wall,
            "criterion_agrees_with_force": finest["criterion_agrees_with_force"], "runs": len(runs),
            "by_dt": {str(r["dt"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "bend", "force", "criterion")}
-                                    for p in r["parts"]} for r in runs if r["N"] == params["n_fixed"]},
+                                    for p in r["parts"]} for r in by_dt},
            "by_n": {str(r["N"]): {p: {k: r["parts"][p][k] for k in ("jump_deg", "bend", "force", "criterion")}
                                   for p in r["parts"]} for r in by_n}}
     down, up = finest["parts"]["down"], finest["parts"]["up"]
@@ -193,17 +193,18 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
     out["down_kinked"] = (down["jump_deg"] > th["kink_deg"] and down["force"] > th["force"]
                           and (down["criterion"] is None or down["criterion"] > 1))
     out["up_smooth"] = abs(up["force"]) <= th["force"] and up["criterion"] is not None and up["criterion"] < 1
-    vals = [r["parts"]["down"]["jump_deg"] for r in by_n]
-    out["down_jump_richardson"] = extrapolated([r["N"] for r in by_n], vals)
-    out["down_jump_change_in_n"] = last_change(vals)
+    def down_jump(r):
+        return r["parts"]["down"]["jump_deg"]
+
+    jump = study(sweep.along(runs, "N", down_jump), sweep.along(runs, "dt", down_jump), gate=limit)
+    out["down_jump_richardson"] = jump.richardson
+    out["down_jump_change_in_n"] = jump.change_in_n
     for part in ("down", "up"):
         bends = [r["parts"][part]["bend"] for r in by_n]
         out[f"{part}_bend_by_n"] = {str(r["N"]): b for r, b in zip(by_n, bends, strict=True)}
         out[f"{part}_bend_narrowing"] = narrowing([r["N"] for r in by_n], bends)
-        out[f"{part}_contact"] = classify({str(r["N"]): r["parts"][part]["jump_deg"] for r in by_n},
-                                          th["smooth_deg"], th["kink_deg"], out[f"{part}_bend_narrowing"],
-                                          th["smooth_narrowing"])
-    by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
-    out["down_jump_change_in_dt"] = last_change([r["parts"]["down"]["jump_deg"] for r in by_dt])
+        out[f"{part}_contact"] = contact_call({str(r["N"]): r["parts"][part]["jump_deg"] for r in by_n}, th,
+                                              out[f"{part}_bend_narrowing"])
+    out["down_jump_change_in_dt"] = jump.change_in_dt
     write_json(out_json, out, prov)
     return out
