@@ -8,13 +8,14 @@ import pytest
 from replicate.chain import ChainError, ChainModel, simulate
 from replicate.chain import _kernels as K
 from replicate.chain import validation as V
+from replicate.refinement import order
 
 
 def test_discrete_modes_converge_to_bessel_zeros_at_second_order():
     cont = V.continuum_frequencies(3)
     assert cont[0] == pytest.approx(2.404825557695773 / 2, rel=1e-15)
     errs = [abs(V.discrete_modes(N, 1)[0][0] - cont[0]) / cont[0] for N in (20, 40, 80)]
-    assert V.order([20, 40, 80], errs) == pytest.approx(-2.0, abs=0.05)
+    assert order([20, 40, 80], errs) == pytest.approx(-2.0, abs=0.05)
 
 
 @pytest.mark.parametrize("method", ["rattle", "moreau"])

@@ -12,9 +12,9 @@ from replicate.config import (
     ConfigError,
     check_config,
     describe_errors,
+    job_params,
     load_config,
     load_schema,
-    scene_settings,
 )
 
 ROOT = CONFIG.parents[1]
@@ -64,14 +64,60 @@ def test_bad_values_are_named(cfg, edit, key, words):
         assert w in msg
 
 
-def test_the_shipped_config_is_valid_and_presets_merge(cfg):
+def test_the_shipped_config_is_valid_and_each_job_is_given_its_preset(cfg):
     check_config(cfg)
     for fid in ("draft", "ci", "publication"):
-        s = scene_settings({**cfg, "fidelity": fid}, "folded_chain")
-        assert s["fidelity"] == fid
-        assert s["f_values"] == cfg["folded_chain"]["f_values"]
+        p = job_params({**cfg, "fidelity": fid}, "folded_chain_solve")
+        assert p["fidelity"] == fid
+        assert p["n_output"] == cfg["fidelities"][fid]["folded_chain"]["n_output"]
+        assert p["length"] == cfg["folded_chain"]["length"]
     assert cfg["fidelity"] == "publication"
-    assert scene_settings(cfg, "folded_chain")["tolerance"] <= 1e-10
+    assert job_params(cfg, "folded_chain_pareto")["tolerances"]["publication"] <= 1e-10
+    with pytest.raises(ConfigError, match="'fast'"):
+        job_params({**cfg, "fidelity": "fast"}, "bubble_run")
+    with pytest.raises(ConfigError, match="no params getter"):
+        job_params(cfg, "no_such_rule")
+
+
+def test_the_schema_defaults_are_filled_in_by_the_one_validation(cfg):
+    raw = yaml.safe_load(CONFIG.read_text())
+    del raw["fidelity"]
+    assert "anchored" not in raw["lowering"]["line"]
+    checked = check_config(raw)
+    assert checked["fidelity"] == "publication"
+    assert checked["lowering"]["line"]["anchored"] is False  # inside a $ref
+    assert checked["vibration"]["line"]["anchored"] is True  # a value given is kept
+
+
+def _changed(cfg, edit):
+    """The rules whose params an edit of the config changes."""
+    new = copy.deepcopy(cfg)
+    edit(new)
+    from replicate.config import JOB_PARAMS
+
+    return {rule for rule in JOB_PARAMS if job_params(cfg, rule) != job_params(new, rule)}
+
+
+def test_each_job_is_given_what_it_reads_and_no_more(cfg):
+    # one more f value: no solve's params change (the new solve is a new job), nor any other rule's
+    assert _changed(cfg, lambda c: c["folded_chain"]["f_values"].append(0.1)) == set()
+    # a threshold of the kink call: the summary only, not the runs
+    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("kink_deg", 20.0)) == {"bubble_summary"}
+    assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
+        "vibration_run", "vibration_summary"}
+    assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
+        "bubble_summary", "lowering_summary", "vibration_summary"}
+    # one physical setting of the chain: its one study
+    assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
+    # another N in the bubble's N series: its summary (the new run is a new job), not the runs
+    assert _changed(cfg, lambda c: c["fidelities"]["publication"]["bubble"]["n_values"].append(7200)) == {
+        "bubble_summary"}
+    # a preset's tolerance: only the routes' study, which names the cheapest route of every preset
+    assert _changed(cfg, lambda c: c["fidelities"]["draft"]["folded_chain"].__setitem__("tolerance", 1e-5)) == {
+        "folded_chain_pareto"}
+    fc = job_params(cfg, "folded_chain_solve")
+    assert set(fc) == {"fidelity", "length", "gravity", "mass_per_length", "route", "n_output", "n_end", "y_min",
+                       "reference_dps"}
 
 
 @pytest.mark.workflow
@@ -127,6 +173,7 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
         (lambda c: c["fidelities"]["ci"]["lowering"].__setitem__("dt_fixed", 3e-3), "fidelities.ci.lowering.dt_fixed",
          ["dt_values"]),
         (lambda c: c["lowering"].__setitem__("speeds", [0.3, 0.9, 0.5]), "lowering.speeds", ["must rise"]),
+        (lambda c: c["refinement"].__setitem__("order_min", 20.0), "refinement.order_min", ["below", "order_max"]),
         (lambda c: c["lowering"].__setitem__("frames_speed", 0.55), "lowering.frames_speed", ["speeds"]),
         (
             lambda c: c["fidelities"]["ci"]["folded_discrete"]["frames_run"].update(N=50, dt=4e-4),
@@ -152,6 +199,15 @@ def test_the_folded_discrete_sweep_is_an_n_series_and_a_dt_series():
 
     p = {"n_values": [50, 100, 200], "gaps": [0.02, 0.01], "dt_values": [4e-4, 2e-4, 1e-4], "schemes": ["rattle"],
          "n_fixed": 100, "gap_fixed": 0.01}
-    runs = folded_discrete_sweep(p)
+    runs = folded_discrete_sweep(p).runs()
     assert len(runs) == 3 * 2 + 2  # every N and gap at the smallest dt, and two more dt at (100, 0.01)
-    assert {(n, g) for n, g, dt, _ in runs if dt == 4e-4} == {(100, 0.01)}
+    assert {(r["N"], r["gap"]) for r in runs if r["dt"] == 4e-4} == {(100, 0.01)}
+    assert [r["scheme"] for r in runs] == ["rattle"] * 8
+
+
+def test_the_contact_sweep_is_the_n_series_at_dt_fixed_and_the_dt_series_at_n_fixed(cfg):
+    from replicate.config import contact_sweep, fidelity_block
+
+    runs = contact_sweep(fidelity_block({**cfg, "fidelity": "ci"}, "bubble")).runs()
+    assert [(r["N"], r["dt"]) for r in runs] == [(900, 1e-3), (900, 5e-4), (450, 2.5e-4), (900, 2.5e-4),
+                                                 (1800, 2.5e-4)]

@@ -118,17 +118,6 @@ def test_contact_angle_is_finite_and_exact_on_straight_runs(theta, w, h):
     assert got == pytest.approx(theta, abs=1e-9)
 
 
-def test_an_extrapolate_is_reported_only_where_the_values_converge():
-    from replicate.scenes.contacts import extrapolated
-
-    exact = [1.0 + 0.5 / n**2 for n in (100, 200, 400, 800)]  # converging at order 2 to 1
-    r = extrapolated([100, 200, 400, 800], exact)
-    assert r["value"] == pytest.approx(1.0, abs=1e-9)
-    assert r["order"] == pytest.approx(2.0, abs=1e-6)
-    assert extrapolated([450, 900, 1800, 3600], [20.2, 29.7, 32.5, 35.3]) is None  # not geometric
-    assert extrapolated([100, 200], [1.0, 1.1]) is None
-
-
 def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_read_high():
     # a contact point stepping from node to node (s0 = h floor(s(t)/h)) at a decelerating speed,
     # after a stretch of 8 h landed at once just before the window: one fit over the window's own
@@ -175,13 +164,19 @@ def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
         ((22.0, 29.0, 32.0), [0.8, 0.5], "kinked"),
         ((22.0, 29.0, 32.0), [-0.2, -0.1], "kinked"),  # above the kink threshold, not falling
         ((40.0, 30.0, 20.0), None, "unclear"),  # above the kink threshold but falling with N
+        ((40.0, 30.0, 25.0), None, "kinked"),  # falling less than the ratio 0.8 asks
     ],
 )
 def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
-    from replicate.scenes.contacts import classify
+    from replicate.scenes.contacts import classify, contact_call
 
-    out = classify(dict(zip(("450", "900", "1800"), jumps, strict=True)), 5.0, 15.0, orders, 0.25)
+    by_n = dict(zip(("450", "900", "1800"), jumps, strict=True))
+    out = classify(by_n, 5.0, 15.0, orders, 0.25, falling_ratio=0.8)
     assert out["call"] == call
+    th = {"smooth_deg": 5.0, "kink_deg": 15.0, "smooth_narrowing": 0.25, "falling_ratio": 0.8}
+    assert contact_call(by_n, th, orders) == out
+    # the ratio decides: 20 deg after 30 falls at 0.8, not at 0.6
+    assert classify({"900": 30.0, "1800": 20.0}, 5.0, 15.0, falling_ratio=0.6)["call"] == "kinked"
 
 
 @settings(max_examples=40, deadline=None)

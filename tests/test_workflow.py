@@ -190,3 +190,33 @@ def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch):
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
     everything = set(_touch_counts(scratch, "provenance.py"))
     assert {"audit", "folded_chain_solve", "peeling", "admissibility", "chain_hanging", "status", "book"} <= everything
+
+
+FOLDED_CHAIN_TARGETS = ("results/folded_chain/summary.csv", "results/folded_chain/pareto_choice.json",
+                        "results/benchmarks/folded_chain.json")
+
+
+def test_adding_one_f_value_reruns_that_solve_and_the_summaries_only(tmp_path):
+    """The folded chain's rules run at draft in a copy of the project (about a minute), then a
+    dry run with one more f value: one new solve and the summary, no other solve, neither the
+    routes' study nor the benchmark (each job is given what it reads: config.job_params)."""
+    import yaml
+
+    root = tmp_path / "project"
+    root.mkdir()
+    for name in ("Snakefile", "workflow", "config", "book", "src", "paper"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
+    snakemake("--cores", "2", "--config", "fidelity=draft", "--", *FOLDED_CHAIN_TARGETS, cwd=root)
+    f_values = yaml.safe_load((root / "config/config.yaml").read_text())["folded_chain"]["f_values"]
+    more = tmp_path / "more_f.yaml"
+    more.write_text(yaml.safe_dump({"folded_chain": {"f_values": sorted([*f_values, 0.1])}}))
+    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(more), "--config", "fidelity=draft",
+                                  "--", *FOLDED_CHAIN_TARGETS, cwd=root))
+    assert counts == {"folded_chain_solve": 1, "folded_chain_summary": 1}
+    # and a change of one preset's tolerance reruns the routes' study alone
+    draft = tmp_path / "tolerance.yaml"
+    draft.write_text(yaml.safe_dump({"fidelities": {"draft": {"folded_chain": {"tolerance": 2e-6}}}}))
+    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(draft), "--config", "fidelity=draft",
+                                  "--", *FOLDED_CHAIN_TARGETS, cwd=root))
+    assert counts == {"folded_chain_pareto": 1}

@@ -267,11 +267,6 @@ def load_paper(path: str | Path) -> Paper:
     return paper
 
 
-def load_equations(path: str | Path) -> list[Equation]:
-    """The displayed equations of the paper at ``path``."""
-    return load_paper(path).equations
-
-
 def extract(tex: str) -> str:
     """The project's extract of a full source: macros, structure, displayed equations, formulas."""
     pre, _, body = strip_comments(tex).partition("\\begin{document}")

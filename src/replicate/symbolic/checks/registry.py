@@ -26,7 +26,6 @@ from ..evaluate import Model, Relation, formula
 from ..shock import is_zero, simplify_residual
 
 HALF = sp.Rational(1, 2)
-QUARTER = sp.Rational(1, 4)
 VERDICTS = ("holds", "holds-if", "fails", "definition")
 KINDS = ("definition", "derived", "assumption", "inequality")
 # who states the relation: the paper, or this replication (a derivation of its own)
