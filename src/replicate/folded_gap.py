@@ -39,6 +39,7 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
+from .refinement import richardson
 from .validate import positive
 
 PREDICTED_ORDER = 1.5  # the offset's order in delta from the release transient (see the module docstring)
@@ -142,33 +143,23 @@ def predicted_coefficient() -> float:
 
 
 def extrapolate_in_n(ns, values) -> dict:
-    """Richardson in N from the three finest of ``values`` at a constant ratio of ``ns``
-    (rising): the order p = log(d1/d2)/log(ratio) of the successive differences, the limit
-    c + (c - b)/(ratio^p - 1), and its error estimate: the change when the triple moves one step
-    coarser if there are four values, else the size of the correction itself.  None values
-    where the differences do not shrink monotonically (no asymptotic order).
-
-    A local helper: the project's refinement module should replace it."""
-    ns, v = np.asarray(ns, float), np.asarray(values, float)
+    """Richardson in N (:func:`replicate.refinement.richardson`, from the three finest values at a
+    constant ratio), kept only where the differences shrink (a positive order): ``value``,
+    ``order`` and ``error``, the change of the extrapolate when the triple moves one step coarser,
+    or with three values the size of the correction itself.  None values where there is no
+    asymptotic order.  Raises :class:`FoldedGapError` where the ratio of ``ns`` is not constant."""
     none = {"value": None, "order": None, "error": None}
-    if ns.size < 3:
+    if len(ns) < 3:
         return none
-
-    def triple(a, b, c, na, nb, nc):
-        ratio = nc / nb
-        if not math.isclose(nb / na, ratio, rel_tol=1e-9):
-            raise FoldedGapError(f"the N series {ns.tolist()} needs a constant ratio for Richardson")
-        if (b - a) * (c - b) <= 0 or abs(c - b) >= abs(b - a):
-            return None, None
-        p = math.log((b - a) / (c - b)) / math.log(ratio)
-        return float(c + (c - b) / (ratio**p - 1.0)), float(p)
-
-    value, p = triple(*v[-3:], *ns[-3:])
-    if value is None:
+    ext = richardson(ns, values)
+    if ext["reason"] and "ratio" in ext["reason"]:
+        raise FoldedGapError(f"the N series {list(ns)} needs a constant ratio for Richardson")
+    if ext["value"] is None or not ext["order"] > 0:
         return none
-    prev = triple(*v[-4:-1], *ns[-4:-1])[0] if ns.size >= 4 else None
-    err = abs(value - prev) if prev is not None else abs(value - v[-1])
-    return {"value": value, "order": p, "error": float(err)}
+    err = ext["error_estimate"]
+    if err is None:
+        err = abs(ext["value"] - float(values[-1]))
+    return {"value": ext["value"], "order": ext["order"], "error": float(err)}
 
 
 def fit_power(gaps, offsets, errors) -> dict:
