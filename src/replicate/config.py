@@ -156,6 +156,18 @@ def folded_discrete_sweep(p: Mapping) -> Sweep:
                  {"N": p["n_fixed"], "dt": min(p["dt_values"]), "gap": p["gap_fixed"]}, across={"N": ["gap"]})
 
 
+def folded_gap_sweeps(p: Mapping) -> tuple[Sweep, Sweep]:
+    """The releases of the finite-gap study (``p['finite_gap']``), all RATTLE: the N series at
+    one dt for every gap, and the dt check (``dt_check`` against ``dt``) at the main sweep's
+    ``n_fixed`` and ``gap_fixed``."""
+    g = p["finite_gap"]
+    grid = Sweep({"N": g["n_values"], "gap": sorted(g["gaps"], reverse=True), "dt": [g["dt"]], "scheme": ["rattle"]},
+                 {"N": max(g["n_values"]), "gap": min(g["gaps"])}, across={"N": ["gap"]})
+    check = Sweep({"N": [p["n_fixed"]], "gap": [p["gap_fixed"]], "dt": [g["dt_check"], g["dt"]], "scheme": ["rattle"]},
+                  {"dt": g["dt"]})
+    return grid, check
+
+
 def _scene_runs(preset: str, settings: Mapping) -> list[str]:
     """The runs a figure or a dt series reads must be among those a preset runs."""
     msgs = []
@@ -329,7 +341,8 @@ JOB_PARAMS = {
     "chain_benchmark": lambda c: fidelity_block(c, "chain")["benchmark"],
     "folded_discrete_run": lambda c: _pick(fidelity_block(c, "folded_discrete"), "max_halvings"),
     "folded_discrete_summary": lambda c: _with_fidelity(c, _pick(
-        fidelity_block(c, "folded_discrete"), "n_values", "gaps", "dt_values", "schemes", "n_fixed", "gap_fixed")),
+        fidelity_block(c, "folded_discrete"), "n_values", "gaps", "dt_values", "schemes", "n_fixed", "gap_fixed",
+        "finite_gap")),
     "peers_benchmark": lambda c: fidelity_block(c, "peers"),
     "bubble_run": _contact_run("bubble", "scene"),
     "bubble_summary": _contact_summary("bubble"),
@@ -337,6 +350,8 @@ JOB_PARAMS = {
     "lowering_summary": _contact_summary("lowering"),
     "vibration_run": _vibration_run,
     "vibration_summary": _contact_summary("vibration"),
+    "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), "n_fixed", "dt_fixed"),
+                                                  "thresholds": c["bubble"]["thresholds"]}),
     "status": lambda c: _with_fidelity(c, {}),
     "book": lambda c: _with_fidelity(c, {}),
 }

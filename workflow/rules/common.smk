@@ -4,7 +4,9 @@ from pathlib import Path
 import yaml
 
 from replicate.book import files_read as book_files
-from replicate.config import check_config, contact_sweep, folded_discrete_sweep, fidelity_block, job_params, load_schema
+from replicate.config import (
+    check_config, contact_sweep, fidelity_block, folded_discrete_sweep, folded_gap_sweeps, job_params, load_schema,
+)
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
 

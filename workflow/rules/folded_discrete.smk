@@ -5,13 +5,10 @@ FOLDED_DISCRETE_ANIMATIONS = ["animation"]
 
 
 def folded_discrete_gap_runs():
-    """The finite-gap releases: RATTLE N series at one dt for every gap, and the dt check at the
-    sweep's n_fixed and gap_fixed; runs shared with the sweep are the same files."""
-    fd = numerics_block("folded_discrete")
-    p = fd["finite_gap"]
-    runs = {(n, g, p["dt"]) for n in p["n_values"] for g in p["gaps"]}
-    runs |= {(fd["n_fixed"], fd["gap_fixed"], dt) for dt in (p["dt"], p["dt_check"])}
-    return [f"results/folded_discrete/runs/N{n}_gap{g:g}_dt{dt:g}_rattle.json" for n, g, dt in sorted(runs)]
+    """The finite-gap releases (replicate.config.folded_gap_sweep); runs shared with the main
+    sweep are the same files."""
+    return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
+            for sweep in folded_gap_sweeps(fidelity_block(config, "folded_discrete")) for r in sweep.runs()]
 
 
 rule folded_discrete_run:

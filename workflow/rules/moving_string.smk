@@ -11,7 +11,7 @@ rule moving_string:
     output:
         json="results/bubble/characteristics.json",
     params:
-        cfg=lambda w: settings("bubble"),
+        cfg=job("moving_string"),
     log:
         "logs/bubble/characteristics.log",
     benchmark:
