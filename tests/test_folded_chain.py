@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from replicate import folded_chain as fc
+from replicate.folded_chain import routes
 
 F_VALUES = [0.0, 1e-12, 0.25, 0.5, 0.75, 1 - 1e-12, 1.0]
 
@@ -70,11 +71,11 @@ def test_quadrature_of_dt_dy_over_u_matches_the_closed_form_in_mpmath(f):
 
 def test_history_error_sees_a_shifted_time(monkeypatch, solutions):
     assert fc.history_error(solutions[0.5]) < 1e-12
-    real = fc._invert_time
+    real = routes._invert_time
     cap = 0.99 * fc.fall_time_exact(0.5)
-    monkeypatch.setattr(fc, "_invert_time", lambda f, t, newton=2: real(f, np.minimum(1.1 * t, cap), newton))
+    monkeypatch.setattr(routes, "_invert_time", lambda f, t, newton=2: real(f, np.minimum(1.1 * t, cap), newton))
     assert fc.history_error(fc.solve(0.5)) == pytest.approx(0.09, rel=1e-6)
-    monkeypatch.setattr(fc, "_invert_time", lambda f, t, newton=2: real(f, t * (1 + 1e-9), newton))
+    monkeypatch.setattr(routes, "_invert_time", lambda f, t, newton=2: real(f, t * (1 + 1e-9), newton))
     assert fc.history_error(fc.solve(0.5)) > 5e-10
 
 
@@ -225,14 +226,14 @@ def test_bad_arguments_of_the_references_are_refused():
 
 
 def test_failed_solve_is_reported_not_returned(monkeypatch):
-    real = fc.solve_ivp
+    real = routes.solve_ivp
 
     def give_up(*args, **kw):
         sol = real(*args, **{**kw, "max_step": 1e-3})
         sol.status, sol.message = -1, "Required step size is less than spacing between numbers."
         return sol
 
-    monkeypatch.setattr(fc, "solve_ivp", give_up)
+    monkeypatch.setattr(routes, "solve_ivp", give_up)
     with pytest.raises(fc.FoldedChainError, match=r"did not reach|failed"):
         fc.solve(0.0, route="ivp:RK45")
     with pytest.raises(fc.FoldedChainError, match="phase 1"):

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .validate import numbers
+from .validate import count, numbers
 
 N = np.array([0.0, 1.0])
 
@@ -62,7 +62,17 @@ def _nonneg(**kw):
         if not np.all(np.isfinite(v) & (v >= 0)):
             raise InadmissibleState(f"{name} must be finite and non-negative (speeds are defined >= 0)")
         out.append(v)
+    _same_shape(**dict(zip(kw, out, strict=True)))
     return out
+
+
+def _same_shape(**named) -> tuple:
+    """The broadcast shape of arrays that must broadcast together; refused by name otherwise."""
+    try:
+        return np.broadcast_shapes(*(np.shape(v) for v in named.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in named.items())
+        raise InadmissibleState(f"the shapes of {shapes} do not broadcast together") from None
 
 
 def _kind(kind) -> str:
@@ -115,7 +125,8 @@ def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
         )
     if not np.all(np.isfinite(mu) & (mu > 0)):
         raise InadmissibleState("mu, the mass per length, must be finite and > 0")
-    th, r = np.broadcast_arrays(th, r)
+    shape = _same_shape(theta=th, speed_ratio=r, sigma_free=sigma_free, mu=mu)
+    th, r = np.broadcast_to(th, shape), np.broadcast_to(r, shape)
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below
         return _supplies(kind, th, r, sigma_free, mu)
 
@@ -193,8 +204,11 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
 
 
 def sign_map(kind: str, n: int = 361):
-    """P.{t}/p for every pair of tangent angles (alpha-, alpha+), and which pairs the geometry
-    allows: contact side along the plane, free side in the half-space above it."""
+    """P.{t}/p for every pair of tangent angles (alpha-, alpha+) on a grid of ``n`` >= 3 angles
+    over [0, 2 pi], and which pairs the geometry allows at ``kind`` ('impact' or 'pickup'):
+    contact side along the plane, free side in the half-space above it."""
+    kind = _kind(kind)
+    n = count("n", n, 3, InadmissibleState)
     a = np.linspace(0.0, 2.0 * np.pi, n)
     am, ap = np.meshgrid(a, a, indexing="ij")
     proj = np.sin(am) + np.sin(ap)  # N.(t+ + t-)
@@ -221,6 +235,7 @@ def catenary_arch_criterion(froude, theta):
     fr, th = _numbers("froude", froude), _numbers("theta", theta)
     if not np.all(fr > 0) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
         raise InadmissibleState("froude > 0 and a contact angle theta in [0, pi/2) are required")
+    _same_shape(froude=fr, theta=th)
     with np.errstate(divide="ignore", over="ignore"):
         frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
     if not np.all(frac > 0):

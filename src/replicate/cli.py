@@ -16,9 +16,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="replicate", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="task", required=True)
 
-    p = sub.add_parser("paper-extract", help="the project's extract of the paper's full LaTeX source")
-    p.add_argument("source")
-    p.add_argument("out")
+    extract_parser = sub.add_parser("paper-extract", help="the project's extract of the paper's full LaTeX source")
+    extract_parser.add_argument("source")
+    extract_parser.add_argument("out")
 
     p = sub.add_parser("check", help="exit 1 if a headline drifted or a claim fell below its verdict, 2 if unreadable")
     p.add_argument("--status", required=True, help="the status page's data (status/status.json of a run)")
@@ -27,9 +27,16 @@ def main(argv: list[str] | None = None) -> int:
 
     a = ap.parse_args(argv)
     if a.task == "paper-extract":
-        from .paper import extract
+        from .paper import PaperError, extract, read_source
 
-        Path(a.out).write_text(extract(Path(a.source).read_text(encoding="utf-8")), encoding="utf-8")
+        try:
+            text = extract(read_source(a.source))
+        except PaperError as exc:
+            extract_parser.error(f"source: {exc}")  # usage and the message on stderr, exit status 2
+        try:
+            Path(a.out).write_text(text, encoding="utf-8")
+        except OSError as exc:
+            extract_parser.error(f"out: cannot write {a.out}: {exc.strerror}")
         print(a.out)
         return 0
     from .status import check

@@ -28,7 +28,7 @@ import warnings
 
 import numpy as np
 
-from .validate import count
+from .validate import count, positive
 
 
 class ContactError(ValueError):
@@ -46,11 +46,23 @@ def airborne_runs(y: np.ndarray, height: float = 0.0, tol: float = 1e-9) -> list
     return _runs(np.asarray(y) > height + tol)
 
 
+def _window_size(contact, direction, window, h, n_nodes: int) -> int:
+    """window / h rounded, after checking the contact node, the direction, the window and the link
+    length h, each by name."""
+    if isinstance(direction, bool) or direction not in (1, -1):
+        raise ContactError(f"direction must be +1 or -1, got {direction!r}")
+    contact = count("contact", contact, 0, ContactError)
+    if contact >= n_nodes:
+        raise ContactError(f"contact must be a node index below {n_nodes}, got {contact}")
+    window, h = positive("window", window, ContactError), positive("h", h, ContactError)
+    if not window / h < 1e9:
+        raise ContactError(f"a window of {window:g} holds more than 1e9 links of h = {h:g}")
+    return round(window / h)
+
+
 def _window_links(contact: int, direction: int, window: float, h: float, n_links: int) -> np.ndarray:
     """The links within arclength ``window`` of node ``contact`` on its airborne side."""
-    if direction not in (1, -1):
-        raise ContactError(f"direction must be +1 or -1, got {direction!r}")
-    m = max(2, round(window / h))
+    m = max(2, _window_size(contact, direction, window, h, n_links + 1))
     ks = np.arange(contact, contact + m) if direction > 0 else np.arange(contact - 1, contact - 1 - m, -1)
     ks = ks[(ks >= 0) & (ks < n_links)]
     if ks.size < 2:
@@ -113,9 +125,8 @@ def floor_reaction(impulse: np.ndarray, interval: float, contact: int, direction
     """Concentrated floor reaction (a force) at the contact point: the contact impulses over the
     last ``interval`` on the contact node and the floor nodes within ``window`` behind it (away
     from the airborne side), less their ``weight`` (per node) times the interval."""
-    if not interval > 0:
-        raise ContactError(f"the interval must be positive, got {interval!r}")
-    m = max(1, round(window / h))
+    interval = positive("interval", interval, ContactError)
+    m = max(1, _window_size(contact, direction, window, h, len(impulse)))
     nodes = np.arange(contact, contact - direction * (m + 1), -direction)
     nodes = nodes[(nodes >= 0) & (nodes < len(impulse))]
     return float((impulse[nodes].sum() - weight[nodes].sum() * interval) / interval)
@@ -126,7 +137,13 @@ def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
     from node to node, so s0(t) is a staircase and a difference of two records is noisy), over
     each run of records where the contact exists (s0 finite); NaN elsewhere and on a run shorter
     than 2 span + 1 records."""
-    t, s0 = np.asarray(t, float), np.asarray(s0, float)
+    span = count("span", span, 1, ContactError)
+    try:
+        t, s0 = np.asarray(t, float), np.asarray(s0, float)
+    except (TypeError, ValueError) as exc:
+        raise ContactError(f"t and s0 must be arrays of numbers: {exc}") from exc
+    if t.ndim != 1 or t.shape != s0.shape:
+        raise ContactError(f"t and s0 must be 1-D arrays of one length, got {t.shape} and {s0.shape}")
     if t.size < 2 * span + 1:
         raise ContactError(f"{t.size} records are too few for slopes over {2 * span + 1}")
     out = np.full_like(s0, np.nan)

@@ -252,12 +252,22 @@ def is_extract(tex: str) -> bool:
     return "\\prose{" in tex
 
 
-def load_paper(path: str | Path) -> Paper:
-    """Read the paper at ``path``: the project's extract or the full LaTeX source."""
+def read_source(path: str | Path) -> str:
+    """The text of a LaTeX file at ``path``, which must exist and be UTF-8; raises
+    :class:`PaperError` naming the path otherwise."""
     path = Path(path)
     if not path.is_file():
         raise PaperError(f"paper source not found at {path.resolve()}")
-    tex = path.read_text(encoding="utf-8")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise PaperError(f"paper source {path} is not UTF-8 text: byte {exc.start} ({exc.object[exc.start]:#04x}) "
+                         "cannot be decoded; convert the file to UTF-8") from exc
+
+
+def load_paper(path: str | Path) -> Paper:
+    """Read the paper at ``path``: the project's extract or the full LaTeX source."""
+    tex = read_source(path)
     paper = parse(tex)
     if not is_extract(tex):
         paper.prose = prose_formulas(tex)
@@ -274,6 +284,8 @@ def load_equations(path: str | Path) -> list[Equation]:
 
 def extract(tex: str) -> str:
     """The project's extract of a full source: macros, structure, displayed equations, formulas."""
+    if not isinstance(tex, str):
+        raise PaperError(f"extract takes the LaTeX source as text (str), got {type(tex).__name__}")
     pre, _, body = strip_comments(tex).partition("\\begin{document}")
     macros = [ln.strip() for ln in pre.splitlines() if ln.strip().startswith("\\newcommand")]
     matches = _prose_matches(body)  # each formula where it occurs, in the paper's order

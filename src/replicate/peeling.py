@@ -37,6 +37,15 @@ def _num(name, v) -> np.ndarray:
     return numbers(name, v, InadmissiblePeel)
 
 
+def _same_shape(**named) -> None:
+    """Arrays that must broadcast together; refused by name where they do not."""
+    try:
+        np.broadcast_shapes(*(np.shape(v) for v in named.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in named.items())
+        raise InadmissiblePeel(f"the shapes of {shapes} do not broadcast together") from None
+
+
 def _finite_out(value, what: str):
     """A result that overflowed (an angle so small that 1 - cos theta underflows) is refused."""
     if not np.all(np.isfinite(value)):
@@ -73,6 +82,7 @@ def inertial_force(theta, m):
     m = _num("m", m)
     if np.any(m < 0) or not np.all(np.isfinite(m)):
         raise InadmissiblePeel("the kinetic parameter m = rho_A V^2/Gamma must be finite and >= 0")
+    _same_shape(theta=_num("theta", theta), m=m)
     with np.errstate(over="ignore"):
         return _finite_out(m + rivlin_force(theta), "m too large")
 
@@ -86,6 +96,7 @@ def adhesion_at_given_pull(theta, beta):
     th = _angles(theta, allow_zero=True)
     if np.any(beta < 0) or not np.all(np.isfinite(beta)):
         raise InadmissiblePeel("the speed ratio beta = V/c must be finite and >= 0")
+    _same_shape(theta=th, beta=beta)
     if np.any(beta >= 1):
         raise InadmissiblePeel(
             "no steady peel with positive adhesion energy at or beyond the transverse wave speed "
@@ -101,6 +112,7 @@ def kendall_force(theta, stiffness):
     if np.any(~(lam > 0)):
         raise InadmissiblePeel("the stiffness lambda = E d / Gamma must be > 0 (inf for inextensible)")
     th = _angles(theta, allow_zero=bool(np.all(np.isfinite(lam))))
+    _same_shape(theta=th, stiffness=lam)
     a = one_minus_cos(th)
     root = np.hypot(a, math.sqrt(2.0) / np.sqrt(lam))  # sqrt(2/lambda) without overflow at tiny lambda
     return 2.0 / (a + root)
@@ -113,6 +125,7 @@ def kendall_gap(theta, stiffness):
     if np.any(~(lam > 0)) or not np.all(np.isfinite(lam)):
         raise InadmissiblePeel("the stiffness lambda = E d / Gamma must be finite and > 0")
     a = one_minus_cos(_angles(theta, allow_zero=False))
+    _same_shape(theta=a, stiffness=lam)
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         gap = 1.0 / (lam * a * (np.hypot(a, math.sqrt(2.0) / np.sqrt(lam)) + a))
     return _finite_out(gap, "theta or stiffness too small")
@@ -133,7 +146,12 @@ def rivlin_angle(force):
 # exact references and the symbolic derivation
 # ------------------------------------------------------------------------------------------
 def kendall_force_mp(theta: float, stiffness: float, dps: int = 50):
-    """Kendall's root at ``dps`` digits with mpmath (``stiffness=inf`` for the inextensible law)."""
+    """Kendall's root at ``dps`` digits with mpmath (``stiffness=inf`` for the inextensible law).
+
+    In the same stable form as :func:`kendall_force`, phi = 2 / (a + sqrt(a^2 + 2/lambda)) with
+    a = 2 sin^2(theta/2): the textbook root lambda (sqrt(a^2 + 2/lambda) - a) loses
+    log10(lambda a^2) digits (all of them at 50 digits once lambda >~ 1e50), and 1 - cos theta
+    loses 2 log10(1/theta)."""
     import mpmath as mp
 
     lam_in = _num("stiffness", stiffness)
@@ -146,11 +164,11 @@ def kendall_force_mp(theta: float, stiffness: float, dps: int = 50):
     theta = float(theta)
     dps = count("dps", dps, 16, InadmissiblePeel)
     with mp.workdps(dps):
-        a = 1 - mp.cos(mp.mpf(theta))
+        a = 2 * mp.sin(mp.mpf(theta) / 2) ** 2
         if math.isinf(stiffness):
             return 1 / a
         lam = mp.mpf(stiffness)
-        return (-a + mp.sqrt(a * a + 2 / lam)) * lam  # the textbook root, safe at 50 digits
+        return 2 / (a + mp.sqrt(a * a + 2 / lam))
 
 
 def derive() -> dict[str, sp.Expr]:

@@ -30,6 +30,10 @@ from scipy.optimize import OptimizeResult, brentq
 from .validate import count, positive
 
 MAX_FLOW_SPEED = 1e100  # in sqrt(g w): faster, the criterion's margin -tau-/c^2 underflows
+HEIGHT_RANGE = (1e-100, 1e100)  # of catenary_parameter, in span units: 1/(2a) stays well inside brentq's bracket
+TOL_RANGE = (1e-12, 1e-2)  # of solve_arch: finer, collocation cannot meet it in double precision; coarser, the
+# solve does not resolve the arch (at tol = 10 the shape is 0.41 off the catenary)
+MAX_NODES = 200_000  # collocation nodes solve_bvp may use
 
 
 class ArchError(ValueError):
@@ -51,8 +55,11 @@ def _finite_positive(name, v) -> float:
 def catenary_parameter(height: float) -> float:
     """a with H = a (cosh(1/(2a)) - 1): the catenary through the apex and both touchdowns."""
     height = _finite_positive("height", height)
-    # in b = 1/(2a): H = (cosh b - 1)/(2b), increasing from 0 to infinity
-    b = brentq(lambda b: math.sinh(b / 2.0) ** 2 / b - height, 1e-300, 600.0, xtol=1e-300, rtol=1e-15)
+    if not HEIGHT_RANGE[0] <= height <= HEIGHT_RANGE[1]:
+        raise ArchError(f"height must lie in [{HEIGHT_RANGE[0]:g}, {HEIGHT_RANGE[1]:g}] span units, got {height!r}")
+    # in b = 1/(2a): H = (cosh b - 1)/(2b) = sinh(b/2)^2/b, increasing from 0 to infinity;
+    # H ~ b/4 at small b, e^b/(4b) at large b, so [1e-110, 600] brackets HEIGHT_RANGE
+    b = brentq(lambda b: math.sinh(b / 2.0) ** 2 / b - height, 1e-110, 600.0, xtol=1e-300, rtol=1e-15)
     return 1.0 / (2.0 * b)
 
 
@@ -89,11 +96,18 @@ def criterion_margin(arch: ArchResult, flow_speed: float) -> float:
 
 
 def solve_arch(height: float, tol: float = 1e-10, nodes: int = 41) -> ArchResult:
-    """Solve the steady arch of apex height ``height`` (span units).  Raises :class:`ArchError`
-    if the solve fails."""
+    """Solve the steady arch of apex height ``height`` (span units) to the relative collocation
+    residual ``tol`` in [1e-12, 1e-2], from ``nodes`` (5 to 200000) initial nodes.  Raises
+    :class:`ArchError` if the solve fails, or if its answer misses ``tol``: its largest deviation
+    from the catenary (``catenary_error``) must not exceed ``tol``."""
     H = _finite_positive("height", height)
     tol = _finite_positive("tol", tol)
+    if not TOL_RANGE[0] <= tol <= TOL_RANGE[1]:
+        raise ArchError(f"tol must lie in [{TOL_RANGE[0]:g}, {TOL_RANGE[1]:g}], got {tol!r}: finer cannot be met in "
+                        "double precision, coarser does not resolve the arch")
     nodes = count("nodes", nodes, 5, ArchError)
+    if nodes > MAX_NODES:
+        raise ArchError(f"nodes must be at most {MAX_NODES}, the most solve_bvp may use, got {nodes}")
     start = time.perf_counter()
 
     def rhs(xi, st, p):
@@ -108,7 +122,7 @@ def solve_arch(height: float, tol: float = 1e-10, nodes: int = 41) -> ArchResult
     xg, yg = xi / 2.0, H * (1.0 - xi**2)
     guess = np.vstack([np.arctan(-4.0 * H * xg), -H - 1.0 / (8.0 * H) - (H - yg), xg, yg])
     S0 = float(np.sum(np.hypot(np.diff(xg), np.diff(yg))))
-    sol = solve_bvp(rhs, bc, xi, guess, p=[S0], tol=tol, max_nodes=200_000)
+    sol = solve_bvp(rhs, bc, xi, guess, p=[S0], tol=tol, max_nodes=MAX_NODES)
     wall = time.perf_counter() - start
     if sol.status != 0:
         raise ArchError(f"steady arch of height {H:g}: solve_bvp failed: {sol.message}")
@@ -119,6 +133,9 @@ def solve_arch(height: float, tol: float = 1e-10, nodes: int = 41) -> ArchResult
         float(np.max(np.abs(y - (H - a * (np.cosh(x / a) - 1.0))))),
         float(np.max(np.abs(tau + a * np.cosh(x / a)) / (a * np.cosh(x / a)))),
     )
+    if not err <= tol:
+        raise ArchError(f"steady arch of height {H:g}: the solve converged but is {err:.3g} off the catenary, "
+                        f"more than tol = {tol:g}")
     return ArchResult(
         s=S * sol.x,
         x=x,

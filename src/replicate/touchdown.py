@@ -28,24 +28,39 @@ import numpy as np
 
 from . import contact_points as cp
 from .chain import ChainModel, simulate
-from .validate import numbers, positive
+from .validate import count, numbers, positive
 
 
 class TouchdownError(ValueError):
     """An inadmissible line, or a run that failed."""
 
 
+def _finite(name: str, v) -> float:
+    x = numbers(name, v, TouchdownError)
+    if x.ndim != 0 or not np.isfinite(x):
+        raise TouchdownError(f"{name} must be a finite number, got {v!r}")
+    return float(x)
+
+
+def _suspended(n_links, length, height, a) -> tuple[int, float, float, float, float]:
+    """The checked line (n_links, length, height, a) and the arclength of its suspended part."""
+    n_links = count("n_links", n_links, 1, TouchdownError)
+    length, height, a = (positive(k, v, TouchdownError) for k, v in (("length", length), ("height", height),
+                                                                     ("a", a)))
+    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
+    if not length - suspended > 0:
+        raise TouchdownError(f"a line of length {length} cannot reach height {height} with a = {a}: "
+                             f"its suspended part alone is {suspended:.4g}")
+    return n_links, length, height, a, suspended
+
+
 def catenary_line(n_links: int, length: float, height: float, fairlead: float, a: float = 1.0) -> np.ndarray:
     """Node positions of the line of parameter a hanging from (``fairlead``, ``height``): along
     the floor up to its touchdown, then the catenary y = a (cosh(x'/a) - 1), with nodes at exact
     arclength (the catenary's chords are a hair shorter than a link)."""
-    positive("height", height, TouchdownError)
-    positive("a", a, TouchdownError)
-    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
+    n_links, length, height, a, suspended = _suspended(n_links, length, height, a)
+    fairlead = _finite("fairlead", fairlead)
     laid = length - suspended
-    if laid <= 0:
-        raise TouchdownError(f"a line of length {length} cannot reach height {height} with a = {a}: "
-                             f"its suspended part alone is {suspended:.4g}")
     touchdown = fairlead - a * math.acosh(1.0 + height / a)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - laid, 0.0)  # arclength from the touchdown
@@ -60,7 +75,8 @@ def lowering_velocity(n_links: int, length: float, height: float, speed: float, 
     tensioner at speed h/L_s; a suspended point at arclength u from the touchdown moves at
     -speed (-a/L_s + (h + a)/(L_s sqrt(1 + u^2/a^2)), (h + a) u / (L_s sqrt(a^2 + u^2))); zero
     vertical velocity at the touchdown, zero horizontal at the fairlead."""
-    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
+    n_links, length, height, a, suspended = _suspended(n_links, length, height, a)
+    speed = _finite("speed", speed)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - (length - suspended), 0.0)
     root = np.sqrt(a * a + u * u)
@@ -71,6 +87,7 @@ def lowering_velocity(n_links: int, length: float, height: float, speed: float, 
 
 def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:
     """The fairlead at x = ``fairlead`` lowered from ``h0`` at ``speed``."""
+    fairlead = _finite("fairlead", fairlead)
     positive("h0", h0, TouchdownError)
     positive("speed", speed, TouchdownError)
     def path(t):
@@ -86,6 +103,7 @@ def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:
 def vibration_path(fairlead: float, h0: float, amplitude: float, omega: float, t_ramp: float) -> Callable:
     """The fairlead at x = ``fairlead`` moved as h0 - amplitude sin(omega t) (down first), the
     amplitude growing smoothly over ``t_ramp``."""
+    fairlead = _finite("fairlead", fairlead)
     for name, v in (("h0", h0), ("amplitude", amplitude), ("omega", omega), ("t_ramp", t_ramp)):
         positive(name, v, TouchdownError)
     if not amplitude < h0:
@@ -112,10 +130,7 @@ class Line:
     def __post_init__(self):
         for name in ("length", "height", "window"):
             object.__setattr__(self, name, positive(name, getattr(self, name), TouchdownError))
-        x = numbers("fairlead", self.fairlead, TouchdownError)
-        if x.ndim != 0 or not np.isfinite(x):
-            raise TouchdownError(f"fairlead must be a finite number, got {self.fairlead!r}")
-        object.__setattr__(self, "fairlead", float(x))
+        object.__setattr__(self, "fairlead", _finite("fairlead", self.fairlead))
         if not isinstance(self.anchored, bool):
             raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
         catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead
@@ -128,6 +143,8 @@ def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, recor
     tensioner H = 1 (or pinned: ``line.anchored``), and measure the touchdown at every record;
     raises :class:`TouchdownError` if the run fails."""
     dt = positive("dt", dt, TouchdownError)
+    t_end, record_dt = positive("t_end", t_end, TouchdownError), positive("record_dt", record_dt, TouchdownError)
+    lowering_speed = _finite("lowering_speed", lowering_speed)
     x0 = catenary_line(n_links, line.length, line.height, line.fairlead)
     v0 = lowering_velocity(n_links, line.length, line.height, lowering_speed)
     m = ChainModel(n_links, length=line.length, gravity=1.0).with_floor(0.0).with_drive(path, end=-1)
