@@ -28,7 +28,7 @@ import warnings
 
 import numpy as np
 
-from .validate import count, positive
+from .validate import count, numbers, positive
 
 
 class ContactError(ValueError):
@@ -41,15 +41,38 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0] - 1, strict=True)]
 
 
+def _array(name: str, v, ndim: int, columns: int | None = None) -> np.ndarray:
+    """A float array of ``ndim`` dimensions (and ``columns`` columns), refused by name otherwise."""
+    a = numbers(name, v, ContactError)
+    if a.ndim != ndim or (columns is not None and a.shape[-1] != columns):
+        want = f"({'n, ' + str(columns) if columns else 'n'})"
+        raise ContactError(f"{name} must be an array of shape {want}, got shape {a.shape}")
+    return a
+
+
+def _scalar(name: str, v) -> float:
+    x = numbers(name, v, ContactError)
+    if x.ndim != 0 or not np.isfinite(x):
+        raise ContactError(f"{name} must be a finite number, got {v!r}")
+    return float(x)
+
+
+def _finite_out(value: float, what: str) -> float:
+    if not math.isfinite(value):
+        raise ContactError(f"{what} is not finite ({value}): check the positions, window and h")
+    return value
+
+
 def airborne_runs(y: np.ndarray, height: float = 0.0, tol: float = 1e-9) -> list[tuple[int, int]]:
     """Runs (first, last) of consecutive nodes above the floor by more than ``tol``."""
-    return _runs(np.asarray(y) > height + tol)
+    y = _array("y", y, 1)
+    return _runs(y > _scalar("height", height) + _scalar("tol", tol))
 
 
 def _window_size(contact, direction, window, h, n_nodes: int) -> int:
     """window / h rounded, after checking the contact node, the direction, the window and the link
     length h, each by name."""
-    if isinstance(direction, bool) or direction not in (1, -1):
+    if isinstance(direction, bool) or not isinstance(direction, (int, np.integer)) or direction not in (1, -1):
         raise ContactError(f"direction must be +1 or -1, got {direction!r}")
     contact = count("contact", contact, 0, ContactError)
     if contact >= n_nodes:
@@ -78,10 +101,11 @@ def _read_at_contact(ks: np.ndarray, values: np.ndarray, h: float) -> float:
 def contact_angle(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
     """Mean angle (rad, positive upward) between the floor and the airborne side's links within
     ``window`` of node ``contact``, both leaving the contact point on the airborne side."""
+    x = _array("x", x, 2, columns=2)
     ks = _window_links(contact, direction, window, h, len(x) - 1)
     d = x[ks + 1] - x[ks]
     # leaving toward +s the tangent is d, toward -s it is -d; measured from the floor's direction
-    return float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))))
+    return _finite_out(float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0])))), "the contact angle")
 
 
 def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: float,
@@ -91,7 +115,9 @@ def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: f
     within the first link), so it shrinks as N grows; a smooth contact of curvature kappa reads
     3 window / 4 at any N.  Raises :class:`ContactError` where there is no bend (that angle below
     ``min_angle`` rad) or no link beyond the window."""
-    ks = _window_links(contact, direction, 2.0 * window, h, len(x) - 1)
+    x = _array("x", x, 2, columns=2)
+    min_angle = _scalar("min_angle", min_angle)
+    ks = _window_links(contact, direction, 2.0 * positive("window", window, ContactError), h, len(x) - 1)
     m = max(2, round(window / h))
     if ks.size <= m:
         raise ContactError(f"no link beyond the window {window} of node {contact} to read the bend against")
@@ -103,7 +129,8 @@ def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: f
     s = np.r_[0.0, (np.arange(ks.size) + 0.5) * h]  # the contact node itself lies at angle 0
     frac = np.r_[0.0, angle / beyond]
     i = int(np.argmax(frac >= 0.5))
-    return float(s[i - 1] + (0.5 - frac[i - 1]) * (s[i] - s[i - 1]) / (frac[i] - frac[i - 1]))
+    return _finite_out(float(s[i - 1] + (0.5 - frac[i - 1]) * (s[i] - s[i - 1]) / (frac[i] - frac[i - 1])),
+                       "the bend length")
 
 
 def bend_length_or_nan(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
@@ -116,8 +143,9 @@ def bend_length_or_nan(x: np.ndarray, contact: int, direction: int, window: floa
 
 def airborne_tension(tension: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
     """The link tensions of the airborne side over the window, extrapolated to the contact."""
+    tension = _array("tension", tension, 1)
     ks = _window_links(contact, direction, window, h, len(tension))
-    return _read_at_contact(ks, tension[ks], h)
+    return _finite_out(_read_at_contact(ks, tension[ks], h), "the airborne tension")
 
 
 def floor_reaction(impulse: np.ndarray, interval: float, contact: int, direction: int, window: float, h: float,
@@ -126,10 +154,15 @@ def floor_reaction(impulse: np.ndarray, interval: float, contact: int, direction
     last ``interval`` on the contact node and the floor nodes within ``window`` behind it (away
     from the airborne side), less their ``weight`` (per node) times the interval."""
     interval = positive("interval", interval, ContactError)
+    impulse, weight = _array("impulse", impulse, 1), _array("weight", weight, 1)
+    if weight.shape != impulse.shape:
+        raise ContactError(f"weight must have one entry per node of impulse, got {weight.shape} and {impulse.shape}")
     m = max(1, _window_size(contact, direction, window, h, len(impulse)))
     nodes = np.arange(contact, contact - direction * (m + 1), -direction)
     nodes = nodes[(nodes >= 0) & (nodes < len(impulse))]
-    return float((impulse[nodes].sum() - weight[nodes].sum() * interval) / interval)
+    with np.errstate(over="ignore", invalid="ignore"):
+        force = float((impulse[nodes].sum() - weight[nodes].sum() * interval) / interval)
+    return _finite_out(force, "the floor reaction, impulse over interval,")
 
 
 def material_speed(t: np.ndarray, s0: np.ndarray, span: int = 2) -> np.ndarray:
@@ -187,7 +220,7 @@ def window_speed(t: np.ndarray, s0: np.ndarray, degree: int = 2) -> np.ndarray:
 
 
 def _of_finite(reduce, x: np.ndarray) -> float | None:
-    x = np.asarray(x, float)
+    x = numbers("x", x, ContactError)
     x = x[np.isfinite(x)]
     return float(reduce(x)) if x.size else None
 
@@ -206,7 +239,7 @@ def finite_median(x: np.ndarray) -> float | None:
 def criterion_median(x: np.ndarray) -> float | None:
     """The median of a criterion over records, NaN (no contact) left out; None where it is
     infinite (the airborne side slack most of the time, so there is no wave speed)."""
-    x = np.asarray(x, float)
+    x = numbers("x", x, ContactError)
     m = float(np.median(x[~np.isnan(x)]))
     return m if np.isfinite(m) else None
 

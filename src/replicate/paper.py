@@ -255,6 +255,8 @@ def is_extract(tex: str) -> bool:
 def read_source(path: str | Path) -> str:
     """The text of a LaTeX file at ``path``, which must exist and be UTF-8; raises
     :class:`PaperError` naming the path otherwise."""
+    if not isinstance(path, (str, Path)):
+        raise PaperError(f"the paper's path must be a str or a Path, got {path!r}")
     path = Path(path)
     if not path.is_file():
         raise PaperError(f"paper source not found at {path.resolve()}")

@@ -42,6 +42,13 @@ def _finite(name: str, v) -> float:
     return float(x)
 
 
+def _representable(values: np.ndarray, what: str, a: float) -> np.ndarray:
+    if not np.all(np.isfinite(values)):
+        raise TouchdownError(f"the line's {what} overflow at a = {a:g}: scale the line so that a, the length and "
+                             "the height are within a few hundred orders of one another")
+    return values
+
+
 def _suspended(n_links, length, height, a) -> tuple[int, float, float, float, float]:
     """The checked line (n_links, length, height, a) and the arclength of its suspended part."""
     n_links = count("n_links", n_links, 1, TouchdownError)
@@ -64,9 +71,10 @@ def catenary_line(n_links: int, length: float, height: float, fairlead: float, a
     touchdown = fairlead - a * math.acosh(1.0 + height / a)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - laid, 0.0)  # arclength from the touchdown
-    x = np.where(s <= laid, touchdown - (laid - s), touchdown + a * np.arcsinh(u / a))
-    y = np.sqrt(a * a + u * u) - a
-    return np.column_stack([x, y])
+    with np.errstate(over="ignore", invalid="ignore"):  # refused below
+        x = np.where(s <= laid, touchdown - (laid - s), touchdown + a * np.arcsinh(u / a))
+        y = np.sqrt(a * a + u * u) - a
+    return _representable(np.column_stack([x, y]), "positions", a)
 
 
 def lowering_velocity(n_links: int, length: float, height: float, speed: float, a: float = 1.0) -> np.ndarray:
@@ -79,10 +87,11 @@ def lowering_velocity(n_links: int, length: float, height: float, speed: float, 
     speed = _finite("speed", speed)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - (length - suspended), 0.0)
-    root = np.sqrt(a * a + u * u)
-    dx = -a / suspended + (height + a) / suspended * a / root
-    dy = (height + a) / suspended * u / root
-    return -speed * np.column_stack([dx, dy])
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # refused below
+        root = np.sqrt(a * a + u * u)
+        dx = -a / suspended + (height + a) / suspended * a / root
+        dy = (height + a) / suspended * u / root
+    return _representable(-speed * np.column_stack([dx, dy]), "velocities", a)
 
 
 def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:

@@ -104,6 +104,7 @@ def _check_dps(dps) -> int:
 # ------------------------------------------------------------------------------------------
 def beta_parameter(f: float) -> float:
     """a = (3 - f) / (2 (2 - f)), the first Beta parameter of the fall time."""
+    f = check_f(f)
     return (3.0 - f) / (2.0 * (2.0 - f))
 
 
@@ -237,7 +238,14 @@ def _invert_time(f: float, t: np.ndarray, newton: int = 2) -> tuple[np.ndarray, 
 
 
 def output_falling_lengths(n_end: int, y_min: float) -> np.ndarray:
-    """Falling lengths, geometric from 1e-2 l down to y_min: the end of the fall."""
+    """Falling lengths, geometric from 1e-2 l down to y_min (in [1e-100, 1e-2)): the end of the fall."""
+    n_end = _check_count("n_end", n_end, 0)
+    _check_positive(y_min=y_min)
+    if not Y_FLOOR <= y_min < 1e-2:
+        raise FoldedChainError(
+            f"y_min must lie in [{Y_FLOOR:g}, 1e-2) (a fraction of l; the tip speed diverges like y^((f-1)/2) "
+            f"and its cube would overflow far below), got {y_min}"
+        )
     if n_end == 0:
         return np.empty(0)
     return np.geomspace(min(1e-2, Y0 / 2), y_min, n_end)

@@ -13,7 +13,6 @@ from scipy.integrate import solve_ivp
 from ..validate import numbers
 from .closed_form import (
     Y0,
-    Y_FLOOR,
     FoldedChainError,
     FoldedChainResult,
     _check_count,
@@ -234,7 +233,8 @@ def solve(
     Returns a :class:`FoldedChainResult` with the history at ``n_output`` uniform times in
     [0, T) (T the fall time), plus ``n_end`` points geometric in the falling length down to
     ``y_min * length`` (set ``n_end=0`` for uniform times only).  ``t_eval`` (seconds, in the
-    units of ``res.t``, each in [0, T)) replaces both on the ``first-integral`` and ``ivp:`` routes;
+    units of ``res.t``, strictly increasing, each in [0, T)) replaces both on the ``first-integral``
+    and ``ivp:`` routes;
     ``res.t`` is then exactly ``t_eval``.  ``rtol`` and ``atol`` apply to the ODE routes
     (100 eps <= rtol <= 1e-3, 1e-30 <= atol <= 1e-3).  ``length``, ``gravity`` and
     ``mass_per_length`` each lie in [1e-50, 1e50]; ``y_min`` in [1e-100, 1e-2).  ``fall_time``
@@ -248,12 +248,7 @@ def solve(
     if not isinstance(route, str) or route not in ROUTES:
         raise FoldedChainError(f"unknown route {route!r}; choose one of {sorted(ROUTES)}")
     n_output, n_end = _check_count("n_output", n_output, 2), _check_count("n_end", n_end, 0)
-    _check_positive(y_min=y_min)
-    if not Y_FLOOR <= y_min < 1e-2:
-        raise FoldedChainError(
-            f"y_min must lie in [{Y_FLOOR:g}, 1e-2) (a fraction of l; the tip speed diverges like y^((f-1)/2) "
-            f"and its cube would overflow far below), got {y_min}"
-        )
+    output_falling_lengths(0, y_min)  # checks y_min
     if route != "first-integral" and not (100 * np.finfo(float).eps <= rtol <= 1e-3):
         raise FoldedChainError(f"rtol must lie in [100 eps, 1e-3] for route {route}, got {rtol}")
     if route != "first-integral" and not (1e-30 <= atol <= 1e-3):
