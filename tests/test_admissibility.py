@@ -114,17 +114,17 @@ def test_steady_arch_fails_when_the_bulk_equation_is_broken(monkeypatch):
         return real(lambda xi, st, pp: rhs(xi, st, pp) * np.array([[1], [-1], [1], [1]]), bc, x, y, p=p, **kw)
 
     monkeypatch.setattr(steady_arch, "solve_bvp", flipped)
-    try:
-        arch = steady_arch.solve_arch(0.5)
-    except steady_arch.ArchError:
-        return
-    assert arch.catenary_error > 1e-3
+    # refused, whether collocation fails or converges to a curve that is not the catenary
+    with pytest.raises(steady_arch.ArchError, match="off the catenary|solve_bvp failed"):
+        steady_arch.solve_arch(0.5)
 
 
 @pytest.mark.parametrize(
     ("kw", "name"),
     [({"height": 0.0}, "height"), ({"height": float("nan")}, "height"), ({"height": True}, "height"),
-     ({"height": 0.5, "tol": -1.0}, "tol"), ({"height": 0.5, "nodes": 2.5}, "nodes")],
+     ({"height": 0.5, "tol": -1.0}, "tol"), ({"height": 0.5, "nodes": 2.5}, "nodes"),
+     ({"height": 1.0, "tol": 10.0}, "tol"), ({"height": 1.0, "tol": 1e-20}, "tol"),
+     ({"height": 1.0, "nodes": 10**6}, "nodes must")],
 )
 def test_steady_arch_bad_input(kw, name):
     with pytest.raises(steady_arch.ArchError, match=name):

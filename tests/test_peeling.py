@@ -55,7 +55,8 @@ def test_kendall_tends_to_rivlin(derived):
 
 @pytest.mark.parametrize(
     ("theta", "lam"),
-    [(1e-8, 1e12), (1e-8, math.inf), (math.pi, 1e12), (1e-8, 1.0), (0.0, 1e12), (2.0, 1e12), (1e-6, 1e3)],
+    [(1e-8, 1e12), (1e-8, math.inf), (math.pi, 1e12), (1e-8, 1.0), (0.0, 1e12), (2.0, 1e12), (1e-6, 1e3),
+     (0.5, 1e50), (0.5, 1e60), (1.0, 1e300), (1e-20, 1e80)],
 )
 def test_extremes_against_50_digit_mpmath(theta, lam):
     ref = pl.kendall_force_mp(theta, lam, dps=50)

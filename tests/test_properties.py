@@ -280,3 +280,150 @@ def test_bubble_scene(value, name):
 def test_touchdown_line(value, name):
     _holds(lambda: (lambda line: line.length * line.height * line.window)(td.Line(**{name: value})),
            td.TouchdownError, [name, "reach"])
+
+
+# ------------------------------------------------------------------------------------------
+# extremes probed in tests/test_probes.py, over their whole domain
+# ------------------------------------------------------------------------------------------
+@FAST
+@given(theta=st.floats(1e-3, math.pi), log_lam=st.floats(3.0, 300.0))
+def test_kendall_force_mp_against_its_series_in_one_over_lambda(theta, log_lam):
+    import mpmath as mp
+
+    lam = 10.0**log_lam
+    with mp.workdps(60):
+        a = 2 * mp.sin(mp.mpf(theta) / 2) ** 2
+        x = 1 / (2 * mp.mpf(lam) * a * a)
+        if 4 * x >= mp.mpf(1) / 4:
+            return  # the series converges slowly there; test_probes checks the textbook form instead
+        # phi = (1/a) sum_n C_n (-x)^n, the Catalan numbers' generating function
+        total, term, n = mp.mpf(0), mp.mpf(1), 0
+        while n == 0 or abs(term) > mp.mpf(10) ** -65:
+            total += term
+            term *= -x * 2 * (2 * n + 1) / (n + 2)
+            n += 1
+        ref = total / a
+        assert abs(pe.kendall_force_mp(theta, lam) - ref) <= mp.mpf(10) ** -45 * ref
+
+
+@FAST
+@given(kind=ANYTHING | st.sampled_from(["impact", "pickup", "Impact"]), n=ANYTHING | st.integers(-3, 40))
+def test_sign_map(kind, n):
+    out = _holds(lambda: ad.sign_map(kind, n), ad.InadmissibleState, ["kind", "n must"])
+    if out is not None:
+        a, proj, allowed = out
+        assert a.shape == (n,)
+        assert proj.shape == allowed.shape == (n, n)
+        assert np.all(np.abs(proj) <= 2.0)
+
+
+@FAST
+@given(height=st.floats(1e-100, 1e100))
+def test_catenary_parameter_solves_its_equation(height):
+    import mpmath as mp
+
+    a = sa.catenary_parameter(height)
+    with mp.workdps(60):  # H = a (cosh(1/(2a)) - 1) = 2 a sinh^2(1/(4a)), without cancellation
+        A = mp.mpf(a)
+        implied = 2 * A * mp.sinh(1 / (4 * A)) ** 2
+        # a is rounded to double: the implied height moves by |d ln H / d ln a| eps
+        b = 1 / (2 * A)
+        sensitivity = abs(b * mp.coth(b / 2) - 1)  # d ln H / d ln b, H = sinh^2(b/2) / b
+        assert abs(implied - height) / height <= 4e-16 * (1 + sensitivity)
+
+
+@FAST
+@given(height=ANYTHING)
+def test_catenary_parameter_domain(height):
+    a = _holds(lambda: sa.catenary_parameter(height), sa.ArchError, ["height"])
+    if a is not None:
+        assert a > 0
+
+
+@settings(max_examples=15, deadline=None)
+@given(tol=ANYTHING | st.floats(1e-14, 10.0))
+def test_solve_arch_meets_the_tol_it_accepts(tol):
+    if isinstance(tol, float) and sa.TOL_RANGE[0] <= tol <= sa.TOL_RANGE[1] and tol < 1e-8:
+        tol = 1e-8  # keep the solve fast; the finest tolerances are tested in test_admissibility
+    arch = _holds(lambda: sa.solve_arch(0.7, tol=tol), sa.ArchError, ["tol"])
+    if arch is not None:
+        assert arch.success
+        assert arch.catenary_error <= tol
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["n_links", "length", "height", "fairlead", "a"]))
+def test_catenary_line_one_bad_argument(value, name):
+    kw = {"n_links": 6, "length": 6.0, "height": 1.5, "fairlead": 3.0, "a": 1.0}
+    kw[name] = value
+    x = _holds(lambda: td.catenary_line(**kw), td.TouchdownError, [name, "reach", "overflow"])
+    if x is not None:
+        assert x.shape == (kw["n_links"] + 1, 2)
+        assert x[-1, 0] == pytest.approx(kw["fairlead"], rel=1e-12, abs=1e-12 * kw["a"])
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["n_links", "length", "height", "speed", "a"]))
+def test_lowering_velocity_one_bad_argument(value, name):
+    kw = {"n_links": 6, "length": 6.0, "height": 1.5, "speed": 0.5, "a": 1.0}
+    kw[name] = value
+    v = _holds(lambda: td.lowering_velocity(**kw), td.TouchdownError, [name, "reach", "overflow"])
+    if v is not None:
+        assert v[-1, 1] == pytest.approx(-kw["speed"], rel=1e-12)  # the fairlead moves at -speed
+
+
+_X = np.column_stack([np.linspace(0.0, 1.0, 11), np.r_[np.zeros(5), np.linspace(0.1, 0.6, 6)]])
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["x", "contact", "direction", "window", "h"]))
+def test_contact_angle_one_bad_argument(value, name):
+    kw = {"x": _X, "contact": 4, "direction": 1, "window": 0.3, "h": 0.1}
+    kw[name] = value
+    angle = _holds(lambda: cp.contact_angle(**kw), cp.ContactError,
+                   [f"{name} must", "fewer than two links", "not finite", "more than 1e9"])
+    if angle is not None:
+        assert -math.pi <= angle <= math.pi
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["impulse", "interval", "contact", "window", "h", "weight"]))
+def test_floor_reaction_one_bad_argument(value, name):
+    kw = {"impulse": np.ones(11), "interval": 0.01, "contact": 4, "direction": 1, "window": 0.3, "h": 0.1,
+          "weight": np.ones(11)}
+    kw[name] = value
+    _holds(lambda: cp.floor_reaction(**kw), cp.ContactError, [f"{name} must", "weight must", "interval",
+                                                               "more than 1e9"])
+
+
+@FAST
+@given(value=ANYTHING, name=st.sampled_from(["t", "s0", "span"]))
+def test_material_speed_one_bad_argument(value, name):
+    kw = {"t": np.linspace(0.0, 1.0, 11), "s0": np.linspace(0.0, 2.0, 11), "span": 2}
+    kw[name] = value
+    names = {"t": ["t and s0", "records"], "s0": ["t and s0", "records"], "span": ["span", "records"]}[name]
+    speed = _holds(lambda: cp.material_speed(**kw), cp.ContactError, names)
+    if speed is not None and name == "span":
+        assert np.allclose(speed, 2.0)
+
+
+@FAST
+@given(t=st.lists(st.floats(0.0, 1.29), min_size=1, max_size=6))
+def test_t_eval_is_taken_exactly_or_refused(t):
+    res = _holds(lambda: fc.solve(0.5, t_eval=t), fc.FoldedChainError, ["t_eval"])
+    if res is not None:
+        assert np.all(np.diff(t) > 0)
+        assert np.array_equal(res.t, t)
+    else:
+        assert not np.all(np.diff(t) > 0) or max(t) >= fc.fall_time_exact(0.5)
+
+
+@FAST
+@given(shape_theta=st.lists(st.integers(1, 3), max_size=2), shape_lam=st.lists(st.integers(1, 3), max_size=2))
+def test_peel_laws_broadcast_or_refuse_by_name(shape_theta, shape_lam):
+    th, lam = np.full(shape_theta, 1.0), np.full(shape_lam, 10.0)
+    for fn, names in ((pe.kendall_force, ["theta", "stiffness"]), (pe.kendall_gap, ["theta", "stiffness"]),
+                      (pe.inertial_force, ["theta", "m"])):
+        out = _holds(lambda fn=fn: fn(th, lam), pe.InadmissiblePeel, names)
+        if out is not None:
+            assert np.shape(out) == np.broadcast_shapes(th.shape, lam.shape)
