@@ -115,8 +115,24 @@ def test_steady_arch_fails_when_the_bulk_equation_is_broken(monkeypatch):
 
     monkeypatch.setattr(steady_arch, "solve_bvp", flipped)
     # refused, whether collocation fails or converges to a curve that is not the catenary
-    with pytest.raises(steady_arch.ArchError, match="off the catenary|solve_bvp failed"):
+    with pytest.raises(steady_arch.ArchError, match=r"off the catenary|solve_bvp failed"):
         steady_arch.solve_arch(0.5)
+
+
+def test_a_converged_arch_that_misses_its_tol_is_refused(monkeypatch):
+    # a collocation that reports success on a shape 1e-4 off: success must mean the answer meets tol
+    real = steady_arch.solve_bvp
+
+    def off(*args, **kw):
+        sol = real(*args, **kw)
+        sol.y[3] *= 1 + 1e-4
+        return sol
+
+    assert steady_arch.solve_arch(0.5, tol=1e-6).catenary_error <= 1e-6
+    monkeypatch.setattr(steady_arch, "solve_bvp", off)
+    with pytest.raises(steady_arch.ArchError, match="off the catenary, more than tol"):
+        steady_arch.solve_arch(0.5, tol=1e-6)
+    assert steady_arch.solve_arch(0.5, tol=1e-2).catenary_error <= 1e-2  # 1e-4 off meets a tol of 1e-2
 
 
 @pytest.mark.parametrize(
