@@ -167,6 +167,7 @@ PROBES = {
         Equals(lambda v: v, lambda: kendall_textbook(1e-20, 1e80), 1e-45)),
     "kendall_force_mp(1e-8, 1e12) textbook": (
         lambda tmp: pe.kendall_force_mp(1e-8, 1e12), Equals(lambda v: v, lambda: kendall_textbook(1e-8, 1e12), 1e-45)),
+    "kendall_force_mp(1.0, 10.0, dps=10**7)": (lambda tmp: pe.kendall_force_mp(1.0, 10.0, 10**7), Refused(P, "dps")),
     # --- peeling: shapes that do not broadcast
     "kendall_force(3 angles, 2 stiffnesses)": (lambda tmp: pe.kendall_force(np.ones(3), np.ones(2)),
                                                Refused(P, "theta.*stiffness")),
@@ -197,6 +198,15 @@ PROBES = {
     "impact_kinematics(3 T2, 2 V)": (lambda tmp: ad.impact_kinematics(np.ones(3), np.ones(2)), Refused(A, "T2.*V")),
     "catenary_arch_criterion(3 Froude, 2 angles)": (
         lambda tmp: ad.catenary_arch_criterion(np.full(3, 2.0), np.full(2, 0.3)), Refused(A, "froude.*theta")),
+    "impact_kinematics(1e308, 1e308)": (lambda tmp: ad.impact_kinematics(1e308, 1e308), Refused(A, "T2 \\+ V")),
+    "pickup_kinematics(1e308, 1e308)": (lambda tmp: ad.pickup_kinematics(1e308, 1e308), Refused(A, "T1 \\+ V")),
+    "catenary_arch_criterion(froude=inf)": (lambda tmp: ad.catenary_arch_criterion(math.inf, 0.3),
+                                            Refused(A, "finite froude")),
+    "classify(None)": (lambda tmp: ad.classify(None), Refused(A, "supplies")),
+    "classify(p a string)": (lambda tmp: ad.classify({**ad.supplies("impact", 0.5, 2.0), "p": "x"}), Refused(A, "'p'")),
+    "classify(p and E of other shapes)": (
+        lambda tmp: ad.classify({**ad.supplies("impact", 0.5, 2.0), "p": np.ones(3), "E": np.ones(2)}),
+        Refused(A, "p \\(3,\\).*E \\(2,\\)")),
     # --- steady arches
     "solve_arch(1.0, tol=10)": (lambda tmp: sa.solve_arch(1.0, tol=10), Refused(S, "tol")),
     "solve_arch(1.0, tol=1e-20)": (lambda tmp: sa.solve_arch(1.0, tol=1e-20), Refused(S, "tol")),
@@ -213,6 +223,9 @@ PROBES = {
     "catenary_parameter(1e100)": (lambda tmp: sa.catenary_parameter(1e100),
                                   Equals(lambda v: v, lambda: float(catenary_parameter_mp(1e100)), 1e-14)),
     "criterion_ratio(arch, [2.0])": (lambda tmp: sa.criterion_ratio(_ARCH, [2.0]), Refused(S, "flow_speed")),
+    "minimum_flow_speed(None)": (lambda tmp: sa.minimum_flow_speed(None), Refused(S, "arch must")),
+    "criterion_ratio(a dict, 2.0)": (lambda tmp: sa.criterion_ratio({"tau_minus": -1.0}, 2.0), Refused(S, "arch must")),
+    "criterion_margin(None, 2.0)": (lambda tmp: sa.criterion_margin(None, 2.0), Refused(S, "arch must")),
     # --- the folded chain
     "solve(complex f)": (lambda tmp: fc.solve(np.complex128(0.5 + 1j)), Refused(F, "parameter f")),
     "solve('0.5')": (lambda tmp: fc.solve("0.5"), Refused(F, "parameter f")),
@@ -241,6 +254,10 @@ PROBES = {
     "output_falling_lengths(2.5, 1e-12)": (lambda tmp: fc.output_falling_lengths(2.5, 1e-12), Refused(F, "n_end")),
     "output_falling_lengths(3, 1e-12)": (lambda tmp: fc.output_falling_lengths(3, 1e-12),
                                          Equals(lambda v: v, lambda: np.array([1e-2, 1e-7, 1e-12]), 1e-14)),
+    "fall_time_quadrature(0.5, dps=10**6)": (lambda tmp: fc.fall_time_quadrature(0.5, 10**6), Refused(F, "dps")),
+    "history_error(None)": (lambda tmp: fc.history_error(None), Refused(F, "res must")),
+    "calkin_march_error(None)": (lambda tmp: fc.calkin_march_error(None), Refused(F, "res must")),
+    "free_fall_error(a dict)": (lambda tmp: fc.free_fall_error({"f": 1.0}), Refused(F, "res must")),
     # --- the touchdown line
     "catenary_line(length=nan)": (lambda tmp: td.catenary_line(4, math.nan, 1.0, 3.0), Refused(T, "length")),
     "catenary_line(length=inf)": (lambda tmp: td.catenary_line(4, math.inf, 1.0, 3.0), Refused(T, "length")),
@@ -293,6 +310,9 @@ PROBES = {
     "load_paper(a latin-1 file)": (lambda tmp: paper.load_paper(_bad_tex(tmp)), Refused(PP, "latin1.tex.*UTF-8")),
     "load_paper(3.0)": (lambda tmp: paper.load_paper(3.0), Refused(PP, "path")),
     "extract(bytes)": (lambda tmp: paper.extract(b"\\begin{document}"), Refused(PP, "str")),
+    "parse(None)": (lambda tmp: paper.parse(None), Refused(PP, "str")),
+    "prose_formulas(bytes)": (lambda tmp: paper.prose_formulas(b"x"), Refused(PP, "str")),
+    "is_extract(None)": (lambda tmp: paper.is_extract(None), Refused(PP, "str")),
     "replicate paper-extract MISSING OUT": (lambda tmp: cli.main(["paper-extract", str(tmp / "no.tex"),
                                                                   str(tmp / "o.tex")]), Exits(2, "source.*no.tex")),
     "replicate paper-extract LATIN1 OUT": (lambda tmp: cli.main(["paper-extract", str(_bad_tex(tmp)),

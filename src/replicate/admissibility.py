@@ -63,6 +63,10 @@ def _nonneg(**kw):
             raise InadmissibleState(f"{name} must be finite and non-negative (speeds are defined >= 0)")
         out.append(v)
     _same_shape(**dict(zip(kw, out, strict=True)))
+    with np.errstate(over="ignore"):
+        total = sum(out)
+    if not np.all(np.isfinite(total)):
+        raise InadmissibleState(f"{' + '.join(kw)} overflows: scale the speeds down")
     return out
 
 
@@ -189,7 +193,11 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
         raise InadmissibleState(f"tol must be a finite number >= 0, got {tol!r}")
     tol = float(tol_arr)
     keys = ("theta", "sdot", "p", "E", "sigma_minus", "sigma_plus", "mu_sdot_squared")
-    if not all(k in s and np.all(np.isfinite(s[k])) for k in keys):
+    if not isinstance(s, dict) or not all(k in s for k in keys):
+        raise InadmissibleState(f"classify takes the output of supplies(), a dict with {keys}")
+    s = {k: _numbers(f"s[{k!r}]", s[k]) for k in keys}
+    _same_shape(**s)
+    if not all(np.all(np.isfinite(s[k])) for k in keys):
         raise InadmissibleState("classify takes the finite output of supplies()")
     force = np.abs(s["sigma_minus"]) + np.abs(s["sigma_plus"]) + s["mu_sdot_squared"]
     half = np.sin(0.5 * s["theta"]) ** 2
@@ -233,8 +241,8 @@ def catenary_arch_criterion(froude, theta):
     :class:`InadmissibleState` where sigma- <= 0: no steady arch of a string exists there.
     """
     fr, th = _numbers("froude", froude), _numbers("theta", theta)
-    if not np.all(fr > 0) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
-        raise InadmissibleState("froude > 0 and a contact angle theta in [0, pi/2) are required")
+    if not np.all(np.isfinite(fr) & (fr > 0)) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
+        raise InadmissibleState("a finite froude > 0 and a contact angle theta in [0, pi/2) are required")
     _same_shape(froude=fr, theta=th)
     with np.errstate(divide="ignore", over="ignore"):
         frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)

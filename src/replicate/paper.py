@@ -134,8 +134,15 @@ class Paper:
         return self.prose[label]
 
 
+def _text(tex) -> str:
+    if not isinstance(tex, str):
+        raise PaperError(f"the LaTeX source must be text (str), got {type(tex).__name__}")
+    return tex
+
+
 def strip_comments(tex: str) -> str:
     """Remove LaTeX comments (an unescaped ``%`` to the end of its line)."""
+    tex = _text(tex)
     return re.sub(r"(?<!\\)%[^\n]*", "", tex)
 
 
@@ -249,7 +256,8 @@ def _prose_matches(body: str) -> dict[str, tuple[int, str]]:
 
 
 def is_extract(tex: str) -> bool:
-    return "\\prose{" in tex
+    """Whether ``tex`` is the project's extract (it holds ``\\prose`` formulas)."""
+    return "\\prose{" in _text(tex)
 
 
 def read_source(path: str | Path) -> str:
@@ -286,8 +294,6 @@ def load_equations(path: str | Path) -> list[Equation]:
 
 def extract(tex: str) -> str:
     """The project's extract of a full source: macros, structure, displayed equations, formulas."""
-    if not isinstance(tex, str):
-        raise PaperError(f"extract takes the LaTeX source as text (str), got {type(tex).__name__}")
     pre, _, body = strip_comments(tex).partition("\\begin{document}")
     macros = [ln.strip() for ln in pre.splitlines() if ln.strip().startswith("\\newcommand")]
     matches = _prose_matches(body)  # each formula where it occurs, in the paper's order

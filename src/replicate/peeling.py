@@ -27,6 +27,8 @@ import sympy as sp
 
 from .validate import count, numbers
 
+MAX_DPS = 1000  # digits of the mpmath reference: more buys nothing and takes minutes
+
 
 class InadmissiblePeel(ValueError):
     """A peel that cannot occur: zero angle without elasticity, speed at or beyond the wave
@@ -163,6 +165,8 @@ def kendall_force_mp(theta: float, stiffness: float, dps: int = 50):
         raise InadmissiblePeel(f"kendall_force_mp takes one angle theta, got {theta!r}")
     theta = float(theta)
     dps = count("dps", dps, 16, InadmissiblePeel)
+    if dps > MAX_DPS:
+        raise InadmissiblePeel(f"dps must be at most {MAX_DPS}, got {dps}")
     with mp.workdps(dps):
         a = 2 * mp.sin(mp.mpf(theta) / 2) ** 2
         if math.isinf(stiffness):

@@ -63,14 +63,20 @@ def catenary_parameter(height: float) -> float:
     return 1.0 / (2.0 * b)
 
 
+def _arch(arch) -> ArchResult:
+    if not isinstance(arch, ArchResult):
+        raise ArchError(f"arch must be the ArchResult of solve_arch(), got {type(arch).__name__}")
+    return arch
+
+
 def minimum_flow_speed(arch: ArchResult) -> float:
     """The least flow speed at which the arch is a string's: sigma- = c^2 + tau- >= 0."""
-    return math.sqrt(-arch.tau_minus)
+    return math.sqrt(-_arch(arch).tau_minus)
 
 
 def _sigma_minus_over_flow(arch: ArchResult, flow_speed) -> float:
     """sigma- / (mu c^2) = 1 + tau-/c^2, refused where it is not positive (no string arch)."""
-    c = _finite_positive("flow_speed", flow_speed)
+    arch, c = _arch(arch), _finite_positive("flow_speed", flow_speed)
     if c > MAX_FLOW_SPEED:
         raise ArchError(f"flow_speed {c:g} is above {MAX_FLOW_SPEED:g} sqrt(g w): tau-/c^2 would underflow")
     x = 1.0 + (arch.tau_minus / c) / c  # no overflow of c^2 at large c

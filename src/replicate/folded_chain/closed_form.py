@@ -94,9 +94,15 @@ def _check_count(name: str, v, least: int) -> int:
     return count(name, v, least, FoldedChainError)
 
 
+MAX_DPS = 1000  # digits of an mpmath reference: more buys nothing and the quadrature takes minutes
+
+
 def _check_dps(dps) -> int:
-    """Working digits of an mpmath reference: at least double precision."""
-    return _check_count("dps", dps, 16)
+    """Working digits of an mpmath reference: at least double precision, at most MAX_DPS."""
+    dps = _check_count("dps", dps, 16)
+    if dps > MAX_DPS:
+        raise FoldedChainError(f"dps must be at most {MAX_DPS}, got {dps}")
+    return dps
 
 
 # ------------------------------------------------------------------------------------------

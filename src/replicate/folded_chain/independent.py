@@ -84,6 +84,12 @@ def elapsed_time_quadrature(f: float, y: np.ndarray, nodes: int = 20) -> np.ndar
     return t
 
 
+def _result(res) -> FoldedChainResult:
+    if not isinstance(res, FoldedChainResult):
+        raise FoldedChainError(f"res must be the FoldedChainResult of solve(), got {type(res).__name__}")
+    return res
+
+
 def history_error(res: FoldedChainResult) -> float:
     """Largest error of a history against routes that share none of its code.
 
@@ -91,7 +97,7 @@ def history_error(res: FoldedChainResult) -> float:
     that falling length (relative to the fall time), and the tip speed with
     :func:`speed_first_integral` (relative, or absolute below sqrt(g l)).
     """
-    L, G = res.length, res.gravity
+    L, G = _result(res).length, res.gravity
     y = res.falling_length / L
     inside = y < Y0  # the release point itself has u = 0, t = 0 exactly
     y = y[inside]
@@ -105,7 +111,7 @@ def history_error(res: FoldedChainResult) -> float:
 
 def calkin_march_error(res: FoldedChainResult) -> float:
     """f = 0: largest relative error of v^2 against g x (2l - x)/(l - x) (Calkin & March 1989)."""
-    if res.f != 0.0:
+    if _result(res).f != 0.0:
         raise FoldedChainError("the Calkin & March closed form holds for f = 0 only")
     L, G = res.length, res.gravity
     x = res.tip_drop / L
@@ -119,7 +125,7 @@ def calkin_march_error(res: FoldedChainResult) -> float:
 def free_fall_error(res: FoldedChainResult) -> float:
     """f = 1: largest error of the tip drop against g t^2/2 (relative to l) and of the support
     force against mu g (l + 3x)/2 (relative to the chain's weight)."""
-    if res.f != 1.0:
+    if _result(res).f != 1.0:
         raise FoldedChainError("free fall holds for f = 1 only")
     L, G, M = res.length, res.gravity, res.mass_per_length
     ex = np.abs(res.tip_drop - 0.5 * G * res.t**2) / L
