@@ -309,9 +309,10 @@ def test_kendall_force_mp_against_its_series_in_one_over_lambda(theta, log_lam):
 @FAST
 @given(kind=ANYTHING | st.sampled_from(["impact", "pickup", "Impact"]), n=ANYTHING | st.integers(-3, 40))
 def test_sign_map(kind, n):
-    out = _holds(lambda: ad.sign_map(kind, n), ad.InadmissibleState, ["kind", "n must"])
+    out = _holds(lambda: dict(zip(("a", "proj", "allowed"), ad.sign_map(kind, n), strict=True)),
+                 ad.InadmissibleState, ["kind", "n must"])
     if out is not None:
-        a, proj, allowed = out
+        a, proj, allowed = out["a"], out["proj"], out["allowed"]
         assert a.shape == (n,)
         assert proj.shape == allowed.shape == (n, n)
         assert np.all(np.abs(proj) <= 2.0)
@@ -359,7 +360,9 @@ def test_catenary_line_one_bad_argument(value, name):
     x = _holds(lambda: td.catenary_line(**kw), td.TouchdownError, [name, "reach", "overflow"])
     if x is not None:
         assert x.shape == (kw["n_links"] + 1, 2)
-        assert x[-1, 0] == pytest.approx(kw["fairlead"], rel=1e-12, abs=1e-12 * kw["a"])
+        # the nodes' arclength is counted from the floor end: it carries a rounding of eps * length
+        scale = max(abs(kw["fairlead"]), kw["length"], kw["a"])
+        assert abs(x[-1, 0] - kw["fairlead"]) <= 16 * np.finfo(float).eps * scale
 
 
 @FAST
@@ -369,7 +372,11 @@ def test_lowering_velocity_one_bad_argument(value, name):
     kw[name] = value
     v = _holds(lambda: td.lowering_velocity(**kw), td.TouchdownError, [name, "reach", "overflow"])
     if v is not None:
-        assert v[-1, 1] == pytest.approx(-kw["speed"], rel=1e-12)  # the fairlead moves at -speed
+        # the fairlead moves at -speed, to the rounding eps * length of the arclength from the floor end,
+        # relative to the suspended length sqrt(h (h + 2a))
+        h, a = kw["height"], kw["a"]
+        rel = 16 * np.finfo(float).eps * kw["length"] / (math.sqrt(h) * math.sqrt(h + 2 * a))
+        assert abs(v[-1, 1] + kw["speed"]) <= max(rel, 1e-14) * abs(kw["speed"])
 
 
 _X = np.column_stack([np.linspace(0.0, 1.0, 11), np.r_[np.zeros(5), np.linspace(0.1, 0.6, 6)]])
