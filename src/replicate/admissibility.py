@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .validate import numbers
+from .validate import count, numbers
 
 N = np.array([0.0, 1.0])
 
@@ -62,7 +62,21 @@ def _nonneg(**kw):
         if not np.all(np.isfinite(v) & (v >= 0)):
             raise InadmissibleState(f"{name} must be finite and non-negative (speeds are defined >= 0)")
         out.append(v)
+    _same_shape(**dict(zip(kw, out, strict=True)))
+    with np.errstate(over="ignore"):
+        total = sum(out)
+    if not np.all(np.isfinite(total)):
+        raise InadmissibleState(f"{' + '.join(kw)} overflows: scale the speeds down")
     return out
+
+
+def _same_shape(**named) -> tuple:
+    """The broadcast shape of arrays that must broadcast together; refused by name otherwise."""
+    try:
+        return np.broadcast_shapes(*(np.shape(v) for v in named.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in named.items())
+        raise InadmissibleState(f"the shapes of {shapes} do not broadcast together") from None
 
 
 def _kind(kind) -> str:
@@ -115,7 +129,8 @@ def supplies(kind: str, theta, speed_ratio, sigma_free=1.0, mu=1.0):
         )
     if not np.all(np.isfinite(mu) & (mu > 0)):
         raise InadmissibleState("mu, the mass per length, must be finite and > 0")
-    th, r = np.broadcast_arrays(th, r)
+    shape = _same_shape(theta=th, speed_ratio=r, sigma_free=sigma_free, mu=mu)
+    th, r = np.broadcast_to(th, shape), np.broadcast_to(r, shape)
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below
         return _supplies(kind, th, r, sigma_free, mu)
 
@@ -178,7 +193,11 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
         raise InadmissibleState(f"tol must be a finite number >= 0, got {tol!r}")
     tol = float(tol_arr)
     keys = ("theta", "sdot", "p", "E", "sigma_minus", "sigma_plus", "mu_sdot_squared")
-    if not all(k in s and np.all(np.isfinite(s[k])) for k in keys):
+    if not isinstance(s, dict) or not all(k in s for k in keys):
+        raise InadmissibleState(f"classify takes the output of supplies(), a dict with {keys}")
+    s = {k: _numbers(f"s[{k!r}]", s[k]) for k in keys}
+    _same_shape(**s)
+    if not all(np.all(np.isfinite(s[k])) for k in keys):
         raise InadmissibleState("classify takes the finite output of supplies()")
     force = np.abs(s["sigma_minus"]) + np.abs(s["sigma_plus"]) + s["mu_sdot_squared"]
     half = np.sin(0.5 * s["theta"]) ** 2
@@ -193,8 +212,11 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
 
 
 def sign_map(kind: str, n: int = 361):
-    """P.{t}/p for every pair of tangent angles (alpha-, alpha+), and which pairs the geometry
-    allows: contact side along the plane, free side in the half-space above it."""
+    """P.{t}/p for every pair of tangent angles (alpha-, alpha+) on a grid of ``n`` >= 3 angles
+    over [0, 2 pi], and which pairs the geometry allows at ``kind`` ('impact' or 'pickup'):
+    contact side along the plane, free side in the half-space above it."""
+    kind = _kind(kind)
+    n = count("n", n, 3, InadmissibleState)
     a = np.linspace(0.0, 2.0 * np.pi, n)
     am, ap = np.meshgrid(a, a, indexing="ij")
     proj = np.sin(am) + np.sin(ap)  # N.(t+ + t-)
@@ -219,8 +241,9 @@ def catenary_arch_criterion(froude, theta):
     :class:`InadmissibleState` where sigma- <= 0: no steady arch of a string exists there.
     """
     fr, th = _numbers("froude", froude), _numbers("theta", theta)
-    if not np.all(fr > 0) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
-        raise InadmissibleState("froude > 0 and a contact angle theta in [0, pi/2) are required")
+    if not np.all(np.isfinite(fr) & (fr > 0)) or not np.all((th >= 0) & (th < np.pi / 2)):  # NaN fails too
+        raise InadmissibleState("a finite froude > 0 and a contact angle theta in [0, pi/2) are required")
+    _same_shape(froude=fr, theta=th)
     with np.errstate(divide="ignore", over="ignore"):
         frac = 1.0 - 1.0 / (fr * np.cos(th))  # sigma- / (mu T^2)
     if not np.all(frac > 0):

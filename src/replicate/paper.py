@@ -134,8 +134,15 @@ class Paper:
         return self.prose[label]
 
 
+def _text(tex) -> str:
+    if not isinstance(tex, str):
+        raise PaperError(f"the LaTeX source must be text (str), got {type(tex).__name__}")
+    return tex
+
+
 def strip_comments(tex: str) -> str:
     """Remove LaTeX comments (an unescaped ``%`` to the end of its line)."""
+    tex = _text(tex)
     return re.sub(r"(?<!\\)%[^\n]*", "", tex)
 
 
@@ -249,15 +256,28 @@ def _prose_matches(body: str) -> dict[str, tuple[int, str]]:
 
 
 def is_extract(tex: str) -> bool:
-    return "\\prose{" in tex
+    """Whether ``tex`` is the project's extract (it holds ``\\prose`` formulas)."""
+    return "\\prose{" in _text(tex)
+
+
+def read_source(path: str | Path) -> str:
+    """The text of a LaTeX file at ``path``, which must exist and be UTF-8; raises
+    :class:`PaperError` naming the path otherwise."""
+    if not isinstance(path, (str, Path)):
+        raise PaperError(f"the paper's path must be a str or a Path, got {path!r}")
+    path = Path(path)
+    if not path.is_file():
+        raise PaperError(f"paper source not found at {path.resolve()}")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise PaperError(f"paper source {path} is not UTF-8 text: byte {exc.start} ({exc.object[exc.start]:#04x}) "
+                         "cannot be decoded; convert the file to UTF-8") from exc
 
 
 def load_paper(path: str | Path) -> Paper:
     """Read the paper at ``path``: the project's extract or the full LaTeX source."""
-    path = Path(path)
-    if not path.is_file():
-        raise PaperError(f"paper source not found at {path.resolve()}")
-    tex = path.read_text(encoding="utf-8")
+    tex = read_source(path)
     paper = parse(tex)
     if not is_extract(tex):
         paper.prose = prose_formulas(tex)
