@@ -350,8 +350,9 @@ JOB_PARAMS = {
     "lowering_summary": _contact_summary("lowering"),
     "vibration_run": _vibration_run,
     "vibration_summary": _contact_summary("vibration"),
-    "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), "n_fixed", "dt_fixed"),
-                                                  "thresholds": c["bubble"]["thresholds"]}),
+    "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),
+                                                  "thresholds": c["bubble"]["thresholds"],
+                                                  "refinement": c["refinement"]}),
     "status": lambda c: _with_fidelity(c, {}),
     "book": lambda c: _with_fidelity(c, {}),
 }

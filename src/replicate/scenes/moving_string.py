@@ -10,9 +10,9 @@ import numpy as np
 import sympy as sp
 
 from .. import moving_string as ms
-from ..chain.validation import order
 from ..provenance import provenance, read_csv, read_json, write_json
-from .contacts import extrapolated, finite_or_none, last_change
+from ..refinement import order, study, sweep_of
+from .contacts import finite_or_none, gate
 
 
 def _mean(x) -> float | None:
@@ -157,8 +157,8 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
             if f"N{run['N']}_dt{run['dt']:g}_" not in Path(path).name:
                 raise ValueError(f"{path} is not a file of the run N = {run['N']}, dt = {run['dt']}")
         rows.append(run_comparison(run, read_csv(sc)[0], read_csv(fc)[0]))
-    by_n = sorted((r for r in rows if r["dt"] == params["dt_fixed"]), key=lambda r: r["N"])
-    by_dt = sorted((r for r in rows if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
+    sweep = sweep_of(params)
+    by_n, by_dt = sweep.along(rows, "N"), sweep.along(rows, "dt")
     finest = by_n[-1]
     ns = [r["N"] for r in by_n]
     tol = params["thresholds"]["carried_kink_rel_tolerance"]
@@ -169,9 +169,11 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
                 "theta_change_gravity_alone_deg", "theta_change_measured_deg", "free_angle_deg",
                 "free_window_angle_deg", "contact_acceleration", "free_pickup_bend"):
         vals = [r[key] for r in by_n]
+        s = study(sweep.along(rows, "N", lambda r, k=key: r[k]), sweep.along(rows, "dt", lambda r, k=key: r[k]),
+                  gate=gate(params))
         out[key] = {"finest": finest[key], "by_n": {str(n): v for n, v in zip(ns, vals, strict=True)},
-                    "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": extrapolated(ns, vals),
-                    "change_in_dt": last_change([r[key] for r in by_dt])}
+                    "by_dt": {f"{r['dt']:g}": r[key] for r in by_dt}, "richardson": s.richardson,
+                    "change_in_dt": s.change_in_dt}
     deficit = [1 - r["sdot_over_predicted"] for r in by_n]
     out["speed_deficit_order_in_n"] = order(ns, deficit) if all(d > 0 for d in deficit) else None
     out["speed_deficit_local_orders"] = [math.log(d0 / d1) / math.log(n1 / n0) for d0, d1, n0, n1
