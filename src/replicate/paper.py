@@ -75,6 +75,14 @@ PROSE_ANCHORS: dict[str, str] = {
     "prose:folded_falling_acceleration": "and thus ",
     "prose:folded_projected_bulk": "Integrating the projected bulk equation ",
     "prose:peel_force_association": "the association",
+    # formulas a check would otherwise build for itself: the definitions of the angle theta, the
+    # driving traction of the footnote and what it reduces to, the special cases of Rivlin's law
+    "prose:impact_angle": "where ",
+    "prose:peel_angle": "where ",
+    "prose:driving_traction": "to simplify the driving traction from ",
+    "prose:driving_traction_reduced": " to just ",
+    "prose:rivlin_no_peel_angle": "If the peeling angle ",
+    "prose:rivlin_no_adhesion": "if the adhesion energy ",
 }
 # For anchors that occur more than once: which occurrence (0-based), in document order.
 _PROSE_OCCURRENCE = {
@@ -92,6 +100,9 @@ _PROSE_AFTER = {
     "prose:impact_velocity_plus": "vicinity of the impact point are",
     "prose:pickup_velocity_plus": "vicinity of the pick-up point are",
     "prose:folded_falling_acceleration": "indicates that on the falling side",
+    "prose:impact_angle": "\\label{projection_momentum}",
+    "prose:peel_angle": "\\label{kendall_comparison_equation}",
+    "prose:driving_traction_reduced": "to simplify the driving traction from",
 }
 
 

@@ -43,6 +43,8 @@ class Model:
     variables: dict = field(default_factory=dict)
     calls: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)  # the model's own symbols and derived values, by name
+    # extra["interval"]: the ends of a material interval about the shock, by name, and the side
+    # each lies on ({"s_1": "-", "s_2": "+"}): integrals over it are taken as it shrinks
 
     def set(self, name: str, value, side: str | None = None) -> Model:
         self.values[(name, side)] = value
@@ -67,6 +69,19 @@ class Model:
     def copy(self, name: str | None = None) -> Model:
         return Model(name or self.name, dict(self.values), dict(self.variables), dict(self.calls),
                      dict(self.extra))
+
+
+class FreeModel(Model):
+    """A model in which every scalar quantity is a free real symbol (one per side where the
+    formula takes a side): for relations that hold whatever the symbols stand for, such as the
+    arithmetic printed in a chain inside a definition."""
+
+    def lookup(self, name: str, side: str | None):
+        try:
+            return super().lookup(name, side)
+        except EvaluationError:
+            suffix = {"+": "_p", "-": "_m"}.get(side, "")
+            return self.values.setdefault((name, side), sp.Symbol(f"{name}{suffix}", real=True))
 
 
 def _key(node: Node) -> tuple[str, str | None] | None:
@@ -176,7 +191,14 @@ class _Evaluator:
             val = self.ev(operand, side)
             return val.diff(x, order) if is_vector(val) else sp.diff(val, x, order)
         if kind == "ddt":
+            if a[0].kind == "integral":
+                return self.interval_rate(a[0], side)
             return sp.diff(self.ev(a[0], side), self.variable("t"))
+        if kind == "integral":
+            raise EvaluationError("an integral outside d/dt of a material interval")
+        if kind == "evalbar":
+            body, lo, hi = a
+            return self.at_end(body, hi, side) - self.at_end(body, lo, side)
         if kind == "call":
             field_name = a[0].args[0]
             if field_name not in self.m.calls:
@@ -192,6 +214,30 @@ class _Evaluator:
             del self.index[j]
             return total
         raise EvaluationError(f"cannot evaluate a {kind} node")
+
+    def end_side(self, node: Node) -> str:
+        """The side of the shock that an end of the model's material interval lies on."""
+        ends = self.m.extra.get("interval")
+        if ends is None:
+            raise EvaluationError(f"the model {self.m.name!r} has no material interval about the shock")
+        if node.kind != "sym" or node.args[0] not in ends:
+            raise EvaluationError(f"{node!r} is not an end of the material interval {sorted(ends)}")
+        return ends[node.args[0]]
+
+    def at_end(self, body: Node, end: Node, side):
+        if side is not None:
+            raise EvaluationError("an evaluation at an end of the interval inside a bracket")
+        return self.ev(body, self.end_side(end))
+
+    def interval_rate(self, node: Node, side):
+        """d/dt of the integral of Q over a material interval [s_1, s_2] about the shock, in the
+        limit as the interval shrinks onto it: by Leibniz's rule, -s0' [[Q]] (the integrals of
+        d_t Q vanish with the interval's length)."""
+        lo, hi, var, body = node.args
+        if var != "s":
+            raise EvaluationError(f"an integral over a material interval in d{var}, not ds")
+        sdot = self.m.lookup("d1_t(s_0)", None)
+        return -sdot * (self.at_end(body, hi, side) - self.at_end(body, lo, side))
 
     def product(self, factors, side):
         acc, dot_pending = None, False
@@ -274,4 +320,4 @@ def value(tex: str, model: Model, label: str = "expression"):
     return _Evaluator(model, 1, None).ev(parse_expression(tex, label), None)
 
 
-__all__ = ["EvaluationError", "LatexError", "Model", "Relation", "dot", "evaluate", "formula", "value"]
+__all__ = ["EvaluationError", "FreeModel", "LatexError", "Model", "Relation", "dot", "evaluate", "formula", "value"]

@@ -4,7 +4,8 @@ It reads what the paper writes: its macros ``\\jump`` (the jump [[Q]] = Q+ - Q-)
 sum {Q} = Q+ + Q-), ``\\norm`` (Q.Q), the bold vectors ``\\bX``, ``\\bP``, ``{\\bf g}``, ...,
 ``\\uvc``, the derivatives ``\\partial_s``, ``\\partial_t``, ``\\partial^2_t``, ``\\frac``,
 ``\\tfrac``, ``\\sqrt``, ``|...|``, ``\\cdot``, the relations ``=``, ``\\le``, ``\\ge``, ``\\ne``,
-``<``, ``>`` (chained), side marks ``^\\pm``, ``^+``, ``^-``, the signs ``\\pm``, ``\\mp``, and
+``<``, ``>`` (chained), integrals ``\\int_{a}^{b} ds`` and evaluation bars
+``\\left. Q \\right|_{a}^{b}``, side marks ``^\\pm``, ``^+``, ``^-``, the signs ``\\pm``, ``\\mp``, and
 trailing ``\\text{if}``/``\\text{for}`` conditions and ``\\mathrm{or}``.
 
 The tree is evaluated by :mod:`replicate.symbolic.evaluate`.  A construct outside this notation
@@ -24,7 +25,7 @@ class LatexError(ValueError):
 
 
 _TOKEN = re.compile(
-    r"\\[A-Za-z]+|\\[,;:!{}|]|\\\\|[A-Za-z]|\d+(?:\.\d+)?|[{}()\[\]^_+\-=<>|,./'&]|\s+|."
+    r"\\left\.|\\right\||\\[A-Za-z]+|\\[,;:!{}|]|\\\\|[A-Za-z]|\d+(?:\.\d+)?|[{}()\[\]^_+\-=<>|,./'&]|\s+|."
 )
 _SKIP = {"\\,", "\\;", "\\:", "\\!", "\\quad", "\\qquad", "\\left", "\\right", "\\big", "\\Big",
          "\\bigg", "\\Bigg", "&", "\\displaystyle"}
@@ -186,7 +187,7 @@ class _Parser:
 
     def starts_factor(self, tok: str) -> bool:
         return not (tok in _RELATIONS or tok in _MARKS
-                    or tok in (")", "]", "}", ",", ".", "\\cdot", "/", "\\text", "\\mathrm", "^", "_"))
+                    or tok in (")", "]", "}", ",", ".", "\\cdot", "/", "\\text", "\\mathrm", "^", "_", "\\right|"))
 
     def factor(self) -> Node:
         node = self.atom()
@@ -312,6 +313,26 @@ class _Parser:
             if inner.kind not in ("sym", "vec"):
                 raise self.error("\\Delta must precede a symbol")
             return Node(inner.kind, ("Delta_" + inner.args[0],))
+        if tok == "\\int":  # int_{a}^{b} ds Q: the integral runs over the rest of the expression
+            self.take()
+            self.take("_")
+            lower = self.group()
+            self.take("^")
+            upper = self.group()
+            if self.peek() != "d" or self.peek(1) not in ("s", "t"):
+                raise self.error("an integral needs its measure ds or dt after the limits")
+            self.take()
+            var = self.take()
+            return Node("integral", (self.sub_parse(lower), self.sub_parse(upper), var, self.expression()))
+        if tok == "\\left.":  # \left. Q \right|_{a}^{b}: Q evaluated between two points
+            self.take()
+            body = self.expression()
+            self.take("\\right|")
+            self.take("_")
+            lower = self.group()
+            self.take("^")
+            upper = self.group()
+            return Node("evalbar", (body, self.sub_parse(lower), self.sub_parse(upper)))
         if tok == "\\sum":
             self.take()
             self.take("_")

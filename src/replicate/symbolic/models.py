@@ -1,8 +1,9 @@
 """Models in which the audit evaluates the paper's formulas, each derived, not restated.
 
-* Velocity compatibility is derived from position compatibility `position_compatibility`: the
-  two sides' positions are general functions of (s, t) whose first Taylor coefficients at the
-  shock are the velocities and tangents; d/dt [[X(s0(t), t)]] = 0 is taken by sympy.
+* Velocity compatibility is derived from position compatibility `position_compatibility`, as
+  printed: the two sides' positions are general functions of (s, t) whose first Taylor
+  coefficients at the shock are the velocities and tangents; d/dt [[X(s0(t), t)]] = 0 is taken
+  by sympy.
 * The supplies P and E~ come from the paper's Lagrangian density (`lagrangian_density`, or
   `peeling_lagrangian_density`), parsed from the source: the momentum and energy densities and
   fluxes of its Euler-Lagrange and Noether currents, and the jump of a balance law across a
@@ -31,10 +32,14 @@ def vector(name: str, dim: int) -> sp.Matrix:
     return sp.Matrix(sp.symbols(f"{name}_1:{dim + 1}", real=True))
 
 
+POSITION = "position_compatibility"
+
+
 @cache
-def derived_velocity_compatibility(dim: int):
-    """d/dt [[X(s0(t), t)]] at a time t*, for trajectories with velocity v and tangent at the
-    shock; returns (expression that must vanish, symbols) with symbols v_p, v_m, t_p, t_m, sdot."""
+def derived_velocity_compatibility(dim: int, position: str = "\\jump{\\bX}=0"):
+    """d/dt of the printed position compatibility ``position`` (the paper's [[X]] = 0) at the
+    shock X(s0(t), t), at a time t*, for trajectories with velocity v and tangent at the shock;
+    returns (expression that must vanish, symbols) with symbols v_p, v_m, t_p, t_m, sdot."""
     t, ts, ss = sp.symbols("t t_star s_star", real=True)
     s = sp.Symbol("s", real=True)
     sdot, sddot = sp.symbols("sdot sddot", real=True)
@@ -45,10 +50,13 @@ def derived_velocity_compatibility(dim: int):
         c = [vector(f"c{side}{k}", dim) for k in range(3)]  # second-order terms, arbitrary
         X = x0 + v * (t - ts) + q * (s - ss) + c[0] * (t - ts) ** 2 + c[1] * (t - ts) * (s - ss) \
             + c[2] * (s - ss) ** 2
-        traj[side] = X
+        traj[side] = X.subs(s, s0)  # the trajectory's point at the shock
         syms[side] = (v, q)
-    jump_at_shock = (traj["p"] - traj["m"]).subs(s, s0)
-    rate = jump_at_shock.diff(t).subs(t, ts)
+    m = Model("trajectories at the shock").set_sides("X", traj["p"], traj["m"])
+    rels = formula(position, m, POSITION)
+    if len(rels) != 1 or rels[0].op != "=":
+        raise ModelError(f"{POSITION}: not one equality")
+    rate = rels[0].residual.diff(t).subs(t, ts)
     return sp.expand(rate), syms, sdot
 
 
@@ -97,10 +105,10 @@ def lagrangian_currents(latex: str, label: str, dim: int):
     return dict(v=v, q=q, sigma=sig, mu=mu, epsilon=eps, p=p, n=n, h=h, j=j)
 
 
-def compatibility_residual(v_p, v_m, t_p, t_m, sdot) -> sp.Matrix:
-    """What velocity compatibility, as derived in :func:`derived_velocity_compatibility`, says
-    must vanish for these velocities, tangents and shock speed."""
-    rate, syms, sd = derived_velocity_compatibility(len(t_p))
+def compatibility_residual(v_p, v_m, t_p, t_m, sdot, position: str = "\\jump{\\bX}=0") -> sp.Matrix:
+    """What velocity compatibility, as derived in :func:`derived_velocity_compatibility` from
+    the printed ``position``, says must vanish for these velocities, tangents and shock speed."""
+    rate, syms, sd = derived_velocity_compatibility(len(t_p), position)
     (vp, qp), (vm, qm) = syms["p"], syms["m"]
     sub = {sd: sdot}
     for names, vals in ((vp, v_p), (vm, v_m), (qp, t_p), (qm, t_m)):
@@ -128,7 +136,8 @@ def shock(source, dim: int = 3, *, lagrangian: str = "lagrangian_density",
     v_m = vector("v", dim) if velocity_minus is None else velocity_minus
     v_p = vector("w", dim)
     if not free_velocities:
-        sol = sp.solve(list(compatibility_residual(v_p, v_m, t_p, t_m, sdot)), list(v_p), dict=True)
+        residual = compatibility_residual(v_p, v_m, t_p, t_m, sdot, source.latex(POSITION))
+        sol = sp.solve(list(residual), list(v_p), dict=True)
         if len(sol) != 1:
             raise ModelError("velocity compatibility does not fix the velocity on the + side")
         v_p = sp.Matrix([sp.simplify(sol[0][x]) for x in v_p])

@@ -7,7 +7,7 @@ import sympy as sp
 from .. import models
 from ..evaluate import Model, dot, value
 from ..shock import unit_tangent
-from .common import NOT_FOLDED, shock_model, sign_on_samples, view
+from .common import NOT_FOLDED, printed_angle, shock_model, sign_on_samples, view
 from .registry import HALF, Outcome, _all_hold, _verdict, _verdict_with, check
 
 SECTION = "admissibility"
@@ -100,7 +100,7 @@ def _kinematics(src, kind: str):
     m.set_sides("d1_s(X)", t_p, t_m).set("T_1", T1).set("T_2", T2).set("V", V).set("d1_t(s_0)", sdot)
     v_m = value(src.latex(f"prose:{kind}_velocity_minus").partition("=")[2], m)
     v_p = value(src.latex(f"prose:{kind}_velocity_plus").partition("=")[2], m)
-    residual = models.compatibility_residual(v_p, v_m, t_p, t_m, sdot)
+    residual = models.compatibility_residual(v_p, v_m, t_p, t_m, sdot, src.latex(models.POSITION))
     unknown = T1 if kind == "impact" else T2
     sol = sp.solve(list(residual), [unknown, sdot], dict=True)
     if len(sol) != 1:
@@ -161,7 +161,9 @@ def _plane(kind: str):
 def check_prose_impact_always_admissible(src):
     th, p, N, t_m, t_p = _plane("impact")
     proj = dot(p * N, t_p + t_m)
-    o = _verdict(proj + p * sp.sin(th), "P.{t} for the impact geometry")
+    geometry = Model("impact geometry").set_sides("d1_s(X)", t_p, t_m).set("theta", th)
+    o = _all_hold(_verdict(proj + p * sp.sin(th), "P.{t} for the impact geometry"),
+                  printed_angle(src, "prose:impact_angle", geometry))
     return (
         _verdict_with(o, "0 <= theta <= pi (free side above the plane), p >= 0")
         if o.verdict != "fails"
@@ -299,8 +301,9 @@ def check_prose_catenary_arch_sub_wave_speed(src):
 )
 def check_projection_momentum(src):
     m = _plane_model(src, "impact")
-    return _verdict((lambda r: r.residual)(*src.relations("projection_momentum", m)),
-                    "impact geometry: contact side along the plane, free side at angle theta above it")
+    return _all_hold(_verdict((lambda r: r.residual)(*src.relations("projection_momentum", m)),
+                              "impact geometry: contact side along the plane, free side at angle theta above it"),
+                     printed_angle(src, "prose:impact_angle", m))
 
 
 def _plane_model(src, kind):
@@ -321,7 +324,7 @@ def check_prose_kink_criterion(src):
     PN = dot(e["P"], sp.Matrix([0, 1]))
     # the reaction of the plane P.N, where P.[plane] = 0 fixes sigma+ (a normal reaction only)
     sol = sp.solve(dot(e["P"], sp.Matrix([1, 0])), e["sig_p"])
-    PN = PN.subs(e["sig_p"], sol[0])
+    PN = sp.expand(PN.subs(e["sig_p"], sol[0]))  # expanded, the velocity cancels: a function of the samples
     (rel,) = src.relations("prose:kink_criterion", m)
     if rel.op not in (">", ">=", "<", "<="):
         return Outcome("fails", rel.op, "not an inequality", "")
@@ -342,6 +345,8 @@ def check_prose_kink_criterion(src):
             mismatch += reaction != holds
             n += 1
     ok = mismatch == 0
-    return Outcome("holds-if" if ok else "fails", "0" if ok else f"{mismatch} of {n} states disagree",
-                   "sigma- > 0, 0 < theta < pi; at equality the reaction vanishes",
-                   f"printed criterion against P.N > 0 of the impact model on {n} sampled states")
+    return _all_hold(
+        Outcome("holds-if" if ok else "fails", "0" if ok else f"{mismatch} of {n} states disagree",
+                "sigma- > 0, 0 < theta < pi; at equality the reaction vanishes",
+                f"printed criterion against P.N > 0 of the impact model on {n} sampled states"),
+        printed_angle(src, "prose:impact_angle", m))

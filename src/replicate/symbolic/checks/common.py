@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, wraps
 
 import numpy as np
 import sympy as sp
@@ -11,7 +12,7 @@ from scipy.stats import qmc
 
 from .. import models
 from ..evaluate import Model
-from ..shock import Shock
+from ..shock import READABLE, Shock
 from .registry import Outcome, _verdict
 
 KINK = "[[t]] != 0 (a kink, theta != 0), for the division by |[[t]]|^2"
@@ -29,7 +30,8 @@ class _Texts:
         return self.texts[label]
 
 
-_MODEL_INPUTS = ("lagrangian_density", "peeling_lagrangian_density", "energy_invariant_definition")
+_MODEL_INPUTS = ("position_compatibility", "lagrangian_density", "peeling_lagrangian_density",
+                 "energy_invariant_definition")
 
 
 def model_inputs(source) -> tuple[tuple[str, str], ...]:
@@ -40,6 +42,28 @@ def model_inputs(source) -> tuple[tuple[str, str], ...]:
 def inputs_source(source) -> _Texts:
     """A stand-in for ``source`` holding just the formulas the models read."""
     return _Texts(model_inputs(source))
+
+
+def memo_outcome(*labels: str):
+    """Reuse the outcome of a sub-check that several records share (the alternatives of
+    section V), keyed by every formula it reads: the model inputs and ``labels``.  The formulas
+    are still read through the source, so each record's ``reads`` is what it would be."""
+
+    def decorate(func):
+        cache: dict = {}
+
+        @wraps(func)
+        def wrapper(src):
+            key = (model_inputs(src), tuple(src.latex(k) for k in labels), READABLE.get())
+            if key not in cache:
+                if len(cache) >= 32:
+                    cache.clear()
+                cache[key] = func(src)
+            return dataclasses.replace(cache[key])
+
+        return wrapper
+
+    return decorate
 
 
 @lru_cache(maxsize=64)
@@ -128,3 +152,38 @@ def proportional(numerator, denominator, method: str, conditions: str):
     if not constant or not (c.is_number or all(s.is_positive for s in c.free_symbols)):
         return Outcome("fails", str(c), "the printed alternatives are not where the relation vanishes", method)
     return _verdict(numerator - c * denominator, f"{method} (ratio {c})", conditions)
+
+
+def as_nonpositive(rel):
+    """A printed inequality as 'expression <= 0' (or '< 0'), or None if it is not one."""
+    if rel.op in ("<=", "<"):
+        return rel.residual
+    if rel.op in (">=", ">"):
+        return -rel.residual
+    return None
+
+
+def range_is(relations, expected, method: str) -> Outcome:
+    """A printed range (``\\text{for} a \\le s \\le b``) is the one derived: each of its relations,
+    as 'expression <= 0', is one of ``expected`` (each 'e <= 0'), and every expected bound is
+    printed.  Strict and non-strict bounds are alike (the endpoints of a closed interval)."""
+    if relations is None:
+        return Outcome("fails", "", "the range of validity is not printed", method)
+    got = [as_nonpositive(r) for r in relations]
+    if any(g is None for g in got):
+        return Outcome("fails", str([r.op for r in relations]), "the printed range is not made of inequalities",
+                       method)
+    unmatched = [e for e in expected if not any(sp.simplify(g - e) == 0 for g in got)]
+    extra = [g for g in got if not any(sp.simplify(g - e) == 0 for e in expected)]
+    if unmatched or extra:
+        return Outcome("fails", f"printed {[f'{g} <= 0' for g in got]}",
+                       f"the range is {' and '.join(f'{e} <= 0' for e in expected)}", method)
+    return Outcome("holds", "0", "", method)
+
+
+def printed_angle(src, label: str, model, method: str = "the model's theta by the printed definition") -> Outcome:
+    """The model's angle theta is the one the paper defines in ``label`` (``\\cos\\theta = ...``)."""
+    rels = src.relations(label, model)
+    if len(rels) != 1 or rels[0].op != "=":
+        return Outcome("fails", "", f"{label} is not one equality", method)
+    return _verdict(rels[0].residual, method)

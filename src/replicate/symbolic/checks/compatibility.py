@@ -36,7 +36,7 @@ def check_prose_energy_sign_orientation(src):
     ratio = (S.E / dot(S.P, S.st)).subs(S.sdot, -c)
     # the ratio must be c (1 - cos)/(2 (1 + cos)) >= 0, and nonnegative on the samples below
     return _verdict(
-        sp.simplify(ratio - c * (1 - S.cos_theta) / (1 + S.cos_theta) / 2),
+        ratio - c * (1 - S.cos_theta) / (1 + S.cos_theta) / 2,  # _verdict reduces it exactly
         "E/(P.{t}) for s0' = -c < 0 is c tan^2(theta/2)/2 >= 0",
         "[[t]] != 0 and {t} != 0 (a kink, not folded)",
     )

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..evaluate import dot, evaluate, is_vector
-from ..latex import parse_statement
+from ..evaluate import dot, is_vector
 from ..shock import simplify_residual
-from .common import MOVING, NOT_FOLDED, folded_view, proportional, shock_model, view
+from .common import MOVING, NOT_FOLDED, folded_view, memo_outcome, proportional, shock_model, view
 from .registry import Outcome, _all_hold, _verdict, check
 
 SECTION = "conserving"
@@ -26,6 +25,7 @@ def _one(src, label, model):
     return rels[0]
 
 
+@memo_outcome("jump_sigma_zero", "jump_tangent_zero")
 def _energy_alternatives(src):
     """E = 0 exactly where [[sigma]] = 0 or [[t]] = 0 (jump_sigma_zero, jump_tangent_zero)."""
     m = shock_model(src, 2)
@@ -47,6 +47,7 @@ def check_jump_tangent_zero(src):
     return _energy_alternatives(src)
 
 
+@memo_outcome("momentum_projection_zero", "jump_tangent_zero_2")
 def _supply_alternatives(src):
     """E = 0 exactly where P.{t} = 0 or [[t]] = 0, when {t} != 0 (compatibility_relation)."""
     m = shock_model(src, 2)
@@ -61,10 +62,12 @@ def _supply_alternatives(src):
 
 def _condition(src, label, model, expected, method):
     """The printed side condition (``\\text{if} ... \\ne 0``) says ``expected != 0``."""
-    st = parse_statement(src.latex(label), label)
-    if st.condition is None:
+    rels = src.condition(label, model)
+    if rels is None:
         return Outcome("fails", "", "the side condition is missing", method)
-    (rel,) = evaluate(st.condition, model)
+    if len(rels) != 1:
+        return Outcome("fails", str(len(rels)), "the side condition is not one inequation", method)
+    (rel,) = rels
     if rel.op != "!=":
         return Outcome("fails", rel.op, "the side condition is not an inequation", method)
     return _verdict(rel.residual - expected, method)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..evaluate import Model, dot, value
-from .common import folded_view, proportional, shock_model
+from .common import folded_view, proportional, range_is, shock_model
 from .registry import HALF, Outcome, _all_hold, _verdict, check, definition, equalities_hold
 
 SECTION = "falling"
@@ -146,9 +146,13 @@ def _fall_model(src, side_solution):
 @check("bulk_solution_falling_part", "derived", ["bulk_momentum_equation", "prose:folded_falling_velocity"],
        "sigma(s) = -mu(|g| - 2 s0'')(l - s) on the falling side, with sigma(l) = 0")
 def check_bulk_solution_falling_part(src):
-    _d, m = _fall_model(src, lambda d, arg: d["falling"].subs(d["s"], arg))
-    return equalities_hold(src.relations("bulk_solution_falling_part", m),
-                           "bulk equation with gravity projected on the falling side, integrated from sigma(l) = 0")
+    d, m = _fall_model(src, lambda d, arg: d["falling"].subs(d["s"], arg))
+    # the solution is the falling side's: from the fold s0 to the free end l
+    return _all_hold(equalities_hold(src.relations("bulk_solution_falling_part", m),
+                                     "bulk equation with gravity projected on the falling side, integrated from "
+                                     "sigma(l) = 0"),
+                     range_is(src.condition("bulk_solution_falling_part", m),
+                              [d["s0"] - d["s"], d["s"] - d["l"]], "its range is the falling side, s0 <= s <= l"))
 
 
 def _u_subs(d):

@@ -37,7 +37,8 @@ def check_velocity_compatibility(src):
     m = shock_model(src, 3, free=True)
     (rel,) = src.relations("velocity_compatibility", m)
     e = m.extra
-    derived = models.compatibility_residual(e["v_p"], e["v_m"], e["t_p"], e["t_m"], e["sdot"])
+    derived = models.compatibility_residual(e["v_p"], e["v_m"], e["t_p"], e["t_m"], e["sdot"],
+                                            src.latex(models.POSITION))
     return _equivalent_constraints(
         rel.residual, derived, list(e["v_p"]),
         "d/dt [[X(s0(t),t)]] of general trajectories (sympy), against the printed condition",

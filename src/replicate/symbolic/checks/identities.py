@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..evaluate import dot
 from .common import folded_view, shock_model, view
-from .registry import HALF, Outcome, _all_hold, _verdict, check, equality
+from .registry import Outcome, _all_hold, _verdict, check, equality
 
 SECTION = "governing"
 
@@ -15,10 +14,6 @@ equality("prose:tangent_sum_jump_orthogonal", [], "[[t]].{t} = 0 for unit tangen
          lambda src: shock_model(src, 3), "3-D unit tangents", section="governing")
 equality("prose:tangent_sum_jump_norms", [], "|{t}|^2 + |[[t]]|^2 = 4 for unit tangents",
          lambda src: shock_model(src, 3), "3-D unit tangents", section="invariance")
-
-
-def _traction(S):
-    return HALF * dot(S.sig_p * S.t_p + S.sig_m * S.t_m, S.jt)
 
 
 @check("prose:driving_traction_P_zero", "derived", ["momentum_jump_modified", "identity"],
@@ -31,6 +26,8 @@ def check_prose_driving_traction_P_zero(src):
         sol = sp.solve(list(S.P), unknowns, dict=True)
         if len(sol) != 1:
             return Outcome("fails", str(sol), f"{name}: P = 0 does not fix the tensions", "")
-        outs.append(_verdict((_traction(S) - S.jsig).subs(sol[0]),
+        traction = src.value("prose:driving_traction", S.model)  # as the footnote prints them
+        reduced = src.value("prose:driving_traction_reduced", S.model)
+        outs.append(_verdict((traction - reduced).subs(sol[0]),
                              f"{name} shock with the tensions that make P = 0"))
     return _all_hold(*outs)

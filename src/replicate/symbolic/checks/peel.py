@@ -5,9 +5,9 @@ from __future__ import annotations
 import sympy as sp
 
 from .. import models
-from ..evaluate import dot
-from .common import KINK, MOVING, inputs_source, proportional, shock_model, sign_on_samples
-from .registry import Outcome, _verdict, _verdict_with, check, definition, equalities_hold, equality
+from ..evaluate import Model, dot
+from .common import KINK, MOVING, inputs_source, printed_angle, proportional, shock_model, sign_on_samples
+from .registry import Outcome, _all_hold, _verdict, _verdict_with, check, definition, equalities_hold, equality
 
 SECTION = "peel"
 PEEL = "peeling_lagrangian_density"
@@ -21,6 +21,17 @@ equality("peeling_energy_jump", [PEEL, "energy_jump"], "E~ + [[sigma t.v + s0'(m
          section=SECTION)
 
 
+def _adhesion_energies(src, e, Gam, d):
+    """The adhesion energies either side of the front: the adhered side (-) at -Gamma/d, the
+    peeled side (+) by the printed jump_in_adhesion_energy (its defining link)."""
+    m = Model("adhesion energies").set_sides("epsilon", e["eps_p"], -Gam / d).set("Gamma", Gam).set("d", d)
+    rel = src.relations("jump_in_adhesion_energy", m)[0]
+    sol = sp.solve(rel.residual, e["eps_p"])
+    if len(sol) != 1:
+        raise RuntimeError("jump_in_adhesion_energy does not fix the adhesion energy of the peeled side")
+    return sol[0], -Gam / d
+
+
 def _peel_front(src, mu=None):
     """Adhered side (-) at rest along the plane, peeled side (+) at angle theta; the adhesion
     energies of jump_in_adhesion_energy (peeled 0, adhered -Gamma/d)."""
@@ -29,13 +40,14 @@ def _peel_front(src, mu=None):
     m = models.shock(inputs_source(src), 2, lagrangian=PEEL, tangents=(t_p, t_m, (th,)), velocity_minus=sp.zeros(2, 1))
     e = m.extra
     Gam, d = sp.symbols("Gamma d", positive=True)
-    sub = {e["eps_p"]: 0, e["eps_m"]: -Gam / d}
+    eps_p, eps_m = _adhesion_energies(src, e, Gam, d)
+    sub = {e["eps_p"]: eps_p, e["eps_m"]: eps_m}
     if mu is not None:
         sub[e["mu"]] = mu
     for k in ("Et", "E", "P"):
         e[k] = e[k].subs(sub)
     m.set("tilde_E", e["Et"]).set("E", e["E"]).set("P", e["P"]).set("theta", th)
-    m.set_sides("epsilon", 0, -Gam / d).set("Gamma", Gam).set("d", d)
+    m.set_sides("epsilon", eps_p, eps_m).set("Gamma", Gam).set("d", d)
     if mu is not None:
         m.set("mu", mu)
     return m, th, Gam, d
@@ -54,8 +66,9 @@ def check_kendall_comparison_equation(src):
     if len(sig_p) != 1 or len(gam) != 1:
         return Outcome("fails", str((sig_p, gam)), "the balance does not fix Gamma", "")
     m.set("Gamma", gam[0])
-    return equalities_hold(src.relations("kendall_comparison_equation", m),
-                           "solve E~ = 0 of the peeling balance with mu = 0, v- = 0, sigma+ = F/bd")
+    return _all_hold(equalities_hold(src.relations("kendall_comparison_equation", m),
+                                     "solve E~ = 0 of the peeling balance with mu = 0, v- = 0, sigma+ = F/bd"),
+                     printed_angle(src, "prose:peel_angle", m))
 
 
 @check("prose:peel_force_with_inertia", "derived", ["peeling_energy_jump", "jump_in_adhesion_energy"],
@@ -65,8 +78,10 @@ def check_prose_peel_force_with_inertia(src):
     m, th, Gam, d = _peel_front(src)
     e = m.extra
     sol = sp.solve(sp.Eq(e["Et"], 0), Gam)
-    return _verdict(sp.Matrix(sol) - sp.Matrix([d * (e["sig_p"] - e["mu"] * e["sdot"] ** 2) * (1 - sp.cos(th))]),
-                    "v- = 0, v+ from compatibility; reduces to kendall_comparison_equation at mu = 0")
+    return _all_hold(
+        _verdict(sp.Matrix(sol) - sp.Matrix([d * (e["sig_p"] - e["mu"] * e["sdot"] ** 2) * (1 - sp.cos(th))]),
+                 "v- = 0, v+ from compatibility; reduces to kendall_comparison_equation at mu = 0"),
+        printed_angle(src, "prose:peel_angle", m))
 
 
 @check("prose:rivlin_special_cases", "derived", ["kendall_comparison_equation"],
@@ -74,15 +89,23 @@ def check_prose_peel_force_with_inertia(src):
 def check_prose_rivlin_special_cases(src):
     F, b = sp.symbols("F b", positive=True)
     th, Gam = sp.Symbol("theta", real=True), sp.Symbol("Gamma", positive=True)
-    from ..evaluate import Model
-
     m = Model("Rivlin-Kendall").set("F", F).set("b", b).set("theta", th).set("Gamma", Gam)
     (rel,) = src.relations("kendall_comparison_equation", m)
     law = rel.right if rel.left == Gam else rel.left
-    roots = sp.solve(sp.Eq(law, 0), th)
-    ok = law.subs(th, 0) == 0 and 0 in roots
-    return Outcome("holds" if ok else "fails", "0" if ok else str(law.subs(th, 0)), "",
-                   f"the printed law at theta = 0, and its roots {roots} (mod 2 pi)")
+    # the two printed special cases: the angle theta = theta*, and the adhesion energy Gamma = Gamma*
+    cases = []
+    for key, sym in (("prose:rivlin_no_peel_angle", th), ("prose:rivlin_no_adhesion", sp.Symbol("Gamma", real=True))):
+        rels = src.relations(key, Model(key).set(sym.name, sym))
+        sol = sp.solve(rels[0].residual, sym) if len(rels) == 1 and rels[0].op == "=" else []
+        if len(sol) != 1:
+            return Outcome("fails", str(sol), f"{key} does not fix {sym.name}", "")
+        cases.append(sol[0])
+    th_star, gam_star = cases
+    roots = sp.solve(sp.Eq(law, gam_star), th)
+    ok = sp.simplify(law.subs(th, th_star) - gam_star) == 0 and th_star in roots
+    return Outcome("holds" if ok else "fails", "0" if ok else str(law.subs(th, th_star) - gam_star), "",
+                   f"the printed law at the printed theta = {th_star} gives the printed Gamma = {gam_star}, "
+                   f"and its roots there are {roots} (mod 2 pi)")
 
 equality("adhesion_energy_balance", ["peeling_energy_jump", "energy_invariant_definition", "identity"],
          "E + s0'[[epsilon]] = s0'[[sigma]]|[[t]]|^2/4",

@@ -6,7 +6,11 @@ A verdict is
 ``holds``       the printed relation, parsed from the paper, holds in the model derived for it;
 ``holds-if``    it holds under the extra conditions given (never silently assumed);
 ``fails``       it does not hold as printed; ``conditions`` says when it does;
-``definition``  a definition, constitutive prescription or posited law: nothing to check.
+``definition``  a definition, constitutive prescription or posited law: nothing to derive (a
+                chain of equalities printed inside it is checked, link by link);
+``error``       the check could not reach a verdict on the formula as printed (it reads a symbol
+                its model lacks, or a construct the parser does not read): ``error`` names the
+                label, the formula and the reason, and every other record keeps its own verdict.
 
 A check reads the paper's formula through a :class:`Source`, so that a typo in the paper (or a
 mutation planted in a copy) reaches the verdict.
@@ -22,12 +26,13 @@ from dataclasses import asdict, dataclass, field
 import sympy as sp
 
 from ...paper import Paper
-from ..evaluate import Model, Relation, formula
+from ..evaluate import EvaluationError, FreeModel, Model, Relation, evaluate, value
+from ..latex import LatexError, Statement, parse_statement
 from ..shock import is_zero, simplify_residual
 
 HALF = sp.Rational(1, 2)
 QUARTER = sp.Rational(1, 4)
-VERDICTS = ("holds", "holds-if", "fails", "definition")
+VERDICTS = ("holds", "holds-if", "fails", "definition", "error")
 KINDS = ("definition", "derived", "assumption", "inequality")
 # who states the relation: the paper, or this replication (a derivation of its own)
 ORIGINS = ("paper", "replication")
@@ -43,6 +48,7 @@ class Outcome:
     residual: str = "0"
     conditions: str = ""
     method: str = ""
+    unchecked: str = ""  # a posited formula that no check parses: what is not checked, and why
 
 
 @dataclass
@@ -61,6 +67,9 @@ class Record:
     latex: str = ""
     reads: list[str] = field(default_factory=list)  # the formulas of the paper its check read
     seconds: float = 0.0
+    error: str = ""  # verdict 'error': the label, the formula and why no verdict was reached
+    read_by: list[str] = field(default_factory=list)  # the other records whose checks read its formula
+    unchecked: str = ""  # nonempty when no formula of it is parsed and checked: what is not, and why
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -101,8 +110,25 @@ def check(label: str, kind: str, derived_from=(), statement: str = "", *, sectio
 
 
 def definition(label: str, kind: str, statement: str, derived_from=(), *, section: str):
-    def posited(_source):
-        return Outcome("definition", residual="", method="posited by the paper")
+    """Register a definition, prescription or posited law: nothing to derive, but its formula is
+    parsed, and a chain of equalities printed inside it (``a = b = c``: ``a = b`` is the
+    definition) must hold link by link, its symbols free."""
+
+    def posited(src):
+        method = "posited by the paper"
+        try:
+            st = src.statement(label)
+        except LatexError as exc:
+            return Outcome("definition", "", "", method,
+                           unchecked=f"no formula of it is checked: the parser does not read it ({exc})")
+        if len(st.relations) < 2:
+            return Outcome("definition", "", "", f"{method}; parsed")
+        chain = Statement(st.members[1:], st.relations[1:])
+        out = equalities_hold(evaluate(chain, FreeModel(label), src.lead(label)),
+                              "the chain printed inside the definition, its symbols free")
+        if out.verdict == "fails":
+            return out
+        return Outcome("definition", "", "", f"{method}; its further links hold ({out.method})")
 
     CHECKS[label] = Check(label, kind, tuple(derived_from), statement, section, "paper", posited, posited=True)
 
@@ -120,12 +146,21 @@ def equality(label: str, derived_from, statement: str, model: Callable, method: 
 
 
 class Source:
-    """The paper's formulas as the checks read them; ``overrides`` replaces some (a mutation)."""
+    """The paper's formulas as the checks read them; ``overrides`` replaces some (a mutation).
+
+    It records which formulas a check read, and which printed conditions (``\\text{if}``,
+    ``\\text{for}``) it read through :meth:`condition`: a check that reads its own formula must
+    read its condition too, or its record is an ``error``.
+    """
 
     def __init__(self, paper: Paper, overrides: dict[str, str] | None = None):
         self.paper = paper
         self.overrides = dict(overrides or {})
         self.read: set[str] = set()  # the labels read since the last reset
+        self.conditions_read: set[str] = set()
+
+    def reset(self):
+        self.read, self.conditions_read = set(), set()
 
     def latex(self, label: str) -> str:
         self.read.add(label)
@@ -138,9 +173,33 @@ class Source:
     def lead(self, label: str) -> str:
         return "" if label.startswith("prose:") else self.paper.equation(label).lead
 
+    def statement(self, label: str) -> Statement:
+        return parse_statement(self.latex(label), label)
+
+    def _evaluate(self, label: str, statement: Statement, model: Model, lead: str) -> list[Relation]:
+        try:
+            return evaluate(statement, model, lead)
+        except EvaluationError as exc:
+            raise EvaluationError(f"{label}: {exc}, in the formula {self.latex(label)!r}") from exc
+
     def relations(self, label: str, model: Model) -> list[Relation]:
-        """The formula of ``label``, parsed and evaluated in ``model``."""
-        return formula(self.latex(label), model, label, self.lead(label))
+        """The formula of ``label``, parsed and evaluated in ``model`` (its condition apart)."""
+        return self._evaluate(label, self.statement(label), model, self.lead(label))
+
+    def value(self, label: str, model: Model):
+        """The printed expression of ``label`` (an expression, not a relation), in ``model``."""
+        tex = self.latex(label)
+        try:
+            return value(tex, model, label)
+        except EvaluationError as exc:
+            raise EvaluationError(f"{label}: {exc}, in the formula {tex!r}") from exc
+
+    def condition(self, label: str, model: Model) -> list[Relation] | None:
+        """The printed condition of ``label`` (``\\text{if} ...``, ``\\text{for} ...``), evaluated
+        in ``model``; None if the formula has none."""
+        self.conditions_read.add(label)
+        st = self.statement(label)
+        return None if st.condition is None else self._evaluate(label, st.condition, model, "")
 
 
 def _fmt(expr) -> str:
@@ -185,8 +244,51 @@ def equalities_hold(relations: list[Relation], method: str, conditions: str = ""
     return _all_hold(*outs)
 
 
+def _unread_condition(source: Source, label: str) -> str:
+    """Why the record of ``label`` is an error if its check left its printed condition unread."""
+    if label in source.conditions_read or label not in source.read:
+        return ""
+    try:
+        st = source.statement(label)
+    except LatexError:
+        return ""
+    if st.condition is None:
+        return ""
+    return f"{label}: the printed condition of {source.latex(label)!r} is read by no check"
+
+
+def _run_one(c: Check, source: Source) -> tuple[Outcome, str]:
+    """The check's outcome, or an ``error`` outcome and its reason; never an exception."""
+    source.reset()
+    try:
+        out = c.run(source)
+    except Exception as exc:  # any failure of one check is its record's verdict
+        reason = f"{type(exc).__name__}: {exc}"
+        if not str(exc).startswith(c.label):
+            tex = _formula_or_empty(source, c.label)
+            reason = f"{c.label}" + (f" ({tex!r})" if tex else "") + f": {reason}"
+        return Outcome("error", "", "no verdict: the check could not read the formula as printed",
+                       "the check raised"), reason
+    if out.verdict not in VERDICTS or out.verdict == "error":
+        raise AuditError(f"{c.label}: bad verdict {out.verdict!r}")
+    why = _unread_condition(source, c.label)
+    if why:
+        return Outcome("error", "", "no verdict: a printed condition is not checked", out.method), why
+    return out, ""
+
+
+def _formula_or_empty(source: Source, label: str) -> str:
+    try:
+        return source.latex(label)
+    except Exception:  # a record with no formula of its own
+        return ""
+
+
 def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = None) -> list[Record]:
-    """Run the checks of ``labels`` (all, by default) on ``paper`` with optional replaced formulas."""
+    """Run the checks of ``labels`` (all, by default) on ``paper`` with optional replaced formulas.
+
+    A check that raises gets the verdict ``error`` (its record says why); every other record
+    gets its own verdict."""
     source = Source(paper, overrides)
     by_label = {e.label: e for e in paper.equations}
     missing = [e.label for e in paper.equations if e.label not in CHECKS]
@@ -202,11 +304,8 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
     for label in order:
         c = CHECKS[label]
         start = time.perf_counter()
-        source.read = set()
-        out = c.run(source)
+        out, error = _run_one(c, source)
         reads = sorted(source.read)
-        if out.verdict not in VERDICTS:
-            raise AuditError(f"{label}: bad verdict {out.verdict!r}")
         eq = by_label.get(label)
         latex = source.latex(label) if (eq or label in paper.prose or label in source.overrides) else ""
         records.append(
@@ -225,6 +324,12 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
                 latex=latex,
                 reads=reads,
                 seconds=time.perf_counter() - start,
+                error=error,
+                unchecked=out.unchecked,
             )
         )
+    for r in records:
+        r.read_by = sorted(o.label for o in records if o.label != r.label and r.label in o.reads)
+        if r.unchecked and r.read_by:  # parsed by the checks that read it
+            r.unchecked = ""
     return records
