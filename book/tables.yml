@@ -216,6 +216,51 @@ audit_mutations_operators:
   - 40
   - 30
   - 30
+audit_mutations_families:
+  json: symbolic/mutations.json
+  path:
+  - per_family
+  columns:
+  - header: family
+    field: key
+    style: code
+  - header: mutants
+    field: n
+  - header: killed
+    field: killed
+  - header: kill rate
+    field: kill_rate
+    scale: 100
+    format: .0f
+  widths:
+  - 40
+  - 20
+  - 20
+  - 20
+audit_definitions_read:
+  json: symbolic/audit.json
+  path:
+  - records
+  where:
+    verdict: definition
+  columns:
+  - header: label
+    field: label
+    style: code
+  - header: read by
+    field: read_by
+    join: code
+    default: "\u2013"
+  - header: how it is checked
+    field: method
+  - header: not checked
+    field: unchecked
+    default: "\u2013"
+  widths:
+  - 20
+  - 30
+  - 30
+  - 20
 audit_mutations_survivors:
   json: symbolic/mutations.json
   path:

@@ -138,6 +138,20 @@ audit_definitions:
     - summary
     - verdicts
     - definition
+audit_errors:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - verdicts
+    - error
+audit_unchecked:
+  source:
+    json: symbolic/audit.json
+    path:
+    - summary
+    - unchecked
+  style: code
 audit_fail_labels:
   source:
     json: symbolic/audit.json
@@ -180,6 +194,11 @@ mutants_unreadable:
     json: symbolic/mutations.json
     path:
     - n_errors
+mutants_crashed:
+  source:
+    json: symbolic/mutations.json
+    path:
+    - n_crashes
 mutation_seconds:
   source:
     json: symbolic/mutations.json

@@ -257,3 +257,195 @@ def test_sign_sampling_fills_the_box():
     assert hi > 100
     with pytest.raises(ValueError, match=r"no sampling range for \['q'\]"):
         sign_on_samples(p + sp.Symbol("q"), {"p": (0, 1)})
+
+
+# -- one check's error is its own record's verdict -----------------------------------------------
+
+def test_a_formula_reading_an_undefined_symbol_is_an_error_record_not_an_abort(paper):
+    """A sum that starts one index early reads m_0, which no model defines: that record says
+    error (with its label, formula and reason), and the record run after it keeps its verdict."""
+    tex = paper.equation("kinetic_energy_split").latex
+    bad = tex.replace("j=1", "j=0", 1)
+    assert bad != tex
+    recs = {r.label: r for r in A.run_audit(paper, ["kinetic_energy_split", "kinetic_energy_analogy_final"],
+                                            {"kinetic_energy_split": bad})}
+    err = recs["kinetic_energy_split"]
+    assert err.verdict == "error"
+    assert "kinetic_energy_split" in err.error
+    assert "'m_0'" in err.error
+    assert repr(bad) in err.error
+    assert err.latex == bad
+    assert recs["kinetic_energy_analogy_final"].verdict == "holds"
+
+
+def test_a_speed_squared_typeset_as_an_acceleration_is_an_error_record(paper):
+    tex = paper.equation("momentum_jump_modified").latex
+    bad = tex.replace(r"\partial_t s_0^2", r"\partial^2_t s_0")
+    assert bad != tex
+    (rec,) = A.run_audit(paper, ["momentum_jump_modified"], {"momentum_jump_modified": bad})
+    assert rec.verdict == "error"
+    assert "d2_t(s_0)" in rec.error
+    assert "momentum_jump_modified" in rec.error
+
+
+def test_the_papers_audit_has_no_error(audit):
+    assert [k for k, r in audit.items() if r.verdict == "error" or r.error] == []
+
+
+def test_a_mutant_is_killed_only_when_the_audit_wrote_its_record(paper):
+    from replicate.symbolic.mutations import _one
+
+    tex = paper.equation("kinetic_energy_split").latex
+    row = _one((paper, "kinetic_energy_split", ["kinetic_energy_split"], "sum-start", tex.replace("j=1", "j=0"),
+                "abort"))
+    assert (row["verdict"], row["killed"]) == ("error", True)
+    assert "m_0" in row["message"]
+    # an exception that escapes the audit (here: a record no check has) writes nothing: not killed
+    row = _one((paper, "kinetic_energy_split", ["no_such_record"], "sign", tex, "typo"))
+    assert (row["verdict"], row["killed"]) == ("crash", False)
+
+
+# -- printed conditions are read -----------------------------------------------------------------
+
+@pytest.mark.parametrize(("old", "new"), [(r"s_0\le s\le l", r"l\le s\le s_0"), (r"s_0\le s\le l", r"0\le s\le l"),
+                                      (r"s_0\le s\le l", r"s_0\ge s\le l")])
+def test_a_changed_range_of_validity_fails(paper, old, new):
+    label = "bulk_solution_falling_part"
+    tex = paper.equation(label).latex
+    assert old in tex
+    (rec,) = A.run_audit(paper, [label], {label: tex.replace(old, new)})
+    assert rec.verdict == "fails", rec
+
+
+def test_a_changed_side_condition_fails(paper):
+    label = "momentum_projection_zero"
+    tex = paper.equation(label).latex
+    assert r"\bP\ne 0" in tex
+    (rec,) = A.run_audit(paper, [label], {label: tex.replace(r"\bP\ne 0", r"\add{\partial_s\bX}\ne 0")})
+    assert rec.verdict == "fails"
+
+
+def test_a_check_that_leaves_its_printed_condition_unread_is_an_error(paper, monkeypatch):
+    from replicate.symbolic.checks import registry
+    from replicate.symbolic.evaluate import FreeModel
+
+    def ignores_its_condition(src):
+        return registry.equalities_hold(src.relations("prose:test_condition", FreeModel("free")), "")
+
+    label = "prose:test_condition"
+    monkeypatch.setitem(registry.CHECKS, label,
+                        registry.Check(label, "derived", (), "", "governing", func=ignores_its_condition))
+    (rec,) = A.run_audit(paper, [label], {label: r"x = x \quad\text{if}\quad y \ne 0"})
+    assert rec.verdict == "error"
+    assert "condition" in rec.error
+
+
+def test_every_printed_condition_is_read_by_its_own_check(paper, audit):
+    from replicate.symbolic.latex import parse_statement
+
+    with_condition = [e.label for e in paper.equations if parse_statement(e.latex, e.label).condition is not None]
+    assert sorted(with_condition) == ["bulk_solution_falling_part", "momentum_jump_zero", "momentum_projection_zero"]
+    for label in with_condition:
+        assert audit[label].verdict in ("holds", "holds-if"), label
+
+
+# -- posited definitions are parsed, or say that they are not -------------------------------------
+
+def test_a_chain_inside_a_definition_is_checked(paper):
+    label = "jump_in_adhesion_energy"
+    tex = paper.equation(label).latex
+    assert tex.endswith(r"= \Gamma /d")
+    (good,) = A.run_audit(paper, [label])
+    assert good.verdict == "definition"
+    assert "further links hold" in good.method
+    (bad,) = A.run_audit(paper, [label], {label: tex.replace(r"= \Gamma /d", r"= 2\Gamma /d")})
+    assert bad.verdict == "fails"
+
+
+def test_the_peel_front_reads_the_adhesion_energy_definition(paper):
+    label = "jump_in_adhesion_energy"
+    tex = paper.equation(label).latex
+    bad = tex.replace(r"0 - (-\Gamma /d)", r"0 - (-2\Gamma /d)")
+    assert bad != tex
+    recs = {r.label: r for r in A.run_audit(paper, ["kendall_comparison_equation"], {label: bad})}
+    assert recs["kendall_comparison_equation"].verdict == "fails"
+    assert label in recs["kendall_comparison_equation"].reads
+
+
+@pytest.mark.parametrize(("old", "new"), [(r"+ \tfrac{1}{2}\bP", r"- \tfrac{1}{2}\bP"), (r"\le", r"\ge"),
+                                      (r"\int_{s_1}^{s_2}", r"\int_{s_2}^{s_1}")])
+def test_the_general_clausius_duhem_inequality_is_what_its_local_forms_specialise(paper, old, new):
+    label = "clausius_duhem_general"
+    tex = paper.equation(label).latex
+    assert old in tex
+    recs = {r.label: r for r in A.run_audit(paper, ["clausius_duhem_1", "clausius_duhem_final"],
+                                            {label: tex.replace(old, new, 1)})}
+    assert recs["clausius_duhem_1"].verdict == "fails"
+    assert recs["clausius_duhem_final"].verdict == "fails"
+
+
+def test_velocity_compatibility_is_derived_from_the_printed_position_compatibility(paper):
+    recs = {r.label: r for r in A.run_audit(paper, ["velocity_compatibility", "velocity_constraint"],
+                                            {"position_compatibility": r"\add{\bX}=0"})}
+    assert recs["velocity_compatibility"].verdict == "fails"
+    assert recs["velocity_constraint"].verdict == "fails"
+
+
+def test_every_posited_record_is_parsed_or_says_it_is_not(audit):
+    posited = {k: r for k, r in audit.items() if r.verdict == "definition"}
+    assert {k for k, r in posited.items() if r.unchecked} == {"action"}
+    assert audit["action"].unchecked.startswith("no formula of it is checked")
+    for k, r in posited.items():
+        if not r.unchecked:
+            assert "parsed" in r.method or "further links hold" in r.method, k
+        assert r.unchecked or r.read_by or "further links hold" in r.method, k
+
+
+# -- inline formulas are read, not rebuilt --------------------------------------------------------
+
+@pytest.mark.parametrize(("formula", "record"), [("prose:impact_angle", "projection_momentum"),
+                                             ("prose:impact_angle", "prose:kink_criterion"),
+                                             ("prose:impact_angle", "prose:impact_always_admissible"),
+                                             ("prose:peel_angle", "kendall_comparison_equation"),
+                                             ("prose:peel_angle", "prose:peel_force_with_inertia")])
+def test_the_printed_definition_of_the_angle_is_read(paper, formula, record):
+    tex = paper.formula(formula)
+    assert tex == r"\cos\theta = \partial_s\bX^+\cdot\partial_s\bX^-"
+    (good,) = A.run_audit(paper, [record])
+    assert formula in good.reads
+    assert good.verdict in ("holds", "holds-if")
+    (bad,) = A.run_audit(paper, [record], {formula: tex.replace(r"\bX^-", r"\bX^+")})
+    assert bad.verdict == "fails"
+
+
+@pytest.mark.parametrize(("formula", "old", "new"), [("prose:driving_traction", r"\tfrac{1}{2}", r"\tfrac{1}{4}"),
+                                               ("prose:driving_traction", r"\add{\sigma", r"\jump{\sigma"),
+                                               ("prose:driving_traction_reduced", r"\jump", r"\add")])
+def test_the_printed_driving_traction_is_read(paper, formula, old, new):
+    record = "prose:driving_traction_P_zero"
+    tex = paper.formula(formula)
+    assert old in tex
+    (bad,) = A.run_audit(paper, [record], {formula: tex.replace(old, new)})
+    assert bad.verdict == "fails"
+
+
+@pytest.mark.parametrize(("formula", "new"), [("prose:rivlin_no_peel_angle", r"\theta=\pi"),
+                                          ("prose:rivlin_no_adhesion", r"\Gamma = 1")])
+def test_the_printed_special_cases_of_rivlins_law_are_read(paper, formula, new):
+    (bad,) = A.run_audit(paper, ["prose:rivlin_special_cases"], {formula: new})
+    assert bad.verdict == "fails"
+
+
+def test_mutants_are_tagged_with_their_family(paper):
+    from replicate.symbolic.mutations import family, family_candidates
+
+    falling = paper.equation("bulk_solution_falling_part").latex
+    ranges = [m for op, m in family_candidates(falling) if op == "range"]
+    assert any(m.endswith(r"l \le s \le s_0") for m in ranges)
+    assert {family("bulk_solution_falling_part", falling, "range", m) for m in ranges} == {"condition"}
+    assert family("bulk_solution_falling_part", falling, "sign", falling.replace("-2", "+2")) == "typo"
+    split = paper.equation("kinetic_energy_split").latex
+    assert ("sum-start", split.replace("j=1", "j=0")) in family_candidates(split)
+    assert family("kinetic_energy_split", split, "sum-start", split) == "abort"
+    assert family("jump_in_adhesion_energy", "", "sign", "") == "definition"
+    assert family("prose:impact_angle", "", "sign", "") == "inline"

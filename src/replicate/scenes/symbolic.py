@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..paper import load_paper
 from ..provenance import provenance, read_json, write_csv, write_json
-from ..symbolic.audit import run_audit
+from ..symbolic.audit import VERDICTS, run_audit
 from ..symbolic.mutations import MUTATION_FIELDS, run_mutations
 
 CSV_FIELDS = (
@@ -25,6 +25,9 @@ CSV_FIELDS = (
     "statement",
     "method",
     "seconds",
+    "error",
+    "read_by",
+    "unchecked",
 )
 
 
@@ -40,8 +43,10 @@ def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: di
         "n_prose": sum(r["label"].startswith("prose:") for r in records),
         "n_replication": sum(r["origin"] == "replication" for r in records),
         "equations_covered": sum(r["label"] in labels for r in records),
-        "verdicts": dict(Counter(r["verdict"] for r in records)),
+        "verdicts": {v: n for v, n in {**dict.fromkeys(VERDICTS, 0), **Counter(r["verdict"] for r in records)}.items()},
         "fails": [r["label"] for r in records if r["verdict"] == "fails"],
+        "errors": [r["label"] for r in records if r["verdict"] == "error"],
+        "unchecked": [r["label"] for r in records if r["unchecked"]],
     }
     prov = provenance(params, wall, paper=str(paper))
     write_json(out_json, {"summary": summary, "records": records}, prov)

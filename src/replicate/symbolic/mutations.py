@@ -216,15 +216,21 @@ def derivable(paper: Paper) -> list[str]:
 
 
 def _one(args):
+    """Rerun the checks that read a mutated formula, its own first, until one of them kills it."""
     paper, key, records, op, mutant, fam = args
     start = time.perf_counter()
     token = READABLE.set(False)  # only the verdict counts: a nonzero residual need not be simplified
+    order = sorted(records, key=lambda label: label != key)
     try:
-        recs = run_checks(paper, records, {key: mutant})
-        failed = [r.label for r in recs if r.verdict == "fails"]
-        errors = [r for r in recs if r.verdict == "error"]
+        failed, errors = [], []
+        for label in order:
+            (rec,) = run_checks(paper, [label], {key: mutant})
+            failed += [rec.label] if rec.verdict == "fails" else []
+            errors += [rec.error] if rec.verdict == "error" else []
+            if failed or errors:
+                break
         verdict = "fails" if failed else ("error" if errors else "passes")
-        message = ", ".join(failed) if failed else "; ".join(r.error for r in errors)[:300]
+        message = ", ".join(failed) if failed else "; ".join(errors)[:300]
     except Exception as exc:  # escaped the audit: no record was written, so nothing is killed
         verdict, message = "crash", f"{type(exc).__name__}: {exc}"[:300]
     finally:

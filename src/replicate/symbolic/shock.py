@@ -157,6 +157,16 @@ def simplify_residual(expr) -> sp.Expr:
     return sp.simplify(expr)
 
 
+def reduces_to_zero(expr) -> bool:
+    """Whether ``expr`` is shown zero by the exact, fast part of :func:`simplify_residual` (its
+    expansion and trigonometric reduction), without sympy's simplify."""
+    e = sp.expand(sp.expand_trig(sp.sympify(expr)))
+    if e == 0:
+        return True
+    num = sp.expand(sp.fraction(sp.together(e))[0])
+    return num == 0 or _trig_reduces_to_zero(num)
+
+
 def _probably_nonzero(num, probes: int = 3, seed: int = 0) -> bool:
     """Whether ``num`` is nonzero at every one of a few random points, each value real and well
     above roundoff.  Only expressions of symbols are probed (undefined functions and derivatives

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import random
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache, wraps
 
 import numpy as np
@@ -12,7 +14,7 @@ from scipy.stats import qmc
 
 from .. import models
 from ..evaluate import Model
-from ..shock import READABLE, Shock
+from ..shock import READABLE, Shock, reduces_to_zero
 from .registry import Outcome, _verdict
 
 KINK = "[[t]] != 0 (a kink, theta != 0), for the division by |[[t]]|^2"
@@ -144,9 +146,35 @@ def folded_view(source) -> ShockView:
     return ShockView.of(_folded_cached(model_inputs(source)).copy())
 
 
+def _rational_ratio(numerator, denominator):
+    """A rational c with numerator = c denominator exactly, guessed from their values at a few
+    points and then proven by the exact trigonometric reduction; None where that does not
+    decide it (sympy's simplify then finds the ratio)."""
+    expr = sp.Tuple(numerator, denominator)
+    if expr.atoms(sp.Derivative, sp.core.function.AppliedUndef):
+        return None
+    rng = random.Random(1)
+    symbols = sorted(expr.free_symbols, key=str)
+    guesses = []
+    for _ in range(3):
+        at = {x: (-1 if x.is_negative else 1) * sp.Float(rng.uniform(0.2, 0.9), 30) for x in symbols}
+        try:
+            n, d = complex(numerator.evalf(30, subs=at)), complex(denominator.evalf(30, subs=at))
+        except (TypeError, ValueError, ZeroDivisionError):
+            return None
+        if abs(d) < 1e-8 or abs((n / d).imag) > 1e-12:
+            return None
+        guesses.append((n / d).real)
+    c = sp.Rational(Fraction(guesses[0]).limit_denominator(1000))
+    if c == 0 or any(abs(g - float(c)) > 1e-12 * max(1.0, abs(g)) for g in guesses):
+        return None
+    return c if reduces_to_zero(numerator - c * denominator) else None
+
+
 def proportional(numerator, denominator, method: str, conditions: str):
     """``numerator`` is a nonzero constant times ``denominator``: the two vanish together."""
-    c = sp.simplify(numerator / denominator)
+    c = _rational_ratio(numerator, denominator)
+    c = sp.simplify(numerator / denominator) if c is None else c
     # a constant: no field, no derivative, and nonzero by the symbols' assumptions (1/mu is)
     constant = not c.has(sp.Derivative) and not c.atoms(sp.core.function.AppliedUndef) and c.is_zero is False
     if not constant or not (c.is_number or all(s.is_positive for s in c.free_symbols)):
