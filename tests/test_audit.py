@@ -259,6 +259,16 @@ def test_sign_sampling_fills_the_box():
         sign_on_samples(p + sp.Symbol("q"), {"p": (0, 1)})
 
 
+@pytest.fixture
+def quick():
+    """Mutants need only their verdicts: a nonzero residual is not simplified to be read."""
+    from replicate.symbolic.shock import READABLE
+
+    token = READABLE.set(False)
+    yield
+    READABLE.reset(token)
+
+
 # -- one check's error is its own record's verdict -----------------------------------------------
 
 def test_a_formula_reading_an_undefined_symbol_is_an_error_record_not_an_abort(paper):
@@ -309,7 +319,7 @@ def test_a_mutant_is_killed_only_when_the_audit_wrote_its_record(paper):
 
 @pytest.mark.parametrize(("old", "new"), [(r"s_0\le s\le l", r"l\le s\le s_0"), (r"s_0\le s\le l", r"0\le s\le l"),
                                       (r"s_0\le s\le l", r"s_0\ge s\le l")])
-def test_a_changed_range_of_validity_fails(paper, old, new):
+def test_a_changed_range_of_validity_fails(quick, paper, old, new):
     label = "bulk_solution_falling_part"
     tex = paper.equation(label).latex
     assert old in tex
@@ -317,7 +327,7 @@ def test_a_changed_range_of_validity_fails(paper, old, new):
     assert rec.verdict == "fails", rec
 
 
-def test_a_changed_side_condition_fails(paper):
+def test_a_changed_side_condition_fails(quick, paper):
     label = "momentum_projection_zero"
     tex = paper.equation(label).latex
     assert r"\bP\ne 0" in tex
@@ -343,7 +353,13 @@ def test_a_check_that_leaves_its_printed_condition_unread_is_an_error(paper, mon
 def test_every_printed_condition_is_read_by_its_own_check(paper, audit):
     from replicate.symbolic.latex import parse_statement
 
-    with_condition = [e.label for e in paper.equations if parse_statement(e.latex, e.label).condition is not None]
+    def condition(e):
+        try:
+            return parse_statement(e.latex, e.label).condition
+        except LatexError:  # the action, which no check parses
+            return None
+
+    with_condition = [e.label for e in paper.equations if condition(e) is not None]
     assert sorted(with_condition) == ["bulk_solution_falling_part", "momentum_jump_zero", "momentum_projection_zero"]
     for label in with_condition:
         assert audit[label].verdict in ("holds", "holds-if"), label
@@ -351,18 +367,18 @@ def test_every_printed_condition_is_read_by_its_own_check(paper, audit):
 
 # -- posited definitions are parsed, or say that they are not -------------------------------------
 
-def test_a_chain_inside_a_definition_is_checked(paper):
+def test_a_chain_inside_a_definition_is_checked(quick, paper, audit):
     label = "jump_in_adhesion_energy"
     tex = paper.equation(label).latex
     assert tex.endswith(r"= \Gamma /d")
-    (good,) = A.run_audit(paper, [label])
+    good = audit[label]
     assert good.verdict == "definition"
     assert "further links hold" in good.method
     (bad,) = A.run_audit(paper, [label], {label: tex.replace(r"= \Gamma /d", r"= 2\Gamma /d")})
     assert bad.verdict == "fails"
 
 
-def test_the_peel_front_reads_the_adhesion_energy_definition(paper):
+def test_the_peel_front_reads_the_adhesion_energy_definition(quick, paper):
     label = "jump_in_adhesion_energy"
     tex = paper.equation(label).latex
     bad = tex.replace(r"0 - (-\Gamma /d)", r"0 - (-2\Gamma /d)")
@@ -374,7 +390,7 @@ def test_the_peel_front_reads_the_adhesion_energy_definition(paper):
 
 @pytest.mark.parametrize(("old", "new"), [(r"+ \tfrac{1}{2}\bP", r"- \tfrac{1}{2}\bP"), (r"\le", r"\ge"),
                                       (r"\int_{s_1}^{s_2}", r"\int_{s_2}^{s_1}")])
-def test_the_general_clausius_duhem_inequality_is_what_its_local_forms_specialise(paper, old, new):
+def test_the_general_clausius_duhem_inequality_is_what_its_local_forms_specialise(quick, paper, old, new):
     label = "clausius_duhem_general"
     tex = paper.equation(label).latex
     assert old in tex
@@ -384,7 +400,7 @@ def test_the_general_clausius_duhem_inequality_is_what_its_local_forms_specialis
     assert recs["clausius_duhem_final"].verdict == "fails"
 
 
-def test_velocity_compatibility_is_derived_from_the_printed_position_compatibility(paper):
+def test_velocity_compatibility_is_derived_from_the_printed_position_compatibility(quick, paper):
     recs = {r.label: r for r in A.run_audit(paper, ["velocity_compatibility", "velocity_constraint"],
                                             {"position_compatibility": r"\add{\bX}=0"})}
     assert recs["velocity_compatibility"].verdict == "fails"
@@ -408,10 +424,10 @@ def test_every_posited_record_is_parsed_or_says_it_is_not(audit):
                                              ("prose:impact_angle", "prose:impact_always_admissible"),
                                              ("prose:peel_angle", "kendall_comparison_equation"),
                                              ("prose:peel_angle", "prose:peel_force_with_inertia")])
-def test_the_printed_definition_of_the_angle_is_read(paper, formula, record):
+def test_the_printed_definition_of_the_angle_is_read(quick, paper, audit, formula, record):
     tex = paper.formula(formula)
     assert tex == r"\cos\theta = \partial_s\bX^+\cdot\partial_s\bX^-"
-    (good,) = A.run_audit(paper, [record])
+    good = audit[record]
     assert formula in good.reads
     assert good.verdict in ("holds", "holds-if")
     (bad,) = A.run_audit(paper, [record], {formula: tex.replace(r"\bX^-", r"\bX^+")})
@@ -421,7 +437,7 @@ def test_the_printed_definition_of_the_angle_is_read(paper, formula, record):
 @pytest.mark.parametrize(("formula", "old", "new"), [("prose:driving_traction", r"\tfrac{1}{2}", r"\tfrac{1}{4}"),
                                                ("prose:driving_traction", r"\add{\sigma", r"\jump{\sigma"),
                                                ("prose:driving_traction_reduced", r"\jump", r"\add")])
-def test_the_printed_driving_traction_is_read(paper, formula, old, new):
+def test_the_printed_driving_traction_is_read(quick, paper, formula, old, new):
     record = "prose:driving_traction_P_zero"
     tex = paper.formula(formula)
     assert old in tex
@@ -431,7 +447,7 @@ def test_the_printed_driving_traction_is_read(paper, formula, old, new):
 
 @pytest.mark.parametrize(("formula", "new"), [("prose:rivlin_no_peel_angle", r"\theta=\pi"),
                                           ("prose:rivlin_no_adhesion", r"\Gamma = 1")])
-def test_the_printed_special_cases_of_rivlins_law_are_read(paper, formula, new):
+def test_the_printed_special_cases_of_rivlins_law_are_read(quick, paper, formula, new):
     (bad,) = A.run_audit(paper, ["prose:rivlin_special_cases"], {formula: new})
     assert bad.verdict == "fails"
 

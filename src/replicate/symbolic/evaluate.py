@@ -123,6 +123,8 @@ class _Evaluator:
         kind, a = node.kind, node.args
         if kind == "num":
             return a[0]
+        if kind == "sym" and a[0] == "pi" and ("pi", None) not in self.m.values:
+            return sp.pi
         if kind in ("sym", "vec"):
             return self.m.lookup(self.name(a[0]), side)
         if kind == "lead":
