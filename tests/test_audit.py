@@ -7,6 +7,17 @@ from replicate.symbolic import audit as A
 from replicate.symbolic.latex import LatexError, parse_statement
 from replicate.symbolic.shock import Shock, dot, norm2, simplify_residual
 
+
+@pytest.fixture
+def quick():
+    """Mutants need only their verdicts: a nonzero residual is not simplified to be read."""
+    from replicate.symbolic.shock import READABLE
+
+    token = READABLE.set(False)
+    yield
+    READABLE.reset(token)
+
+
 EXPECTED = {
     "position_compatibility": "definition",
     "velocity_compatibility": "holds",
@@ -170,17 +181,17 @@ TYPOS = {
 
 
 @pytest.mark.parametrize("label", sorted(TYPOS))
-def test_a_typo_in_the_paper_turns_the_verdict_to_fails(paper, label):
+def test_a_typo_in_the_paper_turns_the_verdict_to_fails(quick, paper, audit, label):
     old, new = (x.replace("\\\\", "\\") for x in TYPOS[label])
     tex = paper.equation(label).latex
     assert old in tex, (old, tex)
-    (good,) = A.run_audit(paper, [label])
+    good = audit[label]
     (bad,) = A.run_audit(paper, [label], {label: tex.replace(old, new, 1)})
     assert good.verdict in ("holds", "holds-if")
     assert bad.verdict == "fails"
 
 
-def test_velocity_compatibility_fails_with_its_term_flipped_or_dropped(paper):
+def test_velocity_compatibility_fails_with_its_term_flipped_or_dropped(quick, paper):
     tex = paper.equation("velocity_compatibility").latex
     for mutant in (tex.replace("+\\partial_t s_0", "-\\partial_t s_0"),
                    tex.replace("+\\partial_t s_0 \\partial_s\\bX", "")):
@@ -257,16 +268,6 @@ def test_sign_sampling_fills_the_box():
     assert hi > 100
     with pytest.raises(ValueError, match=r"no sampling range for \['q'\]"):
         sign_on_samples(p + sp.Symbol("q"), {"p": (0, 1)})
-
-
-@pytest.fixture
-def quick():
-    """Mutants need only their verdicts: a nonzero residual is not simplified to be read."""
-    from replicate.symbolic.shock import READABLE
-
-    token = READABLE.set(False)
-    yield
-    READABLE.reset(token)
 
 
 # -- one check's error is its own record's verdict -----------------------------------------------
