@@ -247,19 +247,18 @@ audit_definitions_read:
   - header: label
     field: label
     style: code
-  - header: read by
-    field: read_by
-    join: code
-    default: "\u2013"
-  - header: how it is checked
+  - header: formula
+    field: latex
+    style: math
+  - header: how it is read
     field: method
   - header: not checked
     field: unchecked
     default: "\u2013"
   widths:
   - 20
-  - 30
-  - 30
+  - 35
+  - 25
   - 20
 audit_mutations_survivors:
   json: symbolic/mutations.json

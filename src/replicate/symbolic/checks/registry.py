@@ -120,7 +120,8 @@ def definition(label: str, kind: str, statement: str, derived_from=(), *, sectio
             st = src.statement(label)
         except LatexError as exc:
             return Outcome("definition", "", "", method,
-                           unchecked=f"no formula of it is checked: the parser does not read it ({exc})")
+                           unchecked="no formula of it is checked: the parser does not read it "
+                                     f"({str(exc).split(' (near')[0]})")
         if len(st.relations) < 2:
             return Outcome("definition", "", "", f"{method}; parsed")
         chain = Statement(st.members[1:], st.relations[1:])
@@ -332,4 +333,6 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
         r.read_by = sorted(o.label for o in records if o.label != r.label and r.label in o.reads)
         if r.unchecked and r.read_by:  # parsed by the checks that read it
             r.unchecked = ""
+        if CHECKS[r.label].posited and r.read_by:
+            r.method += f"; read by {len(r.read_by)} checks"
     return records
