@@ -2,6 +2,8 @@
 
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from replicate.symbolic import audit as A
 from replicate.symbolic.latex import LatexError, parse_statement
@@ -466,3 +468,17 @@ def test_mutants_are_tagged_with_their_family(paper):
     assert family("kinetic_energy_split", split, "sum-start", split) == "abort"
     assert family("jump_in_adhesion_energy", "", "sign", "") == "definition"
     assert family("prose:impact_angle", "", "sign", "") == "inline"
+
+
+@given(st.integers(1, 9), st.integers(1, 9), st.integers(0, 20))
+@settings(max_examples=30, deadline=None)
+def test_a_chain_inside_a_definition_holds_exactly_when_its_arithmetic_does(a, b, c):
+    """The further links of a definition's chain are judged with its symbols free: x = a/d + b/d
+    = c/d holds for any d exactly when a + b = c."""
+    from replicate.symbolic.checks.registry import equalities_hold
+    from replicate.symbolic.evaluate import FreeModel, evaluate
+    from replicate.symbolic.latex import Statement
+
+    st_ = parse_statement(rf"\jump{{x}} = {a}\Gamma/d + {b}\Gamma/d = {c}\Gamma/d", "chain")
+    out = equalities_hold(evaluate(Statement(st_.members[1:], st_.relations[1:]), FreeModel("free")), "")
+    assert (out.verdict == "holds") == (a + b == c)
