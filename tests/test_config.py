@@ -106,12 +106,12 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs
     assert _changed(cfg, lambda c: c["fidelities"]["publication"]["bubble"]["n_values"].append(7200)) == {
-        "bubble_summary"}
+        "bubble_summary", "moving_string"}
     # a preset's tolerance: only the routes' study, which names the cheapest route of every preset
     assert _changed(cfg, lambda c: c["fidelities"]["draft"]["folded_chain"].__setitem__("tolerance", 1e-5)) == {
         "folded_chain_pareto"}
