@@ -1,11 +1,13 @@
 """Stepping a :class:`~replicate.chain.model.ChainModel` from a state: :func:`simulate`.
 
 ``method="moreau"``: Moreau-Jean impulse time stepping (exact links, active-set contacts,
-projection back onto the links after every step; first order, dissipative at impacts);
-``method="rattle"``: RATTLE (rigid links; second order): symplectic with pinned ends only, and
-with a drive, loads and an inelastic floor held by a position-level active set (second order
-while the contacts do not change; a landing is an inelastic impact).
-The stepping loops are compiled (numba, :mod:`._kernels`): Python is not in the hot path.
+projection back onto the links after every step; first order, dissipative at impacts;
+:mod:`._moreau`); ``method="rattle"``: RATTLE (rigid links; second order): symplectic with
+pinned ends only, and with a drive, loads and an inelastic floor held by a position-level active
+set (second order while the contacts do not change; a landing is an inelastic impact;
+:mod:`._rattle`).  The stepping loops are compiled (numba) and take the named structures of
+:mod:`._data`: the static model, the inputs sampled at the step times, and the data (state and
+workspace), allocated once a call: Python is not in the hot path.
 """
 
 from __future__ import annotations
@@ -17,13 +19,17 @@ import numpy as np
 from scipy.optimize import OptimizeResult
 
 from ..validate import count
-from . import _kernels as K
+from . import _data as D
+from . import _moreau, _rattle
 from .model import ChainError, ChainModel, ChainState, _finite, _positive, path
 
-_STATUS = {
-    K.ACTIVE_SET_FAILED: "the contact/slack active set did not settle",
-    K.PROJECTION_FAILED: "the projection onto the links did not converge",
-    K.NONFINITE: "the state became non-finite",
+#: ``ChainResult.status``: 0 the run reached t_end; a negative code says why a step failed.
+STATUS = {
+    0: "ok",
+    -D.ACTIVE_SET_FAILED: "the contact/slack active set did not settle",
+    -D.PROJECTION_FAILED: "the projection onto the links did not converge",
+    -D.NONFINITE: "the state became non-finite",
+    -D.LINK_CONTACTS_FULL: "a disc touched more links than its link contacts hold",
 }
 
 RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "potential_energy", "impact_loss",
@@ -40,7 +46,8 @@ class ChainResult(OptimizeResult):
     error over L), ``active_set_iterations`` (most in any
     step since the previous record).  ``final_state``: the state at the last record (the start
     if none), from which a run continues only when it is passed back explicitly.  Scalars:
-    ``success``, ``message``, ``steps``, ``substepped_pieces``, ``wall_time_s``,
+    ``success``, ``status`` (0: reached t_end; negative: a step failed, :data:`STATUS` says why,
+    as ``solve_ivp``'s -1), ``message``, ``steps``, ``substepped_pieces``, ``wall_time_s``,
     ``ns_per_link_step``.
     """
 
@@ -49,9 +56,25 @@ def _kept(r: ChainResult, keep) -> ChainResult:
     """A piece's result reduced to its times, link errors and what ``keep`` returns, all copies."""
     arrays = {"t": r.t, "length_error": r.length_error, **keep(r)}
     out = ChainResult({key: np.array(v, copy=True) for key, v in arrays.items()})
-    out.update(success=r.success, message=r.message, steps=r.steps, wall_time_s=r.wall_time_s,
+    out.update(success=r.success, status=r.status, message=r.message, steps=r.steps, wall_time_s=r.wall_time_s,
                final_state=r.final_state)
     return out
+
+
+def steps_of(t_end, dt, record_every) -> int:
+    """The number of steps dt in ``t_end``, refused unless whole and a whole number of records of
+    ``record_every`` steps: a run ends at t_end, and so does its last record (the one rule of
+    every path of :func:`simulate`)."""
+    dt = _positive("time step dt", dt)
+    t_end = _positive("end time t_end", t_end)
+    record_every = count("record_every", record_every, 1, ChainError)
+    n_steps = round(t_end / dt)
+    if n_steps < 1 or abs(n_steps * dt - t_end) > 1e-9 * t_end:
+        raise ChainError(f"t_end = {t_end} must be a whole number of steps dt = {dt} (at least one)")
+    if n_steps % record_every:
+        raise ChainError(f"record_every = {record_every} must divide the {n_steps} steps: the last record "
+                         f"would fall before t_end = {t_end}, and the steps after it would be lost")
+    return n_steps
 
 
 def simulate(
@@ -67,14 +90,15 @@ def simulate(
 ) -> ChainResult:
     """Step ``model`` from ``state`` (at its time t) for ``t_end`` with step ``dt``; record every
     few steps.  Drives and discs are evaluated at the absolute times t + k dt, so a run continues
-    from ``result.final_state``.
+    from ``result.final_state``.  ``t_end`` must be a whole number of steps, and these a whole
+    number of records (:func:`steps_of`).
 
     A step that fails does not lose the run: with ``max_halvings`` > 0 the run goes in pieces of
     ``piece_steps`` steps and a piece that fails is redone from its start with dt/2, dt/4, ... (at
     most ``max_halvings`` times; ``substepped_pieces`` counts them).  If it still fails, or with
     ``max_halvings`` = 0, the result holds every record before the failed step, ``success`` is
-    False and ``message`` says which step failed and why (scipy's convention).  Bad input raises
-    :class:`ChainError` at once.
+    False, ``status`` is negative and ``message`` says which step failed and why (scipy's
+    convention).  Bad input raises :class:`ChainError` at once.
 
     With ``keep``, the run also goes in pieces and each piece keeps only ``t``,
     ``length_error`` and the 1-D arrays ``keep(piece)`` returns (copies): a long run of many
@@ -86,24 +110,25 @@ def simulate(
         raise ChainError(f"the state has {state.x.shape[0]} nodes, the model {model.n_links + 1}")
     state = model.state(state.x, state.v, state.t)  # a state made for another model is checked here
     max_halvings = count("max_halvings", max_halvings, 0, ChainError)
+    piece_steps = count("piece_steps", piece_steps, 1, ChainError)
+    record_every = count("record_every", record_every, 1, ChainError)
+    dt = _positive("time step dt", dt)
+    n_steps = steps_of(t_end, dt, record_every)
+    _finite("start time t0", state.t)
+    run = _runner(model, method)
+    kmodel, data = _kernel_model(model), _allocate(model)
     if max_halvings == 0 and keep is None:
-        r = _run(model, state, t_end, dt, method, record_every)
+        r = _run(model, kmodel, data, run, state, n_steps, dt, method, record_every)
         r.substepped_pieces = 0
         return r
-    piece_steps = count("piece_steps", piece_steps, 1, ChainError)
-    dt = _positive("time step dt", dt)
-    n_steps = round(_positive("end time", t_end) / dt)
-    record_every = count("record_every", record_every, 1, ChainError)
     piece = max(record_every, piece_steps // record_every * record_every)
     parts, done, substepped, current = [], 0, 0, state
     while done < n_steps:
-        k = min(piece, n_steps - done)
-        if k % record_every:
-            raise ChainError(f"the run of {n_steps} steps is not a whole number of records of {record_every}")
+        k = min(piece, n_steps - done)  # a whole number of records: n_steps and piece are
         start = ChainState(current.x, current.v, state.t + done * dt)
         for halving in range(max_halvings + 1):
             m = 2**halving
-            r = _run(model, start, k * dt, dt / m, method, record_every * m)
+            r = _run(model, kmodel, data, run, start, k * m, dt / m, method, record_every * m)
             if r.success:
                 break
         parts.append(r if keep is None else _kept(r, keep))
@@ -123,6 +148,7 @@ def _joined(model, parts: list[ChainResult], method: str, substepped: int, keys)
     steps = sum(p.steps for p in parts)
     out.update(
         success=parts[-1].success,
+        status=parts[-1].status,
         message=parts[-1].message if not parts[-1].success else "ok",
         steps=steps,
         wall_time_s=wall,
@@ -134,98 +160,113 @@ def _joined(model, parts: list[ChainResult], method: str, substepped: int, keys)
     return out
 
 
-def _obstacles(model: ChainModel, times: np.ndarray):
-    nobs = len(model.discs)
-    centres = np.zeros((nobs, times.size, 2))
-    present = np.zeros((nobs, times.size), dtype=np.bool_)
-    for j, d in enumerate(model.discs):
-        centres[j] = path(f"disc {j} center", d.center, times)
-        present[j] = (times >= d.t_on) & (times < d.t_off)
-    links = np.array([d.contact == "links" for d in model.discs], dtype=np.bool_)
-    return centres, np.array([d.radius for d in model.discs], dtype=float), present, links
-
-
-def _kernel(model: ChainModel, method: str, x, v, kmodel, run, records) -> Callable[[int], tuple[int, int]]:
-    """The stepping loop for ``method`` on ``model``, as a function of the number of steps."""
-    dt, record_every = run
+def _runner(model: ChainModel, method: str):
+    """The compiled stepping loop for ``method``, looked up when called."""
     if method == "rattle":
         if model.links != "rigid" or model.discs or (model.floor and model.floor.restitution > 0):
             raise ChainError("RATTLE takes rigid links, pins, a drive, loads and an inelastic floor; no discs")
-        return lambda steps: K.rattle_run(x, v, kmodel, (dt, steps, record_every), records)
+        return lambda *a: _rattle.rattle_run(*a)
     if method == "moreau":
-        return lambda steps: K.moreau_run(x, v, kmodel, (dt, steps, record_every), records)
+        return lambda *a: _moreau.moreau_run(*a)
     raise ChainError(f"method must be 'moreau' or 'rattle', got {method!r}")
 
 
-def _run(model: ChainModel, state: ChainState, t_end, dt, method, record_every) -> ChainResult:
-    dt = _positive("time step dt", dt)
-    t_end = _positive("end time", t_end)
-    n_steps = round(t_end / dt)
-    if n_steps < 1 or abs(n_steps * dt - t_end) > 1e-9 * t_end:
-        raise ChainError(f"t_end = {t_end} must be a whole number of steps dt = {dt}")
-    record_every = count("record_every", record_every, 1, ChainError)
-    if record_every > n_steps:
-        raise ChainError(f"record_every = {record_every} exceeds the {n_steps} steps: nothing would be recorded")
-    n = model.n_links
-    minv = model.inverse_masses()
-    t0 = _finite("start time t0", state.t)
-    times = t0 + np.arange(n_steps + 1) * dt
-    drive_index, drive_pos = -1, np.zeros((1, 2))
-    if model.drive is not None:
-        drive_index, traj = model.drive
-        drive_pos = path("the drive trajectory", traj, times)
-        gap = float(np.hypot(*(drive_pos[0] - state.x[drive_index])))
-        if gap > 1e-9 * model.length:
-            raise ChainError(f"the drive trajectory starts {gap:.3g} away from node {drive_index}: "
-                             "it would teleport it")
-    n_rec = n_steps // record_every
-    x, v = state.x.copy(), state.v.copy()
-    rec_x = np.empty((n_rec, n + 1, 2))
-    rec_v = np.empty_like(rec_x)
-    rec_t = np.empty((n_rec, n))
-    rec_imp = np.zeros((n_rec, n + 1))
-    rec_loss = np.zeros(n_rec)
-    rec_iters = np.ones(n_rec, dtype=np.int64)
-    start = time.perf_counter()
-    load = np.zeros((n + 1, 2))
+def _capacities(model: ChainModel) -> np.ndarray:
+    return np.array([D.link_contact_capacity(model.n_links, model.h, d.radius) if d.contact == "links" else 0
+                     for d in model.discs], dtype=np.int64)
+
+
+def _kernel_model(model: ChainModel) -> D.Model:
+    """The static model the kernels take."""
+    load = np.zeros((model.n_links + 1, 2))
     for i, f in model.loads:
         load[i] += f
-    floor = (True, model.floor.height, model.floor.restitution) if model.floor else (False, 0.0, 0.0)
-    kmodel = (minv, model.mass, model.h, model.gravity, model.links == "string", floor, drive_index, drive_pos,
-              _obstacles(model, times), load)
-    records = (rec_x, rec_v, rec_t, rec_imp, rec_loss, rec_iters)
-    kernel = _kernel(model, method, x, v, kmodel, (dt, record_every), records)
-    warm = time.perf_counter()
-    kernel(0)  # compiles the kernel, or loads it from numba's cache: not the run's cost
-    start += time.perf_counter() - warm
-    status, step = kernel(n_steps)
+    floor = model.floor
+    return D.Model(
+        minv=model.inverse_masses(), mass=np.array(model.mass), h=model.h, gravity=model.gravity,
+        taut_only=model.links == "string", has_floor=floor is not None,
+        floor_y=floor.height if floor else 0.0, restitution=floor.restitution if floor else 0.0,
+        drive_index=-1 if model.drive is None else model.drive[0], load=load,
+        disc_r=np.array([d.radius for d in model.discs], dtype=float),
+        disc_links=np.array([d.contact == "links" for d in model.discs], dtype=np.bool_),
+        disc_capacity=_capacities(model),
+    )
+
+
+def _allocate(model: ChainModel) -> D.Data:
+    return D.allocate(model.n_links, len(model.discs), int(_capacities(model).sum()))
+
+
+def _inputs(model: ChainModel, state: ChainState, times: np.ndarray) -> D.Inputs:
+    """The drive and the discs sampled at the step times."""
+    drive = np.zeros((1, 2))
+    if model.drive is not None:
+        i, traj = model.drive
+        drive = path("the drive trajectory", traj, times)
+        gap = float(np.hypot(*(drive[0] - state.x[i])))
+        if gap > 1e-9 * model.length:
+            raise ChainError(f"the drive trajectory starts {gap:.3g} away from node {i}: it would teleport it")
+    nd = len(model.discs)
+    centres = np.zeros((nd, times.size, 2))
+    present = np.zeros((nd, times.size), dtype=np.bool_)
+    for j, d in enumerate(model.discs):
+        centres[j] = path(f"disc {j} center", d.center, times)
+        present[j] = (times >= d.t_on) & (times < d.t_off)
+    return D.Inputs(drive=drive, disc_c=centres, disc_on=present)
+
+
+def _failure(model: ChainModel, kmodel: D.Model, status: int, detail: int) -> str:
+    """Why a step failed, and what would help."""
+    if status == D.LINK_CONTACTS_FULL:
+        return (f"disc {detail} touched more links in their interior at once than its link contacts hold "
+                f"({kmodel.disc_capacity[detail]}: a chain wrapped once around it, tangent to it, and "
+                f"{D.EXTRA_LINK_CONTACTS} more): the chain is heaped on the disc; a smaller dt does not help, "
+                "contact='nodes' has no such limit")
+    return f"{STATUS[-status]}; try a smaller dt"
+
+
+def _run(model: ChainModel, kmodel: D.Model, data: D.Data, run, state: ChainState, n_steps: int, dt: float,
+         method: str, record_every: int) -> ChainResult:
+    """``n_steps`` steps of ``dt`` from ``state`` (the steps are a whole number of records)."""
+    n = model.n_links
+    t0 = state.t
+    inputs = _inputs(model, state, t0 + np.arange(n_steps + 1) * dt)
+    n_rec = n_steps // record_every
+    rec = D.Records(x=np.empty((n_rec, n + 1, 2)), v=np.empty((n_rec, n + 1, 2)), tension=np.empty((n_rec, n)),
+                    impulse=np.zeros((n_rec, n + 1)), loss=np.zeros(n_rec), iters=np.ones(n_rec, dtype=np.int64))
+    data.x[:] = state.x
+    data.v[:] = state.v
+    _moreau.reset(data)
+    run(kmodel, inputs, data, rec, dt, 0, record_every)  # compiles the kernel, or loads it from numba's cache
+    start = time.perf_counter()
+    status, step, detail = run(kmodel, inputs, data, rec, dt, n_steps, record_every)
     wall = time.perf_counter() - start
     message = "ok"
-    if status != K.OK:
-        message = f"step {step} (t = {t0 + step * dt:.6g}) failed: {_STATUS[status]}; try a smaller dt"
+    if status != D.OK:
+        message = f"step {step} (t = {t0 + step * dt:.6g}) failed: {_failure(model, kmodel, status, detail)}"
         n_rec = step // record_every  # the records before the failed step
-        rec_x, rec_v, rec_t = rec_x[:n_rec], rec_v[:n_rec], rec_t[:n_rec]
-        rec_imp, rec_loss, rec_iters = rec_imp[:n_rec], rec_loss[:n_rec], rec_iters[:n_rec]
+        rec = D.Records(*(a[:n_rec] for a in rec))
     t = t0 + (np.arange(1, n_rec + 1) * record_every) * dt
-    final = ChainState(rec_x[-1], rec_v[-1], float(t[-1])) if n_rec else state
-    ke, pe = model.energies(rec_x, rec_v)
-    ell = np.hypot(rec_x[:, 1:, 0] - rec_x[:, :-1, 0], rec_x[:, 1:, 1] - rec_x[:, :-1, 1])
+    final = ChainState(rec.x[-1], rec.v[-1], float(t[-1])) if n_rec else state
+    ke, pe = model.energies(rec.x, rec.v)
+    ell = np.hypot(rec.x[:, 1:, 0] - rec.x[:, :-1, 0], rec.x[:, 1:, 1] - rec.x[:, :-1, 1])
     dev = (ell - model.h) / model.length
     err = np.maximum(dev, 0.0) if model.links == "string" else np.abs(dev)
     return ChainResult(
         t=t,
-        x=rec_x,
-        v=rec_v,
-        tension=rec_t,
-        contact_impulse=rec_imp,
+        x=rec.x,
+        v=rec.v,
+        tension=rec.tension,
+        contact_impulse=rec.impulse,
         kinetic_energy=ke,
         potential_energy=pe,
-        impact_loss=rec_loss,
+        impact_loss=rec.loss,
         length_error=err.max(axis=1, initial=0.0),
-        success=status == K.OK,
-        active_set_iterations=rec_iters,
+        success=status == D.OK,
+        status=-int(status),
+        active_set_iterations=rec.iters,
         message=message,
-        steps=n_steps if status == K.OK else step,
+        steps=n_steps if status == D.OK else int(step),
         wall_time_s=wall,
         method=method,
         ns_per_link_step=wall / n_steps / n * 1e9,

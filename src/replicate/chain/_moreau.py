@@ -1,0 +1,326 @@
+"""Moreau-Jean impulse time stepping (theta = 1) with exact links, unilateral contacts and a
+projection back onto the links after every step; first order, dissipative at impacts.
+
+Each step (:func:`moreau_step`) goes through the phases free_velocities, engage_links, the
+contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the primal-dual active
+set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
+per-link force goes into :func:`._forces.node_force` (read by free_velocities); a new
+constraint on the links into settle's active set, beside review_links.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ._contacts import contact_candidates, gather, node_operators, review_contacts
+from ._data import (
+    ACTIVE_SET_FAILED,
+    LENGTH_TOL,
+    LINK_CONTACTS_FULL,
+    MAX_PROJECTION,
+    NONFINITE,
+    OK,
+    PROJECTION_FAILED,
+    PROJECTION_TOL,
+    Data,
+    Inputs,
+    Model,
+    Records,
+)
+from ._forces import node_force
+from ._linalg import assemble, link_forces, set_projector, solve, solve_links, unit_links, velocity
+from ._link_contacts import link_contact_candidates, settle_link_contacts
+from ._record import record
+
+MAX_ACTIVE_SET = 100  # iterations of the contact/slack-link active set in one step
+TAUT_BAND = 1e-6  # (x L/N) a link shorter than its length by less than this starts a step engaged
+RELEASE_TOL = 1e-8  # (x the impulse scale) a link goes slack only under a compression beyond this
+JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its length joins
+
+
+@njit(cache=True)
+def free_velocities(model: Model, inputs: Inputs, data: Data, step, dt):
+    """Phase 1: velocities under gravity and the applied forces alone; the driven node follows
+    its trajectory.  Returns the largest |vx| + |vy| (the scale of the motion at hand)."""
+    x, v, vstar, minv, gravity = data.x, data.v, data.nodes.vstar, model.minv, model.gravity
+    for i in range(v.shape[0]):
+        if minv[i] > 0.0:
+            fx, fy = node_force(model, x, i)
+            vstar[i, 0] = v[i, 0] + dt * minv[i] * fx
+            vstar[i, 1] = v[i, 1] + dt * (minv[i] * fy - gravity)
+        else:
+            vstar[i, 0] = 0.0
+            vstar[i, 1] = 0.0
+    d = model.drive_index
+    if d >= 0:
+        vstar[d, 0] = (inputs.drive[step + 1, 0] - inputs.drive[step, 0]) / dt
+        vstar[d, 1] = (inputs.drive[step + 1, 1] - inputs.drive[step, 1]) / dt
+    vmax = 0.0
+    for i in range(v.shape[0]):
+        vmax = max(vmax, abs(vstar[i, 0]) + abs(vstar[i, 1]))
+    return vmax
+
+
+@njit(cache=True)
+def engage_links(model: Model, data: Data, dt):
+    """Phase 2: links start engaged if taut or nearly so (within TAUT_BAND of their length: a pull
+    through a run of nearly taut links would otherwise reach one link further per iteration).  A
+    slack link engaged later closes its gap within the step: its extension rate is gap/dt."""
+    h, length, active, target = model.h, data.links.length, data.links.active, data.links.target
+    for k in range(length.size):
+        gap = h - length[k]
+        if model.taut_only:
+            active[k] = gap <= TAUT_BAND * h
+            target[k] = gap / dt if gap > TAUT_BAND * h else 0.0
+        else:
+            active[k] = True
+            target[k] = 0.0
+
+
+@njit(cache=True)
+def review_links(model: Model, data: Data, dt, ltol, scale):
+    """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
+    tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
+    and of a run of compressed links only the local minima of the impulse go (the most compressed
+    of each stretch), as a push on one end of a taut run slackens the link it pushes on, not the
+    whole run, while a chain bunching everywhere releases many at once.  Otherwise a slack link
+    that would over-stretch within the step is engaged.  Returns whether anything changed."""
+    W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
+    e, length, active, lam, h = data.links.e, data.links.length, data.links.active, data.links.lam, model.h
+    n = e.shape[0]
+    released = False
+    limit = -RELEASE_TOL * scale
+    prev_active = False  # active[k - 1] as it was before this pass
+    for k in range(n):
+        here = active[k]
+        if here and lam[k] < limit:
+            left = k == 0 or not prev_active or lam[k - 1] >= limit or lam[k] <= lam[k - 1]
+            right = k == n - 1 or not active[k + 1] or lam[k + 1] >= limit or lam[k] < lam[k + 1]
+            if left and right:
+                active[k] = False
+                released = True
+        prev_active = here
+    if released:
+        return True
+    changed = False
+    for k in range(n):
+        if not active[k]:
+            vx1, vy1 = velocity(W, base, f, k + 1)
+            vx0, vy0 = velocity(W, base, f, k)
+            ext = e[k, 0] * (vx1 - vx0) + e[k, 1] * (vy1 - vy0)
+            if h - length[k] - dt * ext < -ltol:
+                active[k] = True
+                changed = True
+    return changed
+
+
+@njit(cache=True)
+def settle(model: Model, data: Data, dt, ltol, vmax, contacts, m_links):
+    """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
+    the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
+    settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
+    taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
+    nodes, links, mass = data.nodes, data.links, model.mass
+    for it in range(MAX_ACTIVE_SET):
+        gather(data.contacts, nodes)
+        node_operators(model.minv, nodes)
+        solve_links(links.e, nodes.W, nodes.base, links.active, links.target, links.lam, data.solver)
+        link_forces(links.e, links.lam, nodes.f)
+        # thresholds relative to the impulses at hand (at least the momentum of a node), so that
+        # roundoff of the O(N^2)-conditioned solve does not flip a constraint
+        scale = mass[1] * (dt * model.gravity + vmax + model.h / dt * 1e-3)
+        for k in range(links.e.shape[0]):
+            scale = max(scale, abs(links.lam[k]))
+        if m_links > 0 and settle_link_contacts(data, m_links, scale) < 0:
+            return -1
+        changed = contacts and review_contacts(model, data, scale)
+        if model.taut_only and not changed:
+            changed = review_links(model, data, dt, ltol, scale)
+        if not changed:
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
+def apply_impulses(model: Model, data: Data, m_links):
+    """Phase 5: the new velocities; the contact impulse per node (accumulated; a link contact's
+    is shared by its two nodes as (1 - s, s)) and which nodes rest on the floor.  Returns the
+    kinetic energy the impulses removed."""
+    v, minv, mass, c, nodes = data.v, model.minv, model.mass, data.contacts, data.nodes
+    W, base, f, vstar, ncount, impulse, on_floor = (nodes.W, nodes.base, nodes.f, nodes.vstar, nodes.ncount,
+                                                    nodes.impulse, nodes.on_floor)
+    lk, ls, p = data.link_contacts.link, data.link_contacts.s, data.link_contacts.p
+    for j in range(m_links):
+        impulse[lk[j]] += (1.0 - ls[j]) * p[j]
+        impulse[lk[j] + 1] += ls[j] * p[j]
+    de = 0.0
+    for i in range(v.shape[0]):
+        vx, vy = velocity(W, base, f, i)
+        on_floor[i] = False
+        if minv[i] > 0.0:
+            de += 0.5 * mass[i] * (vstar[i, 0] ** 2 + vstar[i, 1] ** 2 - vx * vx - vy * vy)
+            if ncount[i] > 0:
+                ux = vstar[i, 0] + minv[i] * f[i, 0]
+                uy = vstar[i, 1] + minv[i] * f[i, 1]
+                impulse[i] += mass[i] * np.sqrt((vx - ux) ** 2 + (vy - uy) ** 2)
+                if (c.on1[i] and c.kind1[i] == -1) or (c.on2[i] and c.count[i] == 2 and c.kind2[i] == -1):
+                    on_floor[i] = True
+        v[i, 0] = vx
+        v[i, 1] = vy
+    return de
+
+
+@njit(cache=True)
+def project_positions(model: Model, inputs: Inputs, data: Data, step):
+    """Newton projection of the positions onto the links, keeping nodes in contact on their
+    surfaces (the floor, and the discs as they are at the end of the step).
+
+    Rigid links, and string links that were engaged in the step, are brought to |d| = h; other
+    string links only if they become over-length.  Returns the number of iterations, or -1 if
+    the projection did not converge."""
+    x, minv, h, taut_only = data.x, model.minv, model.h, model.taut_only
+    on_floor, W = data.nodes.on_floor, data.nodes.W
+    links, sv = data.links, data.solver
+    e, length, lam, active, keep, degen, rhs = links.e, links.length, links.lam_p, links.active_p, links.active, \
+        sv.degen, sv.rhs
+    floor_y, obs_c, obs_on, obs_r = model.floor_y, inputs.disc_c, inputs.disc_on, model.disc_r
+    n = e.shape[0]
+    tol = PROJECTION_TOL * h * n
+    s = step + 1
+    for k in range(n):
+        active[k] = keep[k] or not taut_only
+    for it in range(MAX_PROJECTION):
+        # contact surfaces: clamp, and freeze motion along their normals
+        for i in range(minv.size):
+            m = minv[i]
+            nx = 0.0
+            ny = 0.0
+            cnt = 0
+            if model.has_floor and (on_floor[i] or x[i, 1] < floor_y):
+                if x[i, 1] < floor_y:
+                    x[i, 1] = floor_y
+                ny = 1.0
+                cnt = 1
+            for j in range(obs_r.size):
+                if obs_on[j, s]:
+                    dx = x[i, 0] - obs_c[j, s, 0]
+                    dy = x[i, 1] - obs_c[j, s, 1]
+                    r = np.sqrt(dx * dx + dy * dy)
+                    if r < obs_r[j] * (1.0 + 1e-12) and r > 0.0:
+                        x[i, 0] = obs_c[j, s, 0] + dx / r * obs_r[j]
+                        x[i, 1] = obs_c[j, s, 1] + dy / r * obs_r[j]
+                        if cnt == 0:
+                            nx, ny = dx / r, dy / r
+                        cnt += 1
+            set_projector(W, i, m, cnt, nx, ny)
+        unit_links(x, e, length)
+        worst = 0.0
+        for k in range(n):
+            err = length[k] - h
+            if taut_only and not active[k]:
+                # a slack link joins once taut (within JOIN_TOL of its length: one that is exactly
+                # taut must join at once, or a pull would reach one link further per iteration),
+                # and then stays for the projection
+                active[k] = err > -JOIN_TOL * h
+                err = max(err, 0.0)
+            else:
+                err = abs(err)
+            worst = max(worst, err)
+        if worst <= tol:
+            return it
+        # Newton step: shifting node k by +a_k W_k e_k and node k+1 by -a_k W_k+1 e_k changes the
+        # link lengths by -A a, so A a = |d| - h
+        assemble(e, W, active, sv)
+        for k in range(n):
+            rhs[k] = length[k] - h if active[k] and not degen[k] else 0.0
+        solve(sv, lam)
+        for k in range(n):
+            if not active[k] or degen[k]:
+                continue
+            ex, ey = e[k, 0], e[k, 1]
+            a = lam[k]
+            x[k, 0] += a * (W[k, 0] * ex + W[k, 1] * ey)
+            x[k, 1] += a * (W[k, 1] * ex + W[k, 2] * ey)
+            x[k + 1, 0] -= a * (W[k + 1, 0] * ex + W[k + 1, 1] * ey)
+            x[k + 1, 1] -= a * (W[k + 1, 1] * ex + W[k + 1, 2] * ey)
+    return -1
+
+
+@njit(cache=True)
+def moreau_step(model: Model, inputs: Inputs, data: Data, step, dt):
+    """One step from t_step to t_step+1.  Returns (status, detail, energy the impulses removed):
+    detail is the active-set iterations, or the disc whose link contacts overflowed."""
+    x, v, links, c = data.x, data.v, data.links, data.contacts
+    obs_c, nobs = inputs.disc_c, model.disc_r.size
+    n = links.e.shape[0]
+    ltol = LENGTH_TOL * model.h * n
+    vmax = free_velocities(model, inputs, data, step, dt)
+    for j in range(nobs):
+        c.disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+        c.disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+    unit_links(x, links.e, links.length)
+    engage_links(model, data, dt)
+    contacts = model.has_floor or nobs > 0
+    if contacts:
+        contact_candidates(model, inputs, data, step, dt, ltol)
+    m_links = 0
+    for j in range(nobs):
+        if model.disc_links[j]:
+            m_links = link_contact_candidates(model, inputs, data, step, dt, ltol)
+            if m_links < 0:
+                return LINK_CONTACTS_FULL, -1 - m_links, 0.0
+            data.link_contacts.p[:] = 0.0
+            break
+    active, was_taut = links.active, links.was_taut
+    for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
+        jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
+        c.on1[i] = c.count[i] >= 1 and not jerk
+        c.on2[i] = c.count[i] >= 2 and not jerk
+    it = settle(model, data, dt, ltol, vmax, contacts, m_links)
+    if it < 0:
+        return ACTIVE_SET_FAILED, 0, 0.0
+    for k in range(n):
+        was_taut[k] = active[k]
+    de = apply_impulses(model, data, m_links)
+    for i in range(n + 1):
+        x[i, 0] += dt * v[i, 0]
+        x[i, 1] += dt * v[i, 1]
+    d = model.drive_index
+    if d >= 0:
+        x[d, 0] = inputs.drive[step + 1, 0]
+        x[d, 1] = inputs.drive[step + 1, 1]
+    if project_positions(model, inputs, data, step) < 0:
+        return PROJECTION_FAILED, it, de
+    return OK, it, de
+
+
+@njit(cache=True)
+def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_steps, record_every):
+    """``n_steps`` steps of ``dt`` from data.x, data.v (which :func:`reset` has readied), recording
+    every ``record_every`` steps.  Returns (status, step, detail): the step that failed (n_steps
+    if none) and the failed step's detail (see :func:`moreau_step`)."""
+    loss = 0.0
+    iters = 0
+    r = 0
+    for step in range(n_steps):
+        status, it, de = moreau_step(model, inputs, data, step, dt)
+        if status != OK:
+            return status, step, it
+        iters = max(iters, it)
+        loss += de
+        if (step + 1) % record_every == 0:
+            if not record(rec, r, data.x, data.v, data.links.lam, dt, data.nodes.impulse, loss, iters):
+                return NONFINITE, step, 0
+            iters = 0
+            r += 1
+    return OK, n_steps, 0
+
+
+@njit(cache=True)
+def reset(data: Data):
+    """What every run starts from: every link taut in the previous step, no node on the floor, no
+    contact impulse since the last record."""
+    data.links.was_taut[:] = True
+    data.nodes.on_floor[:] = False
+    data.nodes.impulse[:] = 0.0
