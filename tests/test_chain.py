@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from replicate.chain import ChainError, ChainModel, simulate
-from replicate.chain import _kernels as K
+from replicate.chain import _data as D
+from replicate.chain import _moreau as M
 from replicate.chain import validation as V
 
 
@@ -276,18 +277,19 @@ def test_the_model_and_the_state_are_frozen_and_a_run_never_continues_silently()
 
 
 def test_a_failed_step_keeps_the_run_up_to_it(monkeypatch):
-    real = K.moreau_run
+    real = M.moreau_run
 
-    def fail_at_7(x, v, model, run, rec):
-        dt, _, record_every = run
-        status, _ = real(x, v, model, (dt, 7, record_every), rec)  # seven steps, then the eighth fails
-        assert status == K.OK
-        return K.PROJECTION_FAILED, 7
+    def fail_at_7(model, inputs, data, rec, dt, n_steps, record_every):
+        # seven steps, then the eighth fails
+        status, _, _ = real(model, inputs, data, rec, dt, min(n_steps, 7), record_every)
+        assert status == D.OK
+        return (D.PROJECTION_FAILED, 7, 0) if n_steps else (D.OK, 0, 0)
 
-    monkeypatch.setattr(K, "moreau_run", fail_at_7)
+    monkeypatch.setattr(M, "moreau_run", fail_at_7)
     c = ChainModel(3).with_pin(0)
     r = simulate(c, c.straight((0, 0), 0.0), 0.01, 1e-3)
     assert not r.success
+    assert r.status == -D.PROJECTION_FAILED
     assert "step 7 (t = 0.007)" in r.message
     assert "projection" in r.message
     assert r.t.size == 7  # the records before the failed step
@@ -297,19 +299,18 @@ def test_a_failed_step_keeps_the_run_up_to_it(monkeypatch):
 
 
 def test_a_failed_piece_is_redone_with_substeps(monkeypatch):
-    real = K.moreau_run
-    calls = []
+    real = M.moreau_run
 
-    def fail_at_coarse_dt(x, v, model, run, rec):
-        calls.append(run[0])
-        if run[0] > 0.9e-3:  # dt: fails at 1e-3, passes at 5e-4
-            return K.PROJECTION_FAILED, 3
-        return real(x, v, model, run, rec)
+    def fail_at_coarse_dt(model, inputs, data, rec, dt, n_steps, record_every):
+        if dt > 0.9e-3 and n_steps:  # fails at 1e-3, passes at 5e-4
+            return D.PROJECTION_FAILED, 3, 0
+        return real(model, inputs, data, rec, dt, n_steps, record_every)
 
-    monkeypatch.setattr(K, "moreau_run", fail_at_coarse_dt)
+    monkeypatch.setattr(M, "moreau_run", fail_at_coarse_dt)
     c = ChainModel(3).with_pin(0)
     r = simulate(c, c.straight((0, 0), 0.0), 0.02, 1e-3, max_halvings=2, piece_steps=10)
     assert r.success
+    assert r.status == 0
     assert r.substepped_pieces == 2
     assert np.allclose(r.t, np.arange(1, 21) * 1e-3)
     r = simulate(c, c.straight((0, 0), 0.0), 0.02, 1e-3, max_halvings=0)

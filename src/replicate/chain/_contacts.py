@@ -18,25 +18,28 @@ CONTACT_TOL = 1e-10  # (x the impulse scale) a contact is released or engaged on
 PARALLEL_TOL = 1e-12  # two contact normals closer than this in angle are one direction
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def gather(c: Contacts, nodes: Nodes):
     """The active contact normals of each node, from its candidates and their flags."""
+    # (a structure's arrays are taken out of it before the loops: a field read in a loop costs a
+    # reference count each time)
     ncount, n1, n2, t1, t2 = nodes.ncount, nodes.n1, nodes.n2, nodes.t1, nodes.t2
-    for i in range(c.count.size):
+    ccount, cn1, cn2, ct1, ct2, on1, on2 = c.count, c.n1, c.n2, c.t1, c.t2, c.on1, c.on2
+    for i in range(ccount.size):
         k = 0
-        if c.count[i] >= 1 and c.on1[i]:
-            n1[i, 0], n1[i, 1], t1[i] = c.n1[i, 0], c.n1[i, 1], c.t1[i]
+        if ccount[i] >= 1 and on1[i]:
+            n1[i, 0], n1[i, 1], t1[i] = cn1[i, 0], cn1[i, 1], ct1[i]
             k = 1
-        if c.count[i] >= 2 and c.on2[i]:
+        if ccount[i] >= 2 and on2[i]:
             if k == 0:
-                n1[i, 0], n1[i, 1], t1[i] = c.n2[i, 0], c.n2[i, 1], c.t2[i]
+                n1[i, 0], n1[i, 1], t1[i] = cn2[i, 0], cn2[i, 1], ct2[i]
             else:
-                n2[i, 0], n2[i, 1], t2[i] = c.n2[i, 0], c.n2[i, 1], c.t2[i]
+                n2[i, 0], n2[i, 1], t2[i] = cn2[i, 0], cn2[i, 1], ct2[i]
             k += 1
         ncount[i] = k
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def node_operators(minv, nodes: Nodes):
     """W_i and the base velocity b_i (the velocity with the contact targets met, before links)."""
     vstar, ncount, n1, n2, t1, t2, W, base = (nodes.vstar, nodes.ncount, nodes.n1, nodes.n2, nodes.t1, nodes.t2,
@@ -62,14 +65,15 @@ def node_operators(minv, nodes: Nodes):
                 base[i, 1] = (n1[i, 0] * t2[i] - n2[i, 0] * t1[i]) / det
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, ltol):
     """The contacts predicted to touch within the step, at most two per node, with their normals
     and target normal velocities (floor: land exactly, or Newton's v+ = -e v-; a disc: follow its
     surface)."""
     x, v, vstar, minv = data.x, data.v, data.nodes.vstar, model.minv
-    c = data.contacts
-    ccount, cn1, cn2, ct1, ct2, ckind1, ckind2, obs_v = c.count, c.n1, c.n2, c.t1, c.t2, c.kind1, c.kind2, c.disc_v
+    ccount, cn1, cn2, ct1, ct2 = data.contacts.count, data.contacts.n1, data.contacts.n2, data.contacts.t1, \
+        data.contacts.t2
+    ckind1, ckind2, obs_v = data.contacts.kind1, data.contacts.kind2, data.contacts.disc_v
     obs_c, obs_on, obs_r = inputs.disc_c, inputs.disc_on, model.disc_r
     floor_y, restitution = model.floor_y, model.restitution
     for i in range(x.shape[0]):
@@ -112,9 +116,8 @@ def contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, ltol)
 
 
 @njit(cache=True)
-def contact_impulses(nodes: Nodes, minv, i):
+def contact_impulses(base, f, vstar, ncount, n1, n2, minv, i):
     """Impulses p1, p2 along the active normals of node i: b - u = minv (p1 n1 + p2 n2)."""
-    base, f, vstar, ncount, n1, n2 = nodes.base, nodes.f, nodes.vstar, nodes.ncount, nodes.n1, nodes.n2
     ux = vstar[i, 0] + minv[i] * f[i, 0]
     uy = vstar[i, 1] + minv[i] * f[i, 1]
     bx = (base[i, 0] - ux) / minv[i]
@@ -127,14 +130,17 @@ def contact_impulses(nodes: Nodes, minv, i):
     return (bx * n2[i, 1] - by * n2[i, 0]) / det, (n1[i, 0] * by - n1[i, 1] * bx) / det
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def review_contacts(model: Model, data: Data, scale):
     """One pass of the contact active set: release a contact that pulls, engage one that would be
     penetrated, and release the contacts that clamp a link they would stretch.  Returns whether
     anything changed."""
-    c, nodes, minv = data.contacts, data.nodes, model.minv
-    ccount, cn1, cn2, ct1, ct2, on1, on2 = c.count, c.n1, c.n2, c.t1, c.t2, c.on1, c.on2
-    W, base, f, vstar, ncount = nodes.W, nodes.base, nodes.f, nodes.vstar, nodes.ncount
+    minv = model.minv
+    ccount, cn1, cn2, ct1, ct2 = data.contacts.count, data.contacts.n1, data.contacts.n2, data.contacts.t1, \
+        data.contacts.t2
+    on1, on2 = data.contacts.on1, data.contacts.on2
+    W, base, f, vstar, ncount = data.nodes.W, data.nodes.base, data.nodes.f, data.nodes.vstar, data.nodes.ncount
+    n1, n2 = data.nodes.n1, data.nodes.n2
     e, active, target, degen = data.links.e, data.links.active, data.links.target, data.solver.degen
     changed = False
     for k in range(e.shape[0]):  # a link held at both ends by contacts it would stretch
@@ -160,7 +166,7 @@ def review_contacts(model: Model, data: Data, scale):
                 on2[i] = True
                 changed = True
             continue
-        p1, p2 = contact_impulses(nodes, minv, i)
+        p1, p2 = contact_impulses(base, f, vstar, ncount, n1, n2, minv, i)
         first_is_1 = on1[i]  # which candidate is the first active normal
         if p1 < -ptol:
             if first_is_1:

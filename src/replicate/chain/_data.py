@@ -81,6 +81,7 @@ class Links(NamedTuple):
 
 class Nodes(NamedTuple):
     vstar: np.ndarray  # (N+1, 2) free velocities
+    force: np.ndarray  # (N+1, 2) applied forces besides gravity (:mod:`._forces`)
     W: np.ndarray  # (N+1, 3) generalized inverse masses (xx, xy, yy)
     base: np.ndarray  # (N+1, 2) velocities with the contacts' targets met, before the links
     f: np.ndarray  # (N+1, 2) net link (and link-contact) impulse
@@ -178,7 +179,7 @@ def allocate(n_links: int, n_discs: int, capacity: int) -> Data:
         solver=Solver(*(np.zeros(n) for _ in range(6)), np.zeros(n, dtype=np.bool_)),
         links=Links(np.zeros((n, 2)), np.zeros(n), np.zeros(n), np.ones(n, dtype=np.bool_), np.zeros(n),
                     np.ones(n, dtype=np.bool_), np.zeros(n), np.ones(n, dtype=np.bool_)),
-        nodes=Nodes(np.zeros(node2), np.zeros((n1, 3)), np.zeros(node2), np.zeros(node2),
+        nodes=Nodes(np.zeros(node2), np.zeros(node2), np.zeros((n1, 3)), np.zeros(node2), np.zeros(node2),
                     np.zeros(n1, dtype=np.int64), np.zeros(node2), np.zeros(node2), np.zeros(n1), np.zeros(n1),
                     np.zeros(n1), np.zeros(n1, dtype=np.bool_)),
         contacts=Contacts(np.zeros(n1, dtype=np.int64), np.zeros(node2), np.zeros(node2), np.zeros(n1),

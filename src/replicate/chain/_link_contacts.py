@@ -17,7 +17,7 @@ from ._linalg import DEGENERATE_TOL, link_forces, solve_dense, thomas, velocity
 EDGE = 1e-3  # (x the link) a disc touching a link this near one of its ends touches that node instead
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def link_contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, ltol):
     """The links that a disc is predicted to touch within the step in their interior (the closest
     point at a fraction s of the link, EDGE < s < 1 - EDGE; nearer an end, the node is the
@@ -27,11 +27,12 @@ def link_contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, 
     than its capacity (``model.disc_capacity``)."""
     x, vstar, minv = data.x, data.nodes.vstar, model.minv
     obs_c, obs_on, obs_r, obs_v = inputs.disc_c, inputs.disc_on, model.disc_r, data.contacts.disc_v
-    lc = data.link_contacts
-    lk, ls, ln, lt = lc.link, lc.s, lc.normal, lc.target
+    lk, ls, ln, lt = data.link_contacts.link, data.link_contacts.s, data.link_contacts.normal, \
+        data.link_contacts.target
+    disc_links, capacity = model.disc_links, model.disc_capacity
     m = 0
     for j in range(obs_r.size):
-        if not model.disc_links[j] or not (obs_on[j, step] and obs_on[j, step + 1]):
+        if not disc_links[j] or not (obs_on[j, step] and obs_on[j, step + 1]):
             continue
         cx, cy, r = obs_c[j, step, 0], obs_c[j, step, 1], obs_r[j]
         found = 0
@@ -55,7 +56,7 @@ def link_contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, 
                   + ny * ((1.0 - s) * vstar[k, 1] + s * vstar[k + 1, 1] - obs_v[j, 1]))
             if gap + dt * vn > ltol:
                 continue
-            if found == model.disc_capacity[j]:
+            if found == capacity[j]:
                 return -1 - j
             lk[m], ls[m], ln[m, 0], ln[m, 1] = k, s, nx, ny
             lt[m] = nx * obs_v[j, 0] + ny * obs_v[j, 1] - gap / dt
@@ -84,7 +85,7 @@ def _response_at(W, e, y, normal, share, i, n):
     return W[i, 0] * fx + W[i, 1] * fy, W[i, 1] * fx + W[i, 2] * fy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def settle_link_contacts(data: Data, m, scale):
     """The impulses p >= 0 of the ``m`` link contacts, once the link impulses lam and the net link
     impulses f are known without them.  A unit impulse on contact j (n_j (1 - s_j) on node k_j,
@@ -94,13 +95,14 @@ def settle_link_contacts(data: Data, m, scale):
     an active set over the contacts (release one that pulls, engage one that would be penetrated).
     Then lam += Y p and f += the contacts' and the links' impulses.  Returns the iterations taken,
     or -1 if the set did not settle or S was singular."""
-    lc = data.link_contacts
-    lk, ls, ln, lt = lc.link, lc.s, lc.normal, lc.target
-    Y, S, b, p, on, idx, rhs, u = lc.Y, lc.S, lc.b, lc.p, lc.on, lc.idx, lc.rhs, lc.u
+    lk, ls, ln, lt = data.link_contacts.link, data.link_contacts.s, data.link_contacts.normal, \
+        data.link_contacts.target
+    Y, S, b, p = data.link_contacts.Y, data.link_contacts.S, data.link_contacts.b, data.link_contacts.p
+    on, idx, rhs, u = data.link_contacts.on, data.link_contacts.idx, data.link_contacts.rhs, data.link_contacts.u
     e, active, lam = data.links.e, data.links.active, data.links.lam
     W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
-    sv = data.solver
-    lower, diag, upper, cp, dp, degen = sv.lower, sv.diag, sv.upper, sv.cp, sv.dp, sv.degen
+    lower, diag, upper = data.solver.lower, data.solver.diag, data.solver.upper
+    cp, dp, degen = data.solver.cp, data.solver.dp, data.solver.degen
     n = e.shape[0]
     for j in range(m):  # the links' response to a unit impulse on each contact
         k, s = lk[j], ls[j]

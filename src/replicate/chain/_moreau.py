@@ -4,7 +4,7 @@ projection back onto the links after every step; first order, dissipative at imp
 Each step (:func:`moreau_step`) goes through the phases free_velocities, engage_links, the
 contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the primal-dual active
 set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
-per-link force goes into :func:`._forces.node_force` (read by free_velocities); a new
+per-link force goes into :func:`._forces.applied_forces` (read by free_velocities); a new
 constraint on the links into settle's active set, beside review_links.
 """
 
@@ -28,7 +28,7 @@ from ._data import (
     Model,
     Records,
 )
-from ._forces import node_force
+from ._forces import applied_forces
 from ._linalg import assemble, link_forces, set_projector, solve, solve_links, unit_links, velocity
 from ._link_contacts import link_contact_candidates, settle_link_contacts
 from ._record import record
@@ -39,16 +39,16 @@ RELEASE_TOL = 1e-8  # (x the impulse scale) a link goes slack only under a compr
 JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its length joins
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def free_velocities(model: Model, inputs: Inputs, data: Data, step, dt):
     """Phase 1: velocities under gravity and the applied forces alone; the driven node follows
     its trajectory.  Returns the largest |vx| + |vy| (the scale of the motion at hand)."""
-    x, v, vstar, minv, gravity = data.x, data.v, data.nodes.vstar, model.minv, model.gravity
+    x, v, vstar, minv, gravity, force = data.x, data.v, data.nodes.vstar, model.minv, model.gravity, data.nodes.force
+    applied_forces(model, x, force)
     for i in range(v.shape[0]):
         if minv[i] > 0.0:
-            fx, fy = node_force(model, x, i)
-            vstar[i, 0] = v[i, 0] + dt * minv[i] * fx
-            vstar[i, 1] = v[i, 1] + dt * (minv[i] * fy - gravity)
+            vstar[i, 0] = v[i, 0] + dt * minv[i] * force[i, 0]
+            vstar[i, 1] = v[i, 1] + dt * (minv[i] * force[i, 1] - gravity)
         else:
             vstar[i, 0] = 0.0
             vstar[i, 1] = 0.0
@@ -62,7 +62,7 @@ def free_velocities(model: Model, inputs: Inputs, data: Data, step, dt):
     return vmax
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def engage_links(model: Model, data: Data, dt):
     """Phase 2: links start engaged if taut or nearly so (within TAUT_BAND of their length: a pull
     through a run of nearly taut links would otherwise reach one link further per iteration).  A
@@ -78,7 +78,7 @@ def engage_links(model: Model, data: Data, dt):
             target[k] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def review_links(model: Model, data: Data, dt, ltol, scale):
     """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
     tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
@@ -115,23 +115,26 @@ def review_links(model: Model, data: Data, dt, ltol, scale):
     return changed
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def settle(model: Model, data: Data, dt, ltol, vmax, contacts, m_links):
     """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
     the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
     settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
     taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
-    nodes, links, mass = data.nodes, data.links, model.mass
+    # (a kernel takes the arrays it needs out of the structures, never a structure itself: a
+    # structure held in a variable costs a reference count of each of its arrays at every call)
+    mass, e, lam, active, target = model.mass, data.links.e, data.links.lam, data.links.active, data.links.target
+    W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
     for it in range(MAX_ACTIVE_SET):
-        gather(data.contacts, nodes)
-        node_operators(model.minv, nodes)
-        solve_links(links.e, nodes.W, nodes.base, links.active, links.target, links.lam, data.solver)
-        link_forces(links.e, links.lam, nodes.f)
+        gather(data.contacts, data.nodes)
+        node_operators(model.minv, data.nodes)
+        solve_links(e, W, base, active, target, lam, data.solver)
+        link_forces(e, lam, f)
         # thresholds relative to the impulses at hand (at least the momentum of a node), so that
         # roundoff of the O(N^2)-conditioned solve does not flip a constraint
         scale = mass[1] * (dt * model.gravity + vmax + model.h / dt * 1e-3)
-        for k in range(links.e.shape[0]):
-            scale = max(scale, abs(links.lam[k]))
+        for k in range(lam.size):
+            scale = max(scale, abs(lam[k]))
         if m_links > 0 and settle_link_contacts(data, m_links, scale) < 0:
             return -1
         changed = contacts and review_contacts(model, data, scale)
@@ -142,15 +145,17 @@ def settle(model: Model, data: Data, dt, ltol, vmax, contacts, m_links):
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def apply_impulses(model: Model, data: Data, m_links):
     """Phase 5: the new velocities; the contact impulse per node (accumulated; a link contact's
     is shared by its two nodes as (1 - s, s)) and which nodes rest on the floor.  Returns the
     kinetic energy the impulses removed."""
-    v, minv, mass, c, nodes = data.v, model.minv, model.mass, data.contacts, data.nodes
-    W, base, f, vstar, ncount, impulse, on_floor = (nodes.W, nodes.base, nodes.f, nodes.vstar, nodes.ncount,
-                                                    nodes.impulse, nodes.on_floor)
+    v, minv, mass = data.v, model.minv, model.mass
+    W, base, f, vstar, ncount = data.nodes.W, data.nodes.base, data.nodes.f, data.nodes.vstar, data.nodes.ncount
+    impulse, on_floor = data.nodes.impulse, data.nodes.on_floor
     lk, ls, p = data.link_contacts.link, data.link_contacts.s, data.link_contacts.p
+    ccount, on1, on2 = data.contacts.count, data.contacts.on1, data.contacts.on2
+    kind1, kind2 = data.contacts.kind1, data.contacts.kind2
     for j in range(m_links):
         impulse[lk[j]] += (1.0 - ls[j]) * p[j]
         impulse[lk[j] + 1] += ls[j] * p[j]
@@ -164,14 +169,14 @@ def apply_impulses(model: Model, data: Data, m_links):
                 ux = vstar[i, 0] + minv[i] * f[i, 0]
                 uy = vstar[i, 1] + minv[i] * f[i, 1]
                 impulse[i] += mass[i] * np.sqrt((vx - ux) ** 2 + (vy - uy) ** 2)
-                if (c.on1[i] and c.kind1[i] == -1) or (c.on2[i] and c.count[i] == 2 and c.kind2[i] == -1):
+                if (on1[i] and kind1[i] == -1) or (on2[i] and ccount[i] == 2 and kind2[i] == -1):
                     on_floor[i] = True
         v[i, 0] = vx
         v[i, 1] = vy
     return de
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def project_positions(model: Model, inputs: Inputs, data: Data, step):
     """Newton projection of the positions onto the links, keeping nodes in contact on their
     surfaces (the floor, and the discs as they are at the end of the step).
@@ -181,9 +186,9 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
     the projection did not converge."""
     x, minv, h, taut_only = data.x, model.minv, model.h, model.taut_only
     on_floor, W = data.nodes.on_floor, data.nodes.W
-    links, sv = data.links, data.solver
-    e, length, lam, active, keep, degen, rhs = links.e, links.length, links.lam_p, links.active_p, links.active, \
-        sv.degen, sv.rhs
+    e, length, lam, active, keep = data.links.e, data.links.length, data.links.lam_p, data.links.active_p, \
+        data.links.active
+    degen, rhs = data.solver.degen, data.solver.rhs
     floor_y, obs_c, obs_on, obs_r = model.floor_y, inputs.disc_c, inputs.disc_on, model.disc_r
     n = e.shape[0]
     tol = PROJECTION_TOL * h * n
@@ -231,10 +236,10 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
             return it
         # Newton step: shifting node k by +a_k W_k e_k and node k+1 by -a_k W_k+1 e_k changes the
         # link lengths by -A a, so A a = |d| - h
-        assemble(e, W, active, sv)
+        assemble(e, W, active, data.solver)
         for k in range(n):
             rhs[k] = length[k] - h if active[k] and not degen[k] else 0.0
-        solve(sv, lam)
+        solve(data.solver, lam)
         for k in range(n):
             if not active[k] or degen[k]:
                 continue
@@ -247,36 +252,38 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def moreau_step(model: Model, inputs: Inputs, data: Data, step, dt):
     """One step from t_step to t_step+1.  Returns (status, detail, energy the impulses removed):
     detail is the active-set iterations, or the disc whose link contacts overflowed."""
-    x, v, links, c = data.x, data.v, data.links, data.contacts
+    x, v, e, length = data.x, data.v, data.links.e, data.links.length
     obs_c, nobs = inputs.disc_c, model.disc_r.size
-    n = links.e.shape[0]
+    n = e.shape[0]
     ltol = LENGTH_TOL * model.h * n
     vmax = free_velocities(model, inputs, data, step, dt)
+    disc_v, disc_links = data.contacts.disc_v, model.disc_links
     for j in range(nobs):
-        c.disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
-        c.disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
-    unit_links(x, links.e, links.length)
+        disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+        disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+    unit_links(x, e, length)
     engage_links(model, data, dt)
     contacts = model.has_floor or nobs > 0
     if contacts:
         contact_candidates(model, inputs, data, step, dt, ltol)
     m_links = 0
     for j in range(nobs):
-        if model.disc_links[j]:
+        if disc_links[j]:
             m_links = link_contact_candidates(model, inputs, data, step, dt, ltol)
             if m_links < 0:
                 return LINK_CONTACTS_FULL, -1 - m_links, 0.0
             data.link_contacts.p[:] = 0.0
             break
-    active, was_taut = links.active, links.was_taut
+    active, was_taut = data.links.active, data.links.was_taut
+    ccount, on1, on2 = data.contacts.count, data.contacts.on1, data.contacts.on2
     for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
         jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
-        c.on1[i] = c.count[i] >= 1 and not jerk
-        c.on2[i] = c.count[i] >= 2 and not jerk
+        on1[i] = ccount[i] >= 1 and not jerk
+        on2[i] = ccount[i] >= 2 and not jerk
     it = settle(model, data, dt, ltol, vmax, contacts, m_links)
     if it < 0:
         return ACTIVE_SET_FAILED, 0, 0.0

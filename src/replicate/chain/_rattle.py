@@ -27,7 +27,7 @@ from ._data import (
     Model,
     Records,
 )
-from ._forces import node_force
+from ._forces import applied_forces
 from ._linalg import set_projector, solve, unit_links, wdot
 from ._record import record
 
@@ -41,15 +41,14 @@ def _floor_projectors(minv, on, W):
         set_projector(W, i, minv[i], 1 if on[i] else 0, 0.0, 1.0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _shake(data: Data, h, tol):
     """SHAKE: Newton on the link lengths of xn, moving node k by a_k W_k d0_k and node k+1 by
     -a_k W_k+1 d0_k (the links' directions at the start of the step), until every
     (|d|^2 - h^2)/2 is within ``tol`` (a length squared: tol/h in length); the multipliers are
     summed in ``total``.  Returns converged."""
     xn, d0, total, W, lam = data.rattle.xn, data.rattle.d0, data.rattle.total, data.nodes.W, data.links.lam
-    sv = data.solver
-    lower, diag, upper, rhs = sv.lower, sv.diag, sv.upper, sv.rhs
+    lower, diag, upper, rhs = data.solver.lower, data.solver.diag, data.solver.upper, data.solver.rhs
     n = d0.shape[0]
     for _ in range(MAX_PROJECTION):
         worst = 0.0
@@ -67,7 +66,7 @@ def _shake(data: Data, h, tol):
                 rhs[k] = 0.0
         if worst <= tol:
             return True
-        solve(sv, lam)
+        solve(data.solver, lam)
         for k in range(n):
             a = lam[k]
             total[k] += a
@@ -105,13 +104,13 @@ def _drive_work(d, dirs, amount, scale, step_dx):
     return -(jx * step_dx[0] + jy * step_dx[1])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _position_stage(model: Model, data: Data, step, ptol):
     """The floor's active set around SHAKE.  Returns the iterations taken (0 without a floor),
     or -1 if SHAKE did not converge, -2 if the set did not settle."""
     minv, floor_y, has_floor = model.minv, model.floor_y, model.has_floor
-    rt, W = data.rattle, data.nodes.W
-    xn, xfree, d0, total, on = rt.xn, rt.xfree, rt.d0, rt.total, rt.on
+    W = data.nodes.W
+    xn, xfree, d0, total, on = data.rattle.xn, data.rattle.xfree, data.rattle.d0, data.rattle.total, data.rattle.on
     N1 = xn.shape[0]
     n = N1 - 1
     for it in range(MAX_ACTIVE_SET):
@@ -147,14 +146,15 @@ def _position_stage(model: Model, data: Data, step, ptol):
     return -2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
     """One step.  Returns (status, iterations of the floor's set, energy a landing removed)."""
     x, v, minv, mass, gravity, h = data.x, data.v, model.minv, model.mass, model.gravity, model.h
-    rt, W, impulse = data.rattle, data.nodes.W, data.nodes.impulse
-    d0, xn, xfree, vh, total, mu, on, was_on = rt.d0, rt.xn, rt.xfree, rt.vh, rt.total, rt.mu, rt.on, rt.was_on
-    e, length, sv = data.links.e, data.links.length, data.solver
-    lower, diag, upper, rhs = sv.lower, sv.diag, sv.upper, sv.rhs
+    W, impulse, force = data.nodes.W, data.nodes.impulse, data.nodes.force
+    d0, xn, xfree, vh = data.rattle.d0, data.rattle.xn, data.rattle.xfree, data.rattle.vh
+    total, mu, on, was_on = data.rattle.total, data.rattle.mu, data.rattle.on, data.rattle.was_on
+    e, length = data.links.e, data.links.length
+    lower, diag, upper, rhs = data.solver.lower, data.solver.diag, data.solver.upper, data.solver.rhs
     has_floor, floor_y, d, drive = model.has_floor, model.floor_y, model.drive_index, inputs.drive
     N1 = x.shape[0]
     n = N1 - 1
@@ -162,11 +162,11 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
     for k in range(n):
         d0[k, 0] = x[k + 1, 0] - x[k, 0]
         d0[k, 1] = x[k + 1, 1] - x[k, 1]
+    applied_forces(model, x, force)
     for i in range(N1):
         free = minv[i] > 0.0
-        fx, fy = node_force(model, x, i)
-        vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * fx * free
-        vh[i, 1] = v[i, 1] + 0.5 * dt * (minv[i] * fy - gravity) * free
+        vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * force[i, 0] * free
+        vh[i, 1] = v[i, 1] + 0.5 * dt * (minv[i] * force[i, 1] - gravity) * free
         xfree[i, 0] = x[i, 0] + dt * vh[i, 0] * free
         xfree[i, 1] = x[i, 1] + dt * vh[i, 1] * free
     if d >= 0:
@@ -196,14 +196,13 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
             work = _drive_work(d, d0, total, dt, drive[step + 1] - drive[step])
         for i in range(N1):
             if minv[i] > 0.0:
-                fx, fy = node_force(model, x, i)
-                work += fx * (xn[i, 0] - x[i, 0]) + fy * (xn[i, 1] - x[i, 1])
+                work += force[i, 0] * (xn[i, 0] - x[i, 0]) + force[i, 1] * (xn[i, 1] - x[i, 1])
     # second half kick, then the velocity constraints at the new positions
+    applied_forces(model, xn, force)
     for i in range(N1):
         free = minv[i] > 0.0
-        fx, fy = node_force(model, xn, i)
-        vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * fx * free
-        vy = (xn[i, 1] - x[i, 1]) / dt + 0.5 * dt * (minv[i] * fy - gravity) * free
+        vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * force[i, 0] * free
+        vy = (xn[i, 1] - x[i, 1]) / dt + 0.5 * dt * (minv[i] * force[i, 1] - gravity) * free
         if on[i]:
             impulse[i] += mass[i] * abs(vy)
             vy = 0.0
@@ -225,7 +224,7 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
         if diag[k] == 0.0:
             diag[k] = 1.0
             rhs[k] = 0.0
-    solve(sv, mu)
+    solve(data.solver, mu)
     for k in range(n):
         a = mu[k]
         v[k, 0] += a * (W[k, 0] * e[k, 0] + W[k, 1] * e[k, 1])
@@ -240,8 +239,9 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
         if d >= 0:
             work += _drive_work(d, e, mu, dt, drive[step + 1] - drive[step])  # its velocity stage
         de = e_start + work - _free_energy(x, v, minv, mass, gravity)
+    link_impulse = data.rattle.link_impulse
     for k in range(n):
-        rt.link_impulse[k] = total[k] * h / dt + mu[k]
+        link_impulse[k] = total[k] * h / dt + mu[k]
     return OK, iters, de
 
 

@@ -66,10 +66,18 @@ def path(name: str, trajectory, times: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Floor:
-    """The plane y = ``height``; Newton's restitution ``e`` for a node that lands on it."""
+    """The plane y = ``height``; Newton's restitution ``e`` in [0, 1] for a node that lands on it."""
 
     height: float = 0.0
     restitution: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "height", _finite("floor height", self.height))
+        e = _finite("restitution e", self.restitution)
+        if not (0.0 <= e <= 1.0):
+            raise ChainError(f"restitution e must lie in [0, 1] (a bounce gives back at most the energy it "
+                             f"takes), got {self.restitution!r}")
+        object.__setattr__(self, "restitution", e)
 
 
 @dataclass(frozen=True)
@@ -84,6 +92,24 @@ class Disc:
     t_on: float = 0.0
     t_off: float = math.inf
     contact: str = "links"
+
+    def __post_init__(self):
+        object.__setattr__(self, "radius", _positive("disc radius", self.radius))
+        if self.contact not in ("links", "nodes"):
+            raise ChainError(f"disc contact must be 'links' or 'nodes', got {self.contact!r}")
+        t_on = _finite("disc t_on", self.t_on)
+        t_off = numbers("disc t_off", self.t_off, ChainError)
+        if t_off.ndim != 0:
+            raise ChainError(f"disc t_off must be one number (inf: never withdrawn), got {self.t_off!r}")
+        t_off = float(t_off)
+        if not t_off > t_on:  # NaN fails too; t_off may be inf
+            raise ChainError(f"a disc must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
+        object.__setattr__(self, "t_on", t_on)
+        object.__setattr__(self, "t_off", t_off)
+        if callable(self.center):
+            return
+        c = path("disc center", self.center, np.zeros(1))[0]
+        object.__setattr__(self, "center", (float(c[0]), float(c[1])))
 
 
 @dataclass(frozen=True)
@@ -100,11 +126,56 @@ class ChainState:
 
 
 def _end_index(n: int, end) -> int:
-    if end in (0, "first"):
-        return 0
-    if end in (-1, n, "last"):
-        return n
+    if isinstance(end, str) or (isinstance(end, (int, np.integer)) and not isinstance(end, bool)):
+        if end in (0, "first"):
+            return 0
+        if end in (-1, n, "last"):
+            return n
     raise ChainError(f"end must be 0/'first' or -1/'last', got {end!r}")
+
+
+def _node(name: str, n: int, i) -> int:
+    """A node index 0..N."""
+    if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i <= n:
+        raise ChainError(f"{name} must be a node index 0..{n} (N = {n} links), got {i!r}")
+    return int(i)
+
+
+def _parts(model: ChainModel) -> dict:
+    """The model's parts checked against its N, whether they came from a builder or a field."""
+    n = model.n_links
+    try:
+        pinned = tuple(sorted({_node("a pinned node", n, i) for i in model.pinned}))
+        loads = tuple(model.loads)
+        discs = tuple(model.discs)
+    except TypeError as exc:
+        raise ChainError(f"pinned, loads and discs must be sequences: {exc}") from exc
+    drive = model.drive
+    if drive is not None:
+        if not (isinstance(drive, tuple) and len(drive) == 2):
+            raise ChainError(f"drive must be (node, trajectory), got {drive!r}")
+        if not callable(drive[1]):
+            raise ChainError(f"a drive trajectory must be a function t -> (x, y), got {drive[1]!r}")
+        drive = (_node("the driven node", n, drive[0]), drive[1])
+    if model.floor is not None and not isinstance(model.floor, Floor):
+        raise ChainError(f"floor must be a Floor or None, got {model.floor!r}")
+    checked = []
+    for load in loads:
+        if not (isinstance(load, tuple) and len(load) == 2):
+            raise ChainError(f"a load is (node, (fx, fy)), got {load!r}")
+        f = numbers("load force", load[1], ChainError)
+        if f.shape != (2,) or not np.all(np.isfinite(f)):
+            raise ChainError(f"a load is a finite force (fx, fy), got {load[1]!r}")
+        checked.append((_node("a loaded node", n, load[0]), (float(f[0]), float(f[1]))))
+    for j, d in enumerate(discs):
+        if not isinstance(d, Disc):
+            raise ChainError(f"disc {j} must be a Disc, got {d!r}")
+        if d.contact == "nodes" and d.radius < model.length / n * (1 - 1e-12):
+            raise ChainError(
+                f"a disc of radius {d.radius:.3g} is thinner than a link (L/N = {model.length / n:.3g}): with "
+                "contact at the nodes it could pass between two; use contact='links', more links or a larger disc"
+            )
+    return {"pinned": pinned, "drive": drive, "loads": tuple(checked), "discs": discs}
 
 
 @dataclass(frozen=True)
@@ -144,6 +215,8 @@ class ChainModel:
             raise ChainError(f"mass per length mu = {self.mass_per_length!r} times length L = {self.length!r} gives "
                              f"node masses of {m.min():.3g}: outside the range of floating point")
         object.__setattr__(self, "mass", _frozen(m))
+        for name, value in _parts(self).items():
+            object.__setattr__(self, name, value)
 
     @property
     def h(self) -> float:
@@ -152,13 +225,10 @@ class ChainModel:
 
     # parts --------------------------------------------------------------------------------
     def with_floor(self, height: float = 0.0, restitution: float = 0.0) -> ChainModel:
-        height, e = _finite("floor height", height), _finite("restitution e", restitution)
-        if not (0.0 <= e <= 1.0):
-            raise ChainError(f"restitution e must lie in [0, 1], got {restitution}")
-        return replace(self, floor=Floor(height, e))
+        return replace(self, floor=Floor(height, restitution))
 
     def with_pin(self, end=0) -> ChainModel:
-        return replace(self, pinned=tuple(sorted({*self.pinned, _end_index(self.n_links, end)})))
+        return replace(self, pinned=(*self.pinned, _end_index(self.n_links, end)))
 
     def with_drive(self, trajectory: Callable[[np.ndarray], np.ndarray], end=0) -> ChainModel:
         """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t, shape (n, 2)); it must
@@ -169,33 +239,13 @@ class ChainModel:
 
     def with_load(self, force, end=-1) -> ChainModel:
         """A constant force (fx, fy) on an end: a back tension, for example."""
-        f = numbers("load force", force, ChainError)
-        if f.shape != (2,) or not np.all(np.isfinite(f)):
-            raise ChainError(f"a load is a finite force (fx, fy), got {force!r}")
-        return replace(self, loads=(*self.loads, (_end_index(self.n_links, end), (float(f[0]), float(f[1])))))
+        return replace(self, loads=(*self.loads, (_end_index(self.n_links, end), force)))
 
     def with_disc(self, radius: float, center, t_on: float = 0.0, t_off: float = math.inf,
                   contact: str = "links") -> ChainModel:
         """A rigid disc (see :class:`Disc`).  With ``contact="nodes"``, refused if thinner than a
         link, which it could pass."""
-        r = _positive("disc radius", radius)
-        if contact not in ("links", "nodes"):
-            raise ChainError(f"disc contact must be 'links' or 'nodes', got {contact!r}")
-        if contact == "nodes" and r < self.h * (1 - 1e-12):
-            raise ChainError(
-                f"a disc of radius {r:.3g} is thinner than a link (L/N = {self.h:.3g}): with contact at "
-                "the nodes it could pass between two; use contact='links', more links or a larger disc"
-            )
-        t_on = _finite("disc t_on", t_on)
-        t_off = numbers("disc t_off", t_off, ChainError)
-        if t_off.ndim != 0:
-            raise ChainError(f"disc t_off must be one number (inf: never withdrawn), got {t_off!r}")
-        t_off = float(t_off)
-        if not t_off > t_on:  # NaN fails too; t_off may be inf
-            raise ChainError(f"a disc must appear before it is withdrawn (t_on < t_off), got {t_on}, {t_off}")
-        if not callable(center):
-            path("disc center", center, np.zeros(1))
-        return replace(self, discs=(*self.discs, Disc(r, center, t_on, t_off, contact)))
+        return replace(self, discs=(*self.discs, Disc(radius, center, t_on, t_off, contact)))
 
     # state --------------------------------------------------------------------------------
     def state(self, x, v=None, t: float = 0.0, tol: float = 1e-9) -> ChainState:
