@@ -74,7 +74,7 @@ def test_a_model_is_checked_however_it_is_built(make, words):
 
 def test_a_model_from_its_fields_is_the_model_from_the_builders():
     def path_(t):
-        return np.column_stack([np.zeros_like(t), 0.1 * t])
+        return np.column_stack([np.zeros_like(t), 0.1 + 0.1 * t])
 
     built = (ChainModel(10).with_floor(0.0, 0.5).with_pin(-1).with_drive(path_, end=0).with_load((0.2, 0.0))
              .with_disc(0.05, (0.5, 0.3)))
@@ -123,7 +123,7 @@ def test_a_chain_draped_over_a_disc_is_held_by_its_links(n_links, radius):
     assert r.success, r.message
     assert r.status == 0
     assert _gap(r.x, np.array([0.5, 0.0]), radius) > -1e-3 * radius
-    assert r.x[-1, :, 1].min() < -0.2  # draped: both halves hang
+    assert np.all(r.x[-1, [0, -1], 1] < -0.5 * radius)  # draped: both halves hang below the centre
     assert r.length_error.max() <= 1e-12
     # the wrap touches many links at once: the contact impulse is spread over many nodes
     assert (r.contact_impulse[-1] > 0).sum() > D.MIN_LINK_CONTACTS
