@@ -18,7 +18,7 @@ CONTACT_TOL = 1e-10  # (x the impulse scale) a contact is released or engaged on
 PARALLEL_TOL = 1e-12  # two contact normals closer than this in angle are one direction
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def gather(c: Contacts, nodes: Nodes):
     """The active contact normals of each node, from its candidates and their flags."""
     # (a structure's arrays are taken out of it before the loops: a field read in a loop costs a
@@ -39,7 +39,7 @@ def gather(c: Contacts, nodes: Nodes):
         ncount[i] = k
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def node_operators(minv, nodes: Nodes):
     """W_i and the base velocity b_i (the velocity with the contact targets met, before links)."""
     vstar, ncount, n1, n2, t1, t2, W, base = (nodes.vstar, nodes.ncount, nodes.n1, nodes.n2, nodes.t1, nodes.t2,
@@ -130,7 +130,7 @@ def contact_impulses(base, f, vstar, ncount, n1, n2, minv, i):
     return (bx * n2[i, 1] - by * n2[i, 0]) / det, (n1[i, 0] * by - n1[i, 1] * bx) / det
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def review_contacts(model: Model, data: Data, scale):
     """One pass of the contact active set: release a contact that pulls, engage one that would be
     penetrated, and release the contacts that clamp a link they would stretch.  Returns whether

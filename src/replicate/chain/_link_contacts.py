@@ -85,7 +85,7 @@ def _response_at(W, e, y, normal, share, i, n):
     return W[i, 0] * fx + W[i, 1] * fy, W[i, 1] * fx + W[i, 2] * fy
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def settle_link_contacts(data: Data, m, scale):
     """The impulses p >= 0 of the ``m`` link contacts, once the link impulses lam and the net link
     impulses f are known without them.  A unit impulse on contact j (n_j (1 - s_j) on node k_j,

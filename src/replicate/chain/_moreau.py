@@ -78,7 +78,7 @@ def engage_links(model: Model, data: Data, dt):
             target[k] = 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def review_links(model: Model, data: Data, dt, ltol, scale):
     """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
     tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
