@@ -92,6 +92,20 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
   force_tolerance: 0.005       # a concentrated floor force above this counts, mu g a
   thresholds: {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, force: 0.005}
 
+# The thresholds that decide the verdicts of the claims on the status page (config/claims.yaml), by the
+# scene whose summary applies them; each is read from this one key (the contact scenes' calls read
+# bubble.thresholds and vibration.thresholds above).
+claims:
+  folded_chain:
+    error_max: 1.0e-12         # calkin-march, free-fall, energy-balance: the error against the exact law below this
+    fall_time_error_max: 1.0e-10   # fall-time: the closed form and the independent ODE route against the reference
+  peeling:
+    rel_error_max: 1.0e-12     # peeling-numerics: the extremes against mpmath
+  lowering:
+    agreement_rel: 0.1         # lowering-threshold: the criterion's and the reaction's thresholds agree, and meet the prediction
+  vibration:
+    force_rel_tolerance: 0.3   # impact-force: the vibrated line's reaction against -(sigma- - mu s0'^2) sin(theta)
+
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
   draft:

@@ -2,8 +2,14 @@
 # headlines: values read from results/ and compared with an exact value where one exists, else with
 #   a bound.  tolerance: {rel: x} relative, {abs: x} absolute, {min: a, max: b} a range (both sides
 #   always: an error below zero or a sign flip must not pass), omitted: exact equality.
-# claims: the lowest acceptable verdict of each claim of the status page (not reproduced < partly
+#   A tolerance that switches a headline off is refused: a bound that is not finite, rel of 1 or
+#   more, abs as wide as the value, a range that does not hold the expected value.
+#   A quantity whose threshold decides a claim's verdict is not a headline: its threshold is one key
+#   of config/config.yaml (`claims:`, or a scene's `thresholds:`), shown in the claim's entry.
+# claims: the lowest acceptable verdict of each claim of config/claims.yaml (not reproduced < partly
 #   < reproduced).  A claim that falls below it fails CI; one that rises is reported as it is.
+# The expectations describe results at fidelity ci and publication: `replicate check` refuses (exit 2)
+#   a status page made at draft, whose coarse chains are not expected to meet them.
 headlines:
 - id: audit-equations-covered
   source: {json: symbolic/audit.json, path: [summary, equations_covered]}
@@ -25,10 +31,6 @@ headlines:
   source: {csv: folded_chain/summary.csv, where: {f: 1.0}, column: fall_time}
   expected: 1.41421356237309504880
   tolerance: {rel: 1.0e-10}
-- id: fall-time-error-max
-  source: {csv: folded_chain/summary.csv, column: fall_time_rel_error, reduce: max}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-10}
 - id: fall-time-quadrature-check-max
   source: {csv: folded_chain/summary.csv, column: fall_time_quadrature_rel_error, reduce: max}
   expected: 0.0
@@ -43,26 +45,6 @@ headlines:
   source: {csv: folded_chain/summary.csv, column: ode_history_error, reduce: max}
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-10}
-- id: ode-cross-check-fall-time-max
-  source: {csv: folded_chain/summary.csv, column: ode_fall_time_rel_error, reduce: max}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-10}
-- id: calkin-march-error
-  source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: calkin_march_error}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-12}
-- id: free-fall-error
-  source: {csv: folded_chain/summary.csv, where: {f: 1.0}, column: free_fall_error}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-12}
-- id: energy-residual-max
-  source: {csv: folded_chain/summary.csv, column: energy_residual_max, reduce: max}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-12}
-- id: energy-budget-residual-max
-  source: {csv: folded_chain/summary.csv, column: energy_budget_residual_max, reduce: max}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-12}
 - id: speed-exponent-f0
   description: >-
     tip speed ~ (l - x)^((f - 1)/2) at the end of the fall, fitted over y < 1e-4 l; the next term of
@@ -70,11 +52,6 @@ headlines:
   source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: speed_exponent}
   expected: -0.5
   tolerance: {abs: 4.0e-8}
-- id: peeling-max-rel-error
-  description: peel forces at theta = 1e-8, E d/Gamma = 1e12 and other extremes against 50-digit mpmath
-  source: {json: peeling/checks.json, path: [max_rel_error]}
-  expected: 0.0
-  tolerance: {min: 0.0, max: 1.0e-12}
 - id: peeling-small-angle-coefficient
   source: {json: peeling/checks.json, path: [small_angle_coefficient]}
   expected: 2.0
@@ -214,13 +191,6 @@ headlines:
   source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, finest]}
   expected: 60.0
   tolerance: {min: 40.0, max: 85.0}
-- id: bubble-impact-force-ratio
-  description: >-
-    the floor's reaction at the kinked impact over -(sigma- - mu s0'^2) sin(theta) from the simulated
-    sigma-, s0' and theta (projection_momentum), free phase, finest N (measured 0.82 at ci)
-  source: {json: bubble/summary.json, path: [phases, free, impact_force_over_predicted, finest]}
-  expected: 1.0
-  tolerance: {abs: 0.3}
 - id: bubble-free-pickup-wave-speed-ratio
   description: >-
     after the blade withdraws, the pick-up point's material speed over the transverse wave speed sqrt(sigma-/mu)

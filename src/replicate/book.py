@@ -3,7 +3,8 @@
 The chapters in ``book/`` hold every word.  Numbers reach them as MyST substitutions
 (``{{ name }}``) declared in ``book/values.yml``; tables as generated include files declared in
 ``book/tables.yml``.  A declaration names a results file and the value or rows in it, the same
-way a headline of ``config/expected_results.yaml`` names its source, and how to show it.  Figures
+way a headline of ``config/expected_results.yaml`` names its source (:mod:`replicate.sources`, in
+the compact ``file#path.to.key`` form or the long one), and how to show it.  Figures
 are copied in, and each figure's rule and sources reach its caption from the metadata the rule
 wrote beside it.  Nothing is computed here.
 """
@@ -21,7 +22,7 @@ from pathlib import Path
 import yaml
 
 from .provenance import provenance, read_csv, read_json, write_json
-from .status import extract
+from .sources import SourceError, extract, file_of, parse, walk
 
 Files = Mapping[str, "str | Path"]
 
@@ -35,9 +36,14 @@ def files_read(src: str | Path) -> list[str]:
     src = Path(src)
     values = yaml.safe_load((src / "values.yml").read_text(encoding="utf-8"))
     tables = yaml.safe_load((src / "tables.yml").read_text(encoding="utf-8"))
-    names = {v["source"].get("json") or v["source"]["csv"] for v in values.values()}
-    names |= {t.get("json") or t["csv"] for t in tables.values()}
+    names = {file_of(_source(v)) for v in values.values()}
+    names |= {file_of(t["source"]) if "source" in t else t.get("json") or t["csv"] for t in tables.values()}
     return sorted(names)
+
+
+def _source(item):
+    """A values.yml entry's source: the entry itself in the compact form (a string), else its ``source``."""
+    return item if isinstance(item, str) else item["source"]
 
 
 def show(value, style: str = "", fmt: str = "") -> str:
@@ -68,9 +74,10 @@ def substitutions(spec: Mapping[str, dict], files: Files) -> dict[str, str]:
     out = {}
     for name, item in spec.items():
         try:
-            value = extract(files, item["source"])
-        except (KeyError, ValueError, OSError, IndexError) as exc:
+            value = extract(files, _source(item))
+        except (KeyError, ValueError, OSError, IndexError, SourceError) as exc:
             raise BookError(f"values.yml: {name}: {exc}") from exc
+        item = {} if isinstance(item, str) else item
         if "scale" in item and value is not None:
             value = value * item["scale"]
         out[name] = show(value, item.get("style", ""), item.get("format", ""))
@@ -83,9 +90,8 @@ def _rows(item: dict, files: Files) -> list[dict]:
         n = len(next(iter(cols.values())))
         rows = [{k: (v[i].item() if hasattr(v[i], "item") else v[i]) for k, v in cols.items()} for i in range(n)]
     else:
-        node = read_json(files[item["json"]])
-        for key in item["path"]:
-            node = node[key]
+        src = parse(item["source"]) if "source" in item else {"json": item["json"], "path": item["path"]}
+        node = walk(read_json(files[src["json"]]), src["path"], src["json"])
         if isinstance(node, dict):
             rows = [{"key": k, **v} if isinstance(v, dict) else {"key": k, "value": v} for k, v in node.items()]
         else:
@@ -111,7 +117,8 @@ def table(name: str, item: dict, files: Files) -> str:
     known = set().union(*(r.keys() for r in rows))
     for c in columns:
         if c["field"].split(".")[0] not in known:
-            raise BookError(f"tables.yml: {name}: no field {c['field']!r} in {item.get('json') or item['csv']}")
+            where = item.get("source") or item.get("json") or item["csv"]
+            raise BookError(f"tables.yml: {name}: no field {c['field']!r} in {where}")
     cells += [[_cell(r, c) for c in columns] for r in rows]
     for row in cells:
         out.append("* - " + row[0])

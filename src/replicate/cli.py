@@ -20,10 +20,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("source")
     p.add_argument("out")
 
-    p = sub.add_parser("check", help="exit 1 if a headline drifted or a claim fell below its verdict, 2 if unreadable")
+    p = sub.add_parser("check", help="exit 1 if a headline drifted, a claim fell below its verdict or a file read "
+                       "is stale or missing; 2 if a file cannot be read or the results are of draft fidelity")
     p.add_argument("--status", required=True, help="the status page's data (status/status.json of a run)")
     p.add_argument("--expected", required=True, help="config/expected_results.yaml")
     p.add_argument("--results", required=True, help="the results folder the headlines are read from")
+    p.add_argument("--claims", help="config/claims.yaml (default: claims.yaml beside --expected)")
 
     a = ap.parse_args(argv)
     if a.task == "paper-extract":
@@ -34,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     from .status import check
 
-    return check(a.status, a.expected, a.results)
+    return check(a.status, a.expected, a.results, a.claims)
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ rule status:
     input:
         files=[f"results/{name}" for name in STATUS_FILES],
         expected=EXPECTED,
+        claims=CLAIMS,
         code=code("status"),
     output:
         json="results/status/status.json",

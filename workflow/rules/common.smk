@@ -9,10 +9,11 @@ from snakemake.utils import validate
 from replicate.book import files_read as book_files
 from replicate.config import ConfigError, cross_key_errors, describe_errors, folded_discrete_sweep, load_schema
 from replicate.dependencies import closure
-from replicate.status import files_read, load_expected
+from replicate.status import audit_groups, files_read, load_claims, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
+CLAIMS = "config/claims.yaml"
 
 try:
     validate(config, SCHEMA, set_default=True)  # the schema holds the defaults
@@ -107,8 +108,18 @@ def f_tokens():
     return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
 
 
+def claim_thresholds(scene):
+    """The thresholds that decide the verdicts of the claims a scene's summary measures."""
+    return canonical(config["claims"][scene])
+
+
 def fidelity_tolerances(scene):
     return canonical({name: preset[scene]["tolerance"] for name, preset in config["fidelities"].items()})
 
 
-STATUS_FILES = files_read(load_expected(EXPECTED))  # results files the status reads, by name
+def audit_claim_groups():
+    """The audit records each audit claim of config/claims.yaml reads (its labels or sections)."""
+    return canonical(audit_groups(load_claims(CLAIMS), "symbolic/mutations.json"))
+
+
+STATUS_FILES = files_read(load_expected(EXPECTED), load_claims(CLAIMS))  # results files the status reads, by name

@@ -27,8 +27,10 @@ rule folded_chain_summary:
     output:
         summary="results/folded_chain/summary.csv",
         curve="results/folded_chain/fall_time_vs_f.csv",
+        claims="results/folded_chain/claims.json",
     params:
         cfg=lambda w: settings("folded_chain"),
+        claims=lambda w: claim_thresholds("folded_chain"),
     log:
         "logs/folded_chain/summary.log",
     script:

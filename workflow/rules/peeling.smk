@@ -13,6 +13,7 @@ rule peeling:
         checks="results/peeling/checks.json",
     params:
         cfg=lambda w: settings("peeling"),
+        claims=lambda w: claim_thresholds("peeling"),
     log:
         "logs/peeling/peeling.log",
     benchmark:

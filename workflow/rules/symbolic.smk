@@ -28,6 +28,7 @@ rule audit_mutations:
         json="results/symbolic/mutations.json",
     params:
         cfg=lambda w: settings("symbolic"),
+        claims=lambda w: audit_claim_groups(),
     threads: workflow.cores
     log:
         "logs/symbolic/mutations.log",

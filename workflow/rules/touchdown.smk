@@ -33,6 +33,7 @@ rule lowering_summary:
         json="results/lowering/summary.json",
     params:
         cfg=lambda w: settings("lowering"),
+        claims=lambda w: claim_thresholds("lowering"),
     log:
         "logs/lowering/summary.log",
     script:
@@ -68,6 +69,7 @@ rule vibration_summary:
         json="results/vibration/summary.json",
     params:
         cfg=lambda w: settings("vibration"),
+        claims=lambda w: claim_thresholds("vibration"),
     log:
         "logs/vibration/summary.log",
     script:

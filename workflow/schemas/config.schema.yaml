@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the replication workflow (config/config.yaml).
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, claims, fidelities]
 
 $defs:
   tolerance:
@@ -444,6 +444,37 @@ properties:
               kink_deg: {}
               smooth_narrowing: {}
               force: {$ref: "#/$defs/positive_number"}
+  claims:
+    type: object
+    additionalProperties: false
+    required: [folded_chain, peeling, lowering, vibration]
+    description: the thresholds that decide the verdicts of the claims (config/claims.yaml), by scene
+    properties:
+      folded_chain:
+        type: object
+        additionalProperties: false
+        required: [error_max, fall_time_error_max]
+        properties:
+          error_max: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6, description: "an error bound in (0, 1e-6]"}
+          fall_time_error_max: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6, description: "an error bound in (0, 1e-6]"}
+      peeling:
+        type: object
+        additionalProperties: false
+        required: [rel_error_max]
+        properties:
+          rel_error_max: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6, description: "an error bound in (0, 1e-6]"}
+      lowering:
+        type: object
+        additionalProperties: false
+        required: [agreement_rel]
+        properties:
+          agreement_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
+      vibration:
+        type: object
+        additionalProperties: false
+        required: [force_rel_tolerance]
+        properties:
+          force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a relative tolerance in (0, 1]"}
   fidelities:
     type: object
     additionalProperties: false

@@ -4,4 +4,5 @@ from replicate.scenes.symbolic import mutations
 
 with logged(snakemake.log[0]):
     cfg = {**snakemake.params.cfg, "processes": snakemake.threads}
-    mutations(snakemake.input.paper, snakemake.input.audit, snakemake.output.csv, snakemake.output.json, cfg)
+    mutations(snakemake.input.paper, snakemake.input.audit, snakemake.output.csv, snakemake.output.json, cfg,
+              snakemake.params.claims)

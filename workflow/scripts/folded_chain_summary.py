@@ -3,4 +3,5 @@ from replicate.logs import logged
 from replicate.scenes.folded_chain import summarize
 
 with logged(snakemake.log[0]):
-    summarize(snakemake.input.summaries, snakemake.params.cfg, snakemake.output.summary, snakemake.output.curve)
+    o = snakemake.output
+    summarize(snakemake.input.summaries, snakemake.params.cfg, o.summary, o.curve, o.claims, snakemake.params.claims)

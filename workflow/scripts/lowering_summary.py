@@ -3,4 +3,5 @@ from replicate.logs import logged
 from replicate.scenes.touchdown import lowering_summary
 
 with logged(snakemake.log[0]):
-    lowering_summary(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json)
+    lowering_summary(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json,
+                     snakemake.params.claims)

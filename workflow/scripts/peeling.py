@@ -4,4 +4,4 @@ from replicate.scenes.peeling import run
 
 with logged(snakemake.log[0]):
     o = snakemake.output
-    run(snakemake.params.cfg, snakemake.input.audit, o.curves, o.gap, o.wave, o.checks)
+    run(snakemake.params.cfg, snakemake.input.audit, o.curves, o.gap, o.wave, o.checks, snakemake.params.claims)

@@ -1,7 +1,7 @@
-"""Rule status: headline results and claims of the paper against config/expected_results.yaml."""
+"""Rule status: headline results and claims of the paper against config/expected_results.yaml and config/claims.yaml."""
 from replicate.logs import logged
 from replicate.status import run
 
 with logged(snakemake.log[0]):
     files = dict(zip(snakemake.params.names, snakemake.input.files, strict=True))
-    run(files, snakemake.input.expected, snakemake.output.json, snakemake.params.cfg)
+    run(files, snakemake.input.expected, snakemake.input.claims, snakemake.output.json, snakemake.params.cfg)

@@ -3,4 +3,5 @@ from replicate.logs import logged
 from replicate.scenes.touchdown import vibration_summary
 
 with logged(snakemake.log[0]):
-    vibration_summary(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json)
+    vibration_summary(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json,
+                     snakemake.params.claims)

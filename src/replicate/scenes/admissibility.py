@@ -12,6 +12,7 @@ from scipy.optimize import brentq
 from .. import admissibility as ad
 from .. import steady_arch
 from ..provenance import provenance, write_csv, write_json
+from . import claims as cl
 
 
 def kinematics_check(n: int = 2000, seed: int = 1) -> dict:
@@ -268,5 +269,24 @@ def run(p: dict, diagrams_csv, sign_map_csv, kink_map_csv, catenary_csv, lowerin
         {"a_over_h": "1", "critical_speed": "sqrt(g h)", "critical_speed_from_geometry": "sqrt(g h)"},
         prov,
     )
+    data["claims"] = claims(data)
     write_json(checks_json, data, prov)
     return data
+
+
+def claims(data: dict) -> dict:
+    """The claims of section VI that the maps, arches and lowering measure (exact tests: no threshold)."""
+    km, c, low = data["kink_map"], data["catenary"], data["lowering"]
+    i, p = km["impact"], km["pickup"]
+    maps = {"impact_admissible_fraction_where_reaction": i["admissible_fraction_where_reaction"],
+            "pickup_admissible_points": p["admissible_points"], "pickup_points": p["points"],
+            "E_two_ways_max_difference": max(i["E_two_ways_max_difference"], p["E_two_ways_max_difference"])}
+    ok = i["admissible_fraction_where_reaction"] == 1.0 and p["admissible_points"] == 0
+    arches = {k: c[k] for k in ("arches", "heights", "flow_speeds", "closed_form_ratio_rel_error_max",
+                                "criterion_holds_everywhere", "min_ratio")}
+    arches.update(lowering_smooth=low["smooth_touchdowns"], lowering_examples=len(low["examples"]),
+                  lowering_critical_speed_at_a_over_h_1=low["critical_speed_at_a_over_h_1"],
+                  criterion_can_fail=low["criterion_can_fail"])
+    return {"admissibility-maps": cl.entry(maps, {}, cl.verdict(ok)),
+            "kink-criterion-arches": cl.entry(
+                arches, {}, cl.verdict(c["criterion_holds_everywhere"] and low["criterion_can_fail"]))}

@@ -9,6 +9,7 @@ from .. import bubble as bb
 from ..chain.validation import order
 from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
+from . import claims as cl
 from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
 
 KINK_COLUMNS = {
@@ -123,5 +124,44 @@ def summarize(inputs: list[str | Path], params: dict, kinks_csv, out_json) -> di
     out["free_pickup_wave_speed_ratio"] = out["phases"]["free"]["pickup_criterion"]["finest"]
     out.update(carried_kink(out, th["carried_kink_rel_tolerance"]))
     out["ns_per_link_step_finest"] = finest["cost"]["ns_per_link_step"]
+    out["claims"] = claims(out, th, cl.relative(inputs, out_json))
     write_json(out_json, out, prov)
+    return out
+
+
+def claims(s: dict, th: dict, inputs: list[str]) -> dict:
+    """The claims this summary ``s`` measures (see :mod:`.claims`); ``th`` is ``bubble.thresholds``."""
+    contact = {f"bubble.thresholds.{k}": th[k] for k in ("smooth_deg", "kink_deg", "smooth_narrowing")}
+    ph = s["phases"]
+
+    def side(phase, name):
+        jump, bend = ph[phase][f"{name}_jump_deg"], ph[phase][f"{name}_bend"]
+        return {"jump_deg_by_n": jump["by_n"], "bend_by_n": bend["by_n"], "narrowing": bend["narrowing"],
+                "call": ph[phase][f"{name}_contact"]["call"]}
+
+    blade, free = side("blade", "pickup"), side("free", "pickup")
+    out = {}
+    out["bubble-blade-pickup"] = cl.entry(
+        {**blade, "flank_angle_deg": s["flank_angle_deg"], "error_finest_deg": s["blade_pickup_error_finest_deg"],
+         "floor_force_finest": ph["blade"]["pickup_force"]["finest"]},
+        contact, cl.contact_verdict(blade["call"], "kinked"),
+        cl.control("the blade withdrawn: the pick-up point of the free phase", free,
+                   cl.contact_verdict(free["call"], "kinked")), inputs)
+    out["bubble-free-pickup"] = cl.entry(
+        {**free, "jump_over_blade_by_n": s["free_pickup_jump_over_blade_by_n"],
+         "wave_speed_ratio": s["free_pickup_wave_speed_ratio"],
+         "carries_blade_kink": s["free_pickup_carries_blade_kink"]},
+        {**contact, "bubble.thresholds.carried_kink_rel_tolerance": th["carried_kink_rel_tolerance"]},
+        cl.contact_verdict(free["call"], "smooth"),
+        cl.control("the blade kept in place: the pick-up point of the blade phase", blade,
+                   cl.contact_verdict(blade["call"], "smooth")), inputs)
+    bi, fi = side("blade", "impact"), side("free", "impact")
+    out["bubble-impact"] = cl.entry(
+        {"blade": bi, "free": fi}, contact,
+        cl.verdict(bi["call"] == "smooth" and fi["call"] == "kinked", fi["call"] == "kinked"), cl.NO_CONTROL, inputs)
+    tol = th["force_rel_tolerance"]
+    ratio = ph["free"]["impact_force_over_predicted"]["finest"]
+    out["impact-force"] = cl.entry(
+        {"force_over_predicted": ratio}, {"bubble.thresholds.force_rel_tolerance": tol},
+        cl.verdict(ratio is not None and abs(ratio - 1.0) <= tol), cl.NO_CONTROL, inputs)
     return out

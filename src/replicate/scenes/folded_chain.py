@@ -13,6 +13,7 @@ import numpy as np
 
 from .. import folded_chain as fc
 from ..provenance import provenance, read_json, write_csv, write_json
+from . import claims as cl
 
 CROSS_CHECK_ROUTE = "regularized:DOP853"
 CROSS_CHECK_RTOL = 1e-12
@@ -127,15 +128,65 @@ SUMMARY_UNITS = {
 }
 
 
-def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, curve_csv: str | Path) -> list[dict]:
-    """Collect the per-f summaries into one tidy table, one row per f; and the closed-form fall
-    time on a fine grid of f (:func:`fall_time_curve`)."""
+def summarize(inputs: list[str | Path], params: dict, out_csv: str | Path, curve_csv: str | Path,
+              claims_json: str | Path, claim_thresholds: dict) -> list[dict]:
+    """Collect the per-f summaries into one tidy table, one row per f; the closed-form fall
+    time on a fine grid of f (:func:`fall_time_curve`); and the claims they measure
+    (``claim_thresholds``: config ``claims.folded_chain``)."""
     rows = sorted((read_json(p)["summary"] for p in inputs), key=lambda r: r["f"])
     columns = {k: [r[k] for r in rows] for k in SUMMARY_UNITS}
     wall = sum(r["wall_time_s"] for r in rows)
-    write_csv(out_csv, columns, SUMMARY_UNITS, provenance(params, wall))
+    prov = provenance(params, wall)
+    write_csv(out_csv, columns, SUMMARY_UNITS, prov)
     fall_time_curve(params, curve_csv)
+    blocks = claims(rows, params["reference_dps"], claim_thresholds, cl.relative(inputs, claims_json))
+    write_json(claims_json, {"claims": blocks}, prov)
     return rows
+
+
+def claims(rows: list[dict], reference_dps: int, th: dict, inputs: list[str]) -> dict:
+    """The claims of appendix B that the per-f rows measure, each with its control (the same test
+    on the other end of the f-family)."""
+    by_f = {r["f"]: r for r in rows}
+    for f in (0.0, 1.0):
+        if f not in by_f:
+            raise ValueError(f"folded_chain.f_values must hold f = {f:g}: a claim of appendix B reads it")
+    f0, f1 = by_f[0.0], by_f[1.0]
+    err, t_err = th["error_max"], th["fall_time_error_max"]
+    key, t_key = {"claims.folded_chain.error_max": err}, {"claims.folded_chain.fall_time_error_max": t_err}
+    cm_time, ff_time = float(f0["fall_time_exact"]), math.sqrt(2.0)  # sqrt(l/4g) B(3/4, 1/2), sqrt(2 l/g)
+    out = {}
+    cm_off = abs(f1["fall_time"] / cm_time - 1.0)
+    out["calkin-march"] = cl.entry(
+        {"error": f0["calkin_march_error"], "fall_time": f0["fall_time"],
+         "fall_time_freefall_ratio": f0["fall_time_freefall_ratio"]},
+        key, cl.verdict(f0["calkin_march_error"] < err),
+        cl.control("f = 1: the Calkin-March fall time against the fall at f = 1",
+                   {"fall_time": f1["fall_time"], "calkin_march_fall_time": cm_time, "rel_error": cm_off},
+                   cl.verdict(cm_off < err)), inputs)
+    ff_off = abs(f0["fall_time"] / ff_time - 1.0)
+    out["free-fall"] = cl.entry(
+        {"error": f1["free_fall_error"], "fall_time": f1["fall_time"]},
+        key, cl.verdict(f1["free_fall_error"] < err),
+        cl.control("f = 0: the free-fall time sqrt(2 l/g) against the fall at f = 0",
+                   {"fall_time": f0["fall_time"], "free_fall_time": ff_time, "rel_error": ff_off},
+                   cl.verdict(ff_off < err)), inputs)
+    e = max(r["fall_time_rel_error"] for r in rows)
+    q = max(r["fall_time_quadrature_rel_error"] for r in rows)
+    o = max(r["ode_fall_time_rel_error"] for r in rows)
+    out["fall-time"] = cl.entry(
+        {"n_f": len(rows), "rel_error_max": e, "quadrature_rel_error_max": q, "ode_rel_error_max": o,
+         "reference_dps": reference_dps},
+        t_key, cl.verdict(max(e, o) < t_err), cl.NO_CONTROL, inputs)
+    r_max = max(r["energy_residual_max"] for r in rows)
+    b_max = max(r["energy_budget_residual_max"] for r in rows)
+    lossy = max(rows, key=lambda r: r["f"])
+    lost = lossy["dissipated_total_over_initial_pe_drop"]
+    out["energy-balance"] = cl.entry(
+        {"residual_max": r_max, "budget_residual_max": b_max}, key, cl.verdict(max(r_max, b_max) < err),
+        cl.control(f"the fold's dissipation E left out of the budget, f = {lossy['f']:g}",
+                   {"f": lossy["f"], "budget_residual": lost}, cl.verdict(lost < err)), inputs)
+    return out
 
 
 # ------------------------------------------------------------------------------------------

@@ -13,6 +13,7 @@ import sympy as sp
 
 from .. import peeling as pl
 from ..provenance import provenance, read_json, write_csv, write_json
+from . import claims as cl
 
 
 def _theta_grid(p):
@@ -149,14 +150,28 @@ WAVE_UNITS = {
 }
 
 
-def run(p: dict, audit_json, curves_csv, gap_csv, wave_csv, checks_json) -> dict:
-    """The peel force curves, Kendall's gap, the wave-speed limit and the checks, to the files given."""
+def run(p: dict, audit_json, curves_csv, gap_csv, wave_csv, checks_json, claim_thresholds: dict) -> dict:
+    """The peel force curves, Kendall's gap, the wave-speed limit and the checks, to the files
+    given; the checks' claims block (``claim_thresholds``: config ``claims.peeling``)."""
     start = time.perf_counter()
     c, g, w = curves(p), gap(p), wave_speed(p)
     ch = checks(p, audit_json)
+    ch["claims"] = claims(ch, claim_thresholds, cl.relative([audit_json], checks_json))
     prov = provenance(p, time.perf_counter() - start)
     write_csv(curves_csv, c, CURVE_UNITS, prov)
     write_csv(gap_csv, g, GAP_UNITS, prov)
     write_csv(wave_csv, w, WAVE_UNITS, prov)
     write_json(checks_json, ch, prov)
     return ch
+
+
+def claims(ch: dict, th: dict, inputs: list[str]) -> dict:
+    """The peeling-numerics claim of appendix C: the extremes within ``claims.peeling.rel_error_max``
+    of mpmath, and the limits and the derived law as stated."""
+    tol = th["rel_error_max"]
+    keys = ("max_rel_error", "small_angle_coefficient", "kendall_tends_to_rivlin",
+            "derived_equals_law_with_inertia", "quasi_static_equals_rivlin_kendall")
+    ok = (ch["max_rel_error"] < tol and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
+          and ch["quasi_static_equals_rivlin_kendall"])
+    return {"peeling-numerics": cl.entry({k: ch[k] for k in keys}, {"claims.peeling.rel_error_max": tol},
+                                         cl.verdict(ok), cl.NO_CONTROL, inputs)}

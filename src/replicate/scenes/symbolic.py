@@ -10,6 +10,7 @@ from ..paper import load_paper
 from ..provenance import provenance, read_json, write_csv, write_json
 from ..symbolic.audit import run_audit
 from ..symbolic.mutations import MUTATION_FIELDS, run_mutations
+from . import claims as cl
 
 CSV_FIELDS = (
     "label",
@@ -52,9 +53,10 @@ def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: di
 
 
 def mutations(paper: str | Path, audit_json: str | Path, out_csv: str | Path, out_json: str | Path,
-              params: dict) -> dict:
+              params: dict, groups: dict) -> dict:
     """Plant typos in every derivable formula, rerun the checks that read it (as the audit's
-    records say), and record the verdicts."""
+    records say), and record the verdicts; then the claims block of the audit's claims
+    (``groups``: each claim's ``labels`` or ``sections``, from config/claims.yaml)."""
     start = time.perf_counter()
     records = read_json(audit_json)["records"]
     rows, summary = run_mutations(load_paper(paper), records, per_label=int(params["mutations_per_formula"]),
@@ -63,5 +65,41 @@ def mutations(paper: str | Path, audit_json: str | Path, out_csv: str | Path, ou
     prov = provenance(params, wall, paper=str(paper))
     columns = {k: [r[k] for r in rows] for k in MUTATION_FIELDS}
     write_csv(out_csv, columns, {k: ("s" if k == "seconds" else "") for k in MUTATION_FIELDS}, prov)
+    summary["claims"] = claims(records, rows, groups, cl.relative([audit_json], out_json))
     write_json(out_json, summary, prov)
     return summary
+
+
+def claims(records: list[dict], rows: list[dict], groups: dict, inputs: list[str]) -> dict:
+    """Each audit claim: the verdicts of its records (a claim whose record fails as printed is
+    partly reproduced); its control, the mutation study's typos in the formulas those records
+    read: caught when one of the claim's records then fails (or cannot read the formula).  The
+    control's call is the claim's on the typed paper: not reproduced if every typo is caught,
+    partly if some are, reproduced (the check cannot tell) if none is."""
+    by_label = {r["label"]: r for r in records}
+    out = {}
+    for cid, group in sorted(groups.items()):
+        if "sections" in group:
+            mine = [r for r in records if r["section"] in group["sections"]]
+            counts = {v: sum(r["verdict"] == v for r in mine) for v in ("holds", "holds-if", "fails", "definition")}
+            measured = {"counts": counts, "equations": len(mine)}
+        else:
+            missing = [lab for lab in group["labels"] if lab not in by_label]
+            if missing:
+                raise ValueError(f"claim {cid}: the audit has no record {missing}")
+            mine = [by_label[lab] for lab in group["labels"]]
+            measured = {"verdicts": {r["label"]: r["verdict"] for r in mine}}
+        labels = {r["label"] for r in mine}
+        fails = [r["label"] for r in mine if r["verdict"] == "fails"]
+        planted = [m for m in rows if labels & set(m["record"].split("; "))]
+        caught = [m for m in planted if m["verdict"] == "error" or labels & set(m["message"].split(", "))]
+        if planted:
+            ctrl = cl.control(
+                "a typo planted in each formula the claim's checks read (the mutation study)",
+                {"typos": len(planted), "caught": len(caught),
+                 "survivors": [f"{m['formula']}: {m['mutant']}" for m in planted if m not in caught]},
+                cl.NOT if len(caught) == len(planted) else cl.PARTLY if caught else cl.REPRODUCED)
+        else:
+            ctrl = cl.NO_CONTROL
+        out[cid] = cl.entry(measured, {}, cl.verdict(not fails, True), ctrl, inputs)
+    return out

@@ -13,6 +13,7 @@ from .. import contact_points as cp
 from .. import touchdown as td
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
+from . import claims as cl
 from .contacts import classify, extrapolated, frames_table, last_change, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
@@ -92,10 +93,11 @@ def _crossing(xs, ys, level: float) -> float | None:
     return None
 
 
-def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) -> dict:
+def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json, claim_thresholds: dict) -> dict:
     """The table over N, dt and V; per (N, dt) the measured thresholds (where the criterion
     |s0'|/sqrt(sigma-/mu) rises through 1 and where the floor's concentrated force turns
-    positive), against the quasi-static prediction at a/h = 1; their convergence in N."""
+    positive), against the quasi-static prediction at a/h = 1; their convergence in N; the
+    claims block (``claim_thresholds``: config ``claims.lowering``)."""
     rows = sorted((row for p in inputs for row in read_json(p)["rows"]), key=lambda r: (-r["dt"], r["N"], r["speed"]))
     wall = sum(r["wall_time_s"] for r in rows)
     predicted = float(lowering_critical_speed(1.0 / params["measure_height"]) * math.sqrt(params["measure_height"]))
@@ -124,8 +126,26 @@ def lowering_summary(inputs: list[str | Path], params: dict, out_csv, out_json) 
     slow = [r for r in fin if r["speed"] < 0.8 * predicted]
     out["quasi_static_speed_error_below_threshold"] = (
         max(abs(r["touchdown_speed"] / r["quasi_static_touchdown_speed"] - 1) for r in slow) if slow else None)
+    out["claims"] = lowering_claims(out, claim_thresholds, cl.relative(inputs, out_json))
     write_json(out_json, out, prov)
     return out
+
+
+def lowering_claims(s: dict, th: dict, inputs: list[str]) -> dict:
+    """The lowering-threshold claim: the simulated criterion's threshold and the floor reaction's
+    agree, and lie near the quasi-static prediction, each within ``claims.lowering.agreement_rel``."""
+    fin, vc, tol = s["finest"], s["predicted_critical_speed"], th["agreement_rel"]
+    crit, force = fin["criterion_threshold"], fin["force_threshold"]
+    measured = {"N": fin["N"], "criterion_threshold": crit, "force_threshold": force, "predicted": vc,
+                "quasi_static_speed_error_below_threshold": s["quasi_static_speed_error_below_threshold"]}
+    if crit is None or force is None:
+        agree = near = False
+    else:
+        agree = abs(force / crit - 1) <= tol
+        near = all(abs(x / vc - 1) <= tol for x in (crit, force))
+    measured.update(agree=agree, near_prediction=near)
+    return {"lowering-threshold": cl.entry(measured, {"claims.lowering.agreement_rel": tol},
+                                           cl.verdict(agree and near, agree), cl.NO_CONTROL, inputs)}
 
 
 # ------------------------------------------------------------------------------------------
@@ -171,9 +191,9 @@ def vibration_one(n_links: int, dt: float, params: dict, series_csv, frames_csv,
     return out
 
 
-def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json) -> dict:
+def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json, claim_thresholds: dict) -> dict:
     """The phase bins of every run in one table; the finest run's fast down and up parts, and
-    their convergence in N."""
+    their convergence in N; the claims block (``claim_thresholds``: config ``claims.vibration``)."""
     runs = sorted((read_json(p) for p in inputs), key=lambda r: (-r["dt"], r["N"]))
     rows = [{"N": r["N"], "dt": r["dt"], **b} for r in runs for b in r["bins"]]
     wall = sum(r["cost"]["wall_time_s"] for r in runs)
@@ -205,5 +225,28 @@ def vibration_summary(inputs: list[str | Path], params: dict, out_csv, out_json)
                                           th["smooth_narrowing"])
     by_dt = sorted((r for r in runs if r["N"] == params["n_fixed"]), key=lambda r: -r["dt"])
     out["down_jump_change_in_dt"] = last_change([r["parts"]["down"]["jump_deg"] for r in by_dt])
+    out["claims"] = vibration_claims(out, th, claim_thresholds, cl.relative(inputs, out_json))
     write_json(out_json, out, prov)
+    return out
+
+
+def vibration_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> dict:
+    """The vibrated-touchdown claim (``th``: ``vibration.thresholds``) and the vibrated line's
+    part of the impact-force claim (``claim_th``: ``claims.vibration``)."""
+    d, u = s["parts"]["down"], s["parts"]["up"]
+    keys = {f"vibration.thresholds.{k}": th[k] for k in ("kink_deg", "force", "smooth_deg", "smooth_narrowing")}
+    ok = s["down_kinked"] and s["up_smooth"]
+    up_call = s["up_contact"]["call"]
+    out = {"vibrated-touchdown": cl.entry(
+        {"down": {k: d[k] for k in ("jump_deg", "force", "criterion")}, "down_kinked": s["down_kinked"],
+         "up": {k: u[k] for k in ("jump_deg", "force", "criterion")}, "up_smooth": s["up_smooth"],
+         "up_call": up_call, "up_bend_by_n": s["up_bend_by_n"], "up_narrowing": s["up_bend_narrowing"],
+         "down_bend_by_n": s["down_bend_by_n"], "down_narrowing": s["down_bend_narrowing"]},
+        keys, cl.verdict(ok and up_call == "smooth", ok), cl.NO_CONTROL, inputs)}
+    tol = claim_th["force_rel_tolerance"]
+    ratio = d["force"] / d["force_predicted"] if d["force_predicted"] > 0 else None
+    out["impact-force"] = cl.entry(
+        {"force": d["force"], "force_predicted": d["force_predicted"], "force_over_predicted": ratio},
+        {"claims.vibration.force_rel_tolerance": tol},
+        cl.verdict(ratio is not None and abs(ratio - 1.0) <= tol), cl.NO_CONTROL, inputs)
     return out

@@ -1,0 +1,169 @@
+# The claims of the paper that the status page gives a verdict on (replicate.status reads this file).
+# Each claim: id; section of the paper; statement (the paper's claim, MyST: formulas in $...$ with the
+# book's macros); paper (where it is stated, equation labels in {eq}-free text); source: where its entry
+# is read, in the source syntax of config/expected_results.yaml (compact: file#path.to.key), one entry or a
+# list of entries (a claim measured by several scenes).  An entry is the `claims` block a scene's summary
+# writes (replicate.scenes.claims): measured values, thresholds by config key, call, control, inputs.
+# A claim read from several entries is reproduced if every entry is, not reproduced if none is
+# reproduced or partly, else partly.  For the audit's claims, labels (records of the audit) or
+# sections (all records of those sections) say which records the claim reads; the audit_mutations
+# rule writes their entries.  The lowest acceptable verdict of each claim is in expected_results.yaml.
+claims:
+- id: jump-conditions
+  section: II
+  statement: The kinematic and momentum/energy jump conditions and their sum-jump forms follow from the balances across a moving shock.
+  paper: eqs. 1-12 (position_compatibility ... momentum_jump_basis)
+  sections: [governing]
+  source: symbolic/mutations.json#claims.jump-conditions
+- id: invariant-energy
+  section: III
+  statement: >-
+    The translation-invariant energy injection $E$ and its forms, including
+    $E = \tfrac14 \partial_t s_0 \jump{\sigma}\norm{\jump{\partial_s\bX}}$ and the relation to Virga's dissipation.
+  paper: eqs. 13-29
+  sections: [invariance]
+  source: symbolic/mutations.json#claims.invariant-energy
+- id: compatibility
+  section: IV
+  statement: >-
+    Momentum and energy supplies obey
+    $E\norm{\add{\partial_s\bX}} = -\tfrac12 \partial_t s_0\, \bP\cdot\add{\partial_s\bX}\norm{\jump{\partial_s\bX}}$.
+  paper: compatibility_relation (eq. 30)
+  labels: [compatibility_relation, "prose:P_orthogonal_without_energy"]
+  source: symbolic/mutations.json#claims.compatibility
+- id: conserving
+  section: V
+  statement: >-
+    $E = 0$ requires continuous tension or tangents; $\jump{\sigma} = 0$ is equivalent to
+    $\bP\cdot\add{\partial_s\bX} = 0$; kinks with $\bP = 0$ are lariats.
+  paper: eqs. 31-35
+  labels: [jump_sigma_zero, momentum_projection_zero, "prose:jump_sigma_iff_projection", "prose:lariat"]
+  source: symbolic/mutations.json#claims.conserving
+- id: kinematics
+  section: VI
+  statement: >-
+    Impact: $T_1 = T_2 + V$, $\partial_t s_0 = -T_1$; pick-up: $T_2 = T_1 + V$, $\partial_t s_0 = -T_2$
+    (and, in the kink-criterion paragraph, $\partial_t s_0 = -T_2$ for impact).
+  paper: velocity_constraint, shock_speed
+  labels: ["prose:impact_kinematics", "prose:pickup_kinematics", "prose:impact_speed_in_kink_criterion"]
+  source: symbolic/mutations.json#claims.kinematics
+- id: asymmetry
+  section: VI
+  statement: On a smooth plane a kink is always admissible at impact and never at pick-up unless $\bP$ vanishes.
+  paper: compatibility_inequality (eq. 36), Figs. 3b and 4b
+  labels: [compatibility_inequality, "prose:impact_always_admissible", "prose:pickup_never_admissible",
+           "prose:smooth_contact_no_force"]
+  source: symbolic/mutations.json#claims.asymmetry
+- id: admissibility-maps
+  section: VI
+  statement: Admissibility diagrams and maps over tangent angles and speeds.
+  paper: Figs. 3b, 4b
+  source: admissibility/checks.json#claims.admissibility-maps
+- id: catenary
+  section: VI
+  statement: >-
+    Steady axially moving catenary: $\sigma = \mu T^2 - \bg\cdot\uvc{n}/\kappa < \mu T^2$ on an arch.
+  paper: prose of section VI
+  labels: ["prose:steady_catenary_tension", "prose:catenary_arch_sub_wave_speed"]
+  source: symbolic/mutations.json#claims.catenary
+- id: kink-criterion
+  section: VI
+  statement: A kink forms at impact iff $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$.
+  paper: projection_momentum (eq. 37)
+  labels: [projection_momentum, "prose:kink_criterion"]
+  source: symbolic/mutations.json#claims.kink-criterion
+- id: kink-criterion-arches
+  section: VI
+  statement: >-
+    The criterion always holds for a steady concave-down catenary arch, but need not hold for transient
+    configurations.
+  paper: prose of section VI
+  source: admissibility/checks.json#claims.kink-criterion-arches
+- id: clausius-duhem
+  section: A
+  statement: $E \le 0$ follows from the Clausius-Duhem inequality.
+  paper: eqs. A1-A3
+  sections: [clausius_duhem]
+  source: symbolic/mutations.json#claims.clausius-duhem
+- id: folded-chain-virga
+  section: B
+  statement: Fold tensions, shock equation and support force agree with Virga (2015) eqs. 6.6-6.7.
+  paper: eqs. B1-B7
+  labels: [falling_chain_sigma, shock_governing_equation, falling_chain_dynamic_weight]
+  source: symbolic/mutations.json#claims.folded-chain-virga
+- id: calkin-march
+  section: B
+  statement: $f = 0$ conserves energy and reproduces Calkin & March (1989).
+  paper: $v^2 = g x (2l - x)/(l - x)$
+  source: folded_chain/claims.json#claims.calkin-march
+- id: free-fall
+  section: B
+  statement: $f = 1$ is free fall, with support force $\mu g (l + 3x)/2$.
+  paper: $x = g t^2/2$
+  source: folded_chain/claims.json#claims.free-fall
+- id: fall-time
+  section: B
+  statement: The fold's motion and the fall time for every $f$ in $[0, 1]$.
+  paper: shock_governing_equation (eq. B6)
+  source: folded_chain/claims.json#claims.fall-time
+- id: energy-balance
+  section: B
+  statement: The energy lost is that dissipated at the fold, $\mathrm{d}(KE + PE)/\mathrm{d}t = E$.
+  paper: energy_prescription_1 (eq. B2)
+  source: folded_chain/claims.json#claims.energy-balance
+- id: rivlin-kendall
+  section: C
+  statement: The quasi-static inextensible limit recovers Rivlin-Kendall, $\Gamma = (F/b)(1 - \cos\theta)$.
+  paper: kendall_comparison_equation (eq. C4)
+  labels: [kendall_comparison_equation, "prose:peel_force_with_inertia"]
+  source: symbolic/mutations.json#claims.rivlin-kendall
+- id: peeling-numerics
+  section: C
+  statement: Peel force with inertia and elasticity, limits and extremes.
+  paper: appendix C
+  source: peeling/checks.json#claims.peeling-numerics
+- id: pile-kinematics
+  section: D
+  statement: >-
+    Textbook models of a string pulled from a pile beg the question of the kinematics: they violate
+    velocity compatibility.
+  paper: prose of appendix D
+  labels: ["prose:heap_textbook_lift"]
+  source: symbolic/mutations.json#claims.pile-kinematics
+- id: bubble-blade-pickup
+  section: VI
+  statement: A blade at the pick-up point can sustain a pick-up kink (the chain bubble, Fig. 5 (b)-(c)).
+  paper: Fig. 5; prose of section VI
+  source: bubble/summary.json#claims.bubble-blade-pickup
+- id: bubble-free-pickup
+  section: VI
+  statement: Once the blade is retracted, the pick-up point becomes smooth.
+  paper: Fig. 5; prose of section VI
+  source: bubble/summary.json#claims.bubble-free-pickup
+- id: bubble-impact
+  section: VI
+  statement: Later, the impact point undergoes a transition from smooth to kinked (Fig. 5 (e)-(f)).
+  paper: Fig. 5; prose of section VI
+  source: bubble/summary.json#claims.bubble-impact
+- id: impact-force
+  section: VI
+  statement: >-
+    At a kinked impact the surface's reaction is
+    $\bP\cdot\uvc{N} = -(\sigma^- - \mu \partial_t s_0^2)\sin\theta$.
+  paper: projection_momentum (eq. 37)
+  source: [bubble/summary.json#claims.impact-force, vibration/summary.json#claims.impact-force]
+- id: lowering-threshold
+  section: VI
+  statement: >-
+    A kink forms at impact iff $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$: a line lowered onto a floor touches
+    down with a kink only above a critical speed ($\tfrac{\sqrt3}{2}\sqrt{g h}$ at $a/h = 1$ in the
+    quasi-static line).
+  paper: projection_momentum; the kink criterion
+  source: lowering/summary.json#claims.lowering-threshold
+- id: vibrated-touchdown
+  section: VI
+  statement: >-
+    A vibrated pendant chain kinks at touchdown during sufficiently rapid downward motion and picks up
+    smoothly during upward motion (Gobat & Grosenbaugh).
+  paper: prose of section VI
+  source: vibration/summary.json#claims.vibrated-touchdown
