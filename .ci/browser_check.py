@@ -2,7 +2,8 @@
 
 For each page and width it checks that nothing is clipped (the page does not scroll sideways; a
 table either fits its column or scrolls inside its own frame, and at desktop width fits), that
-every figure loaded and fits, that the local MathJax typeset every formula, and that the page
+every figure loaded and fits, that at desktop width no table breaks a word across lines (a
+verdict read "reprodu-ced"), that the local MathJax typeset every formula, and that the page
 asked nothing of the network (resources are read from the Performance API; host names are also
 made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390].
 Exit status 1 lists each problem; 2 if no Chromium is found.
@@ -39,6 +40,26 @@ PROBE = r"""
         out.problems.push("table " + i + " does not fit at desktop width: " + t.scrollWidth + " px in " + room + " px");
       if (r.right > window.innerWidth + 1 && !scrolls)
         out.problems.push("table " + i + " runs off the page");
+    });
+    if (desktop) document.querySelectorAll("main table").forEach(function (t, i) {
+      // at desktop width no word of a table's text (a verdict, a statement) is broken across lines
+      var walker = document.createTreeWalker(t, NodeFilter.SHOW_TEXT, null);
+      var broken = [];
+      while (walker.nextNode()) {
+        var node = walker.currentNode;
+        if (node.parentElement.closest("code, pre, mjx-container, .math")) continue;
+        var re = /[A-Za-z]{3,}/g, m;
+        while ((m = re.exec(node.data)) !== null) {
+          var range = document.createRange();
+          range.setStart(node, m.index);
+          range.setEnd(node, m.index + m[0].length);
+          var lines = {};
+          Array.prototype.forEach.call(range.getClientRects(), function (r) { if (r.width > 0) lines[Math.round(r.top)] = 1; });
+          if (Object.keys(lines).length > 1) broken.push(m[0]);
+        }
+      }
+      if (broken.length)
+        out.problems.push("table " + i + " breaks words across lines: " + broken.slice(0, 5).join(", "));
     });
     document.querySelectorAll("main img").forEach(function (im) {
       if (!im.complete || im.naturalWidth === 0) out.problems.push("figure not loaded: " + im.getAttribute("src"));

@@ -236,15 +236,14 @@ audit_mutations_survivors:
   - 15
   - 60
 status_claims:
-  json: status/status.json
-  path:
-  - claims
+  source: status/status.json#claims
+  class: status-claims
   widths:
   - 6
-  - 12
-  - 34
-  - 18
-  - 30
+  - 14
+  - 36
+  - 20
+  - 24
   columns:
   - header: section
     field: section
@@ -255,8 +254,28 @@ status_claims:
     field: claim
   - header: paper
     field: paper
-  - header: measured here
-    field: measured
+  - header: negative control
+    field: control_summary
+status_freshness:
+  source: status/status.json#freshness
+  empty: None.
+  widths:
+  - 30
+  - 12
+  - 25
+  - 33
+  columns:
+  - header: file
+    field: file
+    style: code
+  - header: problem
+    field: problem
+  - header: input
+    field: input
+    style: code
+    default: "–"
+  - header: how to remake it
+    field: remedy
 status_headlines:
   json: status/status.json
   path:

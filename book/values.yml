@@ -9,6 +9,8 @@ status_partly: status/status.json#counts.partly
 status_not: status/status.json#counts.not_reproduced
 status_headlines: status/status.json#counts.headlines
 status_headlines_ok: status/status.json#counts.headlines_ok
+status_controls: status/status.json#counts.controls
+status_controls_differ: status/status.json#counts.controls_differ
 fidelity: {source: status/status.json#provenance.config.fidelity, style: code}
 git_commit: {source: status/status.json#provenance.git_commit, style: code}
 git_dirty: status/status.json#provenance.git_dirty
@@ -206,3 +208,200 @@ pickup_energy_load: {source: chain_validation/summary.json#pickup.energy_load, f
 continuum_support_f0: {source: folded_discrete/summary.json#continuum_support_f0, format: .4f}
 support_finest_rattle: {source: folded_discrete/summary.json#finest.rattle.support_rel_diff_f0, format: .1e}
 support_finest_moreau: {source: folded_discrete/summary.json#finest.moreau.support_rel_diff_f0, format: .1e}
+# the status page's claims (book/status.md): each claim's entry, as its scene's summary wrote it
+cl_jump_conditions_equations: symbolic/mutations.json#claims.jump-conditions.measured.equations
+cl_jump_conditions_counts: symbolic/mutations.json#claims.jump-conditions.measured.counts
+cl_jump_conditions_caught: symbolic/mutations.json#claims.jump-conditions.control.measured.caught
+cl_jump_conditions_typos: symbolic/mutations.json#claims.jump-conditions.control.measured.typos
+cl_jump_conditions_verdict: {source: status/status.json#by_id.jump-conditions.verdict, style: bold}
+cl_jump_conditions_thresholds: {source: status/status.json#by_id.jump-conditions.thresholds, format: g}
+cl_jump_conditions_control: status/status.json#by_id.jump-conditions.control_summary
+cl_invariant_energy_equations: symbolic/mutations.json#claims.invariant-energy.measured.equations
+cl_invariant_energy_counts: symbolic/mutations.json#claims.invariant-energy.measured.counts
+cl_invariant_energy_caught: symbolic/mutations.json#claims.invariant-energy.control.measured.caught
+cl_invariant_energy_typos: symbolic/mutations.json#claims.invariant-energy.control.measured.typos
+cl_invariant_energy_verdict: {source: status/status.json#by_id.invariant-energy.verdict, style: bold}
+cl_invariant_energy_thresholds: {source: status/status.json#by_id.invariant-energy.thresholds, format: g}
+cl_invariant_energy_control: status/status.json#by_id.invariant-energy.control_summary
+cl_compatibility_records: symbolic/mutations.json#claims.compatibility.measured.verdicts
+cl_compatibility_caught: symbolic/mutations.json#claims.compatibility.control.measured.caught
+cl_compatibility_typos: symbolic/mutations.json#claims.compatibility.control.measured.typos
+cl_compatibility_verdict: {source: status/status.json#by_id.compatibility.verdict, style: bold}
+cl_compatibility_thresholds: {source: status/status.json#by_id.compatibility.thresholds, format: g}
+cl_compatibility_control: status/status.json#by_id.compatibility.control_summary
+cl_conserving_records: symbolic/mutations.json#claims.conserving.measured.verdicts
+cl_conserving_caught: symbolic/mutations.json#claims.conserving.control.measured.caught
+cl_conserving_typos: symbolic/mutations.json#claims.conserving.control.measured.typos
+cl_conserving_verdict: {source: status/status.json#by_id.conserving.verdict, style: bold}
+cl_conserving_thresholds: {source: status/status.json#by_id.conserving.thresholds, format: g}
+cl_conserving_control: status/status.json#by_id.conserving.control_summary
+cl_kinematics_records: symbolic/mutations.json#claims.kinematics.measured.verdicts
+cl_kinematics_caught: symbolic/mutations.json#claims.kinematics.control.measured.caught
+cl_kinematics_typos: symbolic/mutations.json#claims.kinematics.control.measured.typos
+cl_kinematics_verdict: {source: status/status.json#by_id.kinematics.verdict, style: bold}
+cl_kinematics_thresholds: {source: status/status.json#by_id.kinematics.thresholds, format: g}
+cl_kinematics_control: status/status.json#by_id.kinematics.control_summary
+cl_asymmetry_records: symbolic/mutations.json#claims.asymmetry.measured.verdicts
+cl_asymmetry_caught: symbolic/mutations.json#claims.asymmetry.control.measured.caught
+cl_asymmetry_typos: symbolic/mutations.json#claims.asymmetry.control.measured.typos
+cl_asymmetry_verdict: {source: status/status.json#by_id.asymmetry.verdict, style: bold}
+cl_asymmetry_thresholds: {source: status/status.json#by_id.asymmetry.thresholds, format: g}
+cl_asymmetry_control: status/status.json#by_id.asymmetry.control_summary
+cl_catenary_records: symbolic/mutations.json#claims.catenary.measured.verdicts
+cl_catenary_caught: symbolic/mutations.json#claims.catenary.control.measured.caught
+cl_catenary_typos: symbolic/mutations.json#claims.catenary.control.measured.typos
+cl_catenary_verdict: {source: status/status.json#by_id.catenary.verdict, style: bold}
+cl_catenary_thresholds: {source: status/status.json#by_id.catenary.thresholds, format: g}
+cl_catenary_control: status/status.json#by_id.catenary.control_summary
+cl_kink_criterion_records: symbolic/mutations.json#claims.kink-criterion.measured.verdicts
+cl_kink_criterion_caught: symbolic/mutations.json#claims.kink-criterion.control.measured.caught
+cl_kink_criterion_typos: symbolic/mutations.json#claims.kink-criterion.control.measured.typos
+cl_kink_criterion_verdict: {source: status/status.json#by_id.kink-criterion.verdict, style: bold}
+cl_kink_criterion_thresholds: {source: status/status.json#by_id.kink-criterion.thresholds, format: g}
+cl_kink_criterion_control: status/status.json#by_id.kink-criterion.control_summary
+cl_clausius_duhem_equations: symbolic/mutations.json#claims.clausius-duhem.measured.equations
+cl_clausius_duhem_counts: symbolic/mutations.json#claims.clausius-duhem.measured.counts
+cl_clausius_duhem_caught: symbolic/mutations.json#claims.clausius-duhem.control.measured.caught
+cl_clausius_duhem_typos: symbolic/mutations.json#claims.clausius-duhem.control.measured.typos
+cl_clausius_duhem_verdict: {source: status/status.json#by_id.clausius-duhem.verdict, style: bold}
+cl_clausius_duhem_thresholds: {source: status/status.json#by_id.clausius-duhem.thresholds, format: g}
+cl_clausius_duhem_control: status/status.json#by_id.clausius-duhem.control_summary
+cl_folded_chain_virga_records: symbolic/mutations.json#claims.folded-chain-virga.measured.verdicts
+cl_folded_chain_virga_caught: symbolic/mutations.json#claims.folded-chain-virga.control.measured.caught
+cl_folded_chain_virga_typos: symbolic/mutations.json#claims.folded-chain-virga.control.measured.typos
+cl_folded_chain_virga_verdict: {source: status/status.json#by_id.folded-chain-virga.verdict, style: bold}
+cl_folded_chain_virga_thresholds: {source: status/status.json#by_id.folded-chain-virga.thresholds, format: g}
+cl_folded_chain_virga_control: status/status.json#by_id.folded-chain-virga.control_summary
+cl_rivlin_kendall_records: symbolic/mutations.json#claims.rivlin-kendall.measured.verdicts
+cl_rivlin_kendall_caught: symbolic/mutations.json#claims.rivlin-kendall.control.measured.caught
+cl_rivlin_kendall_typos: symbolic/mutations.json#claims.rivlin-kendall.control.measured.typos
+cl_rivlin_kendall_verdict: {source: status/status.json#by_id.rivlin-kendall.verdict, style: bold}
+cl_rivlin_kendall_thresholds: {source: status/status.json#by_id.rivlin-kendall.thresholds, format: g}
+cl_rivlin_kendall_control: status/status.json#by_id.rivlin-kendall.control_summary
+cl_pile_kinematics_records: symbolic/mutations.json#claims.pile-kinematics.measured.verdicts
+cl_pile_kinematics_caught: symbolic/mutations.json#claims.pile-kinematics.control.measured.caught
+cl_pile_kinematics_typos: symbolic/mutations.json#claims.pile-kinematics.control.measured.typos
+cl_pile_kinematics_verdict: {source: status/status.json#by_id.pile-kinematics.verdict, style: bold}
+cl_pile_kinematics_thresholds: {source: status/status.json#by_id.pile-kinematics.thresholds, format: g}
+cl_pile_kinematics_control: status/status.json#by_id.pile-kinematics.control_summary
+cl_cm_error: {source: folded_chain/claims.json#claims.calkin-march.measured.error, format: .1e}
+cl_cm_time: {source: folded_chain/claims.json#claims.calkin-march.measured.fall_time, format: .12f}
+cl_cm_ratio: {source: folded_chain/claims.json#claims.calkin-march.measured.fall_time_freefall_ratio, format: .10f}
+cl_cm_ctrl_time: {source: folded_chain/claims.json#claims.calkin-march.control.measured.calkin_march_fall_time, format: .6f}
+cl_cm_ctrl_fall: {source: folded_chain/claims.json#claims.calkin-march.control.measured.fall_time, format: .6f}
+cl_cm_ctrl_off: {source: folded_chain/claims.json#claims.calkin-march.control.measured.rel_error, format: .1e}
+cl_calkin_march_verdict: {source: status/status.json#by_id.calkin-march.verdict, style: bold}
+cl_calkin_march_thresholds: {source: status/status.json#by_id.calkin-march.thresholds, format: g}
+cl_calkin_march_control: status/status.json#by_id.calkin-march.control_summary
+cl_ff_error: {source: folded_chain/claims.json#claims.free-fall.measured.error, format: .1e}
+cl_ff_time: {source: folded_chain/claims.json#claims.free-fall.measured.fall_time, format: .12f}
+cl_ff_ctrl_fall: {source: folded_chain/claims.json#claims.free-fall.control.measured.fall_time, format: .6f}
+cl_ff_ctrl_off: {source: folded_chain/claims.json#claims.free-fall.control.measured.rel_error, format: .1e}
+cl_free_fall_verdict: {source: status/status.json#by_id.free-fall.verdict, style: bold}
+cl_free_fall_thresholds: {source: status/status.json#by_id.free-fall.thresholds, format: g}
+cl_free_fall_control: status/status.json#by_id.free-fall.control_summary
+cl_ft_n: folded_chain/claims.json#claims.fall-time.measured.n_f
+cl_ft_dps: folded_chain/claims.json#claims.fall-time.measured.reference_dps
+cl_ft_error: {source: folded_chain/claims.json#claims.fall-time.measured.rel_error_max, format: .1e}
+cl_ft_quad: {source: folded_chain/claims.json#claims.fall-time.measured.quadrature_rel_error_max, format: .1e}
+cl_ft_ode: {source: folded_chain/claims.json#claims.fall-time.measured.ode_rel_error_max, format: .1e}
+cl_fall_time_verdict: {source: status/status.json#by_id.fall-time.verdict, style: bold}
+cl_fall_time_thresholds: {source: status/status.json#by_id.fall-time.thresholds, format: g}
+cl_fall_time_control: status/status.json#by_id.fall-time.control_summary
+cl_eb_residual: {source: folded_chain/claims.json#claims.energy-balance.measured.residual_max, format: .1e}
+cl_eb_budget: {source: folded_chain/claims.json#claims.energy-balance.measured.budget_residual_max, format: .1e}
+cl_eb_ctrl_f: {source: folded_chain/claims.json#claims.energy-balance.control.measured.f, format: g}
+cl_eb_ctrl_lost: {source: folded_chain/claims.json#claims.energy-balance.control.measured.budget_residual, format: .3f}
+cl_energy_balance_verdict: {source: status/status.json#by_id.energy-balance.verdict, style: bold}
+cl_energy_balance_thresholds: {source: status/status.json#by_id.energy-balance.thresholds, format: g}
+cl_energy_balance_control: status/status.json#by_id.energy-balance.control_summary
+cl_am_impact: {source: admissibility/checks.json#claims.admissibility-maps.measured.impact_admissible_fraction_where_reaction, format: .0%}
+cl_am_pickup: admissibility/checks.json#claims.admissibility-maps.measured.pickup_admissible_points
+cl_am_points: admissibility/checks.json#claims.admissibility-maps.measured.pickup_points
+cl_am_e: {source: admissibility/checks.json#claims.admissibility-maps.measured.E_two_ways_max_difference, format: .0e}
+cl_admissibility_maps_verdict: {source: status/status.json#by_id.admissibility-maps.verdict, style: bold}
+cl_admissibility_maps_thresholds: {source: status/status.json#by_id.admissibility-maps.thresholds, format: g}
+cl_admissibility_maps_control: status/status.json#by_id.admissibility-maps.control_summary
+cl_ka_arches: admissibility/checks.json#claims.kink-criterion-arches.measured.arches
+cl_ka_heights: admissibility/checks.json#claims.kink-criterion-arches.measured.heights
+cl_ka_speeds: admissibility/checks.json#claims.kink-criterion-arches.measured.flow_speeds
+cl_ka_cf: {source: admissibility/checks.json#claims.kink-criterion-arches.measured.closed_form_ratio_rel_error_max, format: .0e}
+cl_ka_holds: {source: admissibility/checks.json#claims.kink-criterion-arches.measured.criterion_holds_everywhere, style: yesno}
+cl_ka_min: {source: admissibility/checks.json#claims.kink-criterion-arches.measured.min_ratio, format: .4f}
+cl_ka_smooth: admissibility/checks.json#claims.kink-criterion-arches.measured.lowering_smooth
+cl_ka_examples: admissibility/checks.json#claims.kink-criterion-arches.measured.lowering_examples
+cl_ka_vc: {source: admissibility/checks.json#claims.kink-criterion-arches.measured.lowering_critical_speed_at_a_over_h_1, format: .3f}
+cl_kink_criterion_arches_verdict: {source: status/status.json#by_id.kink-criterion-arches.verdict, style: bold}
+cl_kink_criterion_arches_thresholds: {source: status/status.json#by_id.kink-criterion-arches.thresholds, format: g}
+cl_kink_criterion_arches_control: status/status.json#by_id.kink-criterion-arches.control_summary
+cl_pn_error: {source: peeling/checks.json#claims.peeling-numerics.measured.max_rel_error, format: .0e}
+cl_pn_coef: {source: peeling/checks.json#claims.peeling-numerics.measured.small_angle_coefficient, format: .12g}
+cl_pn_kendall: {source: peeling/checks.json#claims.peeling-numerics.measured.kendall_tends_to_rivlin, style: yesno}
+cl_pn_derived: {source: peeling/checks.json#claims.peeling-numerics.measured.derived_equals_law_with_inertia, style: yesno}
+cl_pn_qs: {source: peeling/checks.json#claims.peeling-numerics.measured.quasi_static_equals_rivlin_kendall, style: yesno}
+cl_peeling_numerics_verdict: {source: status/status.json#by_id.peeling-numerics.verdict, style: bold}
+cl_peeling_numerics_thresholds: {source: status/status.json#by_id.peeling-numerics.thresholds, format: g}
+cl_peeling_numerics_control: status/status.json#by_id.peeling-numerics.control_summary
+cl_bb_jumps: {source: bubble/summary.json#claims.bubble-blade-pickup.measured.jump_deg_by_n, format: .1f}
+cl_bb_call: {source: bubble/summary.json#claims.bubble-blade-pickup.measured.call, style: bold}
+cl_bb_flank: {source: bubble/summary.json#claims.bubble-blade-pickup.measured.flank_angle_deg, format: .2f}
+cl_bb_off: {source: bubble/summary.json#claims.bubble-blade-pickup.measured.error_finest_deg, format: .1f}
+cl_bb_floor: {source: bubble/summary.json#claims.bubble-blade-pickup.measured.floor_force_finest, format: .1e}
+cl_bb_ctrl_jumps: {source: bubble/summary.json#claims.bubble-blade-pickup.control.measured.jump_deg_by_n, format: .1f}
+cl_bb_ctrl_call: {source: bubble/summary.json#claims.bubble-blade-pickup.control.measured.call, style: bold}
+cl_bubble_blade_pickup_verdict: {source: status/status.json#by_id.bubble-blade-pickup.verdict, style: bold}
+cl_bubble_blade_pickup_thresholds: {source: status/status.json#by_id.bubble-blade-pickup.thresholds, format: g}
+cl_bubble_blade_pickup_control: status/status.json#by_id.bubble-blade-pickup.control_summary
+cl_bf_jumps: {source: bubble/summary.json#claims.bubble-free-pickup.measured.jump_deg_by_n, format: .1f}
+cl_bf_over: {source: bubble/summary.json#claims.bubble-free-pickup.measured.jump_over_blade_by_n, format: .2f}
+cl_bf_call: {source: bubble/summary.json#claims.bubble-free-pickup.measured.call, style: bold}
+cl_bf_ratio: {source: bubble/summary.json#claims.bubble-free-pickup.measured.wave_speed_ratio, format: .3f}
+cl_bf_bends: {source: bubble/summary.json#claims.bubble-free-pickup.measured.bend_by_n, format: .2g}
+cl_bf_narrowing: {source: bubble/summary.json#claims.bubble-free-pickup.measured.narrowing, format: .2f}
+cl_bf_carried: {source: bubble/summary.json#claims.bubble-free-pickup.measured.carries_blade_kink, style: yesno}
+cl_bf_ctrl_call: {source: bubble/summary.json#claims.bubble-free-pickup.control.measured.call, style: bold}
+cl_bubble_free_pickup_verdict: {source: status/status.json#by_id.bubble-free-pickup.verdict, style: bold}
+cl_bubble_free_pickup_thresholds: {source: status/status.json#by_id.bubble-free-pickup.thresholds, format: g}
+cl_bubble_free_pickup_control: status/status.json#by_id.bubble-free-pickup.control_summary
+cl_bi_blade_jumps: {source: bubble/summary.json#claims.bubble-impact.measured.blade.jump_deg_by_n, format: .1f}
+cl_bi_blade_bends: {source: bubble/summary.json#claims.bubble-impact.measured.blade.bend_by_n, format: .2g}
+cl_bi_blade_narrowing: {source: bubble/summary.json#claims.bubble-impact.measured.blade.narrowing, format: .2f}
+cl_bi_blade_call: {source: bubble/summary.json#claims.bubble-impact.measured.blade.call, style: bold}
+cl_bi_free_jumps: {source: bubble/summary.json#claims.bubble-impact.measured.free.jump_deg_by_n, format: .1f}
+cl_bi_free_bends: {source: bubble/summary.json#claims.bubble-impact.measured.free.bend_by_n, format: .2g}
+cl_bi_free_narrowing: {source: bubble/summary.json#claims.bubble-impact.measured.free.narrowing, format: .2f}
+cl_bi_free_call: {source: bubble/summary.json#claims.bubble-impact.measured.free.call, style: bold}
+cl_bubble_impact_verdict: {source: status/status.json#by_id.bubble-impact.verdict, style: bold}
+cl_bubble_impact_thresholds: {source: status/status.json#by_id.bubble-impact.thresholds, format: g}
+cl_bubble_impact_control: status/status.json#by_id.bubble-impact.control_summary
+cl_if_bubble: {source: bubble/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
+cl_if_vibration: {source: vibration/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
+cl_impact_force_verdict: {source: status/status.json#by_id.impact-force.verdict, style: bold}
+cl_impact_force_thresholds: {source: status/status.json#by_id.impact-force.thresholds, format: g}
+cl_impact_force_control: status/status.json#by_id.impact-force.control_summary
+cl_lt_n: lowering/summary.json#claims.lowering-threshold.measured.N
+cl_lt_crit: {source: lowering/summary.json#claims.lowering-threshold.measured.criterion_threshold, format: .3f}
+cl_lt_force: {source: lowering/summary.json#claims.lowering-threshold.measured.force_threshold, format: .3f}
+cl_lt_agree: {source: lowering/summary.json#claims.lowering-threshold.measured.agree, style: yesno}
+cl_lt_vc: {source: lowering/summary.json#claims.lowering-threshold.measured.predicted, format: .3f}
+cl_lt_near: {source: lowering/summary.json#claims.lowering-threshold.measured.near_prediction, style: yesno}
+cl_lt_qs: {source: lowering/summary.json#claims.lowering-threshold.measured.quasi_static_speed_error_below_threshold, format: .0%}
+cl_lowering_threshold_verdict: {source: status/status.json#by_id.lowering-threshold.verdict, style: bold}
+cl_lowering_threshold_thresholds: {source: status/status.json#by_id.lowering-threshold.thresholds, format: g}
+cl_lowering_threshold_control: status/status.json#by_id.lowering-threshold.control_summary
+cl_vt_down_jump: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.jump_deg, format: .1f}
+cl_vt_down_force: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.force, format: .3f}
+cl_vt_down_criterion: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.criterion, format: .2f}
+cl_vt_down_kinked: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_kinked, style: yesno}
+cl_vt_up_jump: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.jump_deg, format: .1f}
+cl_vt_up_force: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.force, format: .4f}
+cl_vt_up_criterion: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.criterion, format: .2f}
+cl_vt_up_smooth: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_smooth, style: yesno}
+cl_vt_up_bends: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_bend_by_n, format: .2g}
+cl_vt_up_narrowing: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_narrowing, format: .2f}
+cl_vt_up_call: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_call, style: bold}
+cl_vt_down_bends: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_bend_by_n, format: .2g}
+cl_vt_down_narrowing: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_narrowing, format: .2f}
+cl_vibrated_touchdown_verdict: {source: status/status.json#by_id.vibrated-touchdown.verdict, style: bold}
+cl_vibrated_touchdown_thresholds: {source: status/status.json#by_id.vibrated-touchdown.thresholds, format: g}
+cl_vibrated_touchdown_control: status/status.json#by_id.vibrated-touchdown.control_summary

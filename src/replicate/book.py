@@ -109,6 +109,8 @@ def table(name: str, item: dict, files: Files) -> str:
     if not rows:
         return item.get("empty", "None.") + "\n"
     out = [":::{list-table}", ":header-rows: 1"]
+    if "class" in item:
+        out.append(f":class: {item['class']}")
     if "widths" in item:
         out.append(":widths: " + " ".join(map(str, item["widths"])))
     out.append("")

@@ -219,7 +219,7 @@ def claims(files: Files, claim_defs: list[dict]) -> list[dict]:
     entries hold; a claim whose entry cannot be read is not reproduced, and says why."""
     out = []
     for c in claim_defs:
-        row = {k: c[k] for k in ("id", "section", "statement", "paper")}
+        row = {"id": c["id"], "section": c["section"], "claim": c["statement"], "paper": c["paper"]}
         row["source"] = _sources(c)
         try:
             entries = [_entry(files, s) for s in row["source"]]
@@ -281,7 +281,7 @@ def freshness(files: Files) -> list[dict]:
             src = path.parent / rel
             if not src.is_file():
                 out.append({"file": name, "problem": "input gone", "input": rel,
-                            "remedy": f"remake {rel} (give snakemake its path) or --forcerun the rule that made {name}"})
+                            "remedy": f"remake {rel} (name it to snakemake) or --forcerun the rule that made {name}"})
             elif _created(src) > made:
                 out.append({"file": name, "problem": "stale", "input": rel,
                             "remedy": f"{rel} was made after it: rerun the workflow"})
@@ -314,6 +314,8 @@ def run(files: Files, expected_yaml: str | Path, claims_yaml: str | Path, out_js
         c["control_summary"] = ("none yet" if ctrl == NO_CONTROL else
                                 f"{ctrl['call']}: " + ("came out differently" if ctrl["differs"] else
                                                        "the same as the claim: evidence of nothing"))
+    data["by_id"] = {c["id"]: {k: c[k] for k in ("verdict", "expected", "thresholds", "control_summary")}
+                     for c in data["claims"]}
     data["all_headlines_ok"] = all(h["ok"] for h in data["headlines"])
     data["all_claims_ok"] = all(c["ok"] for c in data["claims"])
     data["counts"] = {
