@@ -3,7 +3,7 @@
 For each page and width it checks that nothing is clipped (the page does not scroll sideways; a
 table either fits its column or scrolls inside its own frame, and at desktop width fits), that
 every figure loaded and fits, that at desktop width no table breaks a word across lines (a
-verdict read "reprodu-ced"), that the local MathJax typeset every formula, and that the page
+verdict read "reprodu-ced") or lets a cell's content run over the next, that the local MathJax typeset every formula, and that the page
 asked nothing of the network (resources are read from the Performance API; host names are also
 made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390].
 Exit status 1 lists each problem; 2 if no Chromium is found.
@@ -43,23 +43,40 @@ PROBE = r"""
     });
     if (desktop) document.querySelectorAll("main table").forEach(function (t, i) {
       // at desktop width no word of a table's text (a verdict, a statement) is broken across lines
+      // (a word: letters between spaces, punctuation aside; a label or a path may break), and no
+      // cell's content runs out of its cell over the next
       var walker = document.createTreeWalker(t, NodeFilter.SHOW_TEXT, null);
       var broken = [];
       while (walker.nextNode()) {
         var node = walker.currentNode;
         if (node.parentElement.closest("code, pre, mjx-container, .math")) continue;
-        var re = /[A-Za-z]{3,}/g, m;
+        var re = /(^|\s)[("']?([A-Za-z]{3,})[)"'.,;:!?]*(?=\s|$)/g, m;
         while ((m = re.exec(node.data)) !== null) {
+          var start = m.index + m[0].indexOf(m[2]);
           var range = document.createRange();
-          range.setStart(node, m.index);
-          range.setEnd(node, m.index + m[0].length);
+          range.setStart(node, start);
+          range.setEnd(node, start + m[2].length);
           var lines = {};
           Array.prototype.forEach.call(range.getClientRects(), function (r) { if (r.width > 0) lines[Math.round(r.top)] = 1; });
-          if (Object.keys(lines).length > 1) broken.push(m[0]);
+          if (Object.keys(lines).length > 1) broken.push(m[2]);
         }
       }
       if (broken.length)
         out.problems.push("table " + i + " breaks words across lines: " + broken.slice(0, 5).join(", "));
+      var over = [];
+      t.querySelectorAll("td, th").forEach(function (cell) {
+        var room = cell.getBoundingClientRect();
+        var wide = cell.scrollWidth > cell.clientWidth + 1;
+        cell.querySelectorAll("*").forEach(function (e) {  // a formula clipped by its own frame, or past the cell
+          if (e.closest("mjx-assistive-mml")) return;  // MathJax's copy for screen readers, hidden by design
+          var r = e.getBoundingClientRect();
+          if (e.scrollWidth > e.clientWidth + 4 && e.clientWidth > 0 && getComputedStyle(e).overflowX !== "visible") wide = true;
+          if (r.width > 0 && r.right > room.right + 1) wide = true;
+        });
+        if (wide) over.push(cell.textContent.trim().slice(0, 30));
+      });
+      if (over.length)
+        out.problems.push("table " + i + ": " + over.length + " cells run out of their cell: " + over.slice(0, 3).join("; "));
     });
     document.querySelectorAll("main img").forEach(function (im) {
       if (!im.complete || im.naturalWidth === 0) out.problems.push("figure not loaded: " + im.getAttribute("src"));

@@ -239,13 +239,13 @@ status_claims:
   source: status/status.json#claims
   class: status-claims
   widths:
-  - 6
-  - 14
-  - 36
+  - 4
+  - 15
+  - 45
   - 20
-  - 24
+  - 16
   columns:
-  - header: section
+  - header: §
     field: section
   - header: verdict
     field: verdict

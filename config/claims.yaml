@@ -19,15 +19,15 @@ claims:
   section: III
   statement: >-
     The translation-invariant energy injection $E$ and its forms, including
-    $E = \tfrac14 \partial_t s_0 \jump{\sigma}\norm{\jump{\partial_s\bX}}$ and the relation to Virga's dissipation.
+    $E = \tfrac14 \partial_t s_0 \jump{\sigma}|\jump{\partial_s\bX}|^2$ and the relation to Virga's dissipation.
   paper: eqs. 13-29
   sections: [invariance]
   source: symbolic/mutations.json#claims.invariant-energy
 - id: compatibility
   section: IV
   statement: >-
-    Momentum and energy supplies obey
-    $E\norm{\add{\partial_s\bX}} = -\tfrac12 \partial_t s_0\, \bP\cdot\add{\partial_s\bX}\norm{\jump{\partial_s\bX}}$.
+    Momentum and energy supplies obey $E|\add{\partial_s\bX}|^2$
+    $= -\tfrac12 \partial_t s_0\, (\bP\cdot\add{\partial_s\bX})\,|\jump{\partial_s\bX}|^2$.
   paper: compatibility_relation (eq. 30)
   labels: [compatibility_relation, "prose:P_orthogonal_without_energy"]
   source: symbolic/mutations.json#claims.compatibility
@@ -93,13 +93,13 @@ claims:
   source: symbolic/mutations.json#claims.folded-chain-virga
 - id: calkin-march
   section: B
-  statement: $f = 0$ conserves energy and reproduces Calkin & March (1989).
-  paper: $v^2 = g x (2l - x)/(l - x)$
+  statement: $f = 0$ conserves energy and reproduces Calkin & March (1989), $v^2 = g x (2l - x)/(l - x)$.
+  paper: shock_governing_equation at $f = 0$
   source: folded_chain/claims.json#claims.calkin-march
 - id: free-fall
   section: B
-  statement: $f = 1$ is free fall, with support force $\mu g (l + 3x)/2$.
-  paper: $x = g t^2/2$
+  statement: $f = 1$ is free fall, $x = g t^2/2$, with support force $\mu g (l + 3x)/2$.
+  paper: shock_governing_equation at $f = 1$
   source: folded_chain/claims.json#claims.free-fall
 - id: fall-time
   section: B
