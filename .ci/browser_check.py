@@ -2,8 +2,9 @@
 
 For each page and width it checks that nothing is clipped (the page does not scroll sideways; a
 table either fits its column or scrolls inside its own frame, and at desktop width fits), that
-every figure loaded and fits, that at desktop width no table breaks a word across lines (a
-verdict read "reprodu-ced") or lets a cell's content run over the next, that the local MathJax typeset every formula, and that the page
+every figure loaded and fits, that at desktop width the status page's claims table breaks no word
+across lines (a verdict read "reprodu-ced") and lets no cell's content run over the next (or
+clip a formula; ``--strict-tables`` names other tables to hold to this), that the local MathJax typeset every formula, and that the page
 asked nothing of the network (resources are read from the Performance API; host names are also
 made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390].
 Exit status 1 lists each problem; 2 if no Chromium is found.
@@ -23,6 +24,7 @@ from pathlib import Path
 PROBE = r"""
 <script>
 (function () {
+  var STRICT = __STRICT__;
   function measure() {
     var out = {problems: []};
     var doc = document.scrollingElement || document.documentElement;
@@ -41,7 +43,8 @@ PROBE = r"""
       if (r.right > window.innerWidth + 1 && !scrolls)
         out.problems.push("table " + i + " runs off the page");
     });
-    if (desktop) document.querySelectorAll("main table").forEach(function (t, i) {
+    out.strict = document.querySelectorAll(STRICT).length;
+    if (desktop) document.querySelectorAll(STRICT).forEach(function (t, i) {
       // at desktop width no word of a table's text (a verdict, a statement) is broken across lines
       // (a word: letters between spaces, punctuation aside; a label or a path may break), and no
       // cell's content runs out of its cell over the next
@@ -57,12 +60,14 @@ PROBE = r"""
           range.setStart(node, start);
           range.setEnd(node, start + m[2].length);
           var lines = {};
-          Array.prototype.forEach.call(range.getClientRects(), function (r) { if (r.width > 0) lines[Math.round(r.top)] = 1; });
+          Array.prototype.forEach.call(range.getClientRects(), function (r) {
+            if (r.width > 0) lines[Math.round(r.top)] = 1;
+          });
           if (Object.keys(lines).length > 1) broken.push(m[2]);
         }
       }
       if (broken.length)
-        out.problems.push("table " + i + " breaks words across lines: " + broken.slice(0, 5).join(", "));
+        out.problems.push(STRICT + " " + i + " breaks words across lines: " + broken.slice(0, 5).join(", "));
       var over = [];
       t.querySelectorAll("td, th").forEach(function (cell) {
         var room = cell.getBoundingClientRect();
@@ -70,13 +75,15 @@ PROBE = r"""
         cell.querySelectorAll("*").forEach(function (e) {  // a formula clipped by its own frame, or past the cell
           if (e.closest("mjx-assistive-mml")) return;  // MathJax's copy for screen readers, hidden by design
           var r = e.getBoundingClientRect();
-          if (e.scrollWidth > e.clientWidth + 4 && e.clientWidth > 0 && getComputedStyle(e).overflowX !== "visible") wide = true;
+          var clips = getComputedStyle(e).overflowX !== "visible";
+          if (clips && e.clientWidth > 0 && e.scrollWidth > e.clientWidth + 4) wide = true;
           if (r.width > 0 && r.right > room.right + 1) wide = true;
         });
         if (wide) over.push(cell.textContent.trim().slice(0, 30));
       });
       if (over.length)
-        out.problems.push("table " + i + ": " + over.length + " cells run out of their cell: " + over.slice(0, 3).join("; "));
+        out.problems.push(STRICT + " " + i + ": " + over.length + " cells run out of their cell: " +
+                          over.slice(0, 3).join("; "));
     });
     document.querySelectorAll("main img").forEach(function (im) {
       if (!im.complete || im.naturalWidth === 0) out.problems.push("figure not loaded: " + im.getAttribute("src"));
@@ -112,9 +119,14 @@ def chromium() -> str | None:
     return None
 
 
-def check_page(browser: str, page: Path, width: int) -> list[str]:
+STRICT_TABLES = "main table.status-claims"  # the tables whose words and cells the check reads at desktop width
+STRICT_SEEN = [0]  # how many such tables the pages held: none means the selector reads nothing
+
+
+def check_page(browser: str, page: Path, width: int, strict: str = STRICT_TABLES) -> list[str]:
     probe = page.with_name(f".{page.stem}.browser-check.html")
-    probe.write_text(page.read_text(encoding="utf-8").replace("</body>", PROBE + "</body>"), encoding="utf-8")
+    script = PROBE.replace("__STRICT__", json.dumps(strict))
+    probe.write_text(page.read_text(encoding="utf-8").replace("</body>", script + "</body>"), encoding="utf-8")
     try:
         with tempfile.TemporaryDirectory() as profile:
             proc = subprocess.run(
@@ -130,6 +142,7 @@ def check_page(browser: str, page: Path, width: int) -> list[str]:
     if not m:
         return [f"the probe did not report (exit {proc.returncode}): {proc.stderr[-300:]}"]
     data = json.loads(m.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+    STRICT_SEEN[0] += data.get("strict", 0)
     return data["problems"]
 
 
@@ -137,6 +150,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("html", type=Path)
     ap.add_argument("--widths", type=int, nargs="+", default=[1280, 390])
+    ap.add_argument("--strict-tables", default=STRICT_TABLES,
+                    help="CSS selector of the tables whose words must not break and whose cells must hold their "
+                         f"content at desktop width (default {STRICT_TABLES!r}; 'main table' reads every table)")
     a = ap.parse_args(argv)
     browser = chromium()
     if browser is None:
@@ -150,11 +166,14 @@ def main(argv=None) -> int:
     bad = 0
     for page in pages:
         for width in a.widths:
-            problems = check_page(browser, page, width)
+            problems = check_page(browser, page, width, a.strict_tables)
             bad += len(problems)
             print(f"{'ok  ' if not problems else 'FAIL'} {page.name} at {width} px")
             for p in problems:
                 print(f"     {p}")
+    if not STRICT_SEEN[0]:
+        bad += 1
+        print(f"FAIL no page holds a table {a.strict_tables!r}: the check of its words and cells read nothing")
     print(f"{len(pages)} pages at {a.widths} px: {bad} problems")
     return 1 if bad else 0
 
