@@ -1,5 +1,6 @@
 # What the replication must show, checked by `replicate check` in CI (see replicate.status).
-# headlines: values read from results/ and compared with an exact value where one exists, else with
+# headlines: values read from results/ (a source in the syntax of replicate.sources: file#path.to.key,
+#   file.csv#column[f=0.5], file.csv#max(column)) and compared with an exact value where one exists, else with
 #   a bound.  tolerance: {rel: x} relative, {abs: x} absolute, {min: a, max: b} a range (both sides
 #   always: an error below zero or a sign flip must not pass), omitted: exact equality.
 #   A tolerance that switches a headline off is refused: a bound that is not finite, rel of 1 or
@@ -12,112 +13,112 @@
 #   a status page made at draft, whose coarse chains are not expected to meet them.
 headlines:
 - id: audit-equations-covered
-  source: {json: symbolic/audit.json, path: [summary, equations_covered]}
+  source: symbolic/audit.json#summary.equations_covered
   expected: 53
 - id: audit-fails
-  source: {json: symbolic/audit.json, path: [summary, fails]}
+  source: symbolic/audit.json#summary.fails
   expected: [prose:impact_speed_in_kink_criterion, prose:steady_catenary_tension]
 - id: fall-time-f0
   description: Calkin & March fall time, sqrt(l/(4g)) B(3/4, 1/2)
-  source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: fall_time}
+  source: folded_chain/summary.csv#fall_time[f=0.0]
   expected: 1.19814023473559220744
   tolerance: {rel: 1.0e-10}
 - id: fall-time-f0.5
-  source: {csv: folded_chain/summary.csv, where: {f: 0.5}, column: fall_time}
+  source: folded_chain/summary.csv#fall_time[f=0.5]
   expected: 1.2935547796148952
   tolerance: {rel: 1.0e-10}
 - id: fall-time-f1
   description: free fall, sqrt(2 l/g)
-  source: {csv: folded_chain/summary.csv, where: {f: 1.0}, column: fall_time}
+  source: folded_chain/summary.csv#fall_time[f=1.0]
   expected: 1.41421356237309504880
   tolerance: {rel: 1.0e-10}
 - id: fall-time-quadrature-check-max
-  source: {csv: folded_chain/summary.csv, column: fall_time_quadrature_rel_error, reduce: max}
+  source: folded_chain/summary.csv#max(fall_time_quadrature_rel_error)
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-12}
 - id: history-error-max
   description: every output of every f against quadrature of dt = dy/u, an independent route (measured 7e-14)
-  source: {csv: folded_chain/summary.csv, column: history_error, reduce: max}
+  source: folded_chain/summary.csv#max(history_error)
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-12}
 - id: ode-history-error-max
   description: the regularized ODE route's history against the same quadrature (measured 2e-12)
-  source: {csv: folded_chain/summary.csv, column: ode_history_error, reduce: max}
+  source: folded_chain/summary.csv#max(ode_history_error)
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-10}
 - id: speed-exponent-f0
   description: >-
     tip speed ~ (l - x)^((f - 1)/2) at the end of the fall, fitted over y < 1e-4 l; the next term of
     u(y) biases the local slope by -4 y^2/(1 - 4 y^2), at most 4e-8 there (measured 1.8e-10)
-  source: {csv: folded_chain/summary.csv, where: {f: 0.0}, column: speed_exponent}
+  source: folded_chain/summary.csv#speed_exponent[f=0.0]
   expected: -0.5
   tolerance: {abs: 4.0e-8}
 - id: peeling-small-angle-coefficient
-  source: {json: peeling/checks.json, path: [small_angle_coefficient]}
+  source: peeling/checks.json#small_angle_coefficient
   expected: 2.0
   tolerance: {rel: 1.0e-12}
 - id: peeling-kendall-tends-to-rivlin
-  source: {json: peeling/checks.json, path: [kendall_tends_to_rivlin]}
+  source: peeling/checks.json#kendall_tends_to_rivlin
   expected: true
 - id: admissibility-impact-fraction
-  source: {json: admissibility/checks.json, path: [kink_map, impact, admissible_fraction_where_reaction]}
+  source: admissibility/checks.json#kink_map.impact.admissible_fraction_where_reaction
   expected: 1.0
 - id: admissibility-pickup-admissible-points
-  source: {json: admissibility/checks.json, path: [kink_map, pickup, admissible_points]}
+  source: admissibility/checks.json#kink_map.pickup.admissible_points
   expected: 0
 - id: catenary-criterion-holds
-  source: {json: admissibility/checks.json, path: [catenary, criterion_holds_everywhere]}
+  source: admissibility/checks.json#catenary.criterion_holds_everywhere
   expected: true
 - id: catenary-bvp-against-closed-form
   description: >-
     the criterion ratio on the solved arches against the closed form, over the solve_bvp tolerance
     (measured 1.2 at draft, 0.55 at ci, 0.08 at publication)
-  source: {json: admissibility/checks.json, path: [catenary, closed_form_ratio_error_over_tol]}
+  source: admissibility/checks.json#catenary.closed_form_ratio_error_over_tol
   expected: 0.0
   tolerance: {min: 0.0, max: 10.0}
 - id: lowering-criterion-can-fail
   description: some configured quasi-static lowering touches down smoothly (criterion computed, speeds fixed in the config)
-  source: {json: admissibility/checks.json, path: [lowering, criterion_can_fail]}
+  source: admissibility/checks.json#lowering.criterion_can_fail
   expected: true
 - id: lowering-closed-form-against-geometry
-  source: {json: admissibility/checks.json, path: [lowering, closed_form_vs_geometry_rel_error_max]}
+  source: admissibility/checks.json#lowering.closed_form_vs_geometry_rel_error_max
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-8}
 - id: lowering-critical-speed-a-over-h-1
   description: sqrt(3)/2, the critical lowering speed at a/h = 1
-  source: {json: admissibility/checks.json, path: [lowering, critical_speed_at_a_over_h_1]}
+  source: admissibility/checks.json#lowering.critical_speed_at_a_over_h_1
   expected: 0.8660254037844386
   tolerance: {rel: 1.0e-12}
 - id: chain-hanging-order-in-n
   description: discrete mode frequencies converge to the Bessel values at second order in 1/N
-  source: {json: chain_validation/summary.json, path: [hanging, order_in_n, "1"]}
+  source: chain_validation/summary.json#hanging.order_in_n.1
   expected: -2.0
   tolerance: {abs: 0.1}
 - id: chain-hanging-order-in-dt-rattle
-  source: {json: chain_validation/summary.json, path: [hanging, order_in_dt, rattle]}
+  source: chain_validation/summary.json#hanging.order_in_dt.rattle
   expected: 2.0
   tolerance: {abs: 0.2}
 - id: chain-falling-force-ratio
   description: >-
     floor force over landed weight, Richardson-extrapolated in N from the three finest chains
     (order measured, not assumed), tends to 3 (measured 3 + 5e-6 with an estimated error 2e-5 at ci)
-  source: {json: chain_validation/summary.json, path: [falling, force_ratio_extrapolated]}
+  source: chain_validation/summary.json#falling.force_ratio_extrapolated
   expected: 3.0
   tolerance: {abs: 1.0e-4}
 - id: chain-falling-order-in-n
-  source: {json: chain_validation/summary.json, path: [falling, order_in_n]}
+  source: chain_validation/summary.json#falling.order_in_n
   expected: -1.0
   tolerance: {abs: 0.1}
 - id: chain-rattle-energy-drift
-  source: {json: chain_validation/summary.json, path: [energy, drift]}
+  source: chain_validation/summary.json#energy.drift
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-8}
 - id: chain-heap-order-in-n
-  source: {json: chain_validation/summary.json, path: [driven, order_in_n]}
+  source: chain_validation/summary.json#driven.order_in_n
   expected: -1.0
   tolerance: {abs: 0.1}
 - id: chain-worst-length-error
-  source: {json: chain_validation/summary.json, path: [worst_length_error]}
+  source: chain_validation/summary.json#worst_length_error
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-12}
 - id: chain-pickup-rattle-order
@@ -125,33 +126,33 @@ headlines:
     RATTLE with the floor's active set (rigid links, a drive and a floor) on a smooth pick-up: the
     least-squares order in dt of the free end's position (measured 1.88 at ci; the local orders scatter
     as the floor's nodes are released between steps)
-  source: {json: chain_validation/summary.json, path: [pickup, order_fit, rattle]}
+  source: chain_validation/summary.json#pickup.order_fit.rattle
   expected: 2.0
   tolerance: {abs: 0.3}
 - id: chain-pickup-moreau-order
   description: Moreau-Jean on the same pick-up, first order (measured 0.76 at ci)
-  source: {json: chain_validation/summary.json, path: [pickup, order_fit, moreau]}
+  source: chain_validation/summary.json#pickup.order_fit.moreau
   expected: 1.0
   tolerance: {abs: 0.35}
 - id: chain-pickup-rattle-energy-order
   description: >-
     RATTLE with the floor's active set, a chain picked up by a constant end force (half its weight):
     the order in dt of the largest error in KE + PE - F dy, which is exactly conserved (measured 2.01 at ci)
-  source: {json: chain_validation/summary.json, path: [pickup, energy_order_fit, rattle]}
+  source: chain_validation/summary.json#pickup.energy_order_fit.rattle
   expected: 2.0
   tolerance: {abs: 0.2}
 - id: chain-pickup-rattle-energy-error
   description: >-
     the same, at the finest dt, over M g L (measured 9.0e-7 at ci, dt = 1/2048; 2.3e-7 at publication,
     dt = 1/4096), while Moreau-Jean dissipates 6.3e-3 and 3.4e-3 there
-  source: {json: chain_validation/summary.json, path: [pickup, rattle_finest_energy_error]}
+  source: chain_validation/summary.json#pickup.rattle_finest_energy_error
   expected: 0.0
   tolerance: {min: 0.0, max: 5.0e-5}
 - id: chain-pickup-schemes-agree
   description: >-
     the free end's position from RATTLE and from Moreau-Jean at their finest dt, two schemes apart
     (measured 2.6e-5 L, within Moreau's own error there)
-  source: {json: chain_validation/summary.json, path: [pickup, rattle_vs_moreau]}
+  source: chain_validation/summary.json#pickup.rattle_vs_moreau
   expected: 0.0
   tolerance: {min: 0.0, max: 2.0e-4}
 - id: folded-discrete-rattle-f-effective
@@ -159,7 +160,7 @@ headlines:
     the conservative discrete folded chain (RATTLE, finest N and dt, gap 1 % L) against the continuum
     f-family of appendix B: its effective f tends to 0, the energy-conserving continuum (measured 0.006
     at N = 400, falling like N^-2)
-  source: {json: folded_discrete/summary.json, path: [finest, rattle, f_effective]}
+  source: folded_discrete/summary.json#finest.rattle.f_effective
   expected: 0.0
   tolerance: {min: 0.0, max: 0.02}
 - id: folded-discrete-rattle-support-force
@@ -167,7 +168,7 @@ headlines:
     the support force of the conservative discrete folded chain (finest RATTLE run) against the
     energy-conserving continuum's (1 + f) u^2 + s0 at f = 0, worst over tip drops 0.25, 0.5, 0.75 L
     (measured 1.1 % at N = 400)
-  source: {json: folded_discrete/summary.json, path: [finest, rattle, support_rel_diff_f0]}
+  source: folded_discrete/summary.json#finest.rattle.support_rel_diff_f0
   expected: 0.0
   tolerance: {min: 0.0, max: 0.05}
 - id: peers-agreement
@@ -176,38 +177,38 @@ headlines:
     coordinates), same chain, at MuJoCo's finest dt: an independent engine, within the benchmark's own
     accuracy target of 1e-4 (measured 2e-7 at N = 100; 5.2e-5 at N = 400, dt 6e-4, where RK4's own error
     falls at order 4.3 from dt 8e-4)
-  source: {json: benchmarks/peers.json, path: [mujoco_rk4_vs_rattle_rel_diff]}
+  source: benchmarks/peers.json#mujoco_rk4_vs_rattle_rel_diff
   expected: 0.0
   tolerance: {min: 0.0, max: 1.0e-4}
 - id: bubble-blade-pickup-angle
   description: >-
     the pick-up point's tangent jump while the blade holds the chain, finest N, against the angle of the
     blade's flank acos(1 - b/r) where the chain meets it (measured 31.3 deg at ci, N = 1800; 35.3 at N = 3600)
-  source: {json: bubble/summary.json, path: [phases, blade, pickup_jump_deg, finest]}
+  source: bubble/summary.json#phases.blade.pickup_jump_deg.finest
   expected: 36.86989764584401
   tolerance: {abs: 7.0}
 - id: bubble-free-impact-jump
   description: the impact point's tangent jump after the blade withdraws, finest N (a kink; measured 63 deg at ci)
-  source: {json: bubble/summary.json, path: [phases, free, impact_jump_deg, finest]}
+  source: bubble/summary.json#phases.free.impact_jump_deg.finest
   expected: 60.0
   tolerance: {min: 40.0, max: 85.0}
 - id: bubble-free-pickup-wave-speed-ratio
   description: >-
     after the blade withdraws, the pick-up point's material speed over the transverse wave speed sqrt(sigma-/mu)
     (measured 0.92 at ci, 0.95 at N = 3600: tending to 1)
-  source: {json: bubble/summary.json, path: [free_pickup_wave_speed_ratio]}
+  source: bubble/summary.json#free_pickup_wave_speed_ratio
   expected: 1.0
   tolerance: {abs: 0.15}
 - id: lowering-criterion-threshold
   description: >-
     the lowering speed at which the simulated |s0'|/sqrt(sigma-/mu) passes 1 at a/h = 1, finest N (measured
     0.688 at ci); the quasi-static prediction is sqrt(3)/2 = 0.866
-  source: {json: lowering/summary.json, path: [finest, criterion_threshold]}
+  source: lowering/summary.json#finest.criterion_threshold
   expected: 0.69
   tolerance: {abs: 0.05}
 - id: vibration-down-jump
   description: the touchdown's tangent jump during fast downward motion, finest N (measured 42.3 deg at ci)
-  source: {json: vibration/summary.json, path: [parts, down, jump_deg]}
+  source: vibration/summary.json#parts.down.jump_deg
   expected: 42.3
   tolerance: {abs: 5.0}
 claims:
