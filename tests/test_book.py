@@ -70,3 +70,17 @@ def test_book_files_are_what_the_declarations_name():
     assert {"status/status.json", "symbolic/audit.json"} <= set(names)
     assert all("/" in n for n in names)
     assert not any(n.startswith("results") for n in names)
+
+
+def test_compact_sources_and_a_table_class(tmp_path):
+    """A values.yml entry may be a compact source alone, or a mapping around one; a JSON table may
+    name its rows by a compact source and carry a CSS class."""
+    write_json(tmp_path / "x.json", {"a": {"0.5": 0.25}, "rows": [{"k": "p"}]}, {})
+    files = {"scene/x.json": tmp_path / "x.json"}
+    subs = book.substitutions({"q": "scene/x.json#a[0.5]", "r": {"source": "scene/x.json#a[0.5]", "format": ".1f"},
+                               "s": {"source": {"json": "scene/x.json", "path": ["a", "0.5"]}}}, files)
+    assert subs == {"q": "0.25", "r": "0.2", "s": "0.25"}
+    with pytest.raises(book.BookError, match="no key 'b'"):
+        book.substitutions({"q": "scene/x.json#a.b"}, files)
+    spec = {"source": "scene/x.json#rows", "class": "status-claims", "columns": [{"header": "k", "field": "k"}]}
+    assert ":class: status-claims" in book.table("t", spec, files)
