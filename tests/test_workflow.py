@@ -122,7 +122,8 @@ def page_text_of(html):
 def _plain(text):
     """Text as typed: Sphinx renders ' as a typographic apostrophe, and $x$ as \\(x\\) for MathJax."""
     text = re.sub(r"\$([^$]+)\$", r"\\(\1\\)", text)
-    return " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
+    text = " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
+    return re.sub(r"(?<!\\)\( ", "(", re.sub(r" ([.,;:)])", r"\1", text))  # the page's spaces around a formula
 
 
 def page_text(path):
