@@ -5,13 +5,21 @@ import yaml
 
 from replicate.book import files_read as book_files
 from replicate.config import (
-    check_config, contact_sweep, fidelity_block, folded_discrete_sweep, folded_gap_sweeps, job_params, load_schema,
+    canonical,
+    check_config,
+    contact_sweep,
+    fidelity_block,
+    folded_discrete_sweep,
+    folded_gap_sweeps,
+    job_params,
+    load_schema,
 )
 from replicate.dependencies import closure
-from replicate.status import files_read, load_expected
+from replicate.status import audit_groups, files_read, load_claims, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
+CLAIMS = "config/claims.yaml"
 
 # the one merge-and-validate: the schema's defaults filled in, every violation named
 check_config(config, load_schema(SCHEMA), yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
@@ -71,4 +79,14 @@ def f_tokens():
     return [f"{float(f):g}" for f in config["folded_chain"]["f_values"]]
 
 
-STATUS_FILES = files_read(load_expected(EXPECTED))  # results files the status reads, by name
+def claim_thresholds(scene):
+    """The thresholds that decide the verdicts of the claims a scene's summary measures."""
+    return canonical(config["claims"][scene])
+
+
+def audit_claim_groups():
+    """The audit records each audit claim of config/claims.yaml reads (its labels or sections)."""
+    return canonical(audit_groups(load_claims(CLAIMS), "symbolic/mutations.json"))
+
+
+STATUS_FILES = files_read(load_expected(EXPECTED), load_claims(CLAIMS))  # results files the status reads, by name

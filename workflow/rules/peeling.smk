@@ -13,6 +13,7 @@ rule peeling:
         checks="results/peeling/checks.json",
     params:
         cfg=job("peeling"),
+        claims=lambda w: claim_thresholds("peeling"),
     log:
         "logs/peeling/peeling.log",
     benchmark:

@@ -33,6 +33,7 @@ rule lowering_summary:
         json="results/lowering/summary.json",
     params:
         cfg=job("lowering_summary"),
+        claims=lambda w: claim_thresholds("lowering"),
     log:
         "logs/lowering/summary.log",
     script:
@@ -68,6 +69,7 @@ rule vibration_summary:
         json="results/vibration/summary.json",
     params:
         cfg=job("vibration_summary"),
+        claims=lambda w: claim_thresholds("vibration"),
     log:
         "logs/vibration/summary.log",
     script:
