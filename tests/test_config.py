@@ -4,6 +4,7 @@ import copy
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import yaml
 
@@ -12,6 +13,7 @@ from replicate.config import (
     ConfigError,
     check_config,
     describe_errors,
+    input_errors,
     load_config,
     load_schema,
     scene_settings,
@@ -38,7 +40,7 @@ def cfg():
             "folded_chain.f_values[0]",
             ["-0.2", "minimum of 0"],
         ),
-        (lambda c: c["folded_chain"].__setitem__("length", -1.0), "folded_chain.length", ["-1.0", "l > 0"]),
+        (lambda c: c["folded_chain"].__setitem__("length", -1.0), "folded_chain.length", ["-1.0", "l > 0", "1e-50"]),
         (
             lambda c: c["folded_chain"].__setitem__("gravity", "strong"),
             "folded_chain.gravity",
@@ -74,23 +76,104 @@ def test_the_shipped_config_is_valid_and_presets_merge(cfg):
     assert scene_settings(cfg, "folded_chain")["tolerance"] <= 1e-10
 
 
-@pytest.mark.workflow
-def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
-    bad = yaml.safe_load(CONFIG.read_text())
-    bad["folded_chain"]["f_values"] = [0.0, 2.0]
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(bad))
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize(
+    ("edit", "key", "shown"),
+    [
+        (lambda c: c["folded_chain"].__setitem__("gravity", NAN), "folded_chain.gravity", "nan"),
+        (lambda c: c["folded_chain"].__setitem__("length", INF), "folded_chain.length", "inf"),
+        (lambda c: c["folded_chain"].__setitem__("f_values", [0.0, NAN]), "folded_chain.f_values[1]", "nan"),
+        (lambda c: c["fidelities"]["ci"]["folded_chain"].__setitem__("y_min", -INF),
+         "fidelities.ci.folded_chain.y_min", "-inf"),
+        (lambda c: c["chain"].__setitem__("lift_speed", INF), "chain.lift_speed", "inf"),  # no upper bound
+        (lambda c: c["bubble"]["scene"].__setitem__("chain_start", NAN), "bubble.scene.chain_start", "nan"),
+    ],
+)
+def test_non_finite_numbers_are_refused_by_key(cfg, edit, key, shown):
+    bad = copy.deepcopy(cfg)
+    edit(bad)
+    msgs = describe_errors(bad, load_schema())
+    assert msgs == [f"config key '{key}' = {shown} is not allowed: a number must be finite"]
+    with pytest.raises(ConfigError, match="finite"):
+        check_config(bad)
+
+
+def test_the_schemas_bounds_are_the_librarys():
+    from replicate import folded_chain as fc
+
+    schema = load_schema()
+    numerics = schema["$defs"]["folded_chain_numerics"]["properties"]
+    assert numerics["y_min"]["minimum"] == fc.Y_FLOOR
+    assert numerics["y_min"]["exclusiveMaximum"] == 1e-2
+    rtols = numerics["pareto"]["properties"]["rtols"]["items"]
+    assert (rtols["minimum"], rtols["maximum"]) == (100 * np.finfo(float).eps, 1e-3)
+    scene = schema["properties"]["folded_chain"]["properties"]
+    for key in ("length", "gravity", "mass_per_length"):
+        assert (scene[key]["minimum"], scene[key]["maximum"]) == fc.SCALE_RANGE, key
+    # the ends themselves are solved; a value the schema refuses, the library refuses too
+    fc.solve(0.5, n_output=10, n_end=3, y_min=fc.Y_FLOOR, length=fc.SCALE_RANGE[1])
+    with pytest.raises(fc.FoldedChainError, match="y_min"):
+        fc.solve(0.5, n_output=10, n_end=3, y_min=1e-200)
+
+
+def test_y_min_far_below_the_library_floor_is_refused(cfg):
+    bad = copy.deepcopy(cfg)
+    bad["fidelities"]["draft"]["folded_chain"]["y_min"] = 1e-200
+    (msg,) = describe_errors(bad, load_schema())
+    assert "'fidelities.draft.folded_chain.y_min' = 1e-200" in msg
+    assert "minimum of 1e-100" in msg
+
+
+def test_the_paper_must_exist_and_hold_text(tmp_path):
+    assert input_errors({"paper": "paper/singh-hanna-pickup-and-impact.extract.tex"}, ROOT) == []
+    (msg,) = input_errors({"paper": "missing.tex"}, tmp_path)
+    assert "'paper' = 'missing.tex'" in msg
+    assert "no such file" in msg
+    (tmp_path / "empty.tex").write_text("  \n")
+    (msg,) = input_errors({"paper": "empty.tex"}, tmp_path)
+    assert "'paper' = 'empty.tex'" in msg
+    assert "empty" in msg
+    with pytest.raises(ConfigError, match="no such file"):
+        load_config(paper="missing.tex")
+
+
+def _snakemake_dry_run(*args):
     out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(path)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
+        [sys.executable, "-m", "snakemake", "-n", *args], cwd=ROOT, capture_output=True, text=True
     )
-    assert out.returncode != 0
-    text = out.stdout + out.stderr
-    assert "folded_chain.f_values[1]" in text
-    assert "2.0" in text
-    assert "maximum of 1" in text
+    return out.returncode, out.stdout + out.stderr
+
+
+def _config_file(tmp_path, text):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    return str(path)
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (lambda t: ["--cores", "1", "--configfile", _config_file(t, yaml.safe_dump(
+            {**yaml.safe_load(CONFIG.read_text()), "folded_chain": {
+                **yaml.safe_load(CONFIG.read_text())["folded_chain"], "f_values": [0.0, 2.0]}}))],
+         ["folded_chain.f_values[1]", "2.0", "maximum of 1"]),
+        # YAML's own spelling of NaN, as a user would type it in a config file
+        (lambda t: ["--cores", "1", "--configfile", _config_file(t, CONFIG.read_text().replace(
+            "\n  gravity: ", "\n  gravity: .nan #", 1))], ["folded_chain.gravity", "nan", "finite"]),
+        (lambda t: ["--cores", "1", "--config", "paper=missing.tex"], ["'paper' = 'missing.tex'", "no such file"]),
+        (lambda t: ["--cores", "1", "--config", f"paper={_config_file(t, '')}"], ["'paper'", "empty"]),
+        (lambda t: ["--cores", "0"], ["--cores 0", "at least 1 core"]),
+    ],
+    ids=["f_values", "nan", "missing-paper", "empty-paper", "cores-0"],
+)
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path, args, words):
+    code, text = _snakemake_dry_run(*args(tmp_path))
+    assert code != 0
+    for w in words:
+        assert w in text, w
     assert "Job stats" not in text
 
 

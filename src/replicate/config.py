@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -50,10 +51,37 @@ def _allowed(error: jsonschema.ValidationError) -> str:
     return "; ".join(bits)
 
 
-def describe_errors(config: Mapping, schema: Mapping) -> list[str]:
-    """One message per violation: the key, the offending value and what is allowed."""
-    validator = jsonschema.Draft202012Validator(schema)
+def _dotted(where: str, key) -> str:
+    if isinstance(key, int):
+        return f"{where}[{key}]"
+    return f"{where}.{key}" if where else str(key)
+
+
+def non_finite_errors(node, where: str = "") -> list[str]:
+    """Every NaN or infinite number in ``node``, by key.  YAML reads ``.nan`` and ``.inf`` as
+    floats, and a JSON Schema ``number`` accepts them (NaN passes every bound): they are refused
+    here, before any job, and never reach a model."""
+    if isinstance(node, Mapping):
+        items = node.items()
+    elif isinstance(node, list | tuple):
+        items = enumerate(node)
+    else:
+        if isinstance(node, float) and not math.isfinite(node):
+            return [f"config key '{where or '<top level>'}' = {node!r} is not allowed: a number must be finite"]
+        return []
     msgs = []
+    for key, value in items:
+        msgs += non_finite_errors(value, _dotted(where, key))
+    return msgs
+
+
+def describe_errors(config: Mapping, schema: Mapping) -> list[str]:
+    """One message per violation: the key, the offending value and what is allowed; NaN and
+    infinite numbers first (:func:`non_finite_errors`)."""
+    msgs = non_finite_errors(config)
+    if msgs:  # an infinite value also breaks a bound: one message per key is enough
+        return msgs
+    validator = jsonschema.Draft202012Validator(schema)
     for err in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
         if err.validator == "additionalProperties":
             known = sorted((err.schema.get("properties") or {}).keys())
@@ -181,21 +209,40 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
     return msgs
 
 
-def check_config(config: Mapping, schema: Mapping | None = None, expected: Mapping | None = None) -> None:
-    """Raise :class:`ConfigError` listing every violation; return None if the config is valid."""
+def input_errors(config: Mapping, root: str | Path = ".") -> list[str]:
+    """Files the config names, checked before any job: a missing or empty paper would otherwise
+    pass unnoticed while results exist ("Nothing to be done"), or delete the audit's results
+    and then fail.  ``root`` is the folder that relative paths start from (the workflow's)."""
+    path = config.get("paper")
+    if path is None:
+        return []
+    full = Path(root) / path
+    if not full.is_file():
+        return [f"config key 'paper' = {path!r} is not allowed: no such file ({full.resolve()})"]
+    if not full.read_text(encoding="utf-8", errors="replace").strip():
+        return [f"config key 'paper' = {path!r} is not allowed: the file is empty; the audit reads the paper's LaTeX"]
+    return []
+
+
+def check_config(
+    config: Mapping, schema: Mapping | None = None, expected: Mapping | None = None, root: str | Path | None = None
+) -> None:
+    """Raise :class:`ConfigError` listing every violation; return None if the config is valid.
+    With ``root`` (the folder relative paths start from), the files it names are checked too."""
     msgs = describe_errors(config, schema or load_schema())
     if not msgs:
-        msgs = cross_key_errors(config, expected)
+        msgs = cross_key_errors(config, expected) + (input_errors(config, root) if root is not None else [])
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
 
 
 def load_config(path: str | Path = CONFIG, expected: str | Path | None = EXPECTED, **overrides) -> dict:
-    """Load and validate a config file (as the workflow does), with top-level overrides."""
+    """Load and validate a config file (as the workflow does, from the project's root), with
+    top-level overrides."""
     cfg = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     cfg.update(overrides)
     exp = yaml.safe_load(Path(expected).read_text(encoding="utf-8")) if expected else None
-    check_config(cfg, expected=exp)
+    check_config(cfg, expected=exp, root=ROOT)
     return cfg
 
 

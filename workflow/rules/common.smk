@@ -7,22 +7,36 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from replicate.book import files_read as book_files
-from replicate.config import ConfigError, cross_key_errors, describe_errors, folded_discrete_sweep, load_schema
+from replicate.config import (
+    ConfigError,
+    cross_key_errors,
+    describe_errors,
+    folded_discrete_sweep,
+    input_errors,
+    load_schema,
+)
 from replicate.dependencies import closure
 from replicate.status import files_read, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
 
-try:
-    validate(config, SCHEMA, set_default=True)  # the schema holds the defaults
-except WorkflowError:
-    raise ConfigError(
-        "invalid configuration:\n  " + "\n  ".join(describe_errors(config, load_schema(SCHEMA)))
-    ) from None
-_cross = cross_key_errors(config, yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
-if _cross:
-    raise ConfigError("invalid configuration:\n  " + "\n  ".join(_cross))
+
+def _refuse(msgs):
+    if msgs:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+
+
+# NaN and infinite numbers (which a JSON Schema number accepts) and the schema, with plain messages
+_refuse(describe_errors(config, load_schema(SCHEMA)))
+validate(config, SCHEMA, set_default=True)  # the schema holds the defaults
+_refuse(
+    cross_key_errors(config, yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
+    + input_errors(config, ".")  # a missing or empty paper, before any job
+)
+if workflow.resource_settings.cores is not None and workflow.resource_settings.cores < 1:
+    # --cores 0 would wait forever at "Select jobs to execute"
+    raise WorkflowError(f"--cores {workflow.resource_settings.cores}: give at least 1 core (--cores N)")
 
 
 def canonical(value):

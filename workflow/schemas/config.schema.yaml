@@ -1,5 +1,8 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: Configuration of the replication workflow (config/config.yaml).
+description: >-
+  Configuration of the replication workflow (config/config.yaml).  Every number must be finite:
+  YAML's .nan and .inf pass a JSON Schema number, so replicate.config.non_finite_errors refuses
+  them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
 required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, fidelities]
@@ -24,9 +27,11 @@ $defs:
       n_end: {type: integer, minimum: 0, maximum: 100000, description: "outputs near the end of the fall, 0 or more"}
       y_min:
         type: number
-        exclusiveMinimum: 0
+        minimum: 1.0e-100
         exclusiveMaximum: 0.01
-        description: smallest falling length written, as a fraction of l, in (0, 0.01)
+        description: >-
+          smallest falling length written, as a fraction of l, in [1e-100, 0.01)
+          (replicate.folded_chain.solve: the tip speed's cube overflows far below)
       reference_dps: {type: integer, minimum: 17, maximum: 200, description: "mpmath digits, 17 to 200"}
       pareto:
         type: object
@@ -41,7 +46,8 @@ $defs:
           rtols:
             type: array
             minItems: 1
-            items: {$ref: "#/$defs/tolerance"}
+            items: {type: number, minimum: 2.220446049250313e-14, maximum: 1.0e-3,
+                    description: "rtol of the ODE routes of replicate.folded_chain.solve, in [100 eps, 1e-3]"}
           f_values:
             type: array
             minItems: 1
@@ -297,9 +303,11 @@ properties:
           description: >-
             dissipation parameter f in [0, 1]: f < 0 injects energy at the fold (violates
             clausius_duhem_final), f > 1 makes the fold tension compressive
-      length: {type: number, exclusiveMinimum: 0, description: "chain length l > 0"}
-      gravity: {type: number, exclusiveMinimum: 0, description: "gravity |g| > 0"}
-      mass_per_length: {type: number, exclusiveMinimum: 0, description: "mass per length mu > 0"}
+      # replicate.folded_chain.solve's scales lie in [1e-50, 1e50]: every derived unit stays representable
+      length: {type: number, minimum: 1.0e-50, maximum: 1.0e+50, description: "chain length l > 0, in [1e-50, 1e50]"}
+      gravity: {type: number, minimum: 1.0e-50, maximum: 1.0e+50, description: "gravity |g| > 0, in [1e-50, 1e50]"}
+      mass_per_length: {type: number, minimum: 1.0e-50, maximum: 1.0e+50,
+                        description: "mass per length mu > 0, in [1e-50, 1e50]"}
   peeling:
     type: object
     additionalProperties: false
