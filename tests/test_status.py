@@ -1,5 +1,6 @@
 """The status page and the CI gate: expectations, extraction, comparison, and the exit codes."""
 
+import hashlib
 import json
 import math
 from pathlib import Path
@@ -48,9 +49,13 @@ def results(tmp_path):
     root = tmp_path / "results"
     write_json(root / "scene/checks.json", {"a": {"b": 0.25}, "flag": True}, {})
     write_csv(root / "scene/table.csv", {"f": [0.0, 0.5], "err": [1e-14, 3e-14]}, {"f": "1", "err": "1"}, {})
-    # write_csv refuses a NaN; a file edited by hand or by another tool may still hold one
-    text = (root / "scene/table.csv").read_text().replace("1e-14", "nan")
-    (root / "scene/nan.csv").write_text(text)
+    # write_csv refuses a NaN; another tool may still write one, with the row count and checksum
+    # that read_csv checks (a file edited by hand is refused as edited)
+    lines = (root / "scene/table.csv").read_text().replace("1e-14", "nan").splitlines()
+    body = [line for line in lines if not line.startswith("#")]
+    seal = {"rows": len(body) - 1, "sha256": hashlib.sha256("\n".join(body).encode()).hexdigest()}
+    lines = [f"# rows: {json.dumps(seal)}" if line.startswith("# rows: ") else line for line in lines]
+    (root / "scene/nan.csv").write_text("\n".join(lines) + "\n")
     return root
 
 

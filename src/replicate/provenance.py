@@ -2,14 +2,19 @@
 
 A results file carries the config values it used, the package versions, the git commit and the
 wall time of the computation.  CSV files keep it in ``#`` comment lines above the header
-(``# units: ...`` and ``# provenance: {json}``), so one file is self-describing and still
-loads with ``numpy.genfromtxt(..., comments='#')`` or ``pandas.read_csv(..., comment='#')``.
+(``# units: ...``, ``# provenance: {json}`` and ``# rows: {"rows": n, "sha256": ...}``, the
+number of data rows and a checksum of the header and rows), so one file is self-describing and
+still loads with ``pandas.read_csv(..., comment='#')``.
+:func:`read_csv` and :func:`read_json` check what they read: a file cut short or edited raises
+:class:`ProvenanceError` naming it.
 """
 
 from __future__ import annotations
 
 import csv
 import datetime as _dt
+import hashlib
+import io
 import json
 import math
 import platform
@@ -32,6 +37,11 @@ PACKAGES = (
     "jupyter-book",
 )
 ROOT = Path(__file__).resolve().parents[2]
+
+
+class ProvenanceError(ValueError):
+    """A results file that cannot be trusted as written: cut short, edited, or written before
+    files carried their row count (rerun the rule that writes it)."""
 
 
 @cache
@@ -104,7 +114,22 @@ def write_json(path: str | Path, data: Mapping, prov: Mapping) -> Path:
 
 
 def read_json(path: str | Path) -> dict:
-    return json.loads(Path(path).read_text(encoding="utf-8"))
+    """Read a JSON results file; one cut short or not JSON raises :class:`ProvenanceError`."""
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except json.JSONDecodeError as exc:
+        raise ProvenanceError(
+            f"{path}: not valid JSON ({exc.msg} at line {exc.lineno}, column {exc.colno}): the file is cut short "
+            "or edited; rerun the rule that writes it"
+        ) from None
+
+
+ROWS = "# rows: "
+
+
+def _digest(lines: Sequence[str]) -> str:
+    """The checksum of the header and data lines, whatever their line ends."""
+    return hashlib.sha256("\n".join(lines).encode("utf-8")).hexdigest()
 
 
 def write_csv(
@@ -125,30 +150,75 @@ def write_csv(
     if len(lengths) > 1:
         sizes = {n: len(c) for n, c in zip(names, cols, strict=True)}
         raise ValueError(f"columns of unequal length: {sizes}")
+    body = io.StringIO(newline="")
+    w = csv.writer(body)
+    w.writerow(names)
+    for row in zip(*cols, strict=True):
+        w.writerow([repr(v) if isinstance(v, float) else v for v in row])
+    lines = body.getvalue().splitlines()
     with path.open("w", newline="", encoding="utf-8") as fh:
         fh.write("# units: " + json.dumps({n: units[n] for n in names}) + "\n")
         fh.write("# provenance: " + json.dumps(_jsonable(prov), allow_nan=False) + "\n")
-        w = csv.writer(fh)
-        w.writerow(names)
-        for row in zip(*cols, strict=True):
-            w.writerow([repr(v) if isinstance(v, float) else v for v in row])
+        fh.write(ROWS + json.dumps({"rows": len(lines) - 1, "sha256": _digest(lines)}) + "\n")
+        fh.write(body.getvalue())
     return path
 
 
+def _check_rows(path, seal: dict | None, body: list[str], rows: list[list[str]]) -> None:
+    """The data rows are those written: their number, their checksum and a field per column."""
+    if seal is None:
+        raise ProvenanceError(
+            f"{path}: no '{ROWS.strip()}' line (a row count and checksum): written by an older version of the "
+            "project or by hand; rerun the rule that writes it"
+        )
+    if not rows:
+        raise ProvenanceError(f"{path}: no header line; the file is cut short; rerun the rule that writes it")
+    found = len(rows) - 1
+    if found != seal["rows"]:
+        raise ProvenanceError(
+            f"{path}: {found} data rows where {seal['rows']} were written: the file is cut short or edited; "
+            "rerun the rule that writes it"
+        )
+    short = [i + 1 for i, r in enumerate(rows[1:]) if len(r) != len(rows[0])]
+    if short:
+        raise ProvenanceError(
+            f"{path}: data row {short[0]} has a field count other than the header's {len(rows[0])}: the file is "
+            "cut short or edited; rerun the rule that writes it"
+        )
+    if _digest(body) != seal["sha256"]:
+        raise ProvenanceError(
+            f"{path}: the data rows do not match their checksum: the file is cut short or edited; rerun the "
+            "rule that writes it"
+        )
+
+
 def read_csv(path: str | Path) -> tuple[dict[str, np.ndarray | list], dict, dict]:
-    """Read a CSV written by :func:`write_csv`: (columns, units, provenance)."""
-    units, prov, rows = {}, {}, []
-    with Path(path).open(encoding="utf-8") as fh:
-        lines = fh.read().splitlines()
+    """Read a CSV written by :func:`write_csv`: (columns, units, provenance).  A file whose rows
+    are not those written (cut short, edited, or without their count) raises
+    :class:`ProvenanceError` naming it."""
+    units, prov, seal = {}, {}, None
+    with Path(path).open(encoding="utf-8", newline="") as fh:
+        text = fh.read()
+    if text and not text.endswith("\n"):
+        raise ProvenanceError(f"{path}: its last line has no line end: the file is cut short; rerun the rule that "
+                              "writes it")
+    lines = text.splitlines()
     body = []
-    for line in lines:
-        if line.startswith("# units: "):
-            units = json.loads(line[len("# units: ") :])
-        elif line.startswith("# provenance: "):
-            prov = json.loads(line[len("# provenance: ") :])
-        elif not line.startswith("#"):
-            body.append(line)
+    try:
+        for line in lines:
+            if line.startswith("# units: "):
+                units = json.loads(line[len("# units: ") :])
+            elif line.startswith("# provenance: "):
+                prov = json.loads(line[len("# provenance: ") :])
+            elif line.startswith(ROWS):
+                seal = json.loads(line[len(ROWS) :])
+            elif not line.startswith("#"):
+                body.append(line)
+    except json.JSONDecodeError as exc:
+        raise ProvenanceError(f"{path}: a '#' line is not valid JSON ({exc.msg}); rerun the rule that writes it") \
+            from None
     rows = list(csv.reader(body))
+    _check_rows(path, seal, body, rows)
     header, data = rows[0], rows[1:]
     out: dict[str, np.ndarray | list] = {}
     for j, name in enumerate(header):
