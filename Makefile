@@ -5,17 +5,25 @@ PYTHON ?= python3
 VENV ?= .venv
 FIDELITY ?= publication
 CORES ?= 2
+ARGS ?=  # more snakemake options, e.g. ARGS=--rerun-incomplete (README: if a run stops)
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: replicate test install lint lock clean
+.PHONY: replicate test install lint lock clean cores
 
-replicate: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --config fidelity=$(FIDELITY)
+replicate: cores $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --config fidelity=$(FIDELITY) $(ARGS)
 	@echo "book: results/book/html/index.html"
 
+# The unit and property tests, and the workflow's dry runs and lint.  The tests of a finished run
+# (its logs, provenance, book and reruns) read REPLICATE_RUN, a project folder where `make replicate`
+# has just run, at REPLICATE_RUN_FIDELITY; .ci/run sets both, and without them they are skipped.
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+cores:  # --cores 0 would wait forever at "Select jobs to execute"
+	@if ! { case "$(CORES)" in ''|*[!0-9]*) false;; esac && [ "$(CORES)" -ge 1 ]; }; then \
+	  echo "CORES=$(CORES): give a whole number of cores of at least 1, e.g. make replicate CORES=2" >&2; exit 2; fi
 
 install: $(STAMP)
 

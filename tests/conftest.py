@@ -1,4 +1,6 @@
+import multiprocessing
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import pytest
@@ -7,6 +9,69 @@ ROOT = Path(__file__).resolve().parents[1]
 EXTRACT = ROOT / "paper" / "singh-hanna-pickup-and-impact.extract.tex"
 # The full LaTeX source, when the machine has it (CI sets this beside a copy of the paper).
 FULL_SOURCE_ENV = "REPLICATE_PAPER_SOURCE"
+# A project folder in which the whole workflow has just run (CI sets it after `make replicate`),
+# and the fidelity it ran at: the workflow's own tests read that run instead of making another.
+RUN_ENV, RUN_FIDELITY_ENV = "REPLICATE_RUN", "REPLICATE_RUN_FIDELITY"
+
+_AUDIT = pytest.StashKey()
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The tests that read the audit run last, and the whole audit starts now in a second
+    process: the other tests run meanwhile, and it is computed once per session."""
+    readers = [item for item in items if "audit" in getattr(item, "fixturenames", ())]
+    if not readers:
+        return
+    items[:] = [item for item in items if item not in readers] + readers
+    from replicate.paper import load_paper
+    from replicate.symbolic.audit import run_audit
+
+    pool = multiprocessing.get_context("spawn").Pool(1)
+    config.stash[_AUDIT] = (pool, pool.apply_async(run_audit, (load_paper(EXTRACT),)))
+
+
+def pytest_unconfigure(config):
+    pool, _ = config.stash.get(_AUDIT, (None, None))
+    if pool is not None:
+        pool.terminate()  # a session that read a few labels does not wait for the rest
+        pool.join()
+
+
+class AuditRecords(Mapping):
+    """The audit's records by label.  Reading one label runs its check, unless the whole audit
+    (``pending``, computed in another process) is ready; iterating takes the whole audit."""
+
+    def __init__(self, paper, pending=None):
+        self._paper, self._pending = paper, pending
+        self._records, self._whole = {}, False
+
+    def _all(self) -> dict:
+        if not self._whole:
+            from replicate.symbolic.audit import run_audit
+
+            records = self._pending.get() if self._pending is not None else run_audit(self._paper)
+            self._records, self._whole = {r.label: r for r in records}, True
+        return self._records
+
+    def __getitem__(self, label):
+        if self._pending is not None and self._pending.ready():
+            self._all()
+        if label not in self._records and not self._whole:
+            from replicate.symbolic.audit import CHECKS, run_audit
+
+            if label not in CHECKS:
+                raise KeyError(label)
+            (self._records[label],) = run_audit(self._paper, [label])
+        return self._records[label]
+
+    def __contains__(self, label):
+        return label in self._all()
+
+    def __iter__(self):
+        return iter(self._all())
+
+    def __len__(self):
+        return len(self._all())
 
 
 @pytest.fixture(scope="session")
@@ -38,7 +103,22 @@ def equations(paper):
 
 
 @pytest.fixture(scope="session")
-def audit(paper):
-    from replicate.symbolic.audit import run_audit
+def audit(request, paper):
+    _, pending = request.config.stash.get(_AUDIT, (None, None))
+    return AuditRecords(paper, pending)
 
-    return {r.label: r for r in run_audit(paper)}
+
+@pytest.fixture(scope="session")
+def finished_run():
+    """(project folder, fidelity) of a whole workflow run that has just finished: `.ci/run` sets
+    REPLICATE_RUN after `make replicate`; without it the tests of a run are skipped."""
+    path = os.environ.get(RUN_ENV)
+    if not path:
+        pytest.skip(f"{RUN_ENV} does not name a project folder with a finished workflow run (.ci/run sets it)")
+    root = Path(path).resolve()
+    if not (root / "results" / "book" / "html" / "index.html").is_file():
+        pytest.fail(f"{RUN_ENV}={root} holds no finished run (results/book/html/index.html is missing)")
+    fidelity = os.environ.get(RUN_FIDELITY_ENV)
+    if not fidelity:
+        pytest.fail(f"{RUN_ENV} is set: set {RUN_FIDELITY_ENV} to the fidelity that run used")
+    return root, fidelity

@@ -1,8 +1,10 @@
-"""The DAG: a dry run of rule all, the SLURM profile, lint, and a draft run in a scratch copy."""
+"""The DAG: a dry run of rule all, the SLURM profile and lint; and, on a whole run that has just
+finished (``.ci/run`` makes one at ci fidelity and names it in REPLICATE_RUN), its logs, its
+provenance, its book, and what an edit reruns."""
 
 import json
+import os
 import re
-import shutil
 import subprocess
 import sys
 from html import unescape
@@ -90,14 +92,15 @@ def test_lint_is_clean():
 
 
 @pytest.fixture(scope="module")
-def scratch(tmp_path_factory):
-    """The workflow run at draft fidelity in a copy of the project."""
-    root = tmp_path_factory.mktemp("project")
-    for name in ("Snakefile", "workflow", "config", "book", "src", "paper"):  # not tests/: the workflow reads none
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
-    snakemake("--cores", "2", "--config", "fidelity=draft", cwd=root)
-    return root
+def scratch(finished_run):
+    """The project folder of the finished run (a clone in CI: the tests below edit nothing in it
+    for good, not even a file's time)."""
+    return finished_run[0]
+
+
+@pytest.fixture(scope="module")
+def fidelity(finished_run):
+    return finished_run[1]
 
 
 def test_every_rule_logged(scratch):
@@ -105,14 +108,14 @@ def test_every_rule_logged(scratch):
     assert {"symbolic/audit.log", "folded_chain/summary.log", "book/book.log"} <= logs
 
 
-def test_results_carry_provenance(scratch):
+def test_results_carry_provenance(scratch, fidelity):
     audit = json.loads((scratch / "results/symbolic/audit.json").read_text())
     prov = audit["provenance"]
     assert {"config", "versions", "git_commit", "wall_time_s"} <= set(prov)
     head = (scratch / "results/folded_chain/summary.csv").read_text().splitlines()[:2]
     assert head[0].startswith("# units: ")
     assert head[1].startswith("# provenance: ")
-    assert '"fidelity": "draft"' in head[1]
+    assert f'"fidelity": "{fidelity}"' in head[1]
 
 
 def page_text_of(html):
@@ -158,35 +161,55 @@ def test_book_shows_the_audit_table_and_status(scratch):
     assert not re.search(r'<script[^>]+src="https?://', html)
 
 
-def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_path):
+def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, fidelity, tmp_path):
     import yaml
 
     cfg = yaml.safe_load((scratch / "config/config.yaml").read_text())
     cfg["folded_chain"]["length"] = 2.5
-    cfg["fidelity"] = "draft"
+    cfg["fidelity"] = fidelity
     path = tmp_path / "changed.yaml"
     path.write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in snakemake(
-        "-n", "--cores", "2", "--config", "fidelity=draft", cwd=scratch
+        "-n", "--cores", "2", "--config", f"fidelity={fidelity}", cwd=scratch
     )
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
     assert not {"audit", "peeling", "admissibility", "chain_validation"} & set(counts)
     assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)
 
 
-def _touch_counts(scratch, module):
+def _touch_counts(scratch, fidelity, module):
     path = scratch / "src/replicate" / module
-    original = path.read_text()
+    original, stat = path.read_text(), path.stat()
     try:
         path.write_text(original + "\n")  # a change to the code, not to its meaning
-        return job_counts(snakemake("-n", "--cores", "2", "--config", "fidelity=draft", "--rerun-triggers", "mtime",
-                                    cwd=scratch))
+        return job_counts(snakemake("-n", "--cores", "2", "--config", f"fidelity={fidelity}", "--rerun-triggers",
+                                    "mtime", cwd=scratch))
     finally:
         path.write_text(original)
+        os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # nothing to rerun afterwards
 
 
-def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch):
-    peel = set(_touch_counts(scratch, "peeling.py"))
+def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidelity):
+    peel = set(_touch_counts(scratch, fidelity, "peeling.py"))
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
-    everything = set(_touch_counts(scratch, "provenance.py"))
+    everything = set(_touch_counts(scratch, fidelity, "provenance.py"))
     assert {"audit", "folded_chain_solve", "peeling", "admissibility", "chain_hanging", "status", "book"} <= everything
+    assert "Nothing to be done" in snakemake("-n", "--cores", "2", "--config", f"fidelity={fidelity}",
+                                             "--rerun-triggers", "mtime", cwd=scratch)
+
+
+def test_a_mistyped_paper_is_an_error_when_results_exist(scratch, fidelity):
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", f"fidelity={fidelity}",
+                          "paper=missing.tex"], cwd=scratch, capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "config key 'paper' = 'missing.tex' is not allowed: no such file" in out.stdout + out.stderr
+    assert "Nothing to be done" not in out.stdout + out.stderr
+
+
+@pytest.mark.parametrize("cores", ["0", "-1", "two", ""])
+def test_make_refuses_a_number_of_cores_below_one(cores):
+    # snakemake --cores 0 would wait forever at "Select jobs to execute"
+    out = subprocess.run(["make", "-s", "cores", f"CORES={cores}"], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 2
+    assert f"CORES={cores}: give a whole number of cores of at least 1" in out.stderr
+    assert subprocess.run(["make", "-s", "cores", "CORES=2"], cwd=ROOT, capture_output=True).returncode == 0
