@@ -141,7 +141,7 @@ def test_the_paper_must_exist_and_hold_text(tmp_path):
 
 def _snakemake_dry_run(*args):
     out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", *args], cwd=ROOT, capture_output=True, text=True
+        [sys.executable, "-m", "snakemake", "-n", *args], cwd=ROOT, capture_output=True, text=True, timeout=300
     )
     return out.returncode, out.stdout + out.stderr
 
