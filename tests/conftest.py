@@ -1,6 +1,9 @@
 import multiprocessing
 import os
+import subprocess
+import sys
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -13,12 +16,18 @@ FULL_SOURCE_ENV = "REPLICATE_PAPER_SOURCE"
 # and the fidelity it ran at: the workflow's own tests read that run instead of making another.
 RUN_ENV, RUN_FIDELITY_ENV = "REPLICATE_RUN", "REPLICATE_RUN_FIDELITY"
 
-_AUDIT = pytest.StashKey()
+_AUDIT, _SNAKEMAKE = pytest.StashKey(), pytest.StashKey()
 
 
+@pytest.hookimpl(trylast=True)  # after -m and -k have deselected
 def pytest_collection_modifyitems(session, config, items):
-    """The tests that read the audit run last, and the whole audit starts now in a second
-    process: the other tests run meanwhile, and it is computed once per session."""
+    """Slow reads start now, beside the tests: the snakemake commands of the tests marked
+    ``snakemake`` (one after another, in a thread), and the whole audit in a second process
+    (computed once per session; the tests that read it run last)."""
+    commands = {tuple(m.args) for item in items for m in item.iter_markers("snakemake")}
+    if commands:
+        pool = ThreadPoolExecutor(1)
+        config.stash[_SNAKEMAKE] = (pool, {c: pool.submit(_snakemake, c) for c in sorted(commands)})
     readers = [item for item in items if "audit" in getattr(item, "fixturenames", ())]
     if not readers:
         return
@@ -30,11 +39,30 @@ def pytest_collection_modifyitems(session, config, items):
     config.stash[_AUDIT] = (pool, pool.apply_async(run_audit, (load_paper(EXTRACT),)))
 
 
+def _snakemake(args):
+    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=ROOT, capture_output=True, text=True,
+                          timeout=600)
+
+
 def pytest_unconfigure(config):
     pool, _ = config.stash.get(_AUDIT, (None, None))
     if pool is not None:
         pool.terminate()  # a session that read a few labels does not wait for the rest
         pool.join()
+    threads, runs = config.stash.get(_SNAKEMAKE, (None, {}))
+    if threads is not None:
+        for run in runs.values():
+            run.cancel()
+        threads.shutdown(wait=True)
+
+
+@pytest.fixture
+def snakemake_run(request):
+    """The finished run (a CompletedProcess) of the command in the test's ``snakemake`` marker,
+    ``python -m snakemake ARGS`` in the project's root, started at collection."""
+    (marker,) = list(request.node.iter_markers("snakemake"))
+    _, runs = request.config.stash[_SNAKEMAKE]
+    return runs[tuple(marker.args)].result()
 
 
 class AuditRecords(Mapping):

@@ -1,8 +1,6 @@
 """Bad config is refused with one message naming the key, the value and what is allowed."""
 
 import copy
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -139,39 +137,30 @@ def test_the_paper_must_exist_and_hold_text(tmp_path):
         load_config(paper="missing.tex")
 
 
-def _snakemake_dry_run(*args):
-    out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", *args], cwd=ROOT, capture_output=True, text=True, timeout=300
-    )
-    return out.returncode, out.stdout + out.stderr
-
-
-def _config_file(tmp_path, text):
-    path = tmp_path / "bad.yaml"
-    path.write_text(text)
-    return str(path)
-
-
 @pytest.mark.workflow
 @pytest.mark.parametrize(
-    ("args", "words"),
+    "words",
     [
-        (lambda t: ["--cores", "1", "--configfile", _config_file(t, yaml.safe_dump(
-            {**yaml.safe_load(CONFIG.read_text()), "folded_chain": {
-                **yaml.safe_load(CONFIG.read_text())["folded_chain"], "f_values": [0.0, 2.0]}}))],
-         ["folded_chain.f_values[1]", "2.0", "maximum of 1"]),
+        pytest.param(["folded_chain.f_values[1]", "2.0", "maximum of 1"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile",
+                                                 "tests/data/f-value-above-one.yaml"), id="f_values"),
         # YAML's own spelling of NaN, as a user would type it in a config file
-        (lambda t: ["--cores", "1", "--configfile", _config_file(t, CONFIG.read_text().replace(
-            "\n  gravity: ", "\n  gravity: .nan #", 1))], ["folded_chain.gravity", "nan", "finite"]),
-        (lambda t: ["--cores", "1", "--config", "paper=missing.tex"], ["'paper' = 'missing.tex'", "no such file"]),
-        (lambda t: ["--cores", "1", "--config", f"paper={_config_file(t, '')}"], ["'paper'", "empty"]),
-        (lambda t: ["--cores", "0"], ["--cores 0", "at least 1 core"]),
+        pytest.param(["folded_chain.gravity", "nan", "finite"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile", "tests/data/nan-gravity.yaml"),
+                     id="nan"),
+        pytest.param(["'paper' = 'missing.tex'", "no such file"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=missing.tex"),
+                     id="missing-paper"),
+        pytest.param(["'paper' = 'tests/data/blank-paper.tex'", "empty"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=tests/data/blank-paper.tex"),
+                     id="empty-paper"),
+        pytest.param(["--cores 0", "at least 1 core"], marks=pytest.mark.snakemake("-n", "--cores", "0"),
+                     id="cores-0"),
     ],
-    ids=["f_values", "nan", "missing-paper", "empty-paper", "cores-0"],
 )
-def test_snakemake_refuses_bad_config_before_any_job(tmp_path, args, words):
-    code, text = _snakemake_dry_run(*args(tmp_path))
-    assert code != 0
+def test_snakemake_refuses_bad_config_before_any_job(snakemake_run, words):
+    text = snakemake_run.stdout + snakemake_run.stderr
+    assert snakemake_run.returncode != 0
     for w in words:
         assert w in text, w
     assert "Job stats" not in text

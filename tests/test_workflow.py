@@ -71,22 +71,29 @@ def job_counts(text):
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
 
 
-def test_dry_run_of_rule_all_is_complete():
-    text = snakemake("-n", "--forceall", "--cores", "2")
-    counts = job_counts(text)
+def checked(run):
+    if run.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(run.args[3:])} failed:\n{run.stdout[-4000:]}\n{run.stderr[-4000:]}")
+    return run.stdout + run.stderr
+
+
+@pytest.mark.snakemake("-n", "--forceall", "--cores", "2")
+def test_dry_run_of_rule_all_is_complete(snakemake_run):
+    counts = job_counts(checked(snakemake_run))
     assert set(counts) == RULES
     assert counts["folded_chain_solve"] == 5
 
 
-def test_slurm_profile_dry_run():
-    text = snakemake("-n", "--forceall", "--profile", "workflow/profiles/slurm")
-    assert set(job_counts(text)) == RULES
+@pytest.mark.snakemake("-n", "--forceall", "--profile", "workflow/profiles/slurm")
+def test_slurm_profile_dry_run(snakemake_run):
+    assert set(job_counts(checked(snakemake_run))) == RULES
 
 
-def test_lint_is_clean():
+@pytest.mark.snakemake("--lint")
+def test_lint_is_clean(snakemake_run):
     # The one lint left asks for a conda environment or container per rule: the project's
     # software is the pinned virtual environment of the README (make install), not conda.
-    text = snakemake("--lint", check=False)
+    text = snakemake_run.stdout + snakemake_run.stderr
     lints = set(re.findall(r"^\s+\* (.+?):?$", text, re.M))
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
 

@@ -1,0 +1,2 @@
+folded_chain:
+  f_values: [0.0, 2.0]

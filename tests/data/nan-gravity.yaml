@@ -1,0 +1,2 @@
+folded_chain:
+  gravity: .nan   # YAML spelling of NaN, as typed in a config file
