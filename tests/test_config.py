@@ -1,9 +1,8 @@
 """Bad config is refused with one message naming the key, the value and what is allowed."""
 
 import copy
-import subprocess
-import sys
 
+import numpy as np
 import pytest
 import yaml
 
@@ -13,6 +12,7 @@ from replicate.config import (
     check_config,
     describe_errors,
     job_params,
+    input_errors,
     load_config,
     load_schema,
 )
@@ -38,7 +38,7 @@ def cfg():
             "folded_chain.f_values[0]",
             ["-0.2", "minimum of 0"],
         ),
-        (lambda c: c["folded_chain"].__setitem__("length", -1.0), "folded_chain.length", ["-1.0", "l > 0"]),
+        (lambda c: c["folded_chain"].__setitem__("length", -1.0), "folded_chain.length", ["-1.0", "l > 0", "1e-50"]),
         (
             lambda c: c["folded_chain"].__setitem__("gravity", "strong"),
             "folded_chain.gravity",
@@ -120,23 +120,95 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
                        "reference_dps"}
 
 
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize(
+    ("edit", "key", "shown"),
+    [
+        (lambda c: c["folded_chain"].__setitem__("gravity", NAN), "folded_chain.gravity", "nan"),
+        (lambda c: c["folded_chain"].__setitem__("length", INF), "folded_chain.length", "inf"),
+        (lambda c: c["folded_chain"].__setitem__("f_values", [0.0, NAN]), "folded_chain.f_values[1]", "nan"),
+        (lambda c: c["fidelities"]["ci"]["folded_chain"].__setitem__("y_min", -INF),
+         "fidelities.ci.folded_chain.y_min", "-inf"),
+        (lambda c: c["chain"].__setitem__("lift_speed", INF), "chain.lift_speed", "inf"),  # no upper bound
+        (lambda c: c["bubble"]["scene"].__setitem__("chain_start", NAN), "bubble.scene.chain_start", "nan"),
+    ],
+)
+def test_non_finite_numbers_are_refused_by_key(cfg, edit, key, shown):
+    bad = copy.deepcopy(cfg)
+    edit(bad)
+    msgs = describe_errors(bad, load_schema())
+    assert msgs == [f"config key '{key}' = {shown} is not allowed: a number must be finite"]
+    with pytest.raises(ConfigError, match="finite"):
+        check_config(bad)
+
+
+def test_the_schemas_bounds_are_the_librarys():
+    from replicate import folded_chain as fc
+
+    schema = load_schema()
+    numerics = schema["$defs"]["folded_chain_numerics"]["properties"]
+    assert numerics["y_min"]["minimum"] == fc.Y_FLOOR
+    assert numerics["y_min"]["exclusiveMaximum"] == 1e-2
+    rtols = numerics["pareto"]["properties"]["rtols"]["items"]
+    assert (rtols["minimum"], rtols["maximum"]) == (100 * np.finfo(float).eps, 1e-3)
+    scene = schema["properties"]["folded_chain"]["properties"]
+    for key in ("length", "gravity", "mass_per_length"):
+        assert (scene[key]["minimum"], scene[key]["maximum"]) == fc.SCALE_RANGE, key
+    # the ends themselves are solved; a value the schema refuses, the library refuses too
+    fc.solve(0.5, n_output=10, n_end=3, y_min=fc.Y_FLOOR, length=fc.SCALE_RANGE[1])
+    with pytest.raises(fc.FoldedChainError, match="y_min"):
+        fc.solve(0.5, n_output=10, n_end=3, y_min=1e-200)
+
+
+def test_y_min_far_below_the_library_floor_is_refused(cfg):
+    bad = copy.deepcopy(cfg)
+    bad["fidelities"]["draft"]["folded_chain"]["y_min"] = 1e-200
+    (msg,) = describe_errors(bad, load_schema())
+    assert "'fidelities.draft.folded_chain.y_min' = 1e-200" in msg
+    assert "minimum of 1e-100" in msg
+
+
+def test_the_paper_must_exist_and_hold_text(tmp_path):
+    assert input_errors({"paper": "paper/singh-hanna-pickup-and-impact.extract.tex"}, ROOT) == []
+    (msg,) = input_errors({"paper": "missing.tex"}, tmp_path)
+    assert "'paper' = 'missing.tex'" in msg
+    assert "no such file" in msg
+    (tmp_path / "empty.tex").write_text("  \n")
+    (msg,) = input_errors({"paper": "empty.tex"}, tmp_path)
+    assert "'paper' = 'empty.tex'" in msg
+    assert "empty" in msg
+    with pytest.raises(ConfigError, match="no such file"):
+        load_config(paper="missing.tex")
+
+
 @pytest.mark.workflow
-def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
-    bad = yaml.safe_load(CONFIG.read_text())
-    bad["folded_chain"]["f_values"] = [0.0, 2.0]
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(bad))
-    out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(path)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    assert out.returncode != 0
-    text = out.stdout + out.stderr
-    assert "folded_chain.f_values[1]" in text
-    assert "2.0" in text
-    assert "maximum of 1" in text
+@pytest.mark.parametrize(
+    "words",
+    [
+        pytest.param(["folded_chain.f_values[1]", "2.0", "maximum of 1"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile",
+                                                 "tests/data/f-value-above-one.yaml"), id="f_values"),
+        # YAML's own spelling of NaN, as a user would type it in a config file
+        pytest.param(["folded_chain.gravity", "nan", "finite"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile", "tests/data/nan-gravity.yaml"),
+                     id="nan"),
+        pytest.param(["'paper' = 'missing.tex'", "no such file"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=missing.tex"),
+                     id="missing-paper"),
+        pytest.param(["'paper' = 'tests/data/blank-paper.tex'", "empty"],
+                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=tests/data/blank-paper.tex"),
+                     id="empty-paper"),
+        pytest.param(["--cores 0", "at least 1 core"], marks=pytest.mark.snakemake("-n", "--cores", "0"),
+                     id="cores-0"),
+    ],
+)
+def test_snakemake_refuses_bad_config_before_any_job(snakemake_run, words):
+    text = snakemake_run.stdout + snakemake_run.stderr
+    assert snakemake_run.returncode != 0
+    for w in words:
+        assert w in text, w
     assert "Job stats" not in text
 
 

@@ -1,8 +1,10 @@
-"""The DAG: a dry run of rule all, the SLURM profile, lint, and a draft run in a scratch copy."""
+"""The DAG: a dry run of rule all, the SLURM profile and lint; and, on a whole run that has just
+finished (``.ci/run`` makes one at ci fidelity and names it in REPLICATE_RUN), its logs, its
+provenance, its book, and what an edit reruns."""
 
 import json
+import os
 import re
-import shutil
 import subprocess
 import sys
 from html import unescape
@@ -45,6 +47,7 @@ RULES = {
     "folded_discrete_run",
     "folded_discrete_summary",
     "folded_discrete_figures",
+    "moving_string",
     "peers_benchmark",
     "peers_figures",
     "status",
@@ -69,35 +72,43 @@ def job_counts(text):
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", block, re.M)}
 
 
-def test_dry_run_of_rule_all_is_complete():
-    text = snakemake("-n", "--forceall", "--cores", "2")
-    counts = job_counts(text)
+def checked(run):
+    if run.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(run.args[3:])} failed:\n{run.stdout[-4000:]}\n{run.stderr[-4000:]}")
+    return run.stdout + run.stderr
+
+
+@pytest.mark.snakemake("-n", "--forceall", "--cores", "2")
+def test_dry_run_of_rule_all_is_complete(snakemake_run):
+    counts = job_counts(checked(snakemake_run))
     assert set(counts) == RULES
     assert counts["folded_chain_solve"] == 5
 
 
-def test_slurm_profile_dry_run():
-    text = snakemake("-n", "--forceall", "--profile", "workflow/profiles/slurm")
-    assert set(job_counts(text)) == RULES
+@pytest.mark.snakemake("-n", "--forceall", "--profile", "workflow/profiles/slurm")
+def test_slurm_profile_dry_run(snakemake_run):
+    assert set(job_counts(checked(snakemake_run))) == RULES
 
 
-def test_lint_is_clean():
+@pytest.mark.snakemake("--lint")
+def test_lint_is_clean(snakemake_run):
     # The one lint left asks for a conda environment or container per rule: the project's
     # software is the pinned virtual environment of the README (make install), not conda.
-    text = snakemake("--lint", check=False)
+    text = snakemake_run.stdout + snakemake_run.stderr
     lints = set(re.findall(r"^\s+\* (.+?):?$", text, re.M))
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
 
 
 @pytest.fixture(scope="module")
-def scratch(tmp_path_factory):
-    """The workflow run at draft fidelity in a copy of the project."""
-    root = tmp_path_factory.mktemp("project")
-    for name in ("Snakefile", "workflow", "config", "book", "src", "paper"):  # not tests/: the workflow reads none
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
-    snakemake("--cores", "2", "--config", "fidelity=draft", cwd=root)
-    return root
+def scratch(finished_run):
+    """The project folder of the finished run (a clone in CI: the tests below edit nothing in it
+    for good, not even a file's time)."""
+    return finished_run[0]
+
+
+@pytest.fixture(scope="module")
+def fidelity(finished_run):
+    return finished_run[1]
 
 
 def test_every_rule_logged(scratch):
@@ -105,14 +116,14 @@ def test_every_rule_logged(scratch):
     assert {"symbolic/audit.log", "folded_chain/summary.log", "book/book.log"} <= logs
 
 
-def test_results_carry_provenance(scratch):
+def test_results_carry_provenance(scratch, fidelity):
     audit = json.loads((scratch / "results/symbolic/audit.json").read_text())
     prov = audit["provenance"]
     assert {"config", "versions", "git_commit", "wall_time_s"} <= set(prov)
     head = (scratch / "results/folded_chain/summary.csv").read_text().splitlines()[:2]
     assert head[0].startswith("# units: ")
     assert head[1].startswith("# provenance: ")
-    assert '"fidelity": "draft"' in head[1]
+    assert f'"fidelity": "{fidelity}"' in head[1]
 
 
 def page_text_of(html):
@@ -160,65 +171,78 @@ def test_book_shows_the_audit_table_and_status(scratch):
     assert not re.search(r'<script[^>]+src="https?://', html)
 
 
-def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, tmp_path):
+def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, fidelity, tmp_path):
     import yaml
 
     cfg = yaml.safe_load((scratch / "config/config.yaml").read_text())
     cfg["folded_chain"]["length"] = 2.5
-    cfg["fidelity"] = "draft"
+    cfg["fidelity"] = fidelity
     path = tmp_path / "changed.yaml"
     path.write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in snakemake(
-        "-n", "--cores", "2", "--config", "fidelity=draft", cwd=scratch
+        "-n", "--cores", "2", "--config", f"fidelity={fidelity}", cwd=scratch
     )
     counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(path), cwd=scratch))
     assert not {"audit", "peeling", "admissibility", "chain_validation"} & set(counts)
     assert {"folded_chain_solve", "folded_chain_summary", "book", "status"} <= set(counts)
 
 
-def _touch_counts(scratch, module):
+def _touch_counts(scratch, fidelity, module):
     path = scratch / "src/replicate" / module
-    original = path.read_text()
+    original, stat = path.read_text(), path.stat()
     try:
         path.write_text(original + "\n")  # a change to the code, not to its meaning
-        return job_counts(snakemake("-n", "--cores", "2", "--config", "fidelity=draft", "--rerun-triggers", "mtime",
-                                    cwd=scratch))
+        return job_counts(snakemake("-n", "--cores", "2", "--config", f"fidelity={fidelity}", "--rerun-triggers",
+                                    "mtime", cwd=scratch))
     finally:
         path.write_text(original)
+        os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # nothing to rerun afterwards
 
 
-def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch):
-    peel = set(_touch_counts(scratch, "peeling.py"))
+def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidelity):
+    peel = set(_touch_counts(scratch, fidelity, "peeling.py"))
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
-    everything = set(_touch_counts(scratch, "provenance.py"))
+    everything = set(_touch_counts(scratch, fidelity, "provenance.py"))
     assert {"audit", "folded_chain_solve", "peeling", "admissibility", "chain_hanging", "status", "book"} <= everything
+    assert "Nothing to be done" in snakemake("-n", "--cores", "2", "--config", f"fidelity={fidelity}",
+                                             "--rerun-triggers", "mtime", cwd=scratch)
+
+
+def test_a_mistyped_paper_is_an_error_when_results_exist(scratch, fidelity):
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", f"fidelity={fidelity}",
+                          "paper=missing.tex"], cwd=scratch, capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "config key 'paper' = 'missing.tex' is not allowed: no such file" in out.stdout + out.stderr
+    assert "Nothing to be done" not in out.stdout + out.stderr
+
+
+@pytest.mark.parametrize("cores", ["0", "-1", "two", ""])
+def test_make_refuses_a_number_of_cores_below_one(cores):
+    # snakemake --cores 0 would wait forever at "Select jobs to execute"
+    out = subprocess.run(["make", "-s", "cores", f"CORES={cores}"], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 2
+    assert f"CORES={cores}: give a whole number of cores of at least 1" in out.stderr
+    assert subprocess.run(["make", "-s", "cores", "CORES=2"], cwd=ROOT, capture_output=True).returncode == 0
 
 
 FOLDED_CHAIN_TARGETS = ("results/folded_chain/summary.csv", "results/folded_chain/pareto_choice.json",
                         "results/benchmarks/folded_chain.json")
 
 
-def test_adding_one_f_value_reruns_that_solve_and_the_summaries_only(tmp_path):
-    """The folded chain's rules run at draft in a copy of the project (about a minute), then a
-    dry run with one more f value: one new solve and the summary, no other solve, neither the
-    routes' study nor the benchmark (each job is given what it reads: config.job_params)."""
+def test_adding_one_f_value_reruns_that_solve_and_the_summaries_only(scratch, fidelity, tmp_path):
+    """On the finished run, a dry run with one more f value: one new solve and the summary, no
+    other solve, neither the routes' study nor the benchmark (each job is given what it reads:
+    config.job_params); a change of one preset's tolerance reruns the routes' study alone."""
     import yaml
 
-    root = tmp_path / "project"
-    root.mkdir()
-    for name in ("Snakefile", "workflow", "config", "book", "src", "paper"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
-    snakemake("--cores", "2", "--config", "fidelity=draft", "--", *FOLDED_CHAIN_TARGETS, cwd=root)
-    f_values = yaml.safe_load((root / "config/config.yaml").read_text())["folded_chain"]["f_values"]
+    f_values = yaml.safe_load((scratch / "config/config.yaml").read_text())["folded_chain"]["f_values"]
     more = tmp_path / "more_f.yaml"
     more.write_text(yaml.safe_dump({"folded_chain": {"f_values": sorted([*f_values, 0.1])}}))
-    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(more), "--config", "fidelity=draft",
-                                  "--", *FOLDED_CHAIN_TARGETS, cwd=root))
+    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(more), "--config", f"fidelity={fidelity}",
+                                  "--", *FOLDED_CHAIN_TARGETS, cwd=scratch))
     assert counts == {"folded_chain_solve": 1, "folded_chain_summary": 1}
-    # and a change of one preset's tolerance reruns the routes' study alone
-    draft = tmp_path / "tolerance.yaml"
-    draft.write_text(yaml.safe_dump({"fidelities": {"draft": {"folded_chain": {"tolerance": 2e-6}}}}))
-    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(draft), "--config", "fidelity=draft",
-                                  "--", *FOLDED_CHAIN_TARGETS, cwd=root))
+    tolerance = tmp_path / "tolerance.yaml"
+    tolerance.write_text(yaml.safe_dump({"fidelities": {fidelity: {"folded_chain": {"tolerance": 2e-6}}}}))
+    counts = job_counts(snakemake("-n", "--cores", "2", "--configfile", str(tolerance), "--config",
+                                  f"fidelity={fidelity}", "--", *FOLDED_CHAIN_TARGETS, cwd=scratch))
     assert counts == {"folded_chain_pareto": 1}

@@ -2,6 +2,7 @@
 from pathlib import Path
 
 import yaml
+from snakemake.exceptions import WorkflowError
 
 from replicate.book import files_read as book_files
 from replicate.config import (
@@ -21,8 +22,12 @@ SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.ya
 EXPECTED = "config/expected_results.yaml"
 CLAIMS = "config/claims.yaml"
 
-# the one merge-and-validate: the schema's defaults filled in, every violation named
-check_config(config, load_schema(SCHEMA), yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")))
+# the one merge-and-validate: NaN and infinite numbers refused by key (a JSON Schema number accepts
+# them), the schema's defaults filled in, every violation named, a missing or empty paper refused
+check_config(config, load_schema(SCHEMA), yaml.safe_load(Path(EXPECTED).read_text(encoding="utf-8")), root=".")
+if workflow.resource_settings.cores is not None and workflow.resource_settings.cores < 1:
+    # --cores 0 would wait forever at "Select jobs to execute"
+    raise WorkflowError(f"--cores {workflow.resource_settings.cores}: give at least 1 core (--cores N)")
 
 
 def job(rule):
