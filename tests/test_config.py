@@ -11,8 +11,8 @@ from replicate.config import (
     ConfigError,
     check_config,
     describe_errors,
-    job_params,
     input_errors,
+    job_params,
     load_config,
     load_schema,
 )

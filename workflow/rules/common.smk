@@ -62,6 +62,13 @@ def folded_discrete_runs():
             for r in folded_discrete_sweep(fidelity_block(config, "folded_discrete")).runs()]
 
 
+def folded_discrete_gap_runs():
+    """The finite-gap releases (replicate.config.folded_gap_sweep); runs shared with the main
+    sweep are the same files."""
+    return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
+            for sweep in folded_gap_sweeps(fidelity_block(config, "folded_discrete")) for r in sweep.runs()]
+
+
 def contact_runs(scene, pattern):
     """A contact scene's runs: the N series at dt_fixed and the dt series at n_fixed, each once."""
     return [pattern.format(N=r["N"], dt=f"{r['dt']:g}") for r in contact_sweep(fidelity_block(config, scene)).runs()]

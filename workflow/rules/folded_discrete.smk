@@ -4,13 +4,6 @@ FOLDED_DISCRETE_FIGURES = ["fall", "snapshots", "pareto", "gap"]
 FOLDED_DISCRETE_ANIMATIONS = ["animation"]
 
 
-def folded_discrete_gap_runs():
-    """The finite-gap releases (replicate.config.folded_gap_sweep); runs shared with the main
-    sweep are the same files."""
-    return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
-            for sweep in folded_gap_sweeps(fidelity_block(config, "folded_discrete")) for r in sweep.runs()]
-
-
 rule folded_discrete_run:
     input:
         code=code("folded_discrete_run"),

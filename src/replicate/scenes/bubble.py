@@ -8,8 +8,8 @@ from pathlib import Path
 from .. import bubble
 from ..contact_points import COST_KEYS
 from ..provenance import provenance, read_json, write_csv, write_json
-from . import claims as cl
 from ..refinement import order, study, sweep_of
+from . import claims as cl
 from .contacts import contact_call, frames_table, gate, narrowing, series_table
 
 KINK_COLUMNS = {

@@ -12,8 +12,8 @@ import numpy as np
 from .. import contact_points, touchdown
 from ..admissibility import lowering_critical_speed
 from ..provenance import provenance, read_json, write_csv, write_json
-from . import claims as cl
 from ..refinement import study, sweep_of
+from . import claims as cl
 from .contacts import contact_call, frames_table, gate, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
