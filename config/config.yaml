@@ -93,7 +93,7 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
   thresholds:                  # as the bubble's; force: a concentrated floor force above this counts, mu g a
     {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, falling_ratio: 0.8, force: 0.005}
 
-# When a summary reports a Richardson extrapolate in N (replicate.refinement.study): its measured
+# When a summary reports a Richardson extrapolate in N (replicate.numerics.refinement.study): its measured
 # order within [order_min, order_max] and, with four values or more, its error estimate below
 # error_fraction of the value; else the values are not converging geometrically.
 refinement: {order_min: 0.3, order_max: 10.0, error_fraction: 0.5}
@@ -186,7 +186,7 @@ fidelities:
       arch_tol: 1.0e-6
       n_a_over_h: 30
     folded_chain:
-      route: first-integral        # default route of replicate.folded_chain.solve
+      route: first-integral        # default route of replicate.continuum.folded_chain.solve
       tolerance: 1.0e-6            # relative error the preset asks of every result
       n_output: 200                # uniform output times
       n_end: 50                    # extra outputs, geometric in the falling length

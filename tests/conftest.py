@@ -32,7 +32,7 @@ def pytest_collection_modifyitems(session, config, items):
     if not readers:
         return
     items[:] = [item for item in items if item not in readers] + readers
-    from replicate.paper import load_paper
+    from replicate.infra.paper import load_paper
     from replicate.symbolic.audit import run_audit
 
     pool = multiprocessing.get_context("spawn").Pool(1)
@@ -120,7 +120,7 @@ def full_source():
 
 @pytest.fixture(scope="session")
 def paper(paper_path):
-    from replicate.paper import load_paper
+    from replicate.infra.paper import load_paper
 
     return load_paper(paper_path)
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from replicate import admissibility as ad
-from replicate import steady_arch
-from replicate.scenes.admissibility import kinematics_check
+from replicate.continuum import admissibility as ad
+from replicate.continuum import steady_arch
+from replicate.tasks.admissibility import kinematics_check
 
 
 def test_kinematics_satisfy_the_jump_conditions():
@@ -148,7 +148,7 @@ def test_steady_arch_bad_input(kw, name):
 
 
 def test_lowering_outcome_is_computed_not_chosen():
-    from replicate.scenes.admissibility import lowering
+    from replicate.tasks.admissibility import lowering
 
     c = ad.lowering_critical_speed(1.0)
     assert c == pytest.approx(np.sqrt(3) / 2, rel=1e-15)

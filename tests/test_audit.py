@@ -243,7 +243,7 @@ def test_unit_tangent_identities_in_3d():
 
 
 def test_full_source_gives_the_same_verdicts(full_source, audit):
-    from replicate.paper import load_paper
+    from replicate.infra.paper import load_paper
 
     full = {r.label: r.verdict for r in A.run_audit(load_paper(full_source))}
     assert full == {k: r.verdict for k, r in audit.items()}

@@ -6,8 +6,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from replicate import book
-from replicate.provenance import write_json
+from replicate.infra.provenance import write_json
+from replicate.reporting import book
 
 ROOT = Path(__file__).resolve().parents[1]
 

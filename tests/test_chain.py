@@ -9,7 +9,7 @@ from replicate.chain import ChainError, ChainModel, simulate
 from replicate.chain import _data as D
 from replicate.chain import _moreau as M
 from replicate.chain import validation as V
-from replicate.refinement import order
+from replicate.numerics.refinement import order
 
 
 def test_discrete_modes_converge_to_bessel_zeros_at_second_order():

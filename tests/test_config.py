@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-from replicate.config import (
+from replicate.infra.config import (
     CONFIG,
     ConfigError,
     check_config,
@@ -93,7 +93,7 @@ def _changed(cfg, edit):
     """The rules whose params an edit of the config changes."""
     new = copy.deepcopy(cfg)
     edit(new)
-    from replicate.config import JOB_PARAMS
+    from replicate.infra.config import JOB_PARAMS
 
     return {rule for rule in JOB_PARAMS if job_params(cfg, rule) != job_params(new, rule)}
 
@@ -145,7 +145,7 @@ def test_non_finite_numbers_are_refused_by_key(cfg, edit, key, shown):
 
 
 def test_the_schemas_bounds_are_the_librarys():
-    from replicate import folded_chain as fc
+    from replicate.continuum import folded_chain as fc
 
     schema = load_schema()
     numerics = schema["$defs"]["folded_chain_numerics"]["properties"]
@@ -267,7 +267,7 @@ def test_cross_key_constraints_are_named(cfg, edit, key, words):
 
 
 def test_the_folded_discrete_sweep_is_an_n_series_and_a_dt_series():
-    from replicate.config import folded_discrete_sweep
+    from replicate.infra.config import folded_discrete_sweep
 
     p = {"n_values": [50, 100, 200], "gaps": [0.02, 0.01], "dt_values": [4e-4, 2e-4, 1e-4], "schemes": ["rattle"],
          "n_fixed": 100, "gap_fixed": 0.01}
@@ -278,7 +278,7 @@ def test_the_folded_discrete_sweep_is_an_n_series_and_a_dt_series():
 
 
 def test_the_contact_sweep_is_the_n_series_at_dt_fixed_and_the_dt_series_at_n_fixed(cfg):
-    from replicate.config import contact_sweep, fidelity_block
+    from replicate.infra.config import contact_sweep, fidelity_block
 
     runs = contact_sweep(fidelity_block({**cfg, "fidelity": "ci"}, "bubble")).runs()
     assert [(r["N"], r["dt"]) for r in runs] == [(900, 1e-3), (900, 5e-4), (450, 2.5e-4), (900, 2.5e-4),

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from replicate import contact_points as cp
+from replicate.chain_scenes import contact_points as cp
 
 
 def _chain(angles, h):
@@ -143,7 +143,7 @@ def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_r
 
 
 def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
-    from replicate.scenes.contacts import narrowing
+    from replicate.tasks.contacts import narrowing
 
     ns = [450, 900, 1800]
     assert narrowing(ns, [4.5 / n / 4 for n in ns]) == pytest.approx([1.0, 1.0], abs=1e-12)  # h/4
@@ -168,7 +168,7 @@ def test_narrowing_reads_order_one_for_a_kink_and_zero_for_a_smooth_bend():
     ],
 )
 def test_a_contact_is_called_from_its_jump_and_its_bend(jumps, orders, call):
-    from replicate.scenes.contacts import classify, contact_call
+    from replicate.tasks.contacts import classify, contact_call
 
     by_n = dict(zip(("450", "900", "1800"), jumps, strict=True))
     out = classify(by_n, 5.0, 15.0, orders, 0.25, falling_ratio=0.8)

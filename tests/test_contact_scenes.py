@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from replicate import bubble as bb
-from replicate import touchdown as td
 from replicate.chain import simulate
-from replicate.scenes import bubble as scene_bubble
+from replicate.chain_scenes import bubble as bb
+from replicate.chain_scenes import touchdown as td
+from replicate.tasks import bubble as scene_bubble
 
 
 # ------------------------------------------------------------------------------------------

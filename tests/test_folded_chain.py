@@ -6,8 +6,8 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from replicate import folded_chain as fc
-from replicate.folded_chain import routes
+from replicate.continuum import folded_chain as fc
+from replicate.continuum.folded_chain import routes
 
 F_VALUES = [0.0, 1e-12, 0.25, 0.5, 0.75, 1 - 1e-12, 1.0]
 

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from replicate import folded_chain as fc
-from replicate import folded_discrete as fd
+from replicate.chain_scenes import folded_discrete as fd
+from replicate.continuum import folded_chain as fc
 
 
 @pytest.mark.parametrize(("n", "gap"), [(50, 0.01), (400, 0.01), (200, 0.002)])
@@ -82,7 +82,7 @@ def test_the_discrete_support_force_tends_to_the_energy_conserving_continuum():
 
 
 def test_the_cheapest_release_within_each_tolerance():
-    from replicate.scenes.folded_discrete import cheapest_within
+    from replicate.tasks.folded_discrete import cheapest_within
 
     ref = 0.88
     rows = [{"scheme": "rattle", "N": n, "gap": 0.01, "dt": 1e-4, "success": True, "wall_time_s": w,

@@ -8,9 +8,9 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from replicate import folded_discrete as fd
-from replicate import folded_gap as gp
-from replicate.scenes.folded_gap import finite_gap
+from replicate.chain_scenes import folded_discrete as fd
+from replicate.chain_scenes import folded_gap as gp
+from replicate.tasks.folded_gap import finite_gap
 
 
 def test_the_rigid_fold_obeys_calkin_march_whatever_its_radius():

@@ -10,7 +10,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from replicate import moving_string as ms
+from replicate.continuum import moving_string as ms
 
 
 @pytest.fixture(scope="module")
@@ -317,7 +317,7 @@ def test_a_stiff_string_spreads_a_travelling_kink_like_airy():
 
 def _synthetic_run(tmp_path, n_links, dt, lag=1.0):
     """Files of a bubble run whose pick-up moves at ``lag`` times the floor side's wave speed."""
-    from replicate.provenance import write_csv, write_json
+    from replicate.infra.provenance import write_csv, write_json
 
     scene = {"length": 4.0, "back_tension": 0.5, "free_window": [0.3, 0.8], "blade_window": [0.0, 0.2],
              "t_withdraw": 0.2, "withdraw_time": 0.05}
@@ -345,7 +345,7 @@ def _synthetic_run(tmp_path, n_links, dt, lag=1.0):
 
 
 def test_task_compares_runs_with_the_prediction(tmp_path):
-    from replicate.scenes import moving_string as task
+    from replicate.tasks import moving_string as task
 
     files = [_synthetic_run(tmp_path, n, 1e-3, lag=1 - 0.8 / n) for n in (100, 200, 400)]
     params = {"dt_fixed": 1e-3, "n_fixed": 200, "n_values": [100, 200, 400], "dt_values": [1e-3],
@@ -365,7 +365,7 @@ def test_task_compares_runs_with_the_prediction(tmp_path):
 def test_angle_behind_turn_reads_a_kink_polyline():
     """A chain of 400 links of 0.005, airborne at 0.7 rad up to s0 = 1.0 and on the floor after,
     framed every fourth node: the band behind the contact reads 0.7 exactly."""
-    from replicate.scenes.moving_string import angle_behind_turn
+    from replicate.tasks.moving_string import angle_behind_turn
 
     n, h, s0, theta = 400, 0.005, 1.0, 0.7
     s = np.arange(n + 1) * h

@@ -1,6 +1,6 @@
 import pytest
 
-from replicate.paper import displayed_equations
+from replicate.infra.paper import displayed_equations
 
 
 def test_every_displayed_equation_is_found_and_numbered(equations):
@@ -41,13 +41,13 @@ def test_parser_skips_comments_and_unnumbered_lines():
 
 
 def test_extract_is_what_the_full_source_gives(full_source, paper_path):
-    from replicate.paper import check_extract
+    from replicate.infra.paper import check_extract
 
     assert check_extract(paper_path.read_text(), full_source.read_text()) == []
 
 
 def test_extract_and_full_source_read_the_same(full_source, paper):
-    from replicate.paper import load_paper
+    from replicate.infra.paper import load_paper
 
     full = load_paper(full_source)
     assert full.equations == paper.equations
@@ -64,7 +64,7 @@ def test_extract_names_the_paper_and_keeps_no_prose(paper_path):
 
 
 def test_every_prose_formula_is_found(paper):
-    from replicate.paper import PROSE_ANCHORS
+    from replicate.infra.paper import PROSE_ANCHORS
 
     assert set(paper.prose) == set(PROSE_ANCHORS)
     assert paper.formula("prose:steady_catenary_tension").startswith(r"\sigma = \mu T_2^2")
@@ -77,7 +77,7 @@ def test_multiline_align_keeps_the_leading_member(paper):
 
 
 def test_missing_source_and_missing_formula_are_errors(tmp_path):
-    from replicate.paper import PaperError, load_paper
+    from replicate.infra.paper import PaperError, load_paper
 
     with pytest.raises(PaperError, match="not found"):
         load_paper(tmp_path / "nope.tex")

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from replicate import peeling as pl
+from replicate.continuum import peeling as pl
 
 
 @pytest.fixture(scope="module")

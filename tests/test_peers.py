@@ -2,7 +2,7 @@
 
 import pytest
 
-from replicate import peers
+from replicate.chain_scenes import peers
 
 mujoco = pytest.importorskip("mujoco")
 
@@ -32,8 +32,8 @@ def test_bad_input(kw, name):
 
 
 def test_the_benchmark_gives_the_same_table_one_run_per_core(tmp_path):
-    from replicate.provenance import read_csv
-    from replicate.scenes.peers import benchmark
+    from replicate.infra.provenance import read_csv
+    from replicate.tasks.peers import benchmark
 
     params = {"n_values": [20], "gap": 0.01, "dt_values": [8e-4, 4e-4], "integrators": ["RK4"],
               "schemes": ["rattle", "moreau"]}

@@ -20,13 +20,14 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from replicate import admissibility as ad
-from replicate import cli, paper
-from replicate import contact_points as cp
-from replicate import folded_chain as fc
-from replicate import peeling as pe
-from replicate import steady_arch as sa
-from replicate import touchdown as td
+from replicate import cli
+from replicate.chain_scenes import contact_points as cp
+from replicate.chain_scenes import touchdown as td
+from replicate.continuum import admissibility as ad
+from replicate.continuum import folded_chain as fc
+from replicate.continuum import peeling as pe
+from replicate.continuum import steady_arch as sa
+from replicate.infra import paper
 
 
 @dataclass(frozen=True)

@@ -12,14 +12,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from replicate import admissibility as ad
-from replicate import bubble as bb
-from replicate import contact_points as cp
-from replicate import folded_chain as fc
-from replicate import peeling as pe
-from replicate import steady_arch as sa
-from replicate import touchdown as td
 from replicate.chain import ChainError, ChainModel, simulate
+from replicate.chain_scenes import bubble as bb
+from replicate.chain_scenes import contact_points as cp
+from replicate.chain_scenes import touchdown as td
+from replicate.continuum import admissibility as ad
+from replicate.continuum import folded_chain as fc
+from replicate.continuum import peeling as pe
+from replicate.continuum import steady_arch as sa
 
 ANYTHING = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),

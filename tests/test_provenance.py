@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 
-from replicate import status
-from replicate.provenance import ProvenanceError, read_csv, read_json, write_csv, write_json
+from replicate.infra.provenance import ProvenanceError, read_csv, read_json, write_csv, write_json
+from replicate.reporting import status
 
 COLUMNS = {"N": [100, 200, 400], "angle": [0.125, 0.0625, 1e-14], "scheme": ["rattle", "moreau", "rattle"]}
 UNITS = {"N": "1", "angle": "rad", "scheme": "1"}

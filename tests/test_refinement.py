@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from replicate.refinement import (
+from replicate.numerics.refinement import (
     Gate,
     RefinementError,
     Series,

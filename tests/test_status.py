@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from replicate import status
-from replicate.provenance import write_csv, write_json
-from replicate.scenes import claims as cl
+from replicate.infra.provenance import write_csv, write_json
+from replicate.reporting import status
+from replicate.tasks import claims as cl
 
 ROOT = Path(__file__).resolve().parents[1]
 CI = {"fidelity": "ci"}
@@ -31,7 +31,7 @@ def test_the_expectations_and_claims_of_the_project_are_valid():
 def test_status_holds_no_scene_key_threshold_or_sentence():
     """What decides a verdict is in config/: the status module names no results file, no number
     but 0 and 1, and writes no sentence about a scene."""
-    text = (ROOT / "src/replicate/status.py").read_text()
+    text = (ROOT / "src/replicate/reporting/status.py").read_text()
     code = re.sub(r'"""(.|\n)*?"""', "", text).replace("utf-8", "")  # docstrings may name files
     defs = status.load_claims(ROOT / "config/claims.yaml")
     scenes = {s.split("/")[0] for c in defs for s in c["source"]}

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from replicate.status import VERDICTS, load_expected
+from replicate.reporting.status import VERDICTS, load_expected
 from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -29,7 +29,7 @@ def main(argv: list[str] | None = None) -> int:
 
     a = ap.parse_args(argv)
     if a.task == "paper-extract":
-        from .paper import PaperError, extract, read_source
+        from replicate.infra.paper import PaperError, extract, read_source
 
         try:
             text = extract(read_source(a.source))
@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
             extract_parser.error(f"out: cannot write {a.out}: {exc.strerror}")
         print(a.out)
         return 0
-    from .status import check
+    from replicate.reporting.status import check
 
     return check(a.status, a.expected, a.results, a.claims)
 

@@ -4,8 +4,8 @@ from pathlib import Path
 import yaml
 from snakemake.exceptions import WorkflowError
 
-from replicate.book import files_read as book_files
-from replicate.config import (
+from replicate.reporting.book import files_read as book_files
+from replicate.infra.config import (
     canonical,
     check_config,
     contact_sweep,
@@ -15,8 +15,8 @@ from replicate.config import (
     job_params,
     load_schema,
 )
-from replicate.dependencies import closure
-from replicate.status import audit_groups, files_read, load_claims, load_expected
+from replicate.infra.dependencies import closure
+from replicate.reporting.status import audit_groups, files_read, load_claims, load_expected
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 EXPECTED = "config/expected_results.yaml"
@@ -31,7 +31,7 @@ if workflow.resource_settings.cores is not None and workflow.resource_settings.c
 
 
 def job(rule):
-    """What the job of ``rule`` reads of the config (replicate.config.job_params)."""
+    """What the job of ``rule`` reads of the config (replicate.infra.config.job_params)."""
     return lambda wildcards: job_params(config, rule)
 
 
@@ -63,7 +63,7 @@ def folded_discrete_runs():
 
 
 def folded_discrete_gap_runs():
-    """The finite-gap releases (replicate.config.folded_gap_sweep); runs shared with the main
+    """The finite-gap releases (replicate.infra.config.folded_gap_sweep); runs shared with the main
     sweep are the same files."""
     return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
             for sweep in folded_gap_sweeps(fidelity_block(config, "folded_discrete")) for r in sweep.runs()]

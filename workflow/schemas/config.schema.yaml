@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
   Configuration of the replication workflow (config/config.yaml).  Every number must be finite:
-  YAML's .nan and .inf pass a JSON Schema number, so replicate.config.non_finite_errors refuses
+  YAML's .nan and .inf pass a JSON Schema number, so replicate.infra.config.non_finite_errors refuses
   them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
@@ -20,7 +20,7 @@ $defs:
     properties:
       route:
         type: string
-        description: "a route of replicate.folded_chain.solve: first-integral, ivp:METHOD or regularized:METHOD"
+        description: "a route of replicate.continuum.folded_chain.solve: first-integral, ivp:METHOD or regularized:METHOD"
         pattern: "^(first-integral|(ivp|regularized):(RK45|DOP853|LSODA|Radau))$"
       tolerance: {$ref: "#/$defs/tolerance"}
       n_output: {type: integer, minimum: 10, maximum: 1000000, description: "uniform output times, at least 10"}
@@ -31,7 +31,7 @@ $defs:
         exclusiveMaximum: 0.01
         description: >-
           smallest falling length written, as a fraction of l, in [1e-100, 0.01)
-          (replicate.folded_chain.solve: the tip speed's cube overflows far below)
+          (replicate.continuum.folded_chain.solve: the tip speed's cube overflows far below)
       reference_dps: {type: integer, minimum: 17, maximum: 200, description: "mpmath digits, 17 to 200"}
       pareto:
         type: object
@@ -47,7 +47,7 @@ $defs:
             type: array
             minItems: 1
             items: {type: number, minimum: 2.220446049250313e-14, maximum: 1.0e-3,
-                    description: "rtol of the ODE routes of replicate.folded_chain.solve, in [100 eps, 1e-3]"}
+                    description: "rtol of the ODE routes of replicate.continuum.folded_chain.solve, in [100 eps, 1e-3]"}
           f_values:
             type: array
             minItems: 1
@@ -319,7 +319,7 @@ properties:
           description: >-
             dissipation parameter f in [0, 1]: f < 0 injects energy at the fold (violates
             clausius_duhem_final), f > 1 makes the fold tension compressive
-      # replicate.folded_chain.solve's scales lie in [1e-50, 1e50]: every derived unit stays representable
+      # replicate.continuum.folded_chain.solve's scales lie in [1e-50, 1e50]: every derived unit stays representable
       length: {type: number, minimum: 1.0e-50, maximum: 1.0e+50, description: "chain length l > 0, in [1e-50, 1e50]"}
       gravity: {type: number, minimum: 1.0e-50, maximum: 1.0e+50, description: "gravity |g| > 0, in [1e-50, 1e50]"}
       mass_per_length: {type: number, minimum: 1.0e-50, maximum: 1.0e+50,
@@ -404,7 +404,7 @@ properties:
         additionalProperties: false
         required: [length, chain_start, back_tension, blade_radius, blade_protrusion, rise_time, t_withdraw,
                    withdraw_time, t_end, window, blade_window, free_window]
-        description: replicate.bubble.BubbleScene, units c = g = mu = 1 (it checks the relations between keys)
+        description: replicate.chain_scenes.bubble.BubbleScene, units c = g = mu = 1 (it checks the relations between keys)
         properties:
           length: {$ref: "#/$defs/positive_number"}
           chain_start: {type: number}
@@ -475,7 +475,7 @@ properties:
     type: object
     additionalProperties: false
     required: [order_min, order_max, error_fraction]
-    description: when a summary reports a Richardson extrapolate (replicate.refinement.Gate)
+    description: when a summary reports a Richardson extrapolate (replicate.numerics.refinement.Gate)
     properties:
       order_min: {type: number, exclusiveMinimum: 0, description: "lowest measured order of an extrapolate, > 0"}
       order_max: {type: number, exclusiveMinimum: 0, description: "highest measured order of an extrapolate"}

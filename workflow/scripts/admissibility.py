@@ -1,6 +1,6 @@
 """Rule admissibility: section VI, admissibility diagrams and maps, arches and lowering."""
-from replicate.logs import logged
-from replicate.scenes.admissibility import run
+from replicate.infra.logs import logged
+from replicate.tasks.admissibility import run
 
 with logged(snakemake.log[0]):
     o = snakemake.output

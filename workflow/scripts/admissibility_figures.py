@@ -1,5 +1,5 @@
 """Rule admissibility_figures: the figures of section VI, from the results files."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.admissibility import plot_all
 from replicate.plots.common import describe
 

@@ -1,6 +1,6 @@
 """Rule audit_mutations: typos planted in every derivable formula, each audited."""
-from replicate.logs import logged
-from replicate.scenes.symbolic import mutations
+from replicate.infra.logs import logged
+from replicate.tasks.symbolic import mutations
 
 with logged(snakemake.log[0]):
     cfg = {**snakemake.params.cfg, "processes": snakemake.threads}

@@ -1,6 +1,6 @@
 """Rule book: the jupyter-book from book/ and the results files, built offline."""
-from replicate.book import build
-from replicate.logs import logged
+from replicate.reporting.book import build
+from replicate.infra.logs import logged
 
 with logged(snakemake.log[0]):
     files = dict(zip(snakemake.params.names, snakemake.input.files, strict=True))

@@ -1,5 +1,5 @@
 """Rule bubble_figures: snapshots, histories, convergence, Pareto and the animation of the bubble."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.bubble import plot_all
 from replicate.plots.common import describe
 

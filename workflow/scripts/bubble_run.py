@@ -1,6 +1,6 @@
 """Rule bubble_run: one run of the chain bubble."""
-from replicate.logs import logged
-from replicate.scenes.bubble import run_one
+from replicate.infra.logs import logged
+from replicate.tasks.bubble import run_one
 
 with logged(snakemake.log[0]):
     w, out = snakemake.wildcards, snakemake.output

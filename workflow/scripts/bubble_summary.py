@@ -1,6 +1,6 @@
 """Rule bubble_summary: the kinks of every bubble run, and their convergence."""
-from replicate.logs import logged
-from replicate.scenes.bubble import summarize
+from replicate.infra.logs import logged
+from replicate.tasks.bubble import summarize
 
 with logged(snakemake.log[0]):
     summarize(snakemake.input.runs, snakemake.params.cfg, snakemake.output.csv, snakemake.output.json)

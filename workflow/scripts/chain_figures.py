@@ -1,5 +1,5 @@
 """Rule chain_figures: the figures of the discrete chain, from the results files."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.chain import plot_all
 from replicate.plots.common import describe
 

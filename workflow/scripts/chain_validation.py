@@ -1,6 +1,6 @@
 """Rule chain_validation: the five studies of the discrete chain in one summary."""
-from replicate.logs import logged
-from replicate.scenes.chain import summarize
+from replicate.infra.logs import logged
+from replicate.tasks.chain import summarize
 
 with logged(snakemake.log[0]):
     i = snakemake.input

@@ -1,5 +1,5 @@
 """Rule folded_chain_figures: the figures of appendix B, from the results files."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.common import describe
 from replicate.plots.folded_chain import plot_all
 

@@ -1,6 +1,6 @@
 """Rule folded_chain_summary: the per-f summaries in one table, and the fall time against f."""
-from replicate.logs import logged
-from replicate.scenes.folded_chain import summarize
+from replicate.infra.logs import logged
+from replicate.tasks.folded_chain import summarize
 
 with logged(snakemake.log[0]):
     o = snakemake.output

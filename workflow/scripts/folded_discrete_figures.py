@@ -1,5 +1,5 @@
 """Rule folded_discrete_figures: the discrete folded chain against the continuum f-family."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.common import describe
 from replicate.plots.folded_discrete import plot_all
 

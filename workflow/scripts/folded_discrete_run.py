@@ -1,6 +1,6 @@
 """Rule folded_discrete_run: one release of the discrete folded chain."""
-from replicate.logs import logged
-from replicate.scenes.folded_discrete import run_one
+from replicate.infra.logs import logged
+from replicate.tasks.folded_discrete import run_one
 
 with logged(snakemake.log[0]):
     w = snakemake.wildcards

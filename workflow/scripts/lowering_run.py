@@ -1,6 +1,6 @@
 """Rule lowering_run: the line lowered at every configured speed, at one (N, dt)."""
-from replicate.logs import logged
-from replicate.scenes.touchdown import lowering_one
+from replicate.infra.logs import logged
+from replicate.tasks.touchdown import lowering_one
 
 with logged(snakemake.log[0]):
     w, out = snakemake.wildcards, snakemake.output

@@ -1,6 +1,6 @@
 """Rule peeling: appendix C, peel laws, their limits and extremes."""
-from replicate.logs import logged
-from replicate.scenes.peeling import run
+from replicate.infra.logs import logged
+from replicate.tasks.peeling import run
 
 with logged(snakemake.log[0]):
     o = snakemake.output

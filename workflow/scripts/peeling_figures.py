@@ -1,5 +1,5 @@
 """Rule peeling_figures: the figures of appendix C, from the results files."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.common import describe
 from replicate.plots.peeling import plot_all
 

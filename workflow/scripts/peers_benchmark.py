@@ -1,6 +1,6 @@
 """Rule peers_benchmark: this engine and MuJoCo on the same folded chain, one run per core."""
-from replicate.logs import logged
-from replicate.scenes.peers import benchmark
+from replicate.infra.logs import logged
+from replicate.tasks.peers import benchmark
 
 with logged(snakemake.log[0]):
     benchmark({**snakemake.params.cfg, "processes": snakemake.threads}, snakemake.output.csv, snakemake.output.json)

@@ -1,5 +1,5 @@
 """Rule peers_figures: error against wall time, this engine and MuJoCo."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.common import describe
 from replicate.plots.peers import plot_all
 

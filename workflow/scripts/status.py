@@ -1,6 +1,6 @@
 """Rule status: headline results and claims of the paper against config/expected_results.yaml and config/claims.yaml."""
-from replicate.logs import logged
-from replicate.status import run
+from replicate.infra.logs import logged
+from replicate.reporting.status import run
 
 with logged(snakemake.log[0]):
     files = dict(zip(snakemake.params.names, snakemake.input.files, strict=True))

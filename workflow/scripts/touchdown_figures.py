@@ -1,5 +1,5 @@
 """Rule touchdown_figures: the lowered and the vibrated line, snapshots, Pareto and animations."""
-from replicate.logs import logged
+from replicate.infra.logs import logged
 from replicate.plots.common import describe
 from replicate.plots.touchdown import plot_all
 

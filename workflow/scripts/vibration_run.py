@@ -1,6 +1,6 @@
 """Rule vibration_run: the vibrated line at one (N, dt)."""
-from replicate.logs import logged
-from replicate.scenes.touchdown import vibration_one
+from replicate.infra.logs import logged
+from replicate.tasks.touchdown import vibration_one
 
 with logged(snakemake.log[0]):
     w, out = snakemake.wildcards, snakemake.output

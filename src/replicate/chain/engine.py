@@ -18,7 +18,8 @@ from collections.abc import Callable
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from ..validate import count
+from replicate.infra.validate import count
+
 from . import _data as D
 from . import _moreau, _rattle
 from .model import ChainError, ChainModel, ChainState, _finite, _positive, path

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ..validate import count, numbers, positive
+from replicate.infra.validate import count, numbers, positive
 
 
 class ChainError(ValueError):

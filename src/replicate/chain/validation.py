@@ -19,7 +19,8 @@ import numpy as np
 from scipy.linalg import eigh_tridiagonal
 from scipy.special import jn_zeros
 
-from ..refinement import Series, order, study, sweep_of
+from replicate.numerics.refinement import Series, order, study, sweep_of
+
 from . import ChainError, ChainModel, ChainState, simulate
 
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 from matplotlib.colors import ListedColormap
 
-from ..provenance import read_csv
+from replicate.infra.provenance import read_csv
+
 from .common import plt, save
 
 

@@ -8,8 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import bubble
-from ..provenance import read_csv, read_json
+from replicate.chain_scenes import bubble
+from replicate.infra.provenance import read_csv, read_json
+
 from .common import animate, plt, reaction_arrow, read_frames, save, ticks_at
 
 ARROW = 0.05  # length per unit force (mu c^2) of the reaction arrows

@@ -67,7 +67,7 @@ def ticks_at(ax, values):
 
 def read_frames(frames_csv) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Frames written by ``scenes.contacts.frames_table``: times (n,), x and y (n, nodes)."""
-    from ..provenance import read_csv
+    from replicate.infra.provenance import read_csv
 
     cols, _, _ = read_csv(frames_csv)
     t = np.unique(cols["t"])

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..provenance import read_csv, read_json
+from replicate.infra.provenance import read_csv, read_json
+
 from .common import animate, plt, read_frames, save, ticks_at
 
 

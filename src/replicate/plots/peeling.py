@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..provenance import read_csv
+from replicate.infra.provenance import read_csv
+
 from .common import f_colors, plt, save
 
 

@@ -8,7 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..provenance import read_csv, read_json
+from replicate.infra.provenance import read_csv, read_json
+
 from .common import animate, plt, reaction_arrow, read_frames, save
 
 ARROW = 0.3  # length per unit force (mu g a) of the reaction arrows

@@ -7,7 +7,8 @@ module gathers them into one registry and runs them.
 
 from __future__ import annotations
 
-from ..paper import Paper
+from replicate.infra.paper import Paper
+
 from .checks import (  # noqa: F401  (each module registers its checks)
     admissibility,
     clausius_duhem,

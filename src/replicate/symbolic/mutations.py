@@ -20,7 +20,8 @@ import re
 import time
 from concurrent.futures import ProcessPoolExecutor
 
-from ..paper import Paper
+from replicate.infra.paper import Paper
+
 from . import audit  # noqa: F401  (registers every check)
 from .checks.registry import CHECKS, Source, run_checks
 from .shock import READABLE

@@ -25,7 +25,8 @@ from dataclasses import asdict, dataclass, field
 
 import sympy as sp
 
-from ...paper import Paper
+from replicate.infra.paper import Paper
+
 from ..evaluate import EvaluationError, FreeModel, Model, Relation, evaluate, value
 from ..latex import LatexError, Statement, parse_statement
 from ..shock import is_zero, simplify_residual

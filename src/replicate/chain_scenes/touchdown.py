@@ -1,0 +1,198 @@
+"""The touchdown point of a hanging chain on the floor, as a discrete chain: lowering and vibration.
+
+A chain of length L lies along the floor from its left end, held there by a constant horizontal
+force H (a tensioner: H = mu g a fixes the catenary parameter a of the quasi-static line), to
+its touchdown point, and hangs from its right end (the fairlead) as a catenary.  The fairlead,
+at a fixed x, is moved:
+
+- :func:`lowering_path`: lowered at a steady speed V (``lowering_critical_speed``: in the
+  quasi-static line a kink at touchdown needs V > V_c = sqrt(g h) sqrt(q (1 + q)),
+  q = a/(a + h); sqrt(3)/2 sqrt(g h) at a/h = 1);
+- :func:`vibration_path`: up and down sinusoidally (Gobat & Grosenbaugh 2001's vibrated
+  touchdown).
+
+Units: lengths a, times sqrt(a/g), forces mu g a; so a = g = mu = 1 at the start.  Measured at
+every record at the touchdown (:mod:`replicate.chain_scenes.contact_points`): the tangent jump over a fixed
+window, the floor's concentrated reaction, sigma- on the suspended side, ds0/dt, and the kink
+criterion |ds0/dt| / sqrt(sigma-/mu).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from replicate.chain import ChainModel, simulate
+from replicate.chain_scenes import contact_points
+from replicate.infra.validate import count, numbers, positive
+
+
+class TouchdownError(ValueError):
+    """An inadmissible line, or a run that failed."""
+
+
+def _finite(name: str, v) -> float:
+    x = numbers(name, v, TouchdownError)
+    if x.ndim != 0 or not np.isfinite(x):
+        raise TouchdownError(f"{name} must be a finite number, got {v!r}")
+    return float(x)
+
+
+def _representable(values: np.ndarray, what: str, a: float) -> np.ndarray:
+    if not np.all(np.isfinite(values)):
+        raise TouchdownError(f"the line's {what} overflow at a = {a:g}: scale the line so that a, the length and "
+                             "the height are within a few hundred orders of one another")
+    return values
+
+
+def _suspended(n_links, length, height, a) -> tuple[int, float, float, float, float]:
+    """The checked line (n_links, length, height, a) and the arclength of its suspended part."""
+    n_links = count("n_links", n_links, 1, TouchdownError)
+    length, height, a = (positive(k, v, TouchdownError) for k, v in (("length", length), ("height", height),
+                                                                     ("a", a)))
+    suspended = math.sqrt(height) * math.sqrt(height + 2 * a)
+    if not length - suspended > 0:
+        raise TouchdownError(f"a line of length {length} cannot reach height {height} with a = {a}: "
+                             f"its suspended part alone is {suspended:.4g}")
+    return n_links, length, height, a, suspended
+
+
+def catenary_line(n_links: int, length: float, height: float, fairlead: float, a: float = 1.0) -> np.ndarray:
+    """Node positions of the line of parameter a hanging from (``fairlead``, ``height``): along
+    the floor up to its touchdown, then the catenary y = a (cosh(x'/a) - 1), with nodes at exact
+    arclength (the catenary's chords are a hair shorter than a link)."""
+    n_links, length, height, a, suspended = _suspended(n_links, length, height, a)
+    fairlead = _finite("fairlead", fairlead)
+    laid = length - suspended
+    touchdown = fairlead - a * math.acosh(1.0 + height / a)
+    s = np.linspace(0.0, length, n_links + 1)
+    u = np.maximum(s - laid, 0.0)  # arclength from the touchdown
+    with np.errstate(over="ignore", invalid="ignore"):  # refused below
+        x = np.where(s <= laid, touchdown - (laid - s), touchdown + a * np.arcsinh(u / a))
+        y = np.sqrt(a * a + u * u) - a
+    return _representable(np.column_stack([x, y]), "positions", a)
+
+
+def lowering_velocity(n_links: int, length: float, height: float, speed: float, a: float = 1.0) -> np.ndarray:
+    """Node velocities of the quasi-static lowering at ``speed``: -speed d/dh at fixed arclength
+    of the lines of parameter a from a fixed fairlead.  The laid part slides toward the
+    tensioner at speed h/L_s; a suspended point at arclength u from the touchdown moves at
+    -speed (-a/L_s + (h + a)/(L_s sqrt(1 + u^2/a^2)), (h + a) u / (L_s sqrt(a^2 + u^2))); zero
+    vertical velocity at the touchdown, zero horizontal at the fairlead."""
+    n_links, length, height, a, suspended = _suspended(n_links, length, height, a)
+    speed = _finite("speed", speed)
+    s = np.linspace(0.0, length, n_links + 1)
+    u = np.maximum(s - (length - suspended), 0.0)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # refused below
+        root = np.sqrt(a * a + u * u)
+        dx = -a / suspended + (height + a) / suspended * a / root
+        dy = (height + a) / suspended * u / root
+    return _representable(-speed * np.column_stack([dx, dy]), "velocities", a)
+
+
+def lowering_path(fairlead: float, h0: float, speed: float) -> Callable:
+    """The fairlead at x = ``fairlead`` lowered from ``h0`` at ``speed``."""
+    fairlead = _finite("fairlead", fairlead)
+    positive("h0", h0, TouchdownError)
+    positive("speed", speed, TouchdownError)
+    def path(t):
+        t = np.asarray(t, float)
+        hh = h0 - speed * t
+        if np.any(hh <= 0):
+            raise TouchdownError("the fairlead would reach the floor within the run")
+        return np.column_stack([np.full_like(t, fairlead), hh])
+
+    return path
+
+
+def vibration_path(fairlead: float, h0: float, amplitude: float, omega: float, t_ramp: float) -> Callable:
+    """The fairlead at x = ``fairlead`` moved as h0 - amplitude sin(omega t) (down first), the
+    amplitude growing smoothly over ``t_ramp``."""
+    fairlead = _finite("fairlead", fairlead)
+    for name, v in (("h0", h0), ("amplitude", amplitude), ("omega", omega), ("t_ramp", t_ramp)):
+        positive(name, v, TouchdownError)
+    if not amplitude < h0:
+        raise TouchdownError(f"an amplitude {amplitude} of at least the height {h0} would drive the fairlead "
+                             "into the floor")
+    def path(t):
+        t = np.asarray(t, float)
+        u = np.clip(t / t_ramp, 0.0, 1.0)
+        return np.column_stack([np.full_like(t, fairlead), h0 - amplitude * u * u * (3 - 2 * u) * np.sin(omega * t)])
+
+    return path
+
+
+@dataclass(frozen=True)
+class Line:
+    """The line, in units a = g = mu = 1."""
+
+    length: float = 6.0
+    height: float = 1.5  # the fairlead's height at the start
+    fairlead: float = 3.0  # the fairlead's x
+    window: float = 0.05  # arclength over which the touchdown's tangent jump is read
+    anchored: bool = False  # the floor end pinned (a mooring's anchor) instead of the tensioner
+
+    def __post_init__(self):
+        for name in ("length", "height", "window"):
+            object.__setattr__(self, name, positive(name, getattr(self, name), TouchdownError))
+        object.__setattr__(self, "fairlead", _finite("fairlead", self.fairlead))
+        if not isinstance(self.anchored, bool):
+            raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
+        catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead
+
+
+def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, record_dt: float = 0.01,
+        max_halvings: int = 3, lowering_speed: float = 0.0) -> dict:
+    """Move the fairlead along ``path`` from the line of parameter a = 1 (moving as in the
+    quasi-static lowering at ``lowering_speed``, at rest for 0), its floor end held back by the
+    tensioner H = 1 (or pinned: ``line.anchored``), and measure the touchdown at every record;
+    raises :class:`TouchdownError` if the run fails."""
+    dt = positive("dt", dt, TouchdownError)
+    t_end, record_dt = positive("t_end", t_end, TouchdownError), positive("record_dt", record_dt, TouchdownError)
+    lowering_speed = _finite("lowering_speed", lowering_speed)
+    x0 = catenary_line(n_links, line.length, line.height, line.fairlead)
+    v0 = lowering_velocity(n_links, line.length, line.height, lowering_speed)
+    m = ChainModel(n_links, length=line.length, gravity=1.0).with_floor(0.0).with_drive(path, end=-1)
+    m = m.with_pin(0) if line.anchored else m.with_load((-1.0, 0.0), end=0)
+    every = max(1, round(record_dt / dt))
+    steps = max(1, round(t_end / (dt * every))) * every  # a whole number of records
+    start = time.perf_counter()
+    r = simulate(m, m.state(x0, v0), steps * dt, dt, record_every=every, max_halvings=max_halvings)
+    if not r.success:
+        raise TouchdownError(f"the touchdown run at N = {n_links}, dt = {dt} failed: {r.message}")
+    fair = path(r.t)
+    series = measure(m, r.t, r.x, r.tension, r.contact_impulse, line.window)
+    series["fairlead_x"], series["fairlead_y"] = fair[:, 0], fair[:, 1]
+    series["fairlead_vy"] = np.gradient(fair[:, 1], r.t)
+    return contact_points.run_summary(r, series, start)
+
+
+def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
+    """The touchdown (the floor node before the first airborne one) at every record."""
+    h = m.h
+    weight = m.mass * m.gravity
+    interval = float(t[1] - t[0]) if len(t) > 1 else 1.0
+    keys = ("touchdown_x", "touchdown_s", "jump", "bend", "force", "sigma")
+    out = {k: np.full(len(t), np.nan) for k in keys}
+    for k in range(len(t)):
+        air = np.nonzero(x[k, :, 1] > 1e-9)[0]
+        if air.size == 0 or air[0] == 0:
+            continue  # no touchdown: all on the floor, or the tensioned end lifted
+        node = int(air[0]) - 1  # the last floor node
+        out["touchdown_x"][k] = x[k, node, 0]
+        out["touchdown_s"][k] = node * h
+        out["jump"][k] = contact_points.contact_angle(x[k], node, 1, window, h)
+        out["bend"][k] = contact_points.bend_length_or_nan(x[k], node, 1, window, h)
+        out["force"][k] = contact_points.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
+        out["sigma"][k] = contact_points.airborne_tension(tension[k], node, 1, window, h)
+    out["t"] = np.asarray(t, float)
+    out["speed"] = contact_points.material_speed(out["t"], out["touchdown_s"], span=3)
+    sig = np.maximum(out["sigma"], 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out["criterion"] = np.abs(out["speed"]) / np.sqrt(sig)
+    out["force_predicted"] = -(sig - out["speed"] ** 2) * np.sin(out["jump"])
+    return out

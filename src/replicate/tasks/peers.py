@@ -1,0 +1,104 @@
+"""Workflow task: this engine and MuJoCo on the same folded chain, error against cost."""
+
+from __future__ import annotations
+
+import math
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from replicate.chain_scenes import folded_discrete, peers
+from replicate.infra.provenance import provenance, write_csv, write_json
+
+UNITS = {
+    "engine": "",
+    "scheme": "",
+    "N": "1",
+    "dt": "sqrt(L/g)",
+    "us_per_step": "us",
+    "cost_to_t09_s": "s (wall time to simulate the fall through 0.9 L)",
+    "t09_over_freefall": "1",
+    "rel_error": "1 (against RATTLE at dt/2 of the finest, the converged discrete chain)",
+    "link_error_max": "L",
+    "energy_drift": "1 (of the potential energy released)",
+    "success": "",
+    "message": "",
+}
+TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
+
+
+def _warm():
+    """Load this engine's compiled kernels in a fresh worker, so no timed run pays for it."""
+    for scheme in ("rattle", "moreau"):
+        folded_discrete.fall(4, 0.05, 1e-2, scheme)
+
+
+def _one(job):
+    kind, n, dt, how, gap = job
+    if kind == "reference":
+        return folded_discrete.fall(n, gap, dt, "rattle").t09_over_freefall
+    return (peers.mujoco_fall if kind == "mujoco" else peers.engine_fall)(n, dt, how, gap)
+
+
+def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
+    """Every (engine, scheme, N, dt) of ``params``; for each N, each engine's cheapest run that
+    reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N.
+    With ``params["processes"]`` > 1 the runs go that many at a time, one per core, MuJoCo's
+    first and then this engine's (the rule holds every core, so no other job shares them)."""
+    start = time.perf_counter()
+    gap, dts = params["gap"], params["dt_values"]
+    jobs = [("reference", n, min(dts) / 2, "rattle", gap) for n in params["n_values"]]
+    jobs += [(kind, n, dt, how, gap) for n in params["n_values"] for dt in dts
+             for kind, hows in (("mujoco", params["integrators"]), ("replicate", params["schemes"]))
+             for how in hows]
+    jobs.sort(key=lambda j: -j[1] / j[2])  # the longest first, so that the cores finish together
+    processes = params.get("processes", 1)
+    done = {}
+    # each engine's timed runs share the machine only with runs of the same engine (and the
+    # untimed references go with MuJoCo's), so neither engine is timed beside the other
+    for group in (("mujoco", "reference"), ("replicate",)):
+        batch = [j for j in jobs if j[0] in group]
+        if processes > 1:
+            with ProcessPoolExecutor(processes, initializer=_warm) as pool:
+                done.update(zip(batch, pool.map(_one, batch), strict=True))
+        else:
+            _warm()
+            done.update((j, _one(j)) for j in batch)
+    rows, cheapest = [], {}
+    for n in params["n_values"]:
+        ref = done[("reference", n, min(dts) / 2, "rattle", gap)]
+        for dt in dts:
+            runs = [done[("mujoco", n, dt, i, gap)] for i in params["integrators"]]
+            runs += [done[("replicate", n, dt, s, gap)] for s in params["schemes"]]
+            for r in runs:
+                t09 = r["t09_over_freefall"]
+                r["rel_error"] = None if t09 is None else abs(t09 - ref) / ref
+                r["cost_to_t09_s"] = None if t09 is None else (
+                    r["us_per_step"] * 1e-6 * math.ceil(t09 * folded_discrete.FREEFALL_09 / dt))
+                rows.append(r)
+                if r["success"] and r["rel_error"] is not None and r["rel_error"] <= TARGET["rel_error"]:
+                    key = (n, r["engine"])
+                    if key not in cheapest or r["cost_to_t09_s"] < cheapest[key]["cost_to_t09_s"]:
+                        cheapest[key] = r
+    n_max = max(params["n_values"])
+    ours, theirs = cheapest.get((n_max, "replicate")), cheapest.get((n_max, "mujoco"))
+    speedup = None if not (ours and theirs) else theirs["cost_to_t09_s"] / ours["cost_to_t09_s"]
+    finest = [r for r in rows if r["N"] == n_max and r["dt"] == min(params["dt_values"]) and r["success"]]
+    by = {(r["engine"], r["scheme"]): r["t09_over_freefall"] for r in finest}
+    agree = None
+    if ("mujoco", "RK4") in by and ("replicate", "rattle") in by:
+        agree = abs(by[("mujoco", "RK4")] - by[("replicate", "rattle")]) / by[("replicate", "rattle")]
+    data = {
+        "target": TARGET,
+        "mujoco_rk4_vs_rattle_rel_diff": agree,
+        "N": n_max,
+        "cheapest": {f"{e}_N{n}": {k: r[k] for k in ("scheme", "dt", "rel_error", "cost_to_t09_s")}
+                     for (n, e), r in sorted(cheapest.items())},
+        "speedup_at_largest_N": speedup,
+        # the target is set at N = 400; a smaller largest N does not measure it
+        "meets_target": None if n_max < 400 else (speedup is not None and speedup >= TARGET["speedup_min"]),
+    }
+    prov = provenance(params, time.perf_counter() - start)
+    write_csv(out_csv, {k: [r.get(k) for r in rows] for k in UNITS}, UNITS, prov)
+    write_json(out_json, data, prov)
+    return data
