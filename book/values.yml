@@ -1,5 +1,5 @@
 # The numbers the chapters show, as MyST substitutions ({{ name }}): each names a results file and
-# the value in it, in the source syntax of replicate.reporting.sources (compact: file#path.to.key, a key holding a
+# the value in it, in the source syntax of replicate.infra.sources (compact: file#path.to.key, a key holding a
 # dot in brackets; file.csv#column[f=0.5] or file.csv#max(column)), and how to show it: the source
 # alone, or {source, format, scale, style: code | math | bold | yesno | percent}.  The long form
 # (source: {json: ..., path: [...]}) is read as well.

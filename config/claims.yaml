@@ -3,7 +3,7 @@
 # book's macros); paper (where it is stated, equation labels in {eq}-free text); source: where its entry
 # is read, in the source syntax of config/expected_results.yaml (compact: file#path.to.key), one entry or a
 # list of entries (a claim measured by several scenes).  An entry is the `claims` block a scene's summary
-# writes (replicate.tasks.claims): measured values, thresholds by config key, call, control, inputs.
+# writes (replicate.reporting.claims): measured values, thresholds by config key, call, control, inputs.
 # A claim read from several entries is reproduced if every entry is, not reproduced if none is
 # reproduced or partly, else partly.  For the audit's claims, labels (records of the audit) or
 # sections (all records of those sections) say which records the claim reads; the audit_mutations

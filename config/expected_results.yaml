@@ -1,5 +1,5 @@
 # What the replication must show, checked by `replicate check` in CI (see replicate.reporting.status).
-# headlines: values read from results/ (a source in the syntax of replicate.reporting.sources: file#path.to.key,
+# headlines: values read from results/ (a source in the syntax of replicate.infra.sources: file#path.to.key,
 #   file.csv#column[f=0.5], file.csv#max(column)) and compared with an exact value where one exists, else with
 #   a bound.  tolerance: {rel: x} relative, {abs: x} absolute, {min: a, max: b} a range (both sides
 #   always: an error below zero or a sign flip must not pass), omitted: exact equality.

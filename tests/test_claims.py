@@ -5,9 +5,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from replicate.reporting import claims as cl
 from replicate.reporting import status
 from replicate.tasks import admissibility, bubble, folded_chain, peeling, symbolic, touchdown
-from replicate.tasks import claims as cl
 
 
 def test_an_entry_is_checked():

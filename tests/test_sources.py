@@ -4,8 +4,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from replicate.infra import sources
 from replicate.infra.provenance import write_csv, write_json
-from replicate.reporting import sources
 
 
 @pytest.fixture

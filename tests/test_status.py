@@ -11,8 +11,8 @@ import pytest
 import yaml
 
 from replicate.infra.provenance import write_csv, write_json
+from replicate.reporting import claims as cl
 from replicate.reporting import status
-from replicate.tasks import claims as cl
 
 ROOT = Path(__file__).resolve().parents[1]
 CI = {"fidelity": "ci"}

@@ -1,3 +1,4 @@
 """Plumbing: the configuration and its validation, provenance of results files, logs, the paper's
-LaTeX extract, argument checks and the import closure of a rule.
+LaTeX extract, argument checks, the import closure of a rule, and the query language that reads a
+value from a results file.
 """

@@ -19,8 +19,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from replicate.infra.sources import parse as parse_source
 from replicate.numerics.refinement import RefinementError, Sweep, sweep_of
-from replicate.reporting.sources import parse as parse_source
 
 ROOT = Path(__file__).resolve().parents[3]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -248,7 +248,7 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
         msgs.append(f"config key 'lowering.frames_speed' = {shown!r} must be one of lowering.speeds")
     f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
     for h in (expected or {}).get("headlines", []):
-        src = parse_source(h["source"])  # either form of replicate.reporting.sources
+        src = parse_source(h["source"])  # either form of replicate.infra.sources
         reads_f = src.get("csv") == "folded_chain/summary.csv" and "f" in src.get("where", {})
         if reads_f and float(src["where"]["f"]) not in f_values:
             msgs.append(

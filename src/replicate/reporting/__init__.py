@@ -1,3 +1,3 @@
-"""What the reader sees: the replication status, the book's substitutions and the query language
-both read results with.
+"""What the reader sees: the replication status (claims and gate) and the claims block each scene's
+summary writes; the book's substitutions.
 """

@@ -3,7 +3,7 @@
 The chapters in ``book/`` hold every word.  Numbers reach them as MyST substitutions
 (``{{ name }}``) declared in ``book/values.yml``; tables as generated include files declared in
 ``book/tables.yml``.  A declaration names a results file and the value or rows in it, the same
-way a headline of ``config/expected_results.yaml`` names its source (:mod:`replicate.reporting.sources`, in
+way a headline of ``config/expected_results.yaml`` names its source (:mod:`replicate.infra.sources`, in
 the compact ``file#path.to.key`` form or the long one), and how to show it.  Figures
 are copied in, and each figure's rule and sources reach its caption from the metadata the rule
 wrote beside it.  Nothing is computed here.
@@ -22,7 +22,7 @@ from pathlib import Path
 import yaml
 
 from replicate.infra.provenance import provenance, read_csv, read_json, write_json
-from replicate.reporting.sources import SourceError, extract, file_of, parse, walk
+from replicate.infra.sources import SourceError, extract, file_of, parse, walk
 
 Files = Mapping[str, "str | Path"]
 

@@ -2,9 +2,9 @@
 the paper with its verdict (reproduced, partly, not reproduced) and its negative control.
 
 Nothing here knows a scene.  The headlines (``config/expected_results.yaml``) and the claims
-(``config/claims.yaml``) name their values in the source syntax of :mod:`replicate.reporting.sources`; a
+(``config/claims.yaml``) name their values in the source syntax of :mod:`replicate.infra.sources`; a
 claim's call, the values measured, the thresholds applied and its control are the entry a
-scene's summary wrote (:mod:`replicate.tasks.claims`).  The status adds, for each claim, whether
+scene's summary wrote (:mod:`replicate.reporting.claims`).  The status adds, for each claim, whether
 its control came out differently, and for each file it reads, whether that file is there and
 newer than every results file it was made from (its entries' ``inputs``).
 """
@@ -20,8 +20,8 @@ from pathlib import Path
 import yaml
 
 from replicate.infra.provenance import provenance, read_csv, read_json, write_json
-from replicate.reporting.sources import Files, SourceError, extract, file_of, parse
-from replicate.tasks.claims import NO_CONTROL, NOT, PARTLY, REPRODUCED, VERDICTS
+from replicate.infra.sources import Files, SourceError, extract, file_of, parse
+from replicate.reporting.claims import NO_CONTROL, NOT, PARTLY, REPRODUCED, VERDICTS
 
 __all__ = ["NOT", "PARTLY", "REPRODUCED", "VERDICTS", "StatusError", "check", "claims", "compare",
            "extract", "files_read", "freshness", "headlines", "load_claims", "load_expected", "run"]

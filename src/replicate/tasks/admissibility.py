@@ -11,7 +11,7 @@ from scipy.optimize import brentq
 
 from replicate.continuum import admissibility, steady_arch
 from replicate.infra.provenance import provenance, write_csv, write_json
-from replicate.tasks import claims as cl
+from replicate.reporting import claims as cl
 
 
 def kinematics_check(n: int = 2000, seed: int = 1) -> dict:

@@ -9,7 +9,7 @@ from replicate.chain_scenes import bubble
 from replicate.chain_scenes.contact_points import COST_KEYS
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
 from replicate.numerics.refinement import order, study, sweep_of
-from replicate.tasks import claims as cl
+from replicate.reporting import claims as cl
 from replicate.tasks.contacts import contact_call, frames_table, gate, narrowing, series_table
 
 KINK_COLUMNS = {

@@ -13,7 +13,7 @@ import numpy as np
 
 from replicate.continuum import folded_chain
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
-from replicate.tasks import claims as cl
+from replicate.reporting import claims as cl
 
 CROSS_CHECK_ROUTE = "regularized:DOP853"
 CROSS_CHECK_RTOL = 1e-12

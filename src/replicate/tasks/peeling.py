@@ -13,7 +13,7 @@ import sympy as sp
 
 from replicate.continuum import peeling
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
-from replicate.tasks import claims as cl
+from replicate.reporting import claims as cl
 
 
 def _theta_grid(p):

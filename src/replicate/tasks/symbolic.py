@@ -8,9 +8,9 @@ from pathlib import Path
 
 from replicate.infra.paper import load_paper
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
+from replicate.reporting import claims as cl
 from replicate.symbolic.audit import VERDICTS, run_audit
 from replicate.symbolic.mutations import MUTATION_FIELDS, run_mutations
-from replicate.tasks import claims as cl
 
 CSV_FIELDS = (
     "label",

@@ -13,7 +13,7 @@ from replicate.chain_scenes import contact_points, touchdown
 from replicate.continuum.admissibility import lowering_critical_speed
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
 from replicate.numerics.refinement import study, sweep_of
-from replicate.tasks import claims as cl
+from replicate.reporting import claims as cl
 from replicate.tasks.contacts import contact_call, frames_table, gate, narrowing, series_table
 
 FORCE, SPEED = "mu g a", "sqrt(g a)"
