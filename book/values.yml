@@ -483,3 +483,4 @@ gap_two_errors: {source: folded_discrete/summary.json#finite_gap.fit_derived_ord
 gap_two_chi2: {source: folded_discrete/summary.json#finite_gap.fit_derived_orders.chi2_per_dof, format: .2g}
 gap_alt_chi2: {source: folded_discrete/summary.json#finite_gap.fit_without_leading_order.chi2_per_dof, format: .2g}
 gap_leading_supported: {source: folded_discrete/summary.json#finite_gap.leading_order_supported, style: bold}
+gap_resolved_fraction: folded_discrete/summary.json#finite_gap.resolved_fraction

@@ -67,6 +67,9 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     force_rel_tolerance: 0.3   # impact force against -(sigma- - mu s0'^2) sin(theta)
     carried_kink_rel_tolerance: 0.15  # free pick-up: jump over the blade's, and speed over the wave speed, near 1
     falling_ratio: 0.8         # a jump reading below this fraction of the previous N's is falling: not a kink
+    keeps_fraction: 0.5        # free pick-up: the contact's acceleration keeps the kink if the transport law's
+                               # change of its angle is below this part of gravity's alone
+    law_fraction: 0.25         # the transport law accounts for the kept angle if it misses by less than this part
 
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
@@ -160,8 +163,9 @@ fidelities:
       frames_run: {N: 100, gap: 0.01, dt: 1.0e-4, scheme: rattle}   # shown in the snapshots and the animation
       # the finite gap: RATTLE N series at dt for each gap (the offset of t(0.9 L)/t_ff from f = 0,
       # extrapolated in N, fitted by a gap^p); the dt check compares dt and dt_check at n_fixed and
-      # gap_fixed (runs of the sweep); the measured p agrees with the derived order within order_tolerance
-      finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15}
+      # gap_fixed (runs of the sweep); the measured p agrees with the derived order within order_tolerance;
+      # a gap enters the fit if its extrapolate's error is below resolved_fraction of it
+      finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15, resolved_fraction: 0.5}
     peers:                         # this engine beside MuJoCo (hinge joints) on the folded chain
       n_values: [50]
       gap: 0.01
@@ -243,7 +247,7 @@ fidelities:
       n_fixed: 200
       gap_fixed: 0.01
       frames_run: {N: 200, gap: 0.01, dt: 1.0e-4, scheme: rattle}
-      finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15}
+      finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15, resolved_fraction: 0.5}
     peers:
       n_values: [100]
       gap: 0.01
@@ -324,7 +328,7 @@ fidelities:
       n_fixed: 400
       gap_fixed: 0.01
       frames_run: {N: 400, gap: 0.01, dt: 1.0e-4, scheme: rattle}
-      finite_gap: {gaps: [0.16, 0.08, 0.04, 0.02, 0.01], n_values: [200, 400, 800], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15}
+      finite_gap: {gaps: [0.16, 0.08, 0.04, 0.02, 0.01], n_values: [200, 400, 800], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15, resolved_fraction: 0.5}
     peers:
       n_values: [100, 400]
       gap: 0.01

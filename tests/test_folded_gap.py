@@ -114,7 +114,7 @@ def test_the_effective_f_is_reported_only_inside_the_family():
 def test_the_finite_gap_block_from_synthetic_runs():
     f0 = fd.continuum_t09_over_freefall(0.0)
     cfg = {"gaps": [0.16, 0.08, 0.04, 0.02], "n_values": [100, 200, 400], "dt": 1e-4, "dt_check": 2e-4,
-           "order_tolerance": 0.15}
+           "order_tolerance": 0.15, "resolved_fraction": 0.5}
     rows = [{"scheme": "rattle", "success": True, "N": n, "gap": g, "dt": 1e-4, "wall_time_s": 1.0,
              "t09_over_freefall": f0 - 0.2 * g**1.6 + 3.0 / n**2} for g in cfg["gaps"] for n in cfg["n_values"]]
     rows.append({**rows[-2], "dt": 2e-4, "t09_over_freefall": rows[-2]["t09_over_freefall"] + 1e-7})

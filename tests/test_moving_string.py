@@ -349,7 +349,7 @@ def test_task_compares_runs_with_the_prediction(tmp_path):
 
     files = [_synthetic_run(tmp_path, n, 1e-3, lag=1 - 0.8 / n) for n in (100, 200, 400)]
     params = {"dt_fixed": 1e-3, "n_fixed": 200, "n_values": [100, 200, 400], "dt_values": [1e-3],
-              "thresholds": {"carried_kink_rel_tolerance": 0.15},
+              "thresholds": {"carried_kink_rel_tolerance": 0.15, "keeps_fraction": 0.5, "law_fraction": 0.25},
               "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
     out = task.summarize(*(list(f) for f in zip(*files, strict=True)), params, tmp_path / "c.json")
     ratios = out["sdot_over_predicted"]["by_n"]

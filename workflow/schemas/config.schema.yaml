@@ -200,7 +200,7 @@ $defs:
       finite_gap:
         type: object
         additionalProperties: false
-        required: [gaps, n_values, dt, dt_check, order_tolerance]
+        required: [gaps, n_values, dt, dt_check, order_tolerance, resolved_fraction]
         description: the offset of t(0.9 L)/t_ff from the f = 0 continuum against the gap (RATTLE N series)
         properties:
           gaps:
@@ -211,6 +211,7 @@ $defs:
           dt: {$ref: "#/$defs/time_step"}
           dt_check: {$ref: "#/$defs/time_step"}
           order_tolerance: {type: number, exclusiveMinimum: 0, description: "|measured p - derived p| within which they agree"}
+          resolved_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a gap enters the fit if its error is below this fraction of its offset"}
       n_fixed: {$ref: "#/$defs/links"}
       gap_fixed: {type: number, exclusiveMinimum: 0, maximum: 0.2}
       frames_run:
@@ -424,7 +425,7 @@ properties:
           - type: object
             additionalProperties: false
             required: [smooth_deg, kink_deg, smooth_narrowing, falling_ratio, blade_pickup_tolerance_deg,
-                       force_rel_tolerance, carried_kink_rel_tolerance]
+                       force_rel_tolerance, carried_kink_rel_tolerance, keeps_fraction, law_fraction]
             properties:
               smooth_deg: {}
               kink_deg: {}
@@ -433,6 +434,8 @@ properties:
               blade_pickup_tolerance_deg: {$ref: "#/$defs/positive_number"}
               force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
               carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+              keeps_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
+              law_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
   lowering:
     type: object
     additionalProperties: false

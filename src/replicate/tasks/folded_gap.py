@@ -16,11 +16,10 @@ GAP_COLUMNS = {
     "order_in_n": "1 (Richardson order of the N series)",
     "n_finest": "1",
     "offset_finest": "1 (the same at the finest N)",
-    "in_fit": "(resolved: error below RESOLVED of |offset|)",
+    "in_fit": "(resolved: error below finite_gap.resolved_fraction of |offset|)",
     "predicted_offset": "1 (folded_gap.predicted_offset: the release transient, an estimate of size)",
 }
 RELEASE_CHECK_N = (400, 800, 1600)  # the discrete chain's pull at release, against folded_gap.release_pull
-RESOLVED = 0.5  # a gap's extrapolated offset enters the fit if its error is below this fraction of it
 
 
 def finite_gap(rows: list[dict], cfg: dict, f0: float, check: tuple[int, float]) -> tuple[dict, dict]:
@@ -37,7 +36,8 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float, check: tuple[int, float])
                         if r["gap"] == gap and r["dt"] == cfg["dt"] and r["N"] in cfg["n_values"])
         ns, offsets = [n for n, _ in series], [o for _, o in series]
         ext = gp.extrapolate_in_n(ns, offsets) if len(ns) == len(cfg["n_values"]) else gp.extrapolate_in_n([], [])
-        resolved = ext["value"] is not None and ext["value"] < 0 and ext["error"] < RESOLVED * abs(ext["value"])
+        resolved = (ext["value"] is not None and ext["value"] < 0
+                    and ext["error"] < cfg["resolved_fraction"] * abs(ext["value"]))
         ratio = None if ext["value"] is None else f0 + ext["value"]
         entry = {"gap": gap, "n_values": ns, "offsets": offsets, "offset_extrapolated": ext["value"],
                  "offset_error": ext["error"], "order_in_n": ext["order"], "n_finest": max(ns, default=None),
@@ -81,6 +81,7 @@ def finite_gap(rows: list[dict], cfg: dict, f0: float, check: tuple[int, float])
         "per_gap": per_gap,
         "fit": fit,
         "order_tolerance": tol,
+        "resolved_fraction": cfg["resolved_fraction"],
         "order_agrees": None if fit is None else bool(abs(fit["p"] - gp.PREDICTED_ORDER) <= tol),
         "order_excess": None if fit is None else fit["p"] - gp.PREDICTED_ORDER,
         "fit_derived_orders": two,

@@ -22,8 +22,6 @@ def _mean(x) -> float | None:
 
 
 BEHIND_TURN = (0.015, 0.035)  # arclength band behind the pick-up where its kink angle is read
-KEEPS_FRACTION = 0.5  # the acceleration keeps the kink if the law's change is below this part of gravity's
-LAW_FRACTION = 0.25  # the law accounts for the kept angle if it misses by less than this part of gravity's
 
 
 def _degrees(x) -> float | None:
@@ -195,17 +193,18 @@ def summarize(run_jsons: list, series_csvs: list, frames_csvs: list, params: dic
     sig = finest["sigma_over_predicted"]
     out["tension_continuous_finest"] = sig is not None and abs(sig - 1) <= tol
     out["gravity_alone_would_flatten_deg"] = finest["theta_change_gravity_alone_deg"]
+    keeps, law = (params["thresholds"][k] for k in ("keeps_fraction", "law_fraction"))
     out["acceleration_keeps_kink"] = (finest["theta_change_gravity_alone_deg"] is not None
                                       and finest["theta_change_predicted_deg"] is not None
                                       and abs(finest["theta_change_predicted_deg"])
-                                      < KEEPS_FRACTION * abs(finest["theta_change_gravity_alone_deg"]))
+                                      < keeps * abs(finest["theta_change_gravity_alone_deg"]))
     out["angle_band"] = list(BEHIND_TURN)
     measured, predicted = finest["theta_change_measured_deg"], finest["theta_change_predicted_deg"]
     out["theta_change_error_deg"] = None if measured is None or predicted is None else measured - predicted
     out["transport_law_explains_kept_angle"] = (out["theta_change_error_deg"] is not None
                                                 and out["acceleration_keeps_kink"]
                                                 and abs(out["theta_change_error_deg"])
-                                                < LAW_FRACTION * abs(finest["theta_change_gravity_alone_deg"]))
-    out["keeps_fraction"], out["law_fraction"] = KEEPS_FRACTION, LAW_FRACTION
+                                                < law * abs(finest["theta_change_gravity_alone_deg"]))
+    out["keeps_fraction"], out["law_fraction"] = keeps, law
     write_json(out_json, out, provenance(params, 0.0))
     return out
