@@ -11,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ._data import Contacts, Data, Inputs, Model, Nodes
 from ._linalg import set_projector, velocity
 
 CONTACT_TOL = 1e-10  # (x the impulse scale) a contact is released or engaged only beyond this
@@ -19,12 +18,9 @@ PARALLEL_TOL = 1e-12  # two contact normals closer than this in angle are one di
 
 
 @njit(cache=True)
-def gather(c: Contacts, nodes: Nodes):
-    """The active contact normals of each node, from its candidates and their flags."""
-    # (a structure's arrays are taken out of it before the loops: a field read in a loop costs a
-    # reference count each time)
-    ncount, n1, n2, t1, t2 = nodes.ncount, nodes.n1, nodes.n2, nodes.t1, nodes.t2
-    ccount, cn1, cn2, ct1, ct2, on1, on2 = c.count, c.n1, c.n2, c.t1, c.t2, c.on1, c.on2
+def gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2):
+    """The active contact normals of each node (``ncount``, n1, n2, t1, t2 of :class:`._data.Nodes`),
+    from its candidates and their flags (:class:`._data.Contacts`)."""
     for i in range(ccount.size):
         k = 0
         if ccount[i] >= 1 and on1[i]:
@@ -40,10 +36,8 @@ def gather(c: Contacts, nodes: Nodes):
 
 
 @njit(cache=True)
-def node_operators(minv, nodes: Nodes):
+def node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base):
     """W_i and the base velocity b_i (the velocity with the contact targets met, before links)."""
-    vstar, ncount, n1, n2, t1, t2, W, base = (nodes.vstar, nodes.ncount, nodes.n1, nodes.n2, nodes.t1, nodes.t2,
-                                              nodes.W, nodes.base)
     for i in range(minv.size):
         c = ncount[i] if minv[i] > 0.0 else 0
         set_projector(W, i, minv[i], c, n1[i, 0], n1[i, 1])
@@ -65,22 +59,17 @@ def node_operators(minv, nodes: Nodes):
                 base[i, 1] = (n1[i, 0] * t2[i] - n2[i, 0] * t1[i]) / det
 
 
-@njit(cache=True, inline="always")
-def contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, ltol):
-    """The contacts predicted to touch within the step, at most two per node, with their normals
-    and target normal velocities (floor: land exactly, or Newton's v+ = -e v-; a disc: follow its
-    surface)."""
-    x, v, vstar, minv = data.x, data.v, data.nodes.vstar, model.minv
-    ccount, cn1, cn2, ct1, ct2 = data.contacts.count, data.contacts.n1, data.contacts.n2, data.contacts.t1, \
-        data.contacts.t2
-    ckind1, ckind2, obs_v = data.contacts.kind1, data.contacts.kind2, data.contacts.disc_v
-    obs_c, obs_on, obs_r = inputs.disc_c, inputs.disc_on, model.disc_r
-    floor_y, restitution = model.floor_y, model.restitution
+@njit(cache=True)
+def contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on, obs_v,
+                       ccount, cn1, cn2, ct1, ct2, ckind1, ckind2, step, dt, ltol):
+    """The contacts predicted to touch within the step (:class:`._data.Contacts`), at most two per
+    node, with their normals and target normal velocities (floor: land exactly, or Newton's
+    v+ = -e v-; a disc: follow its surface)."""
     for i in range(x.shape[0]):
         ccount[i] = 0
         if minv[i] == 0.0:
             continue
-        if model.has_floor:
+        if has_floor:
             gap = x[i, 1] - floor_y
             if gap + dt * vstar[i, 1] <= ltol:
                 # inelastic: land exactly on the floor; elastic: Newton's law v+ = -e v-
@@ -131,17 +120,11 @@ def contact_impulses(base, f, vstar, ncount, n1, n2, minv, i):
 
 
 @njit(cache=True)
-def review_contacts(model: Model, data: Data, scale):
+def review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount, n1, n2, e, active,
+                    target, degen, scale):
     """One pass of the contact active set: release a contact that pulls, engage one that would be
     penetrated, and release the contacts that clamp a link they would stretch.  Returns whether
     anything changed."""
-    minv = model.minv
-    ccount, cn1, cn2, ct1, ct2 = data.contacts.count, data.contacts.n1, data.contacts.n2, data.contacts.t1, \
-        data.contacts.t2
-    on1, on2 = data.contacts.on1, data.contacts.on2
-    W, base, f, vstar, ncount = data.nodes.W, data.nodes.base, data.nodes.f, data.nodes.vstar, data.nodes.ncount
-    n1, n2 = data.nodes.n1, data.nodes.n2
-    e, active, target, degen = data.links.e, data.links.active, data.links.target, data.solver.degen
     changed = False
     for k in range(e.shape[0]):  # a link held at both ends by contacts it would stretch
         if active[k] and degen[k]:

@@ -13,13 +13,11 @@ from __future__ import annotations
 
 from numba import njit
 
-from ._data import Model
 
-
-@njit(cache=True, inline="always")
-def applied_forces(model: Model, x, force):
-    """``force[i]``: the force on node i at positions x, besides gravity."""
-    load = model.load
+@njit(cache=True)
+def applied_forces(load, x, force):
+    """``force[i]``: the force on node i at positions x, besides gravity (``load``: the model's
+    constant loads; a new force adds the model's arrays it reads to the arguments)."""
     for i in range(force.shape[0]):
         force[i, 0] = load[i, 0]
         force[i, 1] = load[i, 1]

@@ -12,8 +12,6 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ._data import Solver
-
 COMPLIANCE = 1e-10  # relative compliance on the diagonal of the link solve
 DEGENERATE_TOL = 1e-14  # a link whose ends are immobile along it to this is not solved for
 
@@ -31,12 +29,6 @@ def thomas(lower, diag, upper, rhs, out, cp, dp):
     out[n - 1] = dp[n - 1]
     for k in range(n - 2, -1, -1):
         out[k] = dp[k] - cp[k] * out[k + 1]
-
-
-@njit(cache=True)
-def solve(solver: Solver, out):
-    """Solve the assembled system with the right-hand side ``solver.rhs`` into ``out``."""
-    thomas(solver.lower, solver.diag, solver.upper, solver.rhs, out, solver.cp, solver.dp)
 
 
 @njit(cache=True)
@@ -70,10 +62,10 @@ def velocity(W, base, f, i):
 
 
 @njit(cache=True)
-def assemble(e, W, active, solver: Solver):
-    """The link operator A on the active links; rows of inactive links are the identity, and so
-    are those of degenerate links (both ends immobile along them), flagged in ``solver.degen``."""
-    lower, diag, upper, degen = solver.lower, solver.diag, solver.upper, solver.degen
+def assemble(e, W, active, lower, diag, upper, degen):
+    """The link operator A on the active links (the bands of :class:`._data.Solver`); rows of
+    inactive links are the identity, and so are those of degenerate links (both ends immobile
+    along them), flagged in ``degen``."""
     n = e.shape[0]
     for k in range(n):
         degen[k] = False
@@ -96,14 +88,13 @@ def assemble(e, W, active, solver: Solver):
 
 
 @njit(cache=True)
-def solve_links(e, W, base, active, target, lam, solver: Solver):
+def solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen):
     """Link impulses on the active links so that each has extension rate ``target``.
 
     A relative compliance (COMPLIANCE) on the diagonal keeps the solve defined when a run of
     collinear links is clamped between immobile nodes; the huge impulses it then returns make
     the contacts that clamp it release in the active-set iteration."""
-    assemble(e, W, active, solver)
-    diag, rhs, degen = solver.diag, solver.rhs, solver.degen
+    assemble(e, W, active, lower, diag, upper, degen)
     for k in range(e.shape[0]):
         diag[k] *= 1.0 + COMPLIANCE
     for k in range(e.shape[0]):
@@ -113,7 +104,7 @@ def solve_links(e, W, base, active, target, lam, solver: Solver):
             )
         else:
             rhs[k] = 0.0
-    solve(solver, lam)
+    thomas(lower, diag, upper, rhs, lam, cp, dp)
 
 
 @njit(cache=True)

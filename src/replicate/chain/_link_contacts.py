@@ -11,25 +11,20 @@ import numpy as np
 from numba import njit
 
 from ._contacts import CONTACT_TOL
-from ._data import Data, Inputs, Model
 from ._linalg import DEGENERATE_TOL, link_forces, solve_dense, thomas, velocity
 
 EDGE = 1e-3  # (x the link) a disc touching a link this near one of its ends touches that node instead
 
 
-@njit(cache=True, inline="always")
-def link_contact_candidates(model: Model, inputs: Inputs, data: Data, step, dt, ltol):
+@njit(cache=True)
+def link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, obs_v, disc_links, capacity, lk, ls, ln, lt,
+                            step, dt, ltol):
     """The links that a disc is predicted to touch within the step in their interior (the closest
     point at a fraction s of the link, EDGE < s < 1 - EDGE; nearer an end, the node is the
     contact), with the outward normal there and the target normal velocity of the point
     (1 - s) v_k + s v_k+1: the disc's, less gap/dt, so that the link lands on the disc or is pushed
     back out of it within the step.  Returns their number, or -1 - j if disc j touches more links
     than its capacity (``model.disc_capacity``)."""
-    x, vstar, minv = data.x, data.nodes.vstar, model.minv
-    obs_c, obs_on, obs_r, obs_v = inputs.disc_c, inputs.disc_on, model.disc_r, data.contacts.disc_v
-    lk, ls, ln, lt = data.link_contacts.link, data.link_contacts.s, data.link_contacts.normal, \
-        data.link_contacts.target
-    disc_links, capacity = model.disc_links, model.disc_capacity
     m = 0
     for j in range(obs_r.size):
         if not disc_links[j] or not (obs_on[j, step] and obs_on[j, step + 1]):
@@ -86,7 +81,8 @@ def _response_at(W, e, y, normal, share, i, n):
 
 
 @njit(cache=True)
-def settle_link_contacts(data: Data, m, scale):
+def settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, on, idx, rhs, u, e, active, lam, W, base, f, lower, diag, upper,
+                         cp, dp, degen, m, scale):
     """The impulses p >= 0 of the ``m`` link contacts, once the link impulses lam and the net link
     impulses f are known without them.  A unit impulse on contact j (n_j (1 - s_j) on node k_j,
     n_j s_j on node k_j + 1) changes the link impulses by y_j = A^-1 D W g_j (one more tridiagonal
@@ -95,14 +91,6 @@ def settle_link_contacts(data: Data, m, scale):
     an active set over the contacts (release one that pulls, engage one that would be penetrated).
     Then lam += Y p and f += the contacts' and the links' impulses.  Returns the iterations taken,
     or -1 if the set did not settle or S was singular."""
-    lk, ls, ln, lt = data.link_contacts.link, data.link_contacts.s, data.link_contacts.normal, \
-        data.link_contacts.target
-    Y, S, b, p = data.link_contacts.Y, data.link_contacts.S, data.link_contacts.b, data.link_contacts.p
-    on, idx, rhs, u = data.link_contacts.on, data.link_contacts.idx, data.link_contacts.rhs, data.link_contacts.u
-    e, active, lam = data.links.e, data.links.active, data.links.lam
-    W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
-    lower, diag, upper = data.solver.lower, data.solver.diag, data.solver.upper
-    cp, dp, degen = data.solver.cp, data.solver.dp, data.solver.degen
     n = e.shape[0]
     for j in range(m):  # the links' response to a unit impulse on each contact
         k, s = lk[j], ls[j]

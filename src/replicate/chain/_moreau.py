@@ -1,7 +1,7 @@
 """Moreau-Jean impulse time stepping (theta = 1) with exact links, unilateral contacts and a
 projection back onto the links after every step; first order, dissipative at impacts.
 
-Each step (:func:`moreau_step`) goes through the phases free_velocities, engage_links, the
+Each step (:func:`moreau_run`) goes through the phases free_velocities, engage_links, the
 contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the primal-dual active
 set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
 per-link force goes into :func:`._forces.applied_forces` (read by free_velocities); a new
@@ -29,7 +29,7 @@ from ._data import (
     Records,
 )
 from ._forces import applied_forces
-from ._linalg import assemble, link_forces, set_projector, solve, solve_links, unit_links, velocity
+from ._linalg import assemble, link_forces, set_projector, solve_links, thomas, unit_links, velocity
 from ._link_contacts import link_contact_candidates, settle_link_contacts
 from ._record import record
 
@@ -39,12 +39,11 @@ RELEASE_TOL = 1e-8  # (x the impulse scale) a link goes slack only under a compr
 JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its length joins
 
 
-@njit(cache=True, inline="always")
-def free_velocities(model: Model, inputs: Inputs, data: Data, step, dt):
-    """Phase 1: velocities under gravity and the applied forces alone; the driven node follows
-    its trajectory.  Returns the largest |vx| + |vy| (the scale of the motion at hand)."""
-    x, v, vstar, minv, gravity, force = data.x, data.v, data.nodes.vstar, model.minv, model.gravity, data.nodes.force
-    applied_forces(model, x, force)
+@njit(cache=True)
+def free_velocities(x, v, vstar, force, minv, load, gravity, d, drive, step, dt):
+    """Phase 1: velocities under gravity and the applied forces alone; the driven node d (-1 for
+    none) follows its trajectory.  Returns the largest |vx| + |vy| (the scale of the motion)."""
+    applied_forces(load, x, force)
     for i in range(v.shape[0]):
         if minv[i] > 0.0:
             vstar[i, 0] = v[i, 0] + dt * minv[i] * force[i, 0]
@@ -52,25 +51,23 @@ def free_velocities(model: Model, inputs: Inputs, data: Data, step, dt):
         else:
             vstar[i, 0] = 0.0
             vstar[i, 1] = 0.0
-    d = model.drive_index
     if d >= 0:
-        vstar[d, 0] = (inputs.drive[step + 1, 0] - inputs.drive[step, 0]) / dt
-        vstar[d, 1] = (inputs.drive[step + 1, 1] - inputs.drive[step, 1]) / dt
+        vstar[d, 0] = (drive[step + 1, 0] - drive[step, 0]) / dt
+        vstar[d, 1] = (drive[step + 1, 1] - drive[step, 1]) / dt
     vmax = 0.0
     for i in range(v.shape[0]):
         vmax = max(vmax, abs(vstar[i, 0]) + abs(vstar[i, 1]))
     return vmax
 
 
-@njit(cache=True, inline="always")
-def engage_links(model: Model, data: Data, dt):
+@njit(cache=True)
+def engage_links(h, taut_only, length, active, target, dt):
     """Phase 2: links start engaged if taut or nearly so (within TAUT_BAND of their length: a pull
     through a run of nearly taut links would otherwise reach one link further per iteration).  A
     slack link engaged later closes its gap within the step: its extension rate is gap/dt."""
-    h, length, active, target = model.h, data.links.length, data.links.active, data.links.target
     for k in range(length.size):
         gap = h - length[k]
-        if model.taut_only:
+        if taut_only:
             active[k] = gap <= TAUT_BAND * h
             target[k] = gap / dt if gap > TAUT_BAND * h else 0.0
         else:
@@ -79,15 +76,13 @@ def engage_links(model: Model, data: Data, dt):
 
 
 @njit(cache=True)
-def review_links(model: Model, data: Data, dt, ltol, scale):
+def review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale):
     """One pass of the slack-link active set, once the contacts have settled.  A taut link at zero
     tension stays engaged: only a compressive impulse beyond RELEASE_TOL of the scale lets it go,
     and of a run of compressed links only the local minima of the impulse go (the most compressed
     of each stretch), as a push on one end of a taut run slackens the link it pushes on, not the
     whole run, while a chain bunching everywhere releases many at once.  Otherwise a slack link
     that would over-stretch within the step is engaged.  Returns whether anything changed."""
-    W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
-    e, length, active, lam, h = data.links.e, data.links.length, data.links.active, data.links.lam, model.h
     n = e.shape[0]
     released = False
     limit = -RELEASE_TOL * scale
@@ -115,47 +110,42 @@ def review_links(model: Model, data: Data, dt, ltol, scale):
     return changed
 
 
-@njit(cache=True, inline="always")
-def settle(model: Model, data: Data, dt, ltol, vmax, contacts, m_links):
+@njit(cache=True)
+def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2, ct1, ct2,
+           on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen, lk, ls, ln, lt, Y, S, b,
+           p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links):
     """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
     the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
     settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
     taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
-    # (a kernel takes the arrays it needs out of the structures, never a structure itself: a
-    # structure held in a variable costs a reference count of each of its arrays at every call)
-    mass, e, lam, active, target = model.mass, data.links.e, data.links.lam, data.links.active, data.links.target
-    W, base, f = data.nodes.W, data.nodes.base, data.nodes.f
     for it in range(MAX_ACTIVE_SET):
-        gather(data.contacts, data.nodes)
-        node_operators(model.minv, data.nodes)
-        solve_links(e, W, base, active, target, lam, data.solver)
+        gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
+        node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
+        solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
         link_forces(e, lam, f)
         # thresholds relative to the impulses at hand (at least the momentum of a node), so that
         # roundoff of the O(N^2)-conditioned solve does not flip a constraint
-        scale = mass[1] * (dt * model.gravity + vmax + model.h / dt * 1e-3)
+        scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
         for k in range(lam.size):
             scale = max(scale, abs(lam[k]))
-        if m_links > 0 and settle_link_contacts(data, m_links, scale) < 0:
+        if m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
+                                                base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
             return -1
-        changed = contacts and review_contacts(model, data, scale)
-        if model.taut_only and not changed:
-            changed = review_links(model, data, dt, ltol, scale)
+        changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
+                                               n1, n2, e, active, target, degen, scale)
+        if taut_only and not changed:
+            changed = review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale)
         if not changed:
             return it + 1
     return -1
 
 
-@njit(cache=True, inline="always")
-def apply_impulses(model: Model, data: Data, m_links):
+@njit(cache=True)
+def apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, p, ccount, on1, on2, kind1,
+                   kind2, m_links):
     """Phase 5: the new velocities; the contact impulse per node (accumulated; a link contact's
     is shared by its two nodes as (1 - s, s)) and which nodes rest on the floor.  Returns the
     kinetic energy the impulses removed."""
-    v, minv, mass = data.v, model.minv, model.mass
-    W, base, f, vstar, ncount = data.nodes.W, data.nodes.base, data.nodes.f, data.nodes.vstar, data.nodes.ncount
-    impulse, on_floor = data.nodes.impulse, data.nodes.on_floor
-    lk, ls, p = data.link_contacts.link, data.link_contacts.s, data.link_contacts.p
-    ccount, on1, on2 = data.contacts.count, data.contacts.on1, data.contacts.on2
-    kind1, kind2 = data.contacts.kind1, data.contacts.kind2
     for j in range(m_links):
         impulse[lk[j]] += (1.0 - ls[j]) * p[j]
         impulse[lk[j] + 1] += ls[j] * p[j]
@@ -176,20 +166,16 @@ def apply_impulses(model: Model, data: Data, m_links):
     return de
 
 
-@njit(cache=True, inline="always")
-def project_positions(model: Model, inputs: Inputs, data: Data, step):
+@njit(cache=True)
+def project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e, length, lam,
+                      active, keep, lower, diag, upper, rhs, cp, dp, degen, step):
     """Newton projection of the positions onto the links, keeping nodes in contact on their
     surfaces (the floor, and the discs as they are at the end of the step).
 
     Rigid links, and string links that were engaged in the step, are brought to |d| = h; other
     string links only if they become over-length.  Returns the number of iterations, or -1 if
-    the projection did not converge."""
-    x, minv, h, taut_only = data.x, model.minv, model.h, model.taut_only
-    on_floor, W = data.nodes.on_floor, data.nodes.W
-    e, length, lam, active, keep = data.links.e, data.links.length, data.links.lam_p, data.links.active_p, \
-        data.links.active
-    degen, rhs = data.solver.degen, data.solver.rhs
-    floor_y, obs_c, obs_on, obs_r = model.floor_y, inputs.disc_c, inputs.disc_on, model.disc_r
+    the projection did not converge (``lam``, ``active``: the projection's Newton steps and links
+    held, ``keep``: the links engaged in the step)."""
     n = e.shape[0]
     tol = PROJECTION_TOL * h * n
     s = step + 1
@@ -202,7 +188,7 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
             nx = 0.0
             ny = 0.0
             cnt = 0
-            if model.has_floor and (on_floor[i] or x[i, 1] < floor_y):
+            if has_floor and (on_floor[i] or x[i, 1] < floor_y):
                 if x[i, 1] < floor_y:
                     x[i, 1] = floor_y
                 ny = 1.0
@@ -236,10 +222,10 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
             return it
         # Newton step: shifting node k by +a_k W_k e_k and node k+1 by -a_k W_k+1 e_k changes the
         # link lengths by -A a, so A a = |d| - h
-        assemble(e, W, active, data.solver)
+        assemble(e, W, active, lower, diag, upper, degen)
         for k in range(n):
             rhs[k] = length[k] - h if active[k] and not degen[k] else 0.0
-        solve(data.solver, lam)
+        thomas(lower, diag, upper, rhs, lam, cp, dp)
         for k in range(n):
             if not active[k] or degen[k]:
                 continue
@@ -252,72 +238,82 @@ def project_positions(model: Model, inputs: Inputs, data: Data, step):
     return -1
 
 
-@njit(cache=True, inline="always")
-def moreau_step(model: Model, inputs: Inputs, data: Data, step, dt):
-    """One step from t_step to t_step+1.  Returns (status, detail, energy the impulses removed):
-    detail is the active-set iterations, or the disc whose link contacts overflowed."""
-    x, v, e, length = data.x, data.v, data.links.e, data.links.length
-    obs_c, nobs = inputs.disc_c, model.disc_r.size
-    n = e.shape[0]
-    ltol = LENGTH_TOL * model.h * n
-    vmax = free_velocities(model, inputs, data, step, dt)
-    disc_v, disc_links = data.contacts.disc_v, model.disc_links
-    for j in range(nobs):
-        disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
-        disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
-    unit_links(x, e, length)
-    engage_links(model, data, dt)
-    contacts = model.has_floor or nobs > 0
-    if contacts:
-        contact_candidates(model, inputs, data, step, dt, ltol)
-    m_links = 0
-    for j in range(nobs):
-        if disc_links[j]:
-            m_links = link_contact_candidates(model, inputs, data, step, dt, ltol)
-            if m_links < 0:
-                return LINK_CONTACTS_FULL, -1 - m_links, 0.0
-            data.link_contacts.p[:] = 0.0
-            break
-    active, was_taut = data.links.active, data.links.was_taut
-    ccount, on1, on2 = data.contacts.count, data.contacts.on1, data.contacts.on2
-    for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
-        jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
-        on1[i] = ccount[i] >= 1 and not jerk
-        on2[i] = ccount[i] >= 2 and not jerk
-    it = settle(model, data, dt, ltol, vmax, contacts, m_links)
-    if it < 0:
-        return ACTIVE_SET_FAILED, 0, 0.0
-    for k in range(n):
-        was_taut[k] = active[k]
-    de = apply_impulses(model, data, m_links)
-    for i in range(n + 1):
-        x[i, 0] += dt * v[i, 0]
-        x[i, 1] += dt * v[i, 1]
-    d = model.drive_index
-    if d >= 0:
-        x[d, 0] = inputs.drive[step + 1, 0]
-        x[d, 1] = inputs.drive[step + 1, 1]
-    if project_positions(model, inputs, data, step) < 0:
-        return PROJECTION_FAILED, it, de
-    return OK, it, de
-
-
 @njit(cache=True)
 def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_steps, record_every):
     """``n_steps`` steps of ``dt`` from data.x, data.v (which :func:`reset` has readied), recording
     every ``record_every`` steps.  Returns (status, step, detail): the step that failed (n_steps
-    if none) and the failed step's detail (see :func:`moreau_step`)."""
+    if none) and its detail: the active-set iterations, or the disc whose link contacts overflowed.
+
+    A step goes through free_velocities, the discs' velocities, engage_links, the contact
+    candidates, settle, apply_impulses, the drift (the driven node to its next position) and
+    project_positions."""
+    # the structures are unpacked here, once a run, and the phases take plain arrays: a structure
+    # held in a variable or passed on costs a reference count of each of its arrays (about 75 of
+    # them) at every use, which made a step a third slower; keep them out of the time loop
+    minv, mass, h, gravity, taut_only = model.minv, model.mass, model.h, model.gravity, model.taut_only
+    has_floor, floor_y, restitution = model.has_floor, model.floor_y, model.restitution
+    d, load = model.drive_index, model.load
+    obs_r, disc_links, capacity = model.disc_r, model.disc_links, model.disc_capacity
+    drive, obs_c, obs_on = inputs.drive, inputs.disc_c, inputs.disc_on
+    x, v = data.x, data.v
+    lower, diag, upper, rhs, cp, dp, degen = data.solver
+    e, length, lam, active, target, was_taut, lam_p, active_p = data.links
+    vstar, force, W, base, f, ncount, n1, n2, t1, t2, impulse, on_floor = data.nodes
+    ccount, cn1, cn2, ct1, ct2, kind1, kind2, on1, on2, disc_v = data.contacts
+    lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u = data.link_contacts
+    n = e.shape[0]
+    nobs = obs_r.size
+    ltol = LENGTH_TOL * h * n
+    contacts = has_floor or nobs > 0
+    link_contacts = False
+    for j in range(nobs):
+        link_contacts = link_contacts or disc_links[j]
     loss = 0.0
     iters = 0
     r = 0
     for step in range(n_steps):
-        status, it, de = moreau_step(model, inputs, data, step, dt)
-        if status != OK:
-            return status, step, it
+        vmax = free_velocities(x, v, vstar, force, minv, load, gravity, d, drive, step, dt)
+        for j in range(nobs):
+            disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+            disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+        unit_links(x, e, length)
+        engage_links(h, taut_only, length, active, target, dt)
+        if contacts:
+            contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on, disc_v,
+                               ccount, cn1, cn2, ct1, ct2, kind1, kind2, step, dt, ltol)
+        m_links = 0
+        if link_contacts:
+            m_links = link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, disc_v, disc_links, capacity,
+                                              lk, ls, ln, lt, step, dt, ltol)
+            if m_links < 0:
+                return LINK_CONTACTS_FULL, step, -1 - m_links
+            p[:] = 0.0
+        for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
+            jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
+            on1[i] = ccount[i] >= 1 and not jerk
+            on2[i] = ccount[i] >= 2 and not jerk
+        it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2,
+                    ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen,
+                    lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links)
+        if it < 0:
+            return ACTIVE_SET_FAILED, step, 0
+        for k in range(n):
+            was_taut[k] = active[k]
+        de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, p, ccount, on1, on2,
+                            kind1, kind2, m_links)
+        for i in range(n + 1):
+            x[i, 0] += dt * v[i, 0]
+            x[i, 1] += dt * v[i, 1]
+        if d >= 0:
+            x[d, 0] = drive[step + 1, 0]
+            x[d, 1] = drive[step + 1, 1]
+        if project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e, length,
+                             lam_p, active_p, active, lower, diag, upper, rhs, cp, dp, degen, step) < 0:
+            return PROJECTION_FAILED, step, it
         iters = max(iters, it)
         loss += de
         if (step + 1) % record_every == 0:
-            if not record(rec, r, data.x, data.v, data.links.lam, dt, data.nodes.impulse, loss, iters):
+            if not record(rec, r, x, v, lam, dt, impulse, loss, iters):
                 return NONFINITE, step, 0
             iters = 0
             r += 1

@@ -28,7 +28,7 @@ from ._data import (
     Records,
 )
 from ._forces import applied_forces
-from ._linalg import set_projector, solve, unit_links, wdot
+from ._linalg import set_projector, thomas, unit_links, wdot
 from ._record import record
 
 MAX_ACTIVE_SET = 100  # iterations of the floor's active set in one step
@@ -41,14 +41,12 @@ def _floor_projectors(minv, on, W):
         set_projector(W, i, minv[i], 1 if on[i] else 0, 0.0, 1.0)
 
 
-@njit(cache=True, inline="always")
-def _shake(data: Data, h, tol):
+@njit(cache=True)
+def _shake(xn, d0, total, W, lam, lower, diag, upper, rhs, cp, dp, h, tol):
     """SHAKE: Newton on the link lengths of xn, moving node k by a_k W_k d0_k and node k+1 by
     -a_k W_k+1 d0_k (the links' directions at the start of the step), until every
     (|d|^2 - h^2)/2 is within ``tol`` (a length squared: tol/h in length); the multipliers are
     summed in ``total``.  Returns converged."""
-    xn, d0, total, W, lam = data.rattle.xn, data.rattle.d0, data.rattle.total, data.nodes.W, data.links.lam
-    lower, diag, upper, rhs = data.solver.lower, data.solver.diag, data.solver.upper, data.solver.rhs
     n = d0.shape[0]
     for _ in range(MAX_PROJECTION):
         worst = 0.0
@@ -66,7 +64,7 @@ def _shake(data: Data, h, tol):
                 rhs[k] = 0.0
         if worst <= tol:
             return True
-        solve(data.solver, lam)
+        thomas(lower, diag, upper, rhs, lam, cp, dp)
         for k in range(n):
             a = lam[k]
             total[k] += a
@@ -104,13 +102,11 @@ def _drive_work(d, dirs, amount, scale, step_dx):
     return -(jx * step_dx[0] + jy * step_dx[1])
 
 
-@njit(cache=True, inline="always")
-def _position_stage(model: Model, data: Data, step, ptol):
+@njit(cache=True)
+def _position_stage(minv, floor_y, has_floor, h, W, xn, xfree, d0, total, on, lam, lower, diag, upper, rhs, cp, dp,
+                    step, ptol):
     """The floor's active set around SHAKE.  Returns the iterations taken (0 without a floor),
     or -1 if SHAKE did not converge, -2 if the set did not settle."""
-    minv, floor_y, has_floor = model.minv, model.floor_y, model.has_floor
-    W = data.nodes.W
-    xn, xfree, d0, total, on = data.rattle.xn, data.rattle.xfree, data.rattle.d0, data.rattle.total, data.rattle.on
     N1 = xn.shape[0]
     n = N1 - 1
     for it in range(MAX_ACTIVE_SET):
@@ -120,7 +116,7 @@ def _position_stage(model: Model, data: Data, step, ptol):
             xn[i, 0] = xfree[i, 0]
             xn[i, 1] = floor_y if on[i] else xfree[i, 1]
         total[:] = 0.0
-        if not _shake(data, model.h, ptol * model.h):
+        if not _shake(xn, d0, total, W, lam, lower, diag, upper, rhs, cp, dp, h, ptol * h):
             return -1
         if not has_floor:
             return 0
@@ -146,23 +142,18 @@ def _position_stage(model: Model, data: Data, step, ptol):
     return -2
 
 
-@njit(cache=True, inline="always")
-def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
-    """One step.  Returns (status, iterations of the floor's set, energy a landing removed)."""
-    x, v, minv, mass, gravity, h = data.x, data.v, model.minv, model.mass, model.gravity, model.h
-    W, impulse, force = data.nodes.W, data.nodes.impulse, data.nodes.force
-    d0, xn, xfree, vh = data.rattle.d0, data.rattle.xn, data.rattle.xfree, data.rattle.vh
-    total, mu, on, was_on = data.rattle.total, data.rattle.mu, data.rattle.on, data.rattle.was_on
-    e, length = data.links.e, data.links.length
-    lower, diag, upper, rhs = data.solver.lower, data.solver.diag, data.solver.upper, data.solver.rhs
-    has_floor, floor_y, d, drive = model.has_floor, model.floor_y, model.drive_index, inputs.drive
+@njit(cache=True)
+def rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive, W, impulse, force, d0, xn, xfree,
+                vh, total, mu, on, was_on, link_impulse, e, length, lam, lower, diag, upper, rhs, cp, dp, step, dt):
+    """One step (the arrays of :class:`._data.Data` named as there, ``d`` the driven node or -1).
+    Returns (status, iterations of the floor's set, energy a landing removed)."""
     N1 = x.shape[0]
     n = N1 - 1
     ptol = PROJECTION_TOL * h * n
     for k in range(n):
         d0[k, 0] = x[k + 1, 0] - x[k, 0]
         d0[k, 1] = x[k + 1, 1] - x[k, 1]
-    applied_forces(model, x, force)
+    applied_forces(load, x, force)
     for i in range(N1):
         free = minv[i] > 0.0
         vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * force[i, 0] * free
@@ -176,7 +167,8 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
         for i in range(N1):
             was_on[i] = on[i]
             on[i] = on[i] or (minv[i] > 0.0 and xfree[i, 1] < floor_y)
-    iters = _position_stage(model, data, step, ptol)
+    iters = _position_stage(minv, floor_y, has_floor, h, W, xn, xfree, d0, total, on, lam, lower, diag, upper, rhs,
+                            cp, dp, step, ptol)
     if iters == -1:
         return PROJECTION_FAILED, 0, 0.0
     if iters == -2:
@@ -198,7 +190,7 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
             if minv[i] > 0.0:
                 work += force[i, 0] * (xn[i, 0] - x[i, 0]) + force[i, 1] * (xn[i, 1] - x[i, 1])
     # second half kick, then the velocity constraints at the new positions
-    applied_forces(model, xn, force)
+    applied_forces(load, xn, force)
     for i in range(N1):
         free = minv[i] > 0.0
         vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * force[i, 0] * free
@@ -224,7 +216,7 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
         if diag[k] == 0.0:
             diag[k] = 1.0
             rhs[k] = 0.0
-    solve(data.solver, mu)
+    thomas(lower, diag, upper, rhs, mu, cp, dp)
     for k in range(n):
         a = mu[k]
         v[k, 0] += a * (W[k, 0] * e[k, 0] + W[k, 1] * e[k, 1])
@@ -239,7 +231,6 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
         if d >= 0:
             work += _drive_work(d, e, mu, dt, drive[step + 1] - drive[step])  # its velocity stage
         de = e_start + work - _free_energy(x, v, minv, mass, gravity)
-    link_impulse = data.rattle.link_impulse
     for k in range(n):
         link_impulse[k] = total[k] * h / dt + mu[k]
     return OK, iters, de
@@ -248,22 +239,31 @@ def rattle_step(model: Model, inputs: Inputs, data: Data, step, dt):
 @njit(cache=True)
 def rattle_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_steps, record_every):
     """As :func:`._moreau.moreau_run`, with RATTLE's steps (no discs)."""
-    x, minv, on = data.x, model.minv, data.rattle.on
+    # the structures are unpacked here, once a run, and the steps take plain arrays: a structure
+    # held in a variable or passed on costs a reference count of each of its arrays at every use
+    minv, mass, gravity, h, load = model.minv, model.mass, model.gravity, model.h, model.load
+    has_floor, floor_y, d, drive = model.has_floor, model.floor_y, model.drive_index, inputs.drive
+    x, v, W, impulse, force = data.x, data.v, data.nodes.W, data.nodes.impulse, data.nodes.force
+    d0, xn, xfree, vh, total, mu, on, was_on, link_impulse = data.rattle
+    e, length, lam = data.links.e, data.links.length, data.links.lam
+    lower, diag, upper, rhs, cp, dp, _ = data.solver
     n = x.shape[0] - 1
-    if model.has_floor:
+    if has_floor:
         for i in range(n + 1):
-            on[i] = minv[i] > 0.0 and x[i, 1] <= model.floor_y + LENGTH_TOL * model.h * n
+            on[i] = minv[i] > 0.0 and x[i, 1] <= floor_y + LENGTH_TOL * h * n
     loss = 0.0
     iters = 0
     r = 0
     for step in range(n_steps):
-        status, it, de = rattle_step(model, inputs, data, step, dt)
+        status, it, de = rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive, W, impulse,
+                                     force, d0, xn, xfree, vh, total, mu, on, was_on, link_impulse, e, length, lam,
+                                     lower, diag, upper, rhs, cp, dp, step, dt)
         if status != OK:
             return status, step, 0
         iters = max(iters, it)
         loss += de
         if (step + 1) % record_every == 0:
-            if not record(rec, r, x, data.v, data.rattle.link_impulse, dt, data.nodes.impulse, loss, iters):
+            if not record(rec, r, x, v, link_impulse, dt, impulse, loss, iters):
                 return NONFINITE, step, 0
             iters = 0
             r += 1
