@@ -104,7 +104,7 @@ def contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r
                 ccount[i] = 2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # (LLVM does not inline it into review_contacts: a call a node)
 def contact_impulses(base, f, vstar, ncount, n1, n2, minv, i):
     """Impulses p1, p2 along the active normals of node i: b - u = minv (p1 n1 + p2 n2)."""
     ux = vstar[i, 0] + minv[i] * f[i, 0]
