@@ -104,9 +104,12 @@ def contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r
                 ccount[i] = 2
 
 
-@njit(cache=True, inline="always")  # (LLVM does not inline it into review_contacts: a call a node)
-def contact_impulses(base, f, vstar, ncount, n1, n2, minv, i):
-    """Impulses p1, p2 along the active normals of node i: b - u = minv (p1 n1 + p2 n2)."""
+@njit(cache=True)
+def contact_impulses(W, base, f, minv, vstar, ncount, n1, n2, i):
+    """Impulses p1, p2 along the active normals of node i: b - u = minv (p1 n1 + p2 n2).
+
+    (W is not read: with it first, LLVM inlines this into review_contacts' loop over the nodes;
+    without it, it stays a call a node, a third of a step on a floor.  Measured, keep it.)"""
     ux = vstar[i, 0] + minv[i] * f[i, 0]
     uy = vstar[i, 1] + minv[i] * f[i, 1]
     bx = (base[i, 0] - ux) / minv[i]
@@ -149,7 +152,7 @@ def review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vsta
                 on2[i] = True
                 changed = True
             continue
-        p1, p2 = contact_impulses(base, f, vstar, ncount, n1, n2, minv, i)
+        p1, p2 = contact_impulses(W, base, f, minv, vstar, ncount, n1, n2, i)
         first_is_1 = on1[i]  # which candidate is the first active normal
         if p1 < -ptol:
             if first_is_1:
