@@ -9,8 +9,10 @@ Three structures go into every stepping kernel:
 - :class:`Data`: the state (x, v) and every workspace array, allocated once per ``simulate`` for a
   chain of N links and reused by each of its runs (:func:`reset` restores what a run starts from).
 
-:class:`Records` holds the arrays a run writes every ``record_every`` steps.  Namedtuples of
-arrays cost nothing in compiled code: a field is resolved when the kernel is compiled.
+:class:`Records` holds the arrays a run writes every ``record_every`` steps.  They are the
+stepping loops' arguments only: a namedtuple held in a variable or passed to a kernel costs a
+reference count of each of its arrays, so the loops unpack them once a run and the kernels take
+plain arrays.
 
 Status codes returned by the stepping loops and the tolerances both steppers share are here too.
 """

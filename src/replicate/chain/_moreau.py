@@ -6,6 +6,12 @@ contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the prim
 set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
 per-link force goes into :func:`._forces.applied_forces` (read by free_velocities); a new
 constraint on the links into settle's active set, beside review_links.
+
+Speed: :func:`moreau_run` unpacks the structures of :mod:`._data` into arrays once a run, outside
+the time loop, and every phase takes plain arrays (a structure held in a variable or passed on
+costs a reference count of each of its arrays at every use: a step a third slower).  Keep it so.
+Numba's cache checks a kernel's own file only: a cached caller keeps the compiled code of a
+callee edited in another module, so clear ``__pycache__`` here after an edit before timing.
 """
 
 from __future__ import annotations

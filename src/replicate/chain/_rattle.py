@@ -8,6 +8,10 @@ the link lengths with the links' directions at the start; a held node whose floo
 pull is released, and a free node that ends below the floor is held, until the set settles; then
 the second half kick and the velocity constraints at the new positions (a held node's vertical
 velocity is zero: a landing is inelastic).
+
+Speed: :func:`rattle_run` unpacks the structures of :mod:`._data` into arrays once a run, outside
+the time loop, and the step takes plain arrays (a structure held in a variable or passed on costs
+a reference count of each of its arrays at every use).  Keep it so.
 """
 
 from __future__ import annotations
