@@ -200,9 +200,9 @@ def _touch_counts(scratch, fidelity, module):
 
 
 def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidelity):
-    peel = set(_touch_counts(scratch, fidelity, "peeling.py"))
+    peel = set(_touch_counts(scratch, fidelity, "continuum/peeling.py"))
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
-    everything = set(_touch_counts(scratch, fidelity, "provenance.py"))
+    everything = set(_touch_counts(scratch, fidelity, "infra/provenance.py"))
     assert {"audit", "folded_chain_solve", "peeling", "admissibility", "chain_hanging", "status", "book"} <= everything
     assert "Nothing to be done" in snakemake("-n", "--cores", "2", "--config", f"fidelity={fidelity}",
                                              "--rerun-triggers", "mtime", cwd=scratch)
