@@ -280,10 +280,8 @@ def check_config(config: dict, schema: Mapping | None = None, expected: Mapping 
     infinite numbers first) or, if none, of :func:`cross_key_errors` and, with ``root`` (the
     folder relative paths start from), :func:`input_errors`; return the config."""
     schema = schema or load_schema()
-    msgs = non_finite_errors(config)
-    if not msgs:
-        fill_defaults(config, schema)
-        msgs = describe_errors(config, schema)
+    fill_defaults(config, schema)
+    msgs = describe_errors(config, schema)  # NaN and infinite numbers first (non_finite_errors)
     if not msgs:
         msgs = cross_key_errors(config, expected) + (input_errors(config, root) if root is not None else [])
     if msgs:
