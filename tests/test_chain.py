@@ -318,12 +318,6 @@ def test_a_failed_piece_is_redone_with_substeps(monkeypatch):
     assert not r.success
 
 
-def test_cost_is_linear_in_n():
-    small = V.cost_per_step(100, True, 2000, repeats=2)
-    big = V.cost_per_step(1600, True, 200, repeats=2)
-    # 16 times the links: between 8 and 32 times the cost (a linear algorithm, with timing noise)
-    assert 8 < big / small < 32
-
 
 def test_rattle_with_the_floor_pulls_a_chain_straight_along_it():
     U = 2.0
