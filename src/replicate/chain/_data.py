@@ -3,7 +3,7 @@
 Three structures go into every stepping kernel:
 
 - :class:`Model`: what does not change during a run (inverse masses, link length, gravity, the
-  floor, the drive's node, the loads, the discs' radii and kinds);
+  floor, the drive's node, the loads, the discs' radii and kinds, the joints);
 - :class:`Inputs`: what is sampled at the step times t0 + k dt (the drive's positions, the discs'
   centres and presence), made for each run;
 - :class:`Data`: the state (x, v) and every workspace array, allocated once per ``simulate`` for a
@@ -48,6 +48,9 @@ class Model(NamedTuple):
     disc_r: np.ndarray  # (n_discs,) radii
     disc_links: np.ndarray  # (n_discs,) bool: the disc touches the links (else only the nodes)
     disc_capacity: np.ndarray  # (n_discs,) int: links the disc may touch in their interior at once
+    joint_k: float  # the joints' bending stiffness B/h (0: none; :mod:`._forces`)
+    lock: float  # the lock angle (unused when lock_k = 0)
+    lock_k: float  # the stiff joint beyond the lock (0: no lock; :mod:`.joints`)
 
 
 class Inputs(NamedTuple):

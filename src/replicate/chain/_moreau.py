@@ -46,10 +46,10 @@ JOIN_TOL = 1e-10  # (x L/N) in the projection, a slack link this close to its le
 
 
 @njit(cache=True)
-def free_velocities(x, v, vstar, force, minv, load, gravity, d, drive, step, dt):
+def free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step, dt):
     """Phase 1: velocities under gravity and the applied forces alone; the driven node d (-1 for
     none) follows its trajectory.  Returns the largest |vx| + |vy| (the scale of the motion)."""
-    applied_forces(load, x, force)
+    applied_forces(load, joint_k, lock, lock_k, h, x, force)
     for i in range(v.shape[0]):
         if minv[i] > 0.0:
             vstar[i, 0] = v[i, 0] + dt * minv[i] * force[i, 0]
@@ -259,6 +259,7 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     minv, mass, h, gravity, taut_only = model.minv, model.mass, model.h, model.gravity, model.taut_only
     has_floor, floor_y, restitution = model.has_floor, model.floor_y, model.restitution
     d, load = model.drive_index, model.load
+    joint_k, lock, lock_k = model.joint_k, model.lock, model.lock_k
     obs_r, disc_links, capacity = model.disc_r, model.disc_links, model.disc_capacity
     drive, obs_c, obs_on = inputs.drive, inputs.disc_c, inputs.disc_on
     x, v = data.x, data.v
@@ -278,7 +279,7 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     iters = 0
     r = 0
     for step in range(n_steps):
-        vmax = free_velocities(x, v, vstar, force, minv, load, gravity, d, drive, step, dt)
+        vmax = free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step, dt)
         for j in range(nobs):
             disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
             disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt

@@ -31,7 +31,7 @@ from ._data import (
     Model,
     Records,
 )
-from ._forces import applied_forces
+from ._forces import applied_forces, joint_energy_at
 from ._linalg import set_projector, thomas, unit_links, wdot
 from ._record import record
 
@@ -147,8 +147,9 @@ def _position_stage(minv, floor_y, has_floor, h, W, xn, xfree, d0, total, on, la
 
 
 @njit(cache=True)
-def rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive, W, impulse, force, d0, xn, xfree,
-                vh, total, mu, on, was_on, link_impulse, e, length, lam, lower, diag, upper, rhs, cp, dp, step, dt):
+def rattle_step(x, v, minv, mass, gravity, h, load, joint_k, lock, lock_k, has_floor, floor_y, d, drive, W, impulse,
+                force, d0, xn, xfree, vh, total, mu, on, was_on, link_impulse, e, length, lam, lower, diag, upper, rhs,
+                cp, dp, step, dt):
     """One step (the arrays of :class:`._data.Data` named as there, ``d`` the driven node or -1).
     Returns (status, iterations of the floor's set, energy a landing removed)."""
     N1 = x.shape[0]
@@ -157,7 +158,7 @@ def rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive
     for k in range(n):
         d0[k, 0] = x[k + 1, 0] - x[k, 0]
         d0[k, 1] = x[k + 1, 1] - x[k, 1]
-    applied_forces(load, x, force)
+    applied_forces(load, joint_k, lock, lock_k, h, x, force)
     for i in range(N1):
         free = minv[i] > 0.0
         vh[i, 0] = v[i, 0] + 0.5 * dt * minv[i] * force[i, 0] * free
@@ -181,20 +182,20 @@ def rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive
         if on[i] and minv[i] > 0.0:
             dy = (total[i] * d0[i, 1] if i < n else 0.0) - (total[i - 1] * d0[i - 1, 1] if i > 0 else 0.0)
             impulse[i] += mass[i] * max(floor_y - xfree[i, 1] - minv[i] * dy, 0.0) / dt
-    # a landing step (a node newly held) is balanced for energy: its start, while x and v are
-    # still the step's, and the work of the applied forces (exact for constant forces) and of the drive
+    # a landing step (a node newly held) is balanced for energy: its start (the joints' energy
+    # with it), while x and v are still the step's, and the work of the loads (constant) and of the drive
     landing, e_start, work = False, 0.0, 0.0
     for i in range(N1):
         landing = landing or (on[i] and not was_on[i])
     if landing:
-        e_start = _free_energy(x, v, minv, mass, gravity)
+        e_start = _free_energy(x, v, minv, mass, gravity) + joint_energy_at(x, joint_k, lock, lock_k)
         if d >= 0:
             work = _drive_work(d, d0, total, dt, drive[step + 1] - drive[step])
         for i in range(N1):
             if minv[i] > 0.0:
-                work += force[i, 0] * (xn[i, 0] - x[i, 0]) + force[i, 1] * (xn[i, 1] - x[i, 1])
+                work += load[i, 0] * (xn[i, 0] - x[i, 0]) + load[i, 1] * (xn[i, 1] - x[i, 1])
     # second half kick, then the velocity constraints at the new positions
-    applied_forces(load, xn, force)
+    applied_forces(load, joint_k, lock, lock_k, h, xn, force)
     for i in range(N1):
         free = minv[i] > 0.0
         vx = (xn[i, 0] - x[i, 0]) / dt + 0.5 * dt * minv[i] * force[i, 0] * free
@@ -234,7 +235,7 @@ def rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive
         # other steps the floor does no work (a resting node's reaction only cancels gravity)
         if d >= 0:
             work += _drive_work(d, e, mu, dt, drive[step + 1] - drive[step])  # its velocity stage
-        de = e_start + work - _free_energy(x, v, minv, mass, gravity)
+        de = e_start + work - _free_energy(x, v, minv, mass, gravity) - joint_energy_at(x, joint_k, lock, lock_k)
     for k in range(n):
         link_impulse[k] = total[k] * h / dt + mu[k]
     return OK, iters, de
@@ -246,6 +247,7 @@ def rattle_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     # the structures are unpacked here, once a run, and the steps take plain arrays: a structure
     # held in a variable or passed on costs a reference count of each of its arrays at every use
     minv, mass, gravity, h, load = model.minv, model.mass, model.gravity, model.h, model.load
+    joint_k, lock, lock_k = model.joint_k, model.lock, model.lock_k
     has_floor, floor_y, d, drive = model.has_floor, model.floor_y, model.drive_index, inputs.drive
     x, v, W, impulse, force = data.x, data.v, data.nodes.W, data.nodes.impulse, data.nodes.force
     d0, xn, xfree, vh, total, mu, on, was_on, link_impulse = data.rattle
@@ -259,9 +261,9 @@ def rattle_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     iters = 0
     r = 0
     for step in range(n_steps):
-        status, it, de = rattle_step(x, v, minv, mass, gravity, h, load, has_floor, floor_y, d, drive, W, impulse,
-                                     force, d0, xn, xfree, vh, total, mu, on, was_on, link_impulse, e, length, lam,
-                                     lower, diag, upper, rhs, cp, dp, step, dt)
+        status, it, de = rattle_step(x, v, minv, mass, gravity, h, load, joint_k, lock, lock_k, has_floor, floor_y, d,
+                                     drive, W, impulse, force, d0, xn, xfree, vh, total, mu, on, was_on, link_impulse,
+                                     e, length, lam, lower, diag, upper, rhs, cp, dp, step, dt)
         if status != OK:
             return status, step, 0
         iters = max(iters, it)

@@ -12,6 +12,7 @@ workspace), allocated once a call: Python is not in the hot path.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 
@@ -21,7 +22,8 @@ from scipy.optimize import OptimizeResult
 from replicate.infra.validate import count
 
 from . import _data as D
-from . import _moreau, _rattle
+from . import _moreau, _rattle, joints
+from ._forces import joint_energy
 from .model import ChainError, ChainModel, ChainState, _finite, _positive, path
 
 #: ``ChainResult.status``: 0 the run reached t_end; a negative code says why a step failed.
@@ -33,8 +35,8 @@ STATUS = {
     -D.LINK_CONTACTS_FULL: "a disc touched more links than its link contacts hold",
 }
 
-RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "potential_energy", "impact_loss",
-            "length_error", "active_set_iterations")
+RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "potential_energy", "joint_energy",
+            "impact_loss", "length_error", "active_set_iterations")
 
 
 class ChainResult(OptimizeResult):
@@ -42,14 +44,16 @@ class ChainResult(OptimizeResult):
 
     Arrays at the recorded times ``t``: ``x``, ``v`` (n_rec, N+1, 2), ``tension`` (n_rec, N),
     ``contact_impulse`` (n_rec, N+1, impulse since the previous record), ``kinetic_energy``,
-    ``potential_energy``, ``impact_loss`` (energy removed by impulses so far; RATTLE: by landings
-    on the floor, from each landing step's energy balance), ``length_error`` (worst link-length
-    error over L), ``active_set_iterations`` (most in any
+    ``potential_energy`` (gravity's), ``joint_energy`` (the joints' elastic energy: bending and
+    the lock's stiff joint, :mod:`._forces`; 0 without them), ``impact_loss`` (energy removed by
+    impulses so far; RATTLE: by landings on the floor, from each landing step's energy balance),
+    ``length_error`` (worst link-length error over L), ``active_set_iterations`` (most in any
     step since the previous record).  ``final_state``: the state at the last record (the start
     if none), from which a run continues only when it is passed back explicitly.  Scalars:
     ``success``, ``status`` (0: reached t_end; negative: a step failed, :data:`STATUS` says why,
-    as ``solve_ivp``'s -1), ``message``, ``steps``, ``substepped_pieces``, ``wall_time_s``,
-    ``ns_per_link_step``.
+    as ``solve_ivp``'s -1), ``message``, ``steps``, ``substepped_pieces``, ``joint_substeps`` (the
+    steps each dt was cut into for the joints' limit, 1 if none), ``lock_stiffness`` (the stiff
+    joint beyond the lock, 0 without one), ``wall_time_s``, ``ns_per_link_step``.
     """
 
 
@@ -117,10 +121,12 @@ def simulate(
     n_steps = steps_of(t_end, dt, record_every)
     _finite("start time t0", state.t)
     run = _runner(model, method)
-    kmodel, data = _kernel_model(model), _allocate(model)
+    cut, max_halvings = _joint_substeps(model, dt, max_halvings)
+    dt, n_steps, record_every, piece_steps = dt / cut, n_steps * cut, record_every * cut, piece_steps * cut
+    kmodel, data = _kernel_model(model, dt), _allocate(model)
     if max_halvings == 0 and keep is None:
         r = _run(model, kmodel, data, run, state, n_steps, dt, method, record_every)
-        r.substepped_pieces = 0
+        r.update(substepped_pieces=0, joint_substeps=cut, lock_stiffness=kmodel.lock_k)
         return r
     piece = max(record_every, piece_steps // record_every * record_every)
     parts, done, substepped, current = [], 0, 0, state
@@ -140,7 +146,28 @@ def simulate(
             break
         done += k
     kept = RECORDED if keep is None else tuple(k for k, v in parts[0].items() if isinstance(v, np.ndarray))
-    return _joined(model, parts, method, substepped, kept)
+    out = _joined(model, parts, method, substepped, kept)
+    out.update(joint_substeps=cut, lock_stiffness=kmodel.lock_k)
+    return out
+
+
+def _joint_substeps(model: ChainModel, dt: float, max_halvings: int) -> tuple[int, int]:
+    """How many substeps each dt takes for the joints' limit (:func:`.joints.time_step_limit`),
+    a power of two taken from ``max_halvings``, and the halvings left; refused if they do not suffice."""
+    limit = joints.time_step_limit(model.bending_stiffness, model.mass_per_length, model.h,
+                                   model.lock_angle is not None)
+    if dt <= limit:
+        return 1, max_halvings
+    need = math.ceil(math.log2(dt / limit) - 1e-12)
+    if need > max_halvings:
+        lock = " with a lock (which needs a stiff joint 3 times the bending's)" if model.lock_angle is not None else ""
+        omega = joints.highest_frequency(model.bending_stiffness, model.mass_per_length, model.h)
+        raise ChainError(
+            f"time step dt = {dt:.6g} is above the limit {limit:.6g} of the explicit joints{lock}: bending "
+            f"stiffness B = {model.bending_stiffness:.6g} on links h = {model.h:.6g} has its highest mode at omega = "
+            f"4 sqrt(B/mu)/h^2 = {omega:.6g} (stable for omega dt < {joints.LOCK_BENDING_OMEGA_DT if lock else 2.0});"
+            f" use dt <= {limit:.6g}, or max_halvings >= {need} to substep it")
+    return 2**need, max_halvings - need
 
 
 def _joined(model, parts: list[ChainResult], method: str, substepped: int, keys) -> ChainResult:
@@ -177,8 +204,8 @@ def _capacities(model: ChainModel) -> np.ndarray:
                      for d in model.discs], dtype=np.int64)
 
 
-def _kernel_model(model: ChainModel) -> D.Model:
-    """The static model the kernels take."""
+def _kernel_model(model: ChainModel, dt: float) -> D.Model:
+    """The static model the kernels take (the lock's stiff joint is set by the step dt)."""
     load = np.zeros((model.n_links + 1, 2))
     for i, f in model.loads:
         load[i] += f
@@ -191,6 +218,10 @@ def _kernel_model(model: ChainModel) -> D.Model:
         disc_r=np.array([d.radius for d in model.discs], dtype=float),
         disc_links=np.array([d.contact == "links" for d in model.discs], dtype=np.bool_),
         disc_capacity=_capacities(model),
+        joint_k=joints.joint_stiffness(model.bending_stiffness, model.h),
+        lock=math.pi if model.lock_angle is None else model.lock_angle,
+        lock_k=0.0 if model.lock_angle is None else joints.lock_stiffness(model.bending_stiffness,
+                                                                            model.mass_per_length, model.h, dt),
     )
 
 
@@ -250,6 +281,8 @@ def _run(model: ChainModel, kmodel: D.Model, data: D.Data, run, state: ChainStat
     t = t0 + (np.arange(1, n_rec + 1) * record_every) * dt
     final = ChainState(rec.x[-1], rec.v[-1], float(t[-1])) if n_rec else state
     ke, pe = model.energies(rec.x, rec.v)
+    je = (joint_energy(rec.x, kmodel.joint_k, kmodel.lock, kmodel.lock_k) if model.has_joints
+          else np.zeros(n_rec))
     ell = np.hypot(rec.x[:, 1:, 0] - rec.x[:, :-1, 0], rec.x[:, 1:, 1] - rec.x[:, :-1, 1])
     dev = (ell - model.h) / model.length
     err = np.maximum(dev, 0.0) if model.links == "string" else np.abs(dev)
@@ -261,6 +294,7 @@ def _run(model: ChainModel, kmodel: D.Model, data: D.Data, run, state: ChainStat
         contact_impulse=rec.impulse,
         kinetic_energy=ke,
         potential_energy=pe,
+        joint_energy=je,
         impact_loss=rec.loss,
         length_error=err.max(axis=1, initial=0.0),
         success=status == D.OK,

@@ -8,7 +8,11 @@ each added by a method that returns a new model:
 - :meth:`ChainModel.with_pin`: a pinned end; :meth:`ChainModel.with_drive`: an end moved along a
   trajectory; :meth:`ChainModel.with_load`: a constant force on an end (a back tension);
 - :meth:`ChainModel.with_disc`: a rigid disc (a blade tip) on a trajectory, present for a window,
-  touching the links anywhere along them (or only the nodes).
+  touching the links anywhere along them (or only the nodes);
+- :meth:`ChainModel.with_bending`: bending stiffness B between links (off: B = 0), what a
+  ball-and-link chain has and an ideal string lacks; :meth:`ChainModel.with_lock_angle`: a lock
+  angle beyond which two adjacent links cannot turn (off: None).  Both go through the joints of
+  :mod:`._forces` and :mod:`.joints` (the time step they allow, and the lock as a stiff joint).
 
 A :class:`ChainState` is positions, velocities and the time, checked against a model by
 :meth:`ChainModel.state`.  Links are ``"string"`` (inextensible, tension only: a link may go
@@ -181,7 +185,25 @@ def _parts(model: ChainModel) -> dict:
 @dataclass(frozen=True)
 class ChainModel:
     """A chain of ``n_links`` links, total length ``length``, mass per length
-    ``mass_per_length``, under ``gravity`` along -y; frozen."""
+    ``mass_per_length``, under ``gravity`` along -y; frozen.
+
+    The joints (both off by default, and then the engine is the ideal chain, bit for bit):
+
+    - ``bending_stiffness`` B >= 0 (force x length^2, the continuum's): the joint at node i
+      (0 < i < N) between links i-1 and i carries the moment k phi_i, k = B/h, phi_i the turning
+      angle from link i-1 to link i (``moving_string.joint_bending_stiffness``: B = k h).  The
+      explicit joints limit the step: dt <= h^2/(2 sqrt(B/mu)) (:func:`.joints.time_step_limit`);
+      :func:`~replicate.chain.engine.simulate` refuses a larger dt, or substeps it with
+      ``max_halvings``.
+    - ``lock_angle`` in (0, pi) radians, or None: beyond it two adjacent links cannot turn
+      (|phi_i| <= lock), modelled as a one-sided stiff joint engaging beyond the lock, at the
+      stiffness the step resolves (:mod:`.joints`: it overshoots by O(dt^2) under a steady moment,
+      O(dt) on a joint running into it).
+
+    ``model.with_bending(B)``, ``model.with_lock_angle(angle)`` return a new model.  Both schemes
+    take them (RATTLE's energy balance counts the joints' energy; ``ChainResult.joint_energy``
+    records it), with every contact mode.
+    """
 
     n_links: int
     length: float = 1.0
@@ -193,6 +215,8 @@ class ChainModel:
     floor: Floor | None = None
     discs: tuple[Disc, ...] = ()
     loads: tuple[tuple[int, tuple[float, float]], ...] = ()
+    bending_stiffness: float = 0.0
+    lock_angle: float | None = None
     mass: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -215,6 +239,17 @@ class ChainModel:
             raise ChainError(f"mass per length mu = {self.mass_per_length!r} times length L = {self.length!r} gives "
                              f"node masses of {m.min():.3g}: outside the range of floating point")
         object.__setattr__(self, "mass", _frozen(m))
+        b = _finite("bending stiffness B (bending_stiffness)", self.bending_stiffness)
+        if b < 0:
+            raise ChainError(f"bending stiffness B (bending_stiffness) must be >= 0 (0: no bending), got "
+                             f"{self.bending_stiffness!r}")
+        object.__setattr__(self, "bending_stiffness", b)
+        if self.lock_angle is not None:
+            lock = _finite("lock angle (lock_angle, radians)", self.lock_angle)
+            if not 0.0 < lock < math.pi:
+                raise ChainError(f"lock angle (lock_angle, radians) must lie in (0, pi) (None: no lock), got "
+                                 f"{self.lock_angle!r}")
+            object.__setattr__(self, "lock_angle", lock)
         for name, value in _parts(self).items():
             object.__setattr__(self, name, value)
 
@@ -246,6 +281,19 @@ class ChainModel:
         """A rigid disc (see :class:`Disc`).  With ``contact="nodes"``, refused if thinner than a
         link, which it could pass."""
         return replace(self, discs=(*self.discs, Disc(radius, center, t_on, t_off, contact)))
+
+    def with_bending(self, bending_stiffness: float) -> ChainModel:
+        """Bending stiffness B >= 0 between links (the joints carry k phi, k = B/h; 0: none)."""
+        return replace(self, bending_stiffness=bending_stiffness)
+
+    def with_lock_angle(self, angle: float | None) -> ChainModel:
+        """A lock angle in (0, pi) radians beyond which two adjacent links cannot turn (None: none)."""
+        return replace(self, lock_angle=angle)
+
+    @property
+    def has_joints(self) -> bool:
+        """Whether the joints act (bending stiffness or a lock)."""
+        return self.bending_stiffness > 0.0 or self.lock_angle is not None
 
     # state --------------------------------------------------------------------------------
     def state(self, x, v=None, t: float = 0.0, tol: float = 1e-9) -> ChainState:
