@@ -5,7 +5,8 @@ joined by N massless links of length L/N, under gravity (-y), with only the part
 each added by a method that returns a new model:
 
 - :meth:`ChainModel.with_floor`: a smooth rigid floor y = height (restitution e, default 0);
-- :meth:`ChainModel.with_pin`: a pinned end; :meth:`ChainModel.with_drive`: an end moved along a
+- :meth:`ChainModel.with_pin`: a pinned end (:meth:`ChainModel.with_clamp`: it and its
+  neighbour); :meth:`ChainModel.with_drive`: an end moved along a
   trajectory; :meth:`ChainModel.with_load`: a constant force on an end (a back tension);
 - :meth:`ChainModel.with_disc`: a rigid disc (a blade tip) on a trajectory, present for a window,
   touching the links anywhere along them (or only the nodes);
@@ -264,6 +265,14 @@ class ChainModel:
 
     def with_pin(self, end=0) -> ChainModel:
         return replace(self, pinned=(*self.pinned, _end_index(self.n_links, end)))
+
+    def with_clamp(self, end=0) -> ChainModel:
+        """Clamp an end: pin it and its neighbour, so that with bending stiffness the first link
+        is held in its direction (a cantilever's root)."""
+        i = _end_index(self.n_links, end)
+        if self.n_links < 2:
+            raise ChainError(f"a clamp pins two nodes of the chain's N + 1 = {self.n_links + 1}: it needs N >= 2")
+        return replace(self, pinned=(*self.pinned, i, 1 if i == 0 else i - 1))
 
     def with_drive(self, trajectory: Callable[[np.ndarray], np.ndarray], end=0) -> ChainModel:
         """Move an end along ``trajectory(t) -> (x, y)`` (vectorized over t, shape (n, 2)); it must
