@@ -170,7 +170,9 @@ def test_a_step_above_the_limit_is_refused_or_substepped(monkeypatch):
 
 # --- the lock ----------------------------------------------------------------------------------------
 
-LOCK_TOL = 0.05  # radians over the lock: the stiff joint's overshoot here (see joints)
+#: radians over the lock: Moreau-Jean's constraint (its position drift within a step: 3e-6 measured
+#: here, 3.5e-5 at dt = 1e-3), RATTLE's stiff joint (its overshoot, O(dt^2): 0.023 measured here)
+LOCK_TOL = {"moreau": 1e-4, "rattle": 0.05}
 
 
 def _locked_run(method: str, lock: float = 0.2, force: float = 0.6, n_links: int = 100, dt: float = 2.5e-4):
@@ -185,24 +187,23 @@ def _locked_run(method: str, lock: float = 0.2, force: float = 0.6, n_links: int
 @pytest.mark.parametrize("method", ["moreau", "rattle"])
 def test_lock_bounds_the_joints_and_spreads_the_turn(method):
     """A point force that would kink an ideal chain by F/sigma = 0.6 at one joint: every joint
-    stays within the lock (+ LOCK_TOL) over the run, and the turn is spread over at least
+    stays within the lock (+ LOCK_TOL[method]) over the run, and the turn is spread over at least
     ``lock_turn_length`` (turn/lock links), which the run reaches within a link."""
     lock = 0.2
     m, r = _locked_run(method, lock)
     phi = turning_angles(r.x)
-    assert np.abs(phi).max() <= lock + LOCK_TOL
+    tol = LOCK_TOL[method]
+    assert np.abs(phi).max() <= lock + tol
     turn = np.abs(phi.sum(axis=1))
-    developed = turn > 0.5 * turn.max()
     cum = np.concatenate([np.zeros((phi.shape[0], 1)), np.cumsum(np.abs(phi), axis=1)], axis=1)
-    least = math.inf
-    for rec in np.flatnonzero(developed):  # the fewest consecutive joints holding 95 % of the turn
+    a, b = np.meshgrid(np.arange(cum.shape[1]), np.arange(cum.shape[1]), indexing="ij")
+    slack = []
+    for rec in np.flatnonzero(turn > 0.5 * turn.max()):  # the fewest consecutive joints holding 95 % of the turn
         need = 0.95 * turn[rec]
-        a, b = np.meshgrid(np.arange(cum.shape[1]), np.arange(cum.shape[1]), indexing="ij")
-        ok = (cum[rec][b] - cum[rec][a] >= need) & (b > a)
-        least = min(least, float((b - a)[ok].min()) * m.h)
-    bound = ms.lock_turn_length(0.95 * turn[developed].max(), m.h, lock + LOCK_TOL)
-    assert least >= bound - 1e-12
-    assert least <= ms.lock_turn_length(turn[developed].max(), m.h, lock) + m.h
+        window = float((b - a)[(cum[rec][b] - cum[rec][a] >= need) & (b > a)].min()) * m.h
+        assert window >= ms.lock_turn_length(need, m.h, lock + tol) - 1e-12
+        slack.append(window - ms.lock_turn_length(need, m.h, lock))
+    assert min(slack) <= m.h + 1e-12  # the least turning length seen is the lock's, within a link
 
 
 def test_without_the_lock_the_same_force_kinks_one_joint():
@@ -211,7 +212,7 @@ def test_without_the_lock_the_same_force_kinks_one_joint():
     m = replace(ChainModel(n, links="rigid", gravity=0.0),
                 loads=((0, (-sigma, -force / 2)), (n, (sigma, -force / 2)), (n // 2, (0.0, force))))
     r = simulate(m, m.straight((-0.5, 0.0), 0.0), 1.0, 2.5e-4, method="rattle", record_every=20)
-    assert np.abs(turning_angles(r.x)).max() > 0.2 + 2 * LOCK_TOL
+    assert np.abs(turning_angles(r.x)).max() > 0.2 + 2 * LOCK_TOL["rattle"]
 
 
 # --- the domain ---------------------------------------------------------------------------------------

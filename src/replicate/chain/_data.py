@@ -24,12 +24,13 @@ from typing import NamedTuple
 
 import numpy as np
 
-OK, ACTIVE_SET_FAILED, PROJECTION_FAILED, NONFINITE, LINK_CONTACTS_FULL = 0, 1, 2, 3, 4
+OK, ACTIVE_SET_FAILED, PROJECTION_FAILED, NONFINITE, LINK_CONTACTS_FULL, LOCKS_FULL = 0, 1, 2, 3, 4, 5
 LENGTH_TOL = 1e-11  # (x L) a link within this of its length is taut, a contact gap within this is closed
 PROJECTION_TOL = 1e-13  # (x L) the positions are projected onto the links to this
 MAX_PROJECTION = 60  # Newton iterations of the position projection
 MIN_LINK_CONTACTS = 8  # links one disc may touch in their interior within a step, at least
 EXTRA_LINK_CONTACTS = 4  # beyond one wrap of the disc (links crossing it, roundoff of the count)
+LOCK_CAPACITY = 64  # joints at (or about to reach) the lock at once, at most (Moreau-Jean)
 
 
 class Model(NamedTuple):
@@ -49,8 +50,9 @@ class Model(NamedTuple):
     disc_links: np.ndarray  # (n_discs,) bool: the disc touches the links (else only the nodes)
     disc_capacity: np.ndarray  # (n_discs,) int: links the disc may touch in their interior at once
     joint_k: float  # the joints' bending stiffness B/h (0: none; :mod:`._forces`)
-    lock: float  # the lock angle (unused when lock_k = 0)
-    lock_k: float  # the stiff joint beyond the lock (0: no lock; :mod:`.joints`)
+    locked: bool  # the lock angle is a unilateral constraint (Moreau-Jean; :mod:`._locks`)
+    lock: float  # the lock angle (pi without one)
+    lock_k: float  # the stiff joint beyond the lock (RATTLE; 0: none; :mod:`.joints`)
 
 
 class Inputs(NamedTuple):
@@ -132,6 +134,24 @@ class LinkContacts(NamedTuple):
     u: np.ndarray
 
 
+class Locks(NamedTuple):
+    """The lock's constraints and the link contacts as one set (:mod:`._locks`; capacity
+    ``ca.size``, a dummy of one without a lock): patterns cg on nodes ca .. ca + 2, targets ct, the
+    links' response Y, S, b, p, the active set."""
+
+    ca: np.ndarray
+    cg: np.ndarray  # (capacity, 3, 2)
+    ct: np.ndarray
+    Y: np.ndarray  # (capacity, N)
+    S: np.ndarray
+    b: np.ndarray
+    p: np.ndarray
+    on: np.ndarray
+    idx: np.ndarray
+    rhs: np.ndarray  # (N,)
+    u: np.ndarray
+
+
 class Rattle(NamedTuple):
     d0: np.ndarray  # the links at the start of the step
     xn: np.ndarray
@@ -152,6 +172,7 @@ class Data(NamedTuple):
     nodes: Nodes
     contacts: Contacts
     link_contacts: LinkContacts
+    locks: Locks
     rattle: Rattle
 
 
@@ -172,11 +193,12 @@ def link_contact_capacity(n_links: int, h: float, radius: float) -> int:
     return int(min(n_links, max(MIN_LINK_CONTACTS, math.ceil(wrap) + EXTRA_LINK_CONTACTS)))
 
 
-def allocate(n_links: int, n_discs: int, capacity: int) -> Data:
+def allocate(n_links: int, n_discs: int, capacity: int, lock_capacity: int = 0) -> Data:
     """The data of a chain of ``n_links`` links and ``n_discs`` discs, for ``capacity`` link
-    contacts in all."""
+    contacts in all and ``lock_capacity`` joints at the lock at once (0: no lock)."""
     n, n1 = n_links, n_links + 1
     ml = max(capacity, 1)
+    mc = capacity + lock_capacity if lock_capacity else 1
     node2 = (n1, 2)
     return Data(
         x=np.zeros(node2),
@@ -194,6 +216,9 @@ def allocate(n_links: int, n_discs: int, capacity: int) -> Data:
                                    np.zeros((ml, n)), np.zeros((ml, ml)), np.zeros(ml), np.zeros(ml),
                                    np.zeros(ml, dtype=np.bool_), np.zeros(ml, dtype=np.int64), np.zeros(n),
                                    np.zeros(ml)),
+        locks=Locks(np.zeros(mc, dtype=np.int64), np.zeros((mc, 3, 2)), np.zeros(mc), np.zeros((mc, n)),
+                    np.zeros((mc, mc)), np.zeros(mc), np.zeros(mc), np.zeros(mc, dtype=np.bool_),
+                    np.zeros(mc, dtype=np.int64), np.zeros(n), np.zeros(mc)),
         rattle=Rattle(np.zeros((n, 2)), np.zeros(node2), np.zeros(node2), np.zeros(node2), np.zeros(n), np.zeros(n),
                       np.zeros(n1, dtype=np.bool_), np.zeros(n1, dtype=np.bool_), np.zeros(n)),
     )

@@ -5,7 +5,8 @@ Each step (:func:`moreau_run`) goes through the phases free_velocities, engage_l
 contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the primal-dual active
 set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
 per-link force goes into :func:`._forces.applied_forces` (read by free_velocities); a new
-constraint on the links into settle's active set, beside review_links.
+constraint on the links into settle's active set, beside review_links, as the lock angle's
+(:mod:`._locks`) went.
 
 Speed: :func:`moreau_run` unpacks the structures of :mod:`._data` into arrays once a run, outside
 the time loop, and every phase takes plain arrays (a structure held in a variable or passed on
@@ -24,6 +25,7 @@ from ._data import (
     ACTIVE_SET_FAILED,
     LENGTH_TOL,
     LINK_CONTACTS_FULL,
+    LOCKS_FULL,
     MAX_PROJECTION,
     NONFINITE,
     OK,
@@ -37,6 +39,7 @@ from ._data import (
 from ._forces import applied_forces
 from ._linalg import assemble, link_forces, set_projector, solve_links, thomas, unit_links, velocity
 from ._link_contacts import link_contact_candidates, settle_link_contacts
+from ._locks import link_contacts_as_constraints, lock_candidates, settle_constraints
 from ._record import record
 
 MAX_ACTIVE_SET = 100  # iterations of the contact/slack-link active set in one step
@@ -119,10 +122,12 @@ def review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale):
 @njit(cache=True)
 def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2, ct1, ct2,
            on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen, lk, ls, ln, lt, Y, S, b,
-           p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links):
+           p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links, locked, ca, cg, ct, cY, cS, cb, cp_, con, cidx,
+           crhs, cu, m_all):
     """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
     the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
-    settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
+    settle_link_contacts, or with a lock the ``m_all`` link contacts and joints at the lock,
+    settle_constraints), then, once they have settled, the slack links.  Returns the iterations
     taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
     for it in range(MAX_ACTIVE_SET):
         gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
@@ -134,8 +139,12 @@ def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, 
         scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
         for k in range(lam.size):
             scale = max(scale, abs(lam[k]))
-        if m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
-                                                base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
+        if locked:
+            if m_all > 0 and settle_constraints(ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, e, active, lam, W,
+                                                base, f, lower, diag, upper, cp, dp, degen, m_all, scale) < 0:
+                return -1
+        elif m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
+                                                  base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
             return -1
         changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
                                                n1, n2, e, active, target, degen, scale)
@@ -259,7 +268,7 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     minv, mass, h, gravity, taut_only = model.minv, model.mass, model.h, model.gravity, model.taut_only
     has_floor, floor_y, restitution = model.has_floor, model.floor_y, model.restitution
     d, load = model.drive_index, model.load
-    joint_k, lock, lock_k = model.joint_k, model.lock, model.lock_k
+    joint_k, locked, lock, lock_k = model.joint_k, model.locked, model.lock, model.lock_k
     obs_r, disc_links, capacity = model.disc_r, model.disc_links, model.disc_capacity
     drive, obs_c, obs_on = inputs.drive, inputs.disc_c, inputs.disc_on
     x, v = data.x, data.v
@@ -268,6 +277,8 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     vstar, force, W, base, f, ncount, n1, n2, t1, t2, impulse, on_floor = data.nodes
     ccount, cn1, cn2, ct1, ct2, kind1, kind2, on1, on2, disc_v = data.contacts
     lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u = data.link_contacts
+    ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu = data.locks
+    pp = cp_ if locked else p  # the link contacts' impulses (the first of the constraints' with a lock)
     n = e.shape[0]
     nobs = obs_r.size
     ltol = LENGTH_TOL * h * n
@@ -295,18 +306,26 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
             if m_links < 0:
                 return LINK_CONTACTS_FULL, step, -1 - m_links
             p[:] = 0.0
+        m_all = 0
+        if locked:
+            link_contacts_as_constraints(lk, ls, ln, lt, ca, cg, ct, m_links)
+            m_all = lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m_links, ca.size, dt)
+            if m_all < 0:
+                return LOCKS_FULL, step, 0
+            cp_[:] = 0.0
         for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
             jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
             on1[i] = ccount[i] >= 1 and not jerk
             on2[i] = ccount[i] >= 2 and not jerk
         it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2,
                     ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen,
-                    lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links)
+                    lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links, locked, ca, cg,
+                    ct, cY, cS, cb, cp_, con, cidx, crhs, cu, m_all)
         if it < 0:
             return ACTIVE_SET_FAILED, step, 0
         for k in range(n):
             was_taut[k] = active[k]
-        de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, p, ccount, on1, on2,
+        de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, pp, ccount, on1, on2,
                             kind1, kind2, m_links)
         for i in range(n + 1):
             x[i, 0] += dt * v[i, 0]

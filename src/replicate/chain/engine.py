@@ -33,6 +33,7 @@ STATUS = {
     -D.PROJECTION_FAILED: "the projection onto the links did not converge",
     -D.NONFINITE: "the state became non-finite",
     -D.LINK_CONTACTS_FULL: "a disc touched more links than its link contacts hold",
+    -D.LOCKS_FULL: "more joints were at the lock at once than the lock's constraints hold",
 }
 
 RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "potential_energy", "joint_energy",
@@ -121,9 +122,9 @@ def simulate(
     n_steps = steps_of(t_end, dt, record_every)
     _finite("start time t0", state.t)
     run = _runner(model, method)
-    cut, max_halvings = _joint_substeps(model, dt, max_halvings)
+    cut, max_halvings = _joint_substeps(model, dt, max_halvings, method)
     dt, n_steps, record_every, piece_steps = dt / cut, n_steps * cut, record_every * cut, piece_steps * cut
-    kmodel, data = _kernel_model(model, dt), _allocate(model)
+    kmodel, data = _kernel_model(model, dt, method), _allocate(model, method)
     if max_halvings == 0 and keep is None:
         r = _run(model, kmodel, data, run, state, n_steps, dt, method, record_every)
         r.update(substepped_pieces=0, joint_substeps=cut, lock_stiffness=kmodel.lock_k)
@@ -151,16 +152,16 @@ def simulate(
     return out
 
 
-def _joint_substeps(model: ChainModel, dt: float, max_halvings: int) -> tuple[int, int]:
+def _joint_substeps(model: ChainModel, dt: float, max_halvings: int, method: str) -> tuple[int, int]:
     """How many substeps each dt takes for the joints' limit (:func:`.joints.time_step_limit`),
     a power of two taken from ``max_halvings``, and the halvings left; refused if they do not suffice."""
-    limit = joints.time_step_limit(model.bending_stiffness, model.mass_per_length, model.h,
-                                   model.lock_angle is not None)
+    stiff_lock = model.lock_angle is not None and method == "rattle"
+    limit = joints.time_step_limit(model.bending_stiffness, model.mass_per_length, model.h, stiff_lock)
     if dt <= limit:
         return 1, max_halvings
     need = math.ceil(math.log2(dt / limit) - 1e-12)
     if need > max_halvings:
-        lock = " with a lock (which needs a stiff joint 3 times the bending's)" if model.lock_angle is not None else ""
+        lock = " with RATTLE's lock (a stiff joint 3 times the bending's)" if stiff_lock else ""
         omega = joints.highest_frequency(model.bending_stiffness, model.mass_per_length, model.h)
         raise ChainError(
             f"time step dt = {dt:.6g} is above the limit {limit:.6g} of the explicit joints{lock}: bending "
@@ -204,8 +205,9 @@ def _capacities(model: ChainModel) -> np.ndarray:
                      for d in model.discs], dtype=np.int64)
 
 
-def _kernel_model(model: ChainModel, dt: float) -> D.Model:
-    """The static model the kernels take (the lock's stiff joint is set by the step dt)."""
+def _kernel_model(model: ChainModel, dt: float, method: str) -> D.Model:
+    """The static model the kernels take (the lock: Moreau-Jean's constraint, or RATTLE's stiff
+    joint, set by the step dt)."""
     load = np.zeros((model.n_links + 1, 2))
     for i, f in model.loads:
         load[i] += f
@@ -219,14 +221,16 @@ def _kernel_model(model: ChainModel, dt: float) -> D.Model:
         disc_links=np.array([d.contact == "links" for d in model.discs], dtype=np.bool_),
         disc_capacity=_capacities(model),
         joint_k=joints.joint_stiffness(model.bending_stiffness, model.h),
+        locked=model.lock_angle is not None and method == "moreau",
         lock=math.pi if model.lock_angle is None else model.lock_angle,
-        lock_k=0.0 if model.lock_angle is None else joints.lock_stiffness(model.bending_stiffness,
-                                                                            model.mass_per_length, model.h, dt),
+        lock_k=0.0 if model.lock_angle is None or method == "moreau" else joints.lock_stiffness(
+            model.bending_stiffness, model.mass_per_length, model.h, dt),
     )
 
 
-def _allocate(model: ChainModel) -> D.Data:
-    return D.allocate(model.n_links, len(model.discs), int(_capacities(model).sum()))
+def _allocate(model: ChainModel, method: str) -> D.Data:
+    locks = D.LOCK_CAPACITY if model.lock_angle is not None and method == "moreau" else 0
+    return D.allocate(model.n_links, len(model.discs), int(_capacities(model).sum()), locks)
 
 
 def _inputs(model: ChainModel, state: ChainState, times: np.ndarray) -> D.Inputs:
@@ -254,6 +258,9 @@ def _failure(model: ChainModel, kmodel: D.Model, status: int, detail: int) -> st
                 f"({kmodel.disc_capacity[detail]}: a chain wrapped once around it, tangent to it, and "
                 f"{D.EXTRA_LINK_CONTACTS} more): the chain is heaped on the disc; a smaller dt does not help, "
                 "contact='nodes' has no such limit")
+    if status == D.LOCKS_FULL:
+        return (f"more than {D.LOCK_CAPACITY} joints were at or about to reach the lock angle at once (the "
+                "lock's constraints hold that many): a chain heaped or wound at its lock; a smaller dt may help")
     return f"{STATUS[-status]}; try a smaller dt"
 
 
