@@ -170,9 +170,9 @@ def test_a_step_above_the_limit_is_refused_or_substepped(monkeypatch):
 
 # --- the lock ----------------------------------------------------------------------------------------
 
-#: radians over the lock: Moreau-Jean's constraint (its position drift within a step: 3e-6 measured
-#: here, 3.5e-5 at dt = 1e-3), RATTLE's stiff joint (its overshoot, O(dt^2): 0.023 measured here)
-LOCK_TOL = {"moreau": 1e-4, "rattle": 0.05}
+#: radians over the lock: Moreau-Jean's constraint (a step that ends a joint beyond it by 1e-7 is
+#: redone: 1e-7 measured here), RATTLE's stiff joint (its overshoot, O(dt^2): 0.023 measured here)
+LOCK_TOL = {"moreau": 2e-7, "rattle": 0.05}
 
 
 def _locked_run(method: str, lock: float = 0.2, force: float = 0.6, n_links: int = 100, dt: float = 2.5e-4):
@@ -204,6 +204,25 @@ def test_lock_bounds_the_joints_and_spreads_the_turn(method):
         assert window >= ms.lock_turn_length(need, m.h, lock + tol) - 1e-12
         slack.append(window - ms.lock_turn_length(need, m.h, lock))
     assert min(slack) <= m.h + 1e-12  # the least turning length seen is the lock's, within a link
+
+
+def test_lock_holds_in_the_bubble_with_string_links_a_floor_a_drive_and_a_disc_on_the_links():
+    """The bubble's contacts (``chain_scenes.bubble`` at N = 150): the lock holds to 1e-5 rad (a
+    step redone MAX_REDO times stands even if the projection onto the contacts has moved a joint
+    past it: 2e-6 measured here, on one step in 2300); the ideal chain turns far more."""
+    from replicate.chain_scenes import bubble
+
+    scene, lock, dt = bubble.BubbleScene(), 0.3, 1e-3
+    for angle in (lock, None):
+        m = bubble.model(scene, 150).with_lock_angle(angle)
+        r = simulate(m, m.straight((scene.chain_start, 0.0), 0.0, speed=(-1.0, 0.0)), round(scene.t_end / dt) * dt,
+                     dt, record_every=1)
+        assert r.success, r.message
+        most = np.abs(turning_angles(r.x)).max()
+        if angle is None:
+            assert most > 2 * lock  # the control: the lock was needed
+        else:
+            assert most <= lock + 1e-5
 
 
 def test_without_the_lock_the_same_force_kinks_one_joint():

@@ -150,6 +150,13 @@ class Locks(NamedTuple):
     idx: np.ndarray
     rhs: np.ndarray  # (N,)
     u: np.ndarray
+    xs: np.ndarray  # (N+1, 2): x, v, the contact impulse and the taut links at the step's start,
+    vs: np.ndarray  # for a step redone (dummies of one without a lock)
+    imps: np.ndarray
+    tauts: np.ndarray
+    forced: np.ndarray  # (N+1,) bool: joints the redone step takes as candidates
+    bias: np.ndarray  # (N+1,) how far inside the lock the redone step aims them
+    cand: np.ndarray  # (N+1,) bool: the step's candidates
 
 
 class Rattle(NamedTuple):
@@ -199,6 +206,7 @@ def allocate(n_links: int, n_discs: int, capacity: int, lock_capacity: int = 0) 
     n, n1 = n_links, n_links + 1
     ml = max(capacity, 1)
     mc = capacity + lock_capacity if lock_capacity else 1
+    nl = n1 if lock_capacity else 1
     node2 = (n1, 2)
     return Data(
         x=np.zeros(node2),
@@ -218,7 +226,9 @@ def allocate(n_links: int, n_discs: int, capacity: int, lock_capacity: int = 0) 
                                    np.zeros(ml)),
         locks=Locks(np.zeros(mc, dtype=np.int64), np.zeros((mc, 3, 2)), np.zeros(mc), np.zeros((mc, n)),
                     np.zeros((mc, mc)), np.zeros(mc), np.zeros(mc), np.zeros(mc, dtype=np.bool_),
-                    np.zeros(mc, dtype=np.int64), np.zeros(n), np.zeros(mc)),
+                    np.zeros(mc, dtype=np.int64), np.zeros(n), np.zeros(mc), np.zeros((nl, 2)), np.zeros((nl, 2)),
+                    np.zeros(nl), np.zeros(n if lock_capacity else 1, dtype=np.bool_), np.zeros(nl, dtype=np.bool_),
+                    np.zeros(nl), np.zeros(nl, dtype=np.bool_)),
         rattle=Rattle(np.zeros((n, 2)), np.zeros(node2), np.zeros(node2), np.zeros(node2), np.zeros(n), np.zeros(n),
                       np.zeros(n1, dtype=np.bool_), np.zeros(n1, dtype=np.bool_), np.zeros(n)),
     )

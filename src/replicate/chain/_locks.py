@@ -11,6 +11,12 @@ The lock's constraints and the discs' contacts with the links are one set: each 
 pattern on three consecutive nodes (a link contact's is (1 - s) n, s n, 0), solved on top of the
 tridiagonal link system by the Schur complement of :func:`settle_constraints`, the general form of
 :func:`._link_contacts.settle_link_contacts` (which the chain without a lock keeps, bit for bit).
+
+The candidates are the joints that could reach the lock within the step at the velocities known
+before it; a joint that a jerk of the links turns past the lock unforeseen, or that the
+projection onto the links and contacts moves past it, is found after the step
+(:func:`lock_violations`), and the step is redone from its start with it, aiming inside the lock
+by what the projection moved it (at most MAX_REDO times).
 """
 
 from __future__ import annotations
@@ -24,6 +30,8 @@ from ._linalg import DEGENERATE_TOL, link_forces, solve_dense, thomas, velocity
 
 REACH = 2.0  # a joint is a candidate if it could reach the lock within REACH times its motion in a step
 ANGLE_TOL = 1e-9  # (rad) a joint this close to the lock is at it
+REDO_TOL = 1e-7  # (rad) a joint not a candidate that ends a step this far beyond the lock redoes the step
+MAX_REDO = 4  # redone steps, at most, before a step stands with a joint beyond the lock
 
 
 @njit(cache=True)
@@ -39,12 +47,14 @@ def link_contacts_as_constraints(lk, ls, ln, lt, ca, cg, ct, m):
 
 
 @njit(cache=True)
-def lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m0, capacity, dt):
+def lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m0, capacity, forced, bias, cand, dt):
     """Append the joints that could reach the lock within the step (their angle's distance to it
-    within REACH times their turn in a step, at the last or the free velocities) to the
-    constraints after the first ``m0``.  Returns the count, or -1 if more than ``capacity``."""
+    within REACH times their turn in a step, at the last or the free velocities), and the
+    ``forced`` ones, to the constraints after the first ``m0``, each aiming ``bias`` inside the
+    lock; ``cand`` flags them.  Returns the count, or -1 if more than ``capacity``."""
     n = x.shape[0] - 1
     m = m0
+    cand[:] = False
     for i in range(1, n):
         if minv[i - 1] == 0.0 and minv[i] == 0.0 and minv[i + 1] == 0.0:
             continue
@@ -63,8 +73,9 @@ def lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m0, capacity, dt):
         ahead = phi + dt * rate_star
         s = 1.0 if ahead > 0.0 or (ahead == 0.0 and phi >= 0.0) else -1.0
         gap = lock - s * phi
-        if gap > REACH * dt * max(abs(rate_star), abs(rate)) + ANGLE_TOL:
+        if gap > REACH * dt * max(abs(rate_star), abs(rate)) + ANGLE_TOL and not forced[i]:
             continue
+        cand[i] = True
         if m == capacity:
             return -1
         ca[m] = i - 1
@@ -72,9 +83,30 @@ def lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m0, capacity, dt):
         cg[m, 0, 0], cg[m, 0, 1] = -sh * ax, -sh * ay
         cg[m, 1, 0], cg[m, 1, 1] = sh * (ax + cx), sh * (ay + cy)
         cg[m, 2, 0], cg[m, 2, 1] = -sh * cx, -sh * cy
-        ct[m] = -gap * h / dt
+        ct[m] = -(gap - bias[i]) * h / dt
         m += 1
     return m
+
+
+@njit(cache=True)
+def lock_violations(x, minv, lock, forced, bias, cand):
+    """After a step: the joints that ended it beyond the lock by REDO_TOL, either not candidates
+    (a jerk of the links turned them faster than foreseen: ``forced`` now) or candidates moved
+    past it by the projection onto the links and the contacts (``bias``: their excess, which the
+    redone step aims inside the lock by).  Returns their number: the step is then redone."""
+    count = 0
+    for i in range(1, x.shape[0] - 1):
+        if minv[i - 1] == 0.0 and minv[i] == 0.0 and minv[i + 1] == 0.0:
+            continue
+        ux, uy = x[i, 0] - x[i - 1, 0], x[i, 1] - x[i - 1, 1]
+        wx, wy = x[i + 1, 0] - x[i, 0], x[i + 1, 1] - x[i, 1]
+        over = abs(math.atan2(ux * wy - uy * wx, ux * wx + uy * wy)) - lock
+        if over > REDO_TOL:
+            if cand[i]:
+                bias[i] += over
+            forced[i] = True
+            count += 1
+    return count
 
 
 @njit(cache=True)

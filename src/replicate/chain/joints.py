@@ -15,13 +15,15 @@ Both steppers kick with the joints' force explicitly (symplectic Euler in Moreau
 Verlet in RATTLE), stable for omega dt < 2: :func:`time_step_limit` is dt_max = h^2/(2 sqrt(B/mu)),
 quartering as the links halve.
 
-The lock.  A joint's |phi_i| beyond ``lock_angle`` engages a one-sided stiff joint of stiffness
-k_lock (:mod:`._forces`): the lock is a penalty, not a unilateral constraint.  Its stiffness is
+The lock.  Moreau-Jean holds |phi_i| <= ``lock_angle`` as a unilateral constraint
+(:mod:`._locks`), which does not limit the step.  RATTLE's position stage does not hold it: there
+a joint beyond the lock engages a one-sided stiff joint of stiffness k_lock (:mod:`._forces`), a
+penalty, not a constraint.  Its stiffness is
 the largest the step resolves with margin, k + k_lock = mu h^3/(16 dt^2) (omega dt = 1, half the
 stability limit), so a joint held against the lock by a moment M overshoots it by
 (M - k phi_lock)/(k + k_lock), of order M dt^2/(mu h^3), and one that runs into the lock at angular
 speed w overshoots by about w/omega = w dt.  With a lock the bending must leave it room,
-k <= (k + k_lock)/4: dt <= h^2/(8 sqrt(B/mu)).
+k <= (k + k_lock)/4: dt <= h^2/(8 sqrt(B/mu)) (RATTLE with a lock; Moreau-Jean keeps h^2/(2 sqrt(B/mu))).
 """
 
 from __future__ import annotations

@@ -197,13 +197,15 @@ class ChainModel:
       :func:`~replicate.chain.engine.simulate` refuses a larger dt, or substeps it with
       ``max_halvings``.
     - ``lock_angle`` in (0, pi) radians, or None: beyond it two adjacent links cannot turn
-      (|phi_i| <= lock), modelled as a one-sided stiff joint engaging beyond the lock, at the
-      stiffness the step resolves (:mod:`.joints`: it overshoots by O(dt^2) under a steady moment,
-      O(dt) on a joint running into it).
+      (|phi_i| <= lock), as balls and links lock.  Moreau-Jean holds it as a unilateral
+      constraint in its active set, with the contacts (:mod:`._locks`: an inelastic lock, to 1e-7
+      rad); RATTLE as a one-sided stiff joint engaging beyond the lock, at the stiffness its step
+      resolves (:mod:`.joints`: it overshoots by O(dt^2) under a steady moment, O(dt) on a joint
+      running into it: 0.02 rad at a dt/h of 0.025 under a turn of 0.6 against a lock of 0.2).
 
     ``model.with_bending(B)``, ``model.with_lock_angle(angle)`` return a new model.  Both schemes
-    take them (RATTLE's energy balance counts the joints' energy; ``ChainResult.joint_energy``
-    records it), with every contact mode.
+    take both, with every contact mode (RATTLE's energy balance counts the joints' energy;
+    ``ChainResult.joint_energy`` records it).
     """
 
     n_links: int
