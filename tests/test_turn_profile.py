@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from replicate.chain_scenes import turn_profile as tp
@@ -69,15 +69,15 @@ def test_the_exponential_layer_reads_ell_ln_9(ell):
 @given(theta=st.floats(0.1, 1.4), kappa=st.floats(-2.0, 2.0), n=st.integers(100, 2000))
 def test_a_kink_on_a_curved_arch_reads_the_angle_at_the_contact(theta, kappa, n):
     """The plateau is the airborne side's line extrapolated to the contact: on a side that curves
-    at kappa beyond a kink, the kink's own angle; the width is 0.4 h theta / (theta - kappa h/2), the
-    first link's midpoint lying at theta - kappa h / 2."""
+    at kappa beyond a kink, the kink's own angle; the width, read against that line, 0.4 h."""
+    assume(theta - kappa * 0.3 > 0.05)  # the side stays a turn up to the band's far end
     h = 1.0 / n
     s_mid = (np.arange(round(0.3 / h)) + 0.5) * h
     for x, contact, direction in _airborne(theta - kappa * s_mid, h):
         s, a = tp.tangent_profile(x, contact, direction, h, 0.3)
         m = tp.measure_turn(s, a, (0.1, 0.25))
         assert m["plateau"] == pytest.approx(theta, abs=1e-9)
-        assert m["width"] == pytest.approx(0.4 * h * theta / (theta - kappa * h / 2), rel=1e-9)
+        assert m["width"] == pytest.approx(0.4 * h, rel=1e-9)
 
 
 def test_a_band_inside_the_turn_and_a_flat_chain_are_refused():

@@ -10,8 +10,8 @@ are taken from it (:func:`measure_turn`):
 - the **plateau** P: the angle of the airborne side beyond the turn, from a least-squares line
   through psi over a ``band`` of arclength beyond the turn, extrapolated back to the contact (the
   outer, string-like solution's angle there; the arch's own curvature is removed by the line);
-- the **width**: the arclength over which psi first rises from 10 % to 90 % of P (the first
-  crossings going out from the contact, linear between the profile's points).  A lattice kink (the
+- the **width**: the arclength over which psi first rises from 10 % to 90 % of that line (the
+  first crossings of psi / line going out from the contact, linear between the profile's points).  A lattice kink (the
   whole turn in the first link) reads 0.4 h, falling with the links; a linear ramp of width w reads
   0.8 w; the exponential layer P (1 - exp(-s/ell)) reads ell ln 9, at any N;
 - the **deficit width** int_0^S (1 - psi/P_line) ds up to the band's far end S: the arclength the
@@ -88,7 +88,8 @@ def plateau_line(s, angle, band) -> tuple[float, float]:
 
 def crossing(s, angle, level: float) -> float:
     """The first arclength at which the profile reaches ``level`` (going out from the contact),
-    linear between points; raises :class:`ContactError` if it never does or starts above it."""
+    linear between points; raises :class:`ContactError` if it never does or starts above it.
+    (A ratio psi / line is 0/0-free: the line is nonzero where it is read.)"""
     s, angle = _check_profile(s, angle)
     level = float(numbers("level", level, ContactError))
     sign = 1.0 if level >= 0 else -1.0
@@ -104,7 +105,7 @@ def crossing(s, angle, level: float) -> float:
 
 def measure_turn(s, angle, band, min_angle: float = math.radians(2.0)) -> dict:
     """The turn of a profile (:func:`tangent_profile`): ``plateau`` (rad), ``width`` (10 % to
-    90 % of it), ``s_low``, ``s_high`` (the crossings) and ``deficit_width`` (see the module).
+    90 % of the plateau line), ``s_low``, ``s_high`` (the crossings) and ``deficit_width`` (see the module).
     Raises :class:`ContactError` if the plateau is below ``min_angle`` (no turn) or a crossing
     lies beyond the band's near end (the band is not beyond the turn)."""
     s, angle = _check_profile(s, angle)
@@ -113,13 +114,17 @@ def measure_turn(s, angle, band, min_angle: float = math.radians(2.0)) -> dict:
     if not abs(intercept) >= min_angle:
         raise ContactError(f"no turn: the plateau is {math.degrees(intercept):.3g} deg, below "
                            f"{math.degrees(min_angle):.3g}")
-    s_low, s_high = crossing(s, angle, LOW * intercept), crossing(s, angle, HIGH * intercept)
+    line = intercept + slope * s
+    reach = s <= hi
+    if not np.all(line[reach] * intercept > 0):
+        raise ContactError("the plateau line changes sign within the band: the airborne side is not a turn")
+    ratio = angle[reach] / line[reach]  # the turn as a fraction of the airborne side's line
+    s_low, s_high = crossing(s[reach], ratio, LOW), crossing(s[reach], ratio, HIGH)
     if s_high > lo:
         raise ContactError(f"the turn reaches 90 % of its plateau only at s = {s_high:.4g}, beyond the band's near "
                            f"end {lo:g}: the band does not lie beyond the turn")
     sel = s <= hi
-    line = intercept + slope * s[sel]
-    deficit = float(np.trapezoid(1.0 - angle[sel] / line, s[sel]))
+    deficit = float(np.trapezoid(1.0 - angle[sel] / line[sel], s[sel]))
     return {"plateau": intercept, "width": s_high - s_low, "s_low": s_low, "s_high": s_high,
             "deficit_width": deficit}
 

@@ -387,3 +387,44 @@ def dispersive_kink_slope(xi, t, slope_jump, bending_stiffness, wave_speed_, mu=
     Airy precursor runs ahead, lambda = :func:`dispersive_width`; valid while lambda >> sqrt(B/sigma))."""
     lam = dispersive_width(bending_stiffness, wave_speed_, t, mu)
     return -float(_finite("slope_jump", slope_jump)) * _airy_integral(-_finite("xi", xi) / lam)
+
+
+def chain_dispersion(bending_stiffness, wave_speed_, link_length, mu=1.0) -> float:
+    """beta in omega = a k + beta k^3 + ... for a chain of links h with bending stiffness B, at the
+    wave speed a: B/(2 mu a) from the bending, -a h^2/24 from the links (a lattice of point
+    masses carries omega = (2a/h) sin(kh/2)).  Negative: short waves lag, the ripples trail
+    behind a kink; positive: they run ahead, into the floor side.  Zero at B = mu a^2 h^2/12."""
+    b = _nonnegative("bending_stiffness", bending_stiffness)
+    a = positive("wave_speed", wave_speed_, MovingStringError)
+    h = _nonnegative("link_length", link_length)
+    return b / (2.0 * positive("mu", mu, MovingStringError) * a) - a * h * h / 24.0
+
+
+def chain_dispersive_width(bending_stiffness, wave_speed_, link_length, t, mu=1.0) -> float:
+    """(3 |beta| t)^(1/3) (:func:`chain_dispersion`): the Airy width over which a chain spreads a
+    kink riding its characteristic for a time t; with B = 0, (a h^2 t/8)^(1/3), which falls like
+    N^(-2/3), and with h = 0, :func:`dispersive_width`.  Raises where beta = 0."""
+    beta = chain_dispersion(bending_stiffness, wave_speed_, link_length, mu)
+    if beta == 0:
+        raise MovingStringError("the bending and the links' dispersion cancel (beta = 0): no Airy width")
+    return (3.0 * abs(beta) * positive("t", t, MovingStringError)) ** (1.0 / 3.0)
+
+
+def airy_step_width(low=0.1, high=0.9) -> float:
+    """The arclength, in units of the Airy width lambda, over which the step int_{-inf}^x Ai rises
+    from ``low`` to ``high`` on its monotone side (x > -2.338, the first zero of Ai): the 10-90 %
+    width of a dispersed kink is this times lambda."""
+    from scipy.optimize import brentq
+    from scipy.special import ai_zeros
+
+    lo, hi = _finite("low", low), _finite("high", high)
+    if not 0 < lo < hi < 1:
+        raise MovingStringError(f"low and high must satisfy 0 < low < high < 1, got {low!r}, {high!r}")
+    edge = float(ai_zeros(1)[0][0])  # F is monotone from here on, rising from its least value to 1
+    if not _airy_integral(np.array([edge]))[0] < lo:
+        raise MovingStringError(f"the Airy step starts above low = {low!r} on its monotone side")
+
+    def at(level):
+        return brentq(lambda x: _airy_integral(np.array([x]))[0] - level, edge, 20.0, xtol=1e-13)
+
+    return float(at(float(hi)) - at(float(lo)))
