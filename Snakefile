@@ -36,6 +36,8 @@ rule all:
         "results/benchmarks/peers.json",
         "results/bubble/kinks.csv",
         "results/bubble/characteristics.json",
+        "results/bubble/withdrawal.csv",
+        "results/bubble/figures/withdrawal_width.png",
         "results/lowering/touchdown.csv",
         "results/vibration/phases.csv",
         "results/status/status.json",

@@ -59,6 +59,10 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     window: 0.02               # arclength over which a contact's tangent jump is read
     blade_window: [1.2, 1.5]   # times averaged for the blade phase ...
     free_window: [1.75, 2.05]  # ... and for the free phase, after the blade has gone
+  withdrawal:                  # the free pick-up after withdrawals of several durations (results/bubble/withdrawal.csv)
+    after: 0.45                # each run ends this long after the blade has gone (c/g)
+    window: [0.1, 0.4]         # times after the blade has gone over which each run's turn is summarised
+    band: [0.06, 0.14]         # arclength beyond the pick-up over which its plateau line is fitted (c^2/g)
   thresholds:
     smooth_deg: 5.0            # a contact reading below this at the finest N is smooth
     kink_deg: 15.0             # above this, and not falling as N doubles, kinked
@@ -70,6 +74,7 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     keeps_fraction: 0.5        # free pick-up: the contact's acceleration keeps the kink if the transport law's
                                # change of its angle is below this part of gravity's alone
     law_fraction: 0.25         # the transport law accounts for the kept angle if it misses by less than this part
+    smooth_width: 0.03         # withdrawal: a pick-up turn wider than this (c^2/g) reads as smooth on a record
 
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
@@ -174,6 +179,9 @@ fidelities:
       schemes: [rattle, moreau]
     # the contact scenes as at ci (25 s in all): coarser chains do not yet tell smooth from kinked
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
+    # the withdrawal study of the free pick-up: the ideal chain's N series (at every withdrawal time if crossed),
+    # its dt and withdrawal-time series at n_fixed; each stiffer case's N series at the fixed withdrawal time
+    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
@@ -255,6 +263,8 @@ fidelities:
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
+    # the withdrawal study at ci: 11 runs, N <= 900
+    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
@@ -336,6 +346,8 @@ fidelities:
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
+    # the withdrawal study at publication: the ideal chain's N series at every withdrawal time
+    bubble_withdrawal: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: true, stiff_n_values: [450, 900], stiff_cases: [{bending_stiffness: 1.0e-6, lock_radius: 0.0}, {bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}, {bending_stiffness: 0.0, lock_radius: 0.03}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60

@@ -56,3 +56,65 @@ rule bubble_figures:
         "logs/bubble/figures.log",
     script:
         "../scripts/bubble_figures.py"
+
+
+# The free pick-up after withdrawals of several durations, on the ideal chain and on stiffer ones
+# (bending stiffness B, joints that lock at a least radius R): one job per run, the table and the
+# claims, the figures (replicate.infra.config.withdrawal_runs).
+def withdrawal_files():
+    return [f"results/bubble/withdrawal/tau{r['withdraw_time']:g}_N{r['N']}_dt{r['dt']:g}"
+            f"_B{r['bending_stiffness']:g}_R{r['lock_radius']:g}.json"
+            for r in withdrawal_runs(fidelity_block(config, "bubble_withdrawal"))]
+
+
+rule bubble_withdrawal_run:
+    input:
+        code=code("bubble_withdrawal_run"),
+    output:
+        json="results/bubble/withdrawal/tau{tau}_N{N}_dt{dt}_B{B}_R{R}.json",
+    params:
+        cfg=job("bubble_withdrawal_run"),
+    wildcard_constraints:
+        tau=r"[0-9.e+-]+",
+        N=r"\d+",
+        dt=r"[0-9.e+-]+",
+        B=r"[0-9.e+-]+",
+        R=r"[0-9.e+-]+",
+    log:
+        "logs/bubble/withdrawal/tau{tau}_N{N}_dt{dt}_B{B}_R{R}.log",
+    benchmark:
+        "results/benchmarks/snakemake/bubble_withdrawal_tau{tau}_N{N}_dt{dt}_B{B}_R{R}.tsv"
+    script:
+        "../scripts/bubble_withdrawal_run.py"
+
+
+rule bubble_withdrawal_summary:
+    input:
+        runs=withdrawal_files(),
+        code=code("bubble_withdrawal_summary"),
+    output:
+        csv="results/bubble/withdrawal.csv",
+        json="results/bubble/withdrawal.json",
+    params:
+        cfg=job("bubble_withdrawal_summary"),
+    log:
+        "logs/bubble/withdrawal_summary.log",
+    script:
+        "../scripts/bubble_withdrawal_summary.py"
+
+
+WITHDRAWAL_FIGURES = ["withdrawal_width", "withdrawal_stiffness", "withdrawal_plateau"]
+
+
+rule bubble_withdrawal_figures:
+    input:
+        json="results/bubble/withdrawal.json",
+        runs=withdrawal_files(),
+        code=code("bubble_withdrawal_figures"),
+    output:
+        **figures("bubble", WITHDRAWAL_FIGURES),
+        meta=figure_meta("bubble", WITHDRAWAL_FIGURES),
+    log:
+        "logs/bubble/withdrawal_figures.log",
+    script:
+        "../scripts/bubble_withdrawal_figures.py"

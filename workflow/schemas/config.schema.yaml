@@ -267,14 +267,45 @@ $defs:
         minimum: 1
         maximum: 50
         description: typos planted in each derivable formula by the mutation study, 1 to 50
+  withdrawal_numerics:
+    type: object
+    additionalProperties: false
+    required: [n_values, n_fixed, dt_fixed, dt_values, withdraw_times, withdraw_time_fixed, cross_withdraw_times,
+               stiff_n_values, stiff_cases, record_dt, max_halvings]
+    description: the bubble's withdrawal study (replicate.infra.config.withdrawal_sweeps)
+    properties:
+      n_values: {$ref: "#/$defs/link_counts"}
+      n_fixed: {$ref: "#/$defs/links"}
+      dt_fixed: {$ref: "#/$defs/time_step"}
+      dt_values: {$ref: "#/$defs/time_steps"}
+      withdraw_times: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"},
+                       description: "the blade's withdrawal times, c/g (> 0)"}
+      withdraw_time_fixed: {$ref: "#/$defs/positive_number"}
+      cross_withdraw_times: {type: boolean, description: "the N series at every withdrawal time, or at the fixed one"}
+      stiff_n_values: {type: array, minItems: 2, items: {$ref: "#/$defs/links"},
+                       description: "the stiffer chains' N series, at least two (a width's trend in N)"}
+      stiff_cases:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [bending_stiffness, lock_radius]
+          properties:
+            bending_stiffness: {type: number, minimum: 0, maximum: 1, description: "B, mu c^4/g, >= 0 (0: none)"}
+            lock_radius: {type: number, minimum: 0, maximum: 1,
+                          description: "least radius of curvature of a locking chain, c^2/g (0: no lock)"}
+      record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
+      max_halvings: {type: integer, minimum: 0, maximum: 10}
   fidelity_preset:
     type: object
     additionalProperties: false
     required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, vibration, peeling,
-               admissibility]
+               admissibility, bubble_withdrawal]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       bubble: {$ref: "#/$defs/contact_numerics"}
+      bubble_withdrawal: {$ref: "#/$defs/withdrawal_numerics"}
       lowering: {$ref: "#/$defs/contact_numerics"}
       vibration: {$ref: "#/$defs/contact_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
@@ -398,8 +429,17 @@ properties:
   bubble:
     type: object
     additionalProperties: false
-    required: [scene, thresholds]
+    required: [scene, withdrawal, thresholds]
     properties:
+      withdrawal:
+        type: object
+        additionalProperties: false
+        required: [after, window, band]
+        description: replicate.chain_scenes.withdrawal.Withdrawal (it checks the relations between keys)
+        properties:
+          after: {$ref: "#/$defs/positive_number"}
+          window: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+          band: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}}
       scene:
         type: object
         additionalProperties: false
@@ -425,7 +465,7 @@ properties:
           - type: object
             additionalProperties: false
             required: [smooth_deg, kink_deg, smooth_narrowing, falling_ratio, blade_pickup_tolerance_deg,
-                       force_rel_tolerance, carried_kink_rel_tolerance, keeps_fraction, law_fraction]
+                       force_rel_tolerance, carried_kink_rel_tolerance, keeps_fraction, law_fraction, smooth_width]
             properties:
               smooth_deg: {}
               kink_deg: {}
@@ -436,6 +476,7 @@ properties:
               carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
               keeps_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
               law_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
+              smooth_width: {$ref: "#/$defs/positive_number"}
   lowering:
     type: object
     additionalProperties: false

@@ -52,7 +52,8 @@ class Withdrawal:
         if not self.band[0] > 0:
             raise WithdrawalError(f"band must start beyond the contact (near > 0), got {self.band!r}")
         if not self.window[1] <= self.after:
-            raise WithdrawalError(f"window {self.window} must end within the run, {self.after} after the blade has gone")
+            raise WithdrawalError(f"window {self.window} must end within the run, {self.after} after the blade "
+                                  "has gone")
 
 
 def scene_for(base: bubble.BubbleScene, withdraw_time: float, w: Withdrawal) -> bubble.BubbleScene:
@@ -100,7 +101,7 @@ def pickup_turns(t, x, h: float, band: tuple[float, float]) -> dict:
 
 def run(scene: bubble.BubbleScene, w: Withdrawal, n_links: int, dt: float, bending_stiffness: float = 0.0,
         lock_angle: float | None = None, record_dt: float = 0.01, max_halvings: int = 3) -> dict:
-    """One withdrawal run: per record from the start of the withdrawal, the time since the blade
+    """One withdrawal run: per record from the blade window's start on, the time since the blade
     has gone (``since``), the pick-up's turn (:func:`pickup_turns`), its criterion
     |s0'|/sqrt(sigma-/mu), sigma- and s0'.  Raises :class:`WithdrawalError` if the run fails."""
     dt = positive("dt", dt, WithdrawalError)
@@ -111,7 +112,7 @@ def run(scene: bubble.BubbleScene, w: Withdrawal, n_links: int, dt: float, bendi
     if not r.success:
         raise WithdrawalError(f"the withdrawal run at N = {n_links}, dt = {dt}, tau = {scene.withdraw_time} failed: "
                               f"{r.message}")
-    keep = r.t >= scene.t_withdraw - 1e-9
+    keep = r.t >= scene.blade_window[0] - 1e-9  # the blade window too: the same reading, the blade in place
     t, x = r.t[keep], r.x[keep]
     series = bubble.measure(m, t, x, r.tension[keep], r.contact_impulse[keep], scene.window)
     turns = pickup_turns(t, x, m.h, w.band)
@@ -127,13 +128,17 @@ def _median(x) -> float | None:
     return float(np.median(x)) if x.size else None
 
 
-def summary(r: dict, w: Withdrawal, smooth_deg: float, smooth_width: float) -> dict:
-    """A run's turn over the window: medians of the plateau (deg), the width, the deficit width,
-    the criterion and sigma- - mu s0'^2, with the fraction of records the turn was read on; and
-    ``smooth_after``, the first time after the blade has gone at which the plateau reads below
-    ``smooth_deg`` or the width above ``smooth_width`` (None if neither within the run)."""
+def summary(r: dict, window: tuple[float, float], smooth_deg: float, smooth_width: float) -> dict:
+    """A run's turn over ``window`` (times since the blade has gone; negative: before): medians of
+    the plateau (deg), the width, the deficit width, the criterion and sigma- - mu s0'^2, with the
+    fraction of records the turn was read on; and ``smooth_after``, the first time after the blade
+    has gone at which the plateau reads below ``smooth_deg`` or the width above ``smooth_width``
+    (None if neither within the run)."""
     since = np.asarray(r["since"], float)
-    sel = (since >= w.window[0]) & (since <= w.window[1])
+    lo, hi = window
+    if not lo < hi:
+        raise WithdrawalError(f"window must be an interval (t0, t1) with t0 < t1, got {window!r}")
+    sel = (since >= lo) & (since <= hi)
     plateau = np.degrees(np.asarray(r["plateau"], float))
     width = np.asarray(r["width"], float)
     eff = np.asarray(r["sigma"], float) - np.asarray(r["speed"], float) ** 2

@@ -178,6 +178,41 @@ def contact_sweep(p: Mapping) -> Sweep:
     return sweep_of(p)
 
 
+def withdrawal_sweeps(p: Mapping) -> tuple[Sweep, Sweep]:
+    """The bubble's withdrawal study (``fidelities.<preset>.bubble_withdrawal``): the ideal chain's
+    N series at ``dt_fixed`` (at every withdrawal time where ``cross_withdraw_times``, else at
+    ``withdraw_time_fixed``), its dt series at ``n_fixed`` and its withdrawal-time series at
+    ``n_fixed``; and the stiffer chains', an N series (``stiff_n_values``) for every case of
+    ``stiff_cases`` at the fixed withdrawal time and dt.  Each run: N, dt, withdraw_time,
+    bending_stiffness, lock_radius (0: no lock)."""
+    ideal = sweep_of({k: p[k] for k in SWEEP_KEYS}, withdraw_time=(p["withdraw_times"], p["withdraw_time_fixed"]),
+                     bending_stiffness=([0.0], 0.0), lock_radius=([0.0], 0.0))
+    if p["cross_withdraw_times"]:
+        ideal = Sweep(ideal.axes, ideal.fixed, across={"N": ["withdraw_time"]})
+    cases = p["stiff_cases"]
+    stiff = Sweep({"N": p["stiff_n_values"], "dt": [p["dt_fixed"]], "withdraw_time": [p["withdraw_time_fixed"]],
+                   "case": [(c["bending_stiffness"], c["lock_radius"]) for c in cases]},
+                  {"N": p["stiff_n_values"][-1]})
+    return ideal, stiff
+
+
+def withdrawal_runs(p: Mapping) -> list[dict]:
+    """Every run of :func:`withdrawal_sweeps`, each once, as dicts of withdraw_time, N, dt,
+    bending_stiffness and lock_radius."""
+    ideal, stiff = withdrawal_sweeps(p)
+    keys = ("withdraw_time", "N", "dt", "bending_stiffness", "lock_radius")
+    out = [{k: r[k] for k in keys} for r in ideal.runs()]
+    for r in stiff.runs():
+        b, lock = r["case"]
+        out.append({"withdraw_time": r["withdraw_time"], "N": r["N"], "dt": r["dt"], "bending_stiffness": b,
+                    "lock_radius": lock})
+    unique = []
+    for r in out:
+        if r not in unique:
+            unique.append(r)
+    return unique
+
+
 def folded_discrete_sweep(p: Mapping) -> Sweep:
     """The releases of the discrete folded chain: the N series at the smallest dt for every gap,
     and the dt series at ``n_fixed`` and ``gap_fixed``, each for every scheme."""
@@ -397,6 +432,12 @@ JOB_PARAMS = {
     "lowering_summary": _contact_summary("lowering"),
     "vibration_run": _vibration_run,
     "vibration_summary": _contact_summary("vibration"),
+    "bubble_withdrawal_run": lambda c: {**_pick(c["bubble"], "scene", "withdrawal"),
+                                        "thresholds": _pick(c["bubble"]["thresholds"], "smooth_deg", "smooth_width"),
+                                        **_pick(fidelity_block(c, "bubble_withdrawal"), "record_dt", "max_halvings")},
+    "bubble_withdrawal_summary": lambda c: _with_fidelity(c, {**_pick(c["bubble"], "scene", "withdrawal", "thresholds"),
+                                                              **fidelity_block(c, "bubble_withdrawal"),
+                                                              "refinement": c["refinement"]}),
     "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),
                                                   "thresholds": _pick(c["bubble"]["thresholds"],
                                                                       "carried_kink_rel_tolerance", "keeps_fraction",
