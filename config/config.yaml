@@ -181,7 +181,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     # the withdrawal study of the free pick-up: the ideal chain's N series (at every withdrawal time if crossed),
     # its dt and withdrawal-time series at n_fixed; each stiffer case's N series at the fixed withdrawal time
-    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}], record_dt: 0.01, max_halvings: 3}
+    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
@@ -264,7 +264,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     # the withdrawal study at ci: 11 runs, N <= 900
-    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}], record_dt: 0.01, max_halvings: 3}
+    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
@@ -347,7 +347,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     # the withdrawal study at publication: the ideal chain's N series at every withdrawal time
-    bubble_withdrawal: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: true, stiff_n_values: [450, 900], stiff_cases: [{bending_stiffness: 1.0e-6, lock_radius: 0.0}, {bending_stiffness: 1.0e-5, lock_radius: 0.0}, {bending_stiffness: 0.0, lock_radius: 0.01}, {bending_stiffness: 0.0, lock_radius: 0.03}], record_dt: 0.01, max_halvings: 3}
+    bubble_withdrawal: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: true, stiff_n_values: [450, 900], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 2.0e-6, lock_radius: 0.0}, {bending_stiffness: 5.0e-6, lock_radius: 0.0}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60

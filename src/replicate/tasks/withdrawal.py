@@ -243,9 +243,10 @@ def _verdict(calls: list[str], want: str) -> str:
 
 
 def claims(s: dict, p: dict, inputs: list[str]) -> dict:
-    """The free pick-up's two claims: the ideal string (every withdrawal time; control: the blade
-    kept in place, the same reading over the blade window) and the stiffer chain (every case;
-    control: the same N series at B = 0 and no lock)."""
+    """The free pick-up's two claims: the ideal string (every withdrawal time; control: the same
+    reading on the stiffest chain, which can turn smoothly; the blade kept in place, the same reading
+    over the blade window, is reported beside it) and the stiffer chain (every case; control: the
+    same N series at B = 0 and no lock)."""
     th = p["thresholds"]
     keys = {f"bubble.thresholds.{k}": th[k] for k in ("smooth_deg", "kink_deg", "smooth_narrowing")}
     ideal = s["ideal"]
@@ -263,11 +264,7 @@ def claims(s: dict, p: dict, inputs: list[str]) -> dict:
     blade = {"plateau_deg_by_n": fixed["blade_plateau_deg"]["by_n"],
              "turn_width_by_n": fixed["blade_turn_width"]["by_n"],
              "width_narrowing": fixed["blade_turn_width"]["narrowing"], "call": fixed["blade_call"]}
-    out = {"bubble-free-pickup": cl.entry(
-        measured, {**keys, "bubble.thresholds.keeps_fraction": th["keeps_fraction"]},
-        _verdict(list(calls.values()), "smooth"),
-        cl.control("the blade kept in place: the same reading over the blade window", blade,
-                   cl.contact_verdict(blade["call"], "smooth")), inputs)}
+    measured["blade_in_place"] = blade
     stiff = {f"B{c['bending_stiffness']:g}_R{(c['lock_radius'] or 0):g}": {
         "call": c["call"], "plateau_deg_by_n": c["plateau_deg"]["by_n"], "turn_width_by_n": c["turn_width"]["by_n"],
         "width_narrowing": c["turn_width"]["narrowing"], "smooth_after_by_n": c["smooth_after"]["by_n"],
@@ -275,6 +272,16 @@ def claims(s: dict, p: dict, inputs: list[str]) -> dict:
         for c in s["stiff"]}
     ideal_fixed = {"call": fixed["call"], "plateau_deg_by_n": fixed["plateau_deg"]["by_n"],
                    "turn_width_by_n": fixed["turn_width"]["by_n"], "width_narrowing": fixed["turn_width"]["narrowing"]}
+    # the ideal string's control: the same reading on the stiffest chain, a chain that can turn smoothly
+    # (the reading can say smooth); the stiff chain's: the same N series on the ideal chain (B = 0, no lock)
+    stiffest = max(s["stiff"], key=lambda c: (c["bending_stiffness"], c["lock_radius"] or 0.0))
+    name = f"B{stiffest['bending_stiffness']:g}_R{(stiffest['lock_radius'] or 0):g}"
+    out = {"bubble-free-pickup": cl.entry(
+        measured, {**keys, "bubble.thresholds.keeps_fraction": th["keeps_fraction"]},
+        _verdict(list(calls.values()), "smooth"),
+        cl.control(f"a chain given the bending stiffness B = {stiffest['bending_stiffness']:g} (case {name}): the "
+                   "same reading on a chain whose turn can spread", stiff[name],
+                   cl.contact_verdict(stiff[name]["call"], "smooth")), inputs)}
     out["bubble-free-pickup-stiff"] = cl.entry(
         stiff, keys, _verdict([c["call"] for c in stiff.values()], "smooth"),
         cl.control("B = 0 and no lock: the ideal chain's N series at the same withdrawal time", ideal_fixed,
