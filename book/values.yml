@@ -352,14 +352,18 @@ cl_bb_ctrl_call: {source: bubble/summary.json#claims.bubble-blade-pickup.control
 cl_bubble_blade_pickup_verdict: {source: status/status.json#by_id.bubble-blade-pickup.verdict, style: bold}
 cl_bubble_blade_pickup_thresholds: {source: status/status.json#by_id.bubble-blade-pickup.thresholds, format: g}
 cl_bubble_blade_pickup_control: status/status.json#by_id.bubble-blade-pickup.control_summary
-cl_bf_jumps: {source: bubble/summary.json#claims.bubble-free-pickup.measured.jump_deg_by_n, format: .1f}
-cl_bf_over: {source: bubble/summary.json#claims.bubble-free-pickup.measured.jump_over_blade_by_n, format: .2f}
-cl_bf_call: {source: bubble/summary.json#claims.bubble-free-pickup.measured.call, style: bold}
-cl_bf_ratio: {source: bubble/summary.json#claims.bubble-free-pickup.measured.wave_speed_ratio, format: .3f}
-cl_bf_bends: {source: bubble/summary.json#claims.bubble-free-pickup.measured.bend_by_n, format: .2g}
-cl_bf_narrowing: {source: bubble/summary.json#claims.bubble-free-pickup.measured.narrowing, format: .2f}
-cl_bf_carried: {source: bubble/summary.json#claims.bubble-free-pickup.measured.carries_blade_kink, style: yesno}
-cl_bf_ctrl_call: {source: bubble/summary.json#claims.bubble-free-pickup.control.measured.call, style: bold}
+cl_bf_calls: {source: bubble/withdrawal.json#digest.calls, style: bold}
+cl_bf_widths: {source: bubble/withdrawal.json#digest.width_by_tau, format: .3g}
+cl_bf_narrowing: {source: "bubble/withdrawal.json#fixed.turn_width.narrowing", format: .2f}
+cl_bf_over: {source: "bubble/withdrawal.json#fixed.width_over_dispersive_by_n", format: .2f}
+cl_bf_ratio: {source: "bubble/withdrawal.json#fixed.contact_speed_over_wave_speed.by_n", format: .3f}
+cl_bf_gravity: {source: bubble/withdrawal.json#gravity.gravity_smooths, style: yesno}
+cl_bf_blade_narrowing: {source: "bubble/withdrawal.json#fixed.blade_turn_width.narrowing", format: .2f}
+cl_bf_ctrl_call: {source: bubble/withdrawal.json#claims.bubble-free-pickup.control.measured.call, style: bold}
+cl_bfs_calls: {source: bubble/withdrawal.json#digest.stiff_calls, style: bold}
+cl_bfs_widths: {source: bubble/withdrawal.json#digest.stiff_widths, format: .3g}
+cl_bfs_predicted: {source: bubble/withdrawal.json#digest.stiff_predicted, format: .3g}
+cl_bfs_ctrl_call: {source: bubble/withdrawal.json#claims.bubble-free-pickup-stiff.control.measured.call, style: bold}
 cl_bubble_free_pickup_verdict: {source: status/status.json#by_id.bubble-free-pickup.verdict, style: bold}
 cl_bubble_free_pickup_thresholds: {source: status/status.json#by_id.bubble-free-pickup.thresholds, format: g}
 cl_bubble_free_pickup_control: status/status.json#by_id.bubble-free-pickup.control_summary
@@ -484,3 +488,37 @@ gap_two_chi2: {source: folded_discrete/summary.json#finite_gap.fit_derived_order
 gap_alt_chi2: {source: folded_discrete/summary.json#finite_gap.fit_without_leading_order.chi2_per_dof, format: .2g}
 gap_leading_supported: {source: folded_discrete/summary.json#finite_gap.leading_order_supported, style: bold}
 gap_resolved_fraction: folded_discrete/summary.json#finite_gap.resolved_fraction
+# the withdrawal study of the free pick-up (results/bubble/withdrawal.json)
+wd_band: {source: bubble/withdrawal.json#provenance.config.withdrawal.band, format: g}
+wd_window: {source: bubble/withdrawal.json#provenance.config.withdrawal.window, format: g}
+wd_taus: {source: bubble/withdrawal.json#digest.withdraw_times, format: g}
+wd_tau_fixed: {source: bubble/withdrawal.json#digest.withdraw_time_fixed, format: g}
+wd_runs: bubble/withdrawal.json#digest.runs
+wd_wall: {source: bubble/withdrawal.json#wall_time_s, format: .0f}
+wd_plateau_by_n: {source: "bubble/withdrawal.json#fixed.plateau_deg.by_n", format: .1f}
+wd_width_by_n: {source: "bubble/withdrawal.json#fixed.turn_width.by_n", format: .3g}
+wd_width_narrowing: {source: "bubble/withdrawal.json#fixed.turn_width.narrowing", format: .2f}
+wd_call: {source: "bubble/withdrawal.json#fixed.call", style: bold}
+wd_blade_width_by_n: {source: "bubble/withdrawal.json#fixed.blade_turn_width.by_n", format: .3g}
+wd_blade_narrowing: {source: "bubble/withdrawal.json#fixed.blade_turn_width.narrowing", format: .2f}
+wd_speed_by_n: {source: "bubble/withdrawal.json#fixed.contact_speed_over_wave_speed.by_n", format: .3f}
+wd_width_over_dispersive: {source: "bubble/withdrawal.json#fixed.width_over_dispersive_by_n", format: .2f}
+wd_calls: {source: bubble/withdrawal.json#digest.calls, style: bold}
+wd_width_by_tau: {source: bubble/withdrawal.json#digest.width_by_tau, format: .3g}
+wd_smooth_after: {source: bubble/withdrawal.json#digest.smooth_after, format: .2f}
+wd_smooth_width: {source: bubble/withdrawal.json#provenance.config.thresholds.smooth_width, format: g}
+wd_airy_step: {source: bubble/withdrawal.json#digest.airy_step_width, format: .3f}
+wd_gravity_rate: {source: bubble/withdrawal.json#gravity.gravity_alone_rate_deg, format: .1f}
+wd_plateau_rate: {source: bubble/withdrawal.json#gravity.plateau_rate_deg, format: .1f}
+wd_keeps_fraction: {source: bubble/withdrawal.json#gravity.keeps_fraction, format: g}
+wd_gravity_smooths: {source: bubble/withdrawal.json#gravity.gravity_smooths, style: yesno}
+wd_eff_tension: {source: bubble/withdrawal.json#digest.effective_tension_finest, format: .3f}
+wd_stiff_cases: {source: bubble/withdrawal.json#digest.stiff_cases}
+wd_stiff_calls: {source: bubble/withdrawal.json#digest.stiff_calls, style: bold}
+wd_stiff_widths: {source: bubble/withdrawal.json#digest.stiff_widths, format: .3g}
+wd_stiff_plateaus: {source: bubble/withdrawal.json#digest.stiff_plateaus, format: .1f}
+wd_stiff_smooth_after: {source: bubble/withdrawal.json#digest.stiff_smooth_after, format: .2f}
+wd_stiff_predicted: {source: bubble/withdrawal.json#digest.stiff_predicted, format: .3g}
+cl_bubble_free_pickup_stiff_verdict: {source: status/status.json#by_id.bubble-free-pickup-stiff.verdict, style: bold}
+cl_bubble_free_pickup_stiff_thresholds: {source: status/status.json#by_id.bubble-free-pickup-stiff.thresholds, format: g}
+cl_bubble_free_pickup_stiff_control: status/status.json#by_id.bubble-free-pickup-stiff.control_summary

@@ -137,9 +137,19 @@ claims:
   source: bubble/summary.json#claims.bubble-blade-pickup
 - id: bubble-free-pickup
   section: VI
-  statement: Once the blade is retracted, the pick-up point becomes smooth.
+  statement: >-
+    Once the blade is retracted, the pick-up point becomes smooth ("gravity will be balanced by an
+    acceleration that will smooth the kink"): tested on the ideal chain, its turn read from the tangent
+    profile at every withdrawal time and N.
   paper: Fig. 5; prose of section VI
-  source: bubble/summary.json#claims.bubble-free-pickup
+  source: bubble/withdrawal.json#claims.bubble-free-pickup
+- id: bubble-free-pickup-stiff
+  section: VI
+  statement: >-
+    The paper's chain "immediately" becomes smooth at pick-up: tested on chains that have what a ball chain
+    has and the ideal string lacks, a bending stiffness between links or joints that lock.
+  paper: Fig. 5; prose of section VI
+  source: bubble/withdrawal.json#claims.bubble-free-pickup-stiff
 - id: bubble-impact
   section: VI
   statement: Later, the impact point undergoes a transition from smooth to kinked (Fig. 5 (e)-(f)).

@@ -232,7 +232,8 @@ claims:
   peeling-numerics: reproduced
   pile-kinematics: reproduced
   bubble-blade-pickup: reproduced
-  bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
+  bubble-free-pickup: not reproduced   # the ideal chain keeps a kink riding at the wave speed, its width set by the links
+  bubble-free-pickup-stiff: partly     # a bending stiffness spreads the turn over a width that converges in N
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not

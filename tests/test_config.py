@@ -102,11 +102,17 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     # one more f value: no solve's params change (the new solve is a new job), nor any other rule's
     assert _changed(cfg, lambda c: c["folded_chain"]["f_values"].append(0.1)) == set()
     # a threshold of the kink call: the summary only, not the runs
-    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("kink_deg", 20.0)) == {"bubble_summary"}
+    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("kink_deg", 20.0)) == {
+        "bubble_summary", "bubble_withdrawal_summary"}
+    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("smooth_width", 0.05)) == {
+        "bubble_summary", "bubble_withdrawal_summary"}
+    # the withdrawal study's band: its runs (they read the turn at every record) and its summary
+    assert _changed(cfg, lambda c: c["bubble"]["withdrawal"].__setitem__("band", [0.05, 0.12])) == {
+        "bubble_withdrawal_run", "bubble_withdrawal_summary"}
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "bubble_withdrawal_summary"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs

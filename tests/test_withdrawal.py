@@ -12,8 +12,9 @@ from hypothesis import strategies as st
 from replicate.chain_scenes import bubble, turn_profile
 from replicate.chain_scenes import withdrawal as wd
 from replicate.continuum import moving_string as ms
-from replicate.tasks import withdrawal as task
 from replicate.reporting import claims as cl
+from replicate.tasks import withdrawal as task
+from replicate.tasks import withdrawal_summary as summary
 
 TH = {"smooth_deg": 5.0, "kink_deg": 15.0, "smooth_narrowing": 0.25}
 
@@ -82,15 +83,15 @@ def test_a_kink_on_a_lattice_spreads_to_the_airy_width_of_its_links():
 
 
 def test_calls_and_verdicts():
-    assert task.call({"450": 40.0, "900": 42.0}, [0.6], TH) == "kinked"
-    assert task.call({"450": 40.0, "900": 42.0}, [0.05], TH) == "smooth"  # the width keeps its length
-    assert task.call({"450": 8.0, "900": 3.0}, [0.9], TH) == "smooth"
-    assert task.call({"450": 10.0, "900": 10.0}, [0.9], TH) == "unclear"
-    assert task.call({"900": 40.0}, None, TH) == "unclear"
-    assert task._verdict(["smooth", "smooth"], "smooth") == cl.REPRODUCED
-    assert task._verdict(["kinked", "kinked"], "smooth") == cl.NOT
-    assert task._verdict(["kinked", "smooth"], "smooth") == cl.PARTLY
-    assert task._verdict(["kinked", "unclear"], "smooth") == cl.PARTLY
+    assert summary.call({"450": 40.0, "900": 42.0}, [0.6], TH) == "kinked"
+    assert summary.call({"450": 40.0, "900": 42.0}, [0.05], TH) == "smooth"  # the width keeps its length
+    assert summary.call({"450": 8.0, "900": 3.0}, [0.9], TH) == "smooth"
+    assert summary.call({"450": 10.0, "900": 10.0}, [0.9], TH) == "unclear"
+    assert summary.call({"900": 40.0}, None, TH) == "unclear"
+    assert summary._verdict(["smooth", "smooth"], "smooth") == cl.REPRODUCED
+    assert summary._verdict(["kinked", "kinked"], "smooth") == cl.NOT
+    assert summary._verdict(["kinked", "smooth"], "smooth") == cl.PARTLY
+    assert summary._verdict(["kinked", "unclear"], "smooth") == cl.PARTLY
 
 
 def _record(since, plateau_deg, width, criterion=0.9, sigma=0.25, speed=0.45):
@@ -112,7 +113,8 @@ def test_the_window_summary_and_the_time_to_smooth():
     assert s["effective_tension"] == pytest.approx(0.25 - 0.45**2)
     assert s["read_fraction"] == 1.0
     blade = wd.summary(_record(since, plateau, width), (-0.3, -0.01), 5.0, 0.03)
-    assert blade["turn_width"] is None and blade["read_fraction"] == 0.0
+    assert blade["turn_width"] is None
+    assert blade["read_fraction"] == 0.0
     wide = wd.summary(_record(since, np.full(since.size, 40.0), np.where(since > 0.305, 0.05, 0.01)), (0.1, 0.4),
                       5.0, 0.03)
     assert wide["smooth_after"] == pytest.approx(0.31, abs=1e-9)
@@ -125,7 +127,8 @@ def test_the_window_summary_and_the_time_to_smooth():
 def test_the_scene_of_a_withdrawal_and_bad_settings():
     w = wd.Withdrawal()
     sc = wd.scene_for(bubble.BubbleScene(), 0.2, w)
-    assert sc.withdraw_time == 0.2 and sc.t_end == pytest.approx(1.5 + 0.2 + w.after)
+    assert sc.withdraw_time == 0.2
+    assert sc.t_end == pytest.approx(1.5 + 0.2 + w.after)
     assert sc.free_window == pytest.approx((1.7 + w.window[0], 1.7 + w.window[1]))
     for kwargs, match in (({"after": -1.0}, "after"), ({"window": (0.3, 0.1)}, "window"),
                           ({"band": (0.0, 0.1)}, "band"), ({"window": (0.1, 0.9)}, "within the run")):
@@ -136,7 +139,8 @@ def test_the_scene_of_a_withdrawal_and_bad_settings():
     with pytest.raises(wd.WithdrawalError, match="bending_stiffness"):
         wd.model(sc, 100, bending_stiffness=-1.0)
     m = wd.model(sc, 100, 1e-5, math.radians(30))
-    assert m.bending_stiffness == 1e-5 and m.lock_angle == pytest.approx(math.radians(30))
+    assert m.bending_stiffness == 1e-5
+    assert m.lock_angle == pytest.approx(math.radians(30))
     assert task.lock_angle(0.0, 900, 4.5) is None
     assert task.lock_angle(0.01, 900, 4.5) == pytest.approx(0.5)  # h / R
 
@@ -144,11 +148,12 @@ def test_the_scene_of_a_withdrawal_and_bad_settings():
 def test_the_predictions_of_a_run():
     row = {"wave_speed": 0.45, "effective_tension": 0.0287, "h": 0.005, "bending_stiffness": 1e-5,
            "window": [0.1, 0.4], "lock_radius": None, "plateau_deg": 20.0, "lock_angle_deg": None}
-    p = task.predictions(row)["width"]
+    p = summary.predictions(row)["width"]
     assert p["layer"] == pytest.approx(math.log(9) * ms.discrete_layer_length(1e-5, 0.0287, 0.005))
     assert p["dispersive"] == pytest.approx(ms.airy_step_width() * ms.chain_dispersive_width(1e-5, 0.45, 0.005, 0.25))
     assert p["lock"] is None
-    locked = task.predictions({**row, "bending_stiffness": 0.0, "lock_radius": 0.01, "lock_angle_deg": 28.6,
+    locked = summary.predictions({**row, "bending_stiffness": 0.0, "lock_radius": 0.01, "lock_angle_deg": 28.6,
                                "effective_tension": -0.01})
-    assert locked["width"]["layer"] is None and "B = 0" in locked["why_not"]["layer"]
+    assert locked["width"]["layer"] is None
+    assert "B = 0" in locked["why_not"]["layer"]
     assert locked["width"]["lock"] == pytest.approx(0.8 * 0.005)  # 20 deg within one link of 28.6

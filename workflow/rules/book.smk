@@ -9,7 +9,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "chain_validation": CHAIN_FIGURES,
     "folded_discrete": FOLDED_DISCRETE_FIGURES,
     "peers": ["peers"],
-    "bubble": BUBBLE_FIGURES,
+    "bubble": BUBBLE_FIGURES + WITHDRAWAL_FIGURES,
     "touchdown": TOUCHDOWN_FIGURES,
 }
 BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,

@@ -56,7 +56,7 @@ def _plateau_vs_time(ax, runs: list[dict]):
             continue
         s = r["series"]
         t = np.array(s["since"], float)
-        p = np.array([np.nan if v is None else v for v in s["plateau_deg"]], float)
+        p = np.degrees(np.array([np.nan if v is None else v for v in s["plateau"]], float))
         ax.plot(t, p, lw=0.8, label=f"tau = {r['withdraw_time']:g}, N = {r['N']}")
     ax.axvline(0.0, color="0.5", lw=0.6)
     ax.set_xlabel("time since the blade has gone (c/g)")
