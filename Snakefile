@@ -18,6 +18,7 @@ include: "workflow/rules/chain.smk"
 include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
 include: "workflow/rules/touchdown.smk"
+include: "workflow/rules/lowering_threshold.smk"
 include: "workflow/rules/moving_string.smk"
 include: "workflow/rules/book.smk"
 
@@ -37,6 +38,8 @@ rule all:
         "results/bubble/kinks.csv",
         "results/bubble/characteristics.json",
         "results/lowering/touchdown.csv",
+        "results/lowering/threshold.csv",
+        "results/lowering/figures/threshold.png",
         "results/vibration/phases.csv",
         "results/status/status.json",
         "results/book/html/index.html",

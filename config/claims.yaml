@@ -155,11 +155,12 @@ claims:
 - id: lowering-threshold
   section: VI
   statement: >-
-    A kink forms at impact iff $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$: a line lowered onto a floor touches
-    down with a kink only above a critical speed ($\tfrac{\sqrt3}{2}\sqrt{g h}$ at $a/h = 1$ in the
-    quasi-static line).
+    A kink forms at impact iff $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$: a line lowered onto a floor from
+    rest touches down with a kink (a floor reaction) only where the criterion holds, above a lowering speed
+    that does not depend on how the run starts. (The threshold $\tfrac{\sqrt3}{2}\sqrt{g h}$ at $a/h = 1$
+    is this project's quasi-static estimate; the paper gives no lowering threshold.)
   paper: projection_momentum; the kink criterion
-  source: lowering/summary.json#claims.lowering-threshold
+  source: lowering/threshold_summary.json#claims.lowering-threshold
 - id: vibrated-touchdown
   section: VI
   statement: >-

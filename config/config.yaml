@@ -82,6 +82,21 @@ lowering:                      # a line lowered onto the floor (units a = g = mu
   speeds: [0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2]   # lowering speeds, sqrt(g a)
   frames_speed: 0.9            # the run whose series and frames are written (snapshots, animation)
 
+lowering_threshold:            # the line lowered from rest, its speed ramped to V (units a = g = mu = 1, H = mu g a)
+  line: {fairlead: 2.0, window: 0.05}   # the fairlead's x; the touchdown's window (arclength)
+  measure_height: 1.0          # the touchdown is measured as the fairlead passes a/h = 1 ...
+  band: 0.1                    # ... within this of that height, long after the ramp has ended
+  speeds: [0.7, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1]   # the grid of lowering speeds, sqrt(g a), rising
+  slow_speed: 0.3              # the slowly lowered line: the reaction's noise floor and the claim's control
+  # the protocol's axes, each a series through the fixed line (values, fixed)
+  initial_height: {values: [2.6, 3.0, 3.4], fixed: 3.0}   # the fairlead's height at rest, a
+  length: {values: [4.5, 5.0, 5.5], fixed: 4.5}           # the line's length, a
+  ramp_time: {values: [1.5, 2.0, 3.0], fixed: 2.0}        # the time over which the speed is ramped to V, sqrt(a/g)
+  thresholds:
+    reaction_min: 0.02         # a record whose floor reaction P.N exceeds this (mu g a) is kinked; above the noise floor
+    slack_tension: 0.05        # a record with sigma- at or below this (mu g a) is slack: apart, never a kink
+    kinked_level: 0.5          # a line's threshold: the speed at which this fraction of its taut measuring records is kinked
+
 vibration:                     # a mooring line's fairlead moved up and down (Gobat & Grosenbaugh 2001)
   line:
     length: 4.0
@@ -112,6 +127,9 @@ claims:
     rel_error_max: 1.0e-12     # peeling-numerics: the extremes against mpmath
   lowering:
     agreement_rel: 0.1         # lowering-threshold: the criterion's and the reaction's thresholds agree, and meet the prediction
+  lowering_threshold:
+    independence_rel: 0.02     # lowering-threshold: the threshold independent of h0, L and the ramp time within this
+    violation_max: 0.05        # ... and a reaction on at most this fraction of the taut records below the criterion
   vibration:
     force_rel_tolerance: 0.3   # impact-force: the vibrated line's reaction against -(sigma- - mu s0'^2) sin(theta)
 
@@ -175,6 +193,7 @@ fidelities:
     # the contact scenes as at ci (25 s in all): coarser chains do not yet tell smooth from kinked
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
@@ -256,6 +275,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 200
@@ -337,6 +357,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}

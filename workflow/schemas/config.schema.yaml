@@ -5,7 +5,8 @@ description: >-
   them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, refinement, claims, fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, lowering, lowering_threshold, vibration, refinement, claims,
+           fidelities]
 
 $defs:
   tolerance:
@@ -173,6 +174,14 @@ $defs:
       dt_values: {$ref: "#/$defs/time_steps"}
       record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
       max_halvings: {type: integer, minimum: 0, maximum: 10}
+  protocol_axis:
+    type: object
+    additionalProperties: false
+    required: [values, fixed]
+    description: one axis of a protocol's study, a series through the fixed value
+    properties:
+      values: {type: array, minItems: 2, items: {$ref: "#/$defs/positive_number"}}
+      fixed: {$ref: "#/$defs/positive_number"}
   contact_thresholds:
     type: object
     properties:
@@ -270,12 +279,13 @@ $defs:
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, vibration, peeling,
-               admissibility]
+    required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, lowering_threshold, vibration,
+               peeling, admissibility]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       bubble: {$ref: "#/$defs/contact_numerics"}
       lowering: {$ref: "#/$defs/contact_numerics"}
+      lowering_threshold: {$ref: "#/$defs/contact_numerics"}
       vibration: {$ref: "#/$defs/contact_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
@@ -450,6 +460,38 @@ properties:
         minItems: 3
         items: {$ref: "#/$defs/positive_number"}
         description: lowering speeds, rising, on both sides of the predicted threshold
+  lowering_threshold:
+    type: object
+    additionalProperties: false
+    required: [line, measure_height, band, speeds, slow_speed, initial_height, length, ramp_time, thresholds]
+    description: the line lowered from rest, its speed ramped (replicate.chain_scenes.lowering_threshold)
+    properties:
+      line:
+        type: object
+        additionalProperties: false
+        required: [fairlead, window]
+        properties:
+          fairlead: {type: number, description: "the fairlead's x, a"}
+          window: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "arclength of the touchdown's window"}
+      measure_height: {$ref: "#/$defs/positive_number"}
+      band: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      speeds:
+        type: array
+        minItems: 3
+        items: {$ref: "#/$defs/positive_number"}
+        description: the grid of lowering speeds, rising; a threshold is read between them
+      slow_speed: {$ref: "#/$defs/positive_number"}
+      initial_height: {$ref: "#/$defs/protocol_axis"}
+      length: {$ref: "#/$defs/protocol_axis"}
+      ramp_time: {$ref: "#/$defs/protocol_axis"}
+      thresholds:
+        type: object
+        additionalProperties: false
+        required: [reaction_min, slack_tension, kinked_level]
+        properties:
+          reaction_min: {$ref: "#/$defs/positive_number", description: "a floor reaction above this is a kink, mu g a"}
+          slack_tension: {$ref: "#/$defs/positive_number", description: "sigma- at or below this is slack, mu g a"}
+          kinked_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a fraction in (0, 1)"}
   vibration:
     type: object
     additionalProperties: false
@@ -490,7 +532,7 @@ properties:
   claims:
     type: object
     additionalProperties: false
-    required: [folded_chain, peeling, lowering, vibration]
+    required: [folded_chain, peeling, lowering, lowering_threshold, vibration]
     description: the thresholds that decide the verdicts of the claims (config/claims.yaml), by scene
     properties:
       folded_chain:
@@ -512,6 +554,13 @@ properties:
         required: [agreement_rel]
         properties:
           agreement_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
+      lowering_threshold:
+        type: object
+        additionalProperties: false
+        required: [independence_rel, violation_max]
+        properties:
+          independence_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
+          violation_max: {type: number, minimum: 0, exclusiveMaximum: 1, description: "a fraction in [0, 1)"}
       vibration:
         type: object
         additionalProperties: false

@@ -225,6 +225,20 @@ def _scene_runs(preset: str, settings: Mapping) -> list[str]:
     return msgs
 
 
+def _lowering_threshold_errors(p: Mapping) -> list[str]:
+    """The lowering threshold's speeds rise and each protocol axis holds its fixed value."""
+    msgs = []
+    speeds = p.get("speeds", [])
+    if not all(b > a for a, b in itertools.pairwise(speeds)):
+        msgs.append(f"config key 'lowering_threshold.speeds' = {speeds!r} must rise: a threshold is read between them")
+    for axis in ("initial_height", "length", "ramp_time"):
+        a = p.get(axis, {})
+        if "fixed" in a and a["fixed"] not in a.get("values", []):
+            msgs.append(f"config key 'lowering_threshold.{axis}.fixed' = {a['fixed']!r} must be one of its values "
+                        f"{a.get('values')!r}: the other series pass through it")
+    return msgs
+
+
 def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[str]:
     """Constraints between keys that a JSON Schema cannot state: each ``*_min`` below its
     ``*_max``; refinement series that can measure an order; and every value that a headline
@@ -246,6 +260,7 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
     shown = config.get("lowering", {}).get("frames_speed")
     if shown is not None and shown not in speeds:
         msgs.append(f"config key 'lowering.frames_speed' = {shown!r} must be one of lowering.speeds")
+    msgs += _lowering_threshold_errors(config.get("lowering_threshold", {}))
     f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
     for h in (expected or {}).get("headlines", []):
         src = parse_source(h["source"])  # either form of replicate.infra.sources
@@ -395,6 +410,9 @@ JOB_PARAMS = {
     "bubble_summary": _contact_summary("bubble"),
     "lowering_run": _contact_run("lowering", "line", "measure_height", "band", "speeds", "frames_speed"),
     "lowering_summary": _contact_summary("lowering"),
+    "lowering_threshold_run": lambda c: {**c["lowering_threshold"], **_pick(fidelity_block(c, "lowering_threshold"),
+                                                                             "record_dt", "max_halvings")},
+    "lowering_threshold_summary": _contact_summary("lowering_threshold"),
     "vibration_run": _vibration_run,
     "vibration_summary": _contact_summary("vibration"),
     "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),

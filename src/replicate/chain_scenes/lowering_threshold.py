@@ -1,0 +1,128 @@
+"""The lowering threshold from a start the dynamics can reach.
+
+The line of :mod:`replicate.chain_scenes.touchdown` (units a = g = mu = 1, the tensioner
+H = mu g a) starts **at rest** as the static catenary, an equilibrium of the chain, and the
+fairlead's lowering speed is ramped from 0 to V over ``ramp_time`` T (:func:`ramped_path`: the
+speed V S(t/T) with S the C2 smootherstep, so the fairlead's acceleration and jerk are
+bounded).  The touchdown is measured record by record while the fairlead passes the measuring
+height h_m (a/h_m = 1) within ``band``, long after the ramp ends.
+
+Each record is decided by ``projection_momentum``'s criterion c = |ds0/dt|/sqrt(sigma-/mu)
+and the floor's concentrated reaction P.N (:func:`replicate.chain_scenes.kink_records.tally`,
+slack records apart): a record with a reaction above ``reaction_min`` is kinked.  The
+threshold of a line is the lowering speed at which half of its taut measuring records are
+kinked (:func:`rising_crossing` over a grid of speeds); the criterion's threshold, the speed at
+which half have c > 1.  Both are measurements of the discrete chain; sqrt(3)/2 sqrt(g a) at
+a/h = 1 (``replicate.continuum.admissibility.lowering_critical_speed``) is this project's
+quasi-static estimate, not the paper's.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from replicate.chain_scenes import kink_records, touchdown
+from replicate.infra.validate import positive
+
+TouchdownError = touchdown.TouchdownError
+
+
+def _smootherstep_integral(u: np.ndarray) -> np.ndarray:
+    """The integral from 0 to u of S(u) = 6u^5 - 15u^4 + 10u^3 (1/2 at u = 1)."""
+    return u**6 - 3 * u**5 + 2.5 * u**4
+
+
+def ramped_path(fairlead: float, h0: float, speed: float, ramp_time: float) -> Callable:
+    """The fairlead at x = ``fairlead`` lowered from ``h0`` at rest, its speed ramped to
+    ``speed`` over ``ramp_time``: h = h0 - V T I(t/T) for t < T (I the integral of the
+    smootherstep), h0 - V (t - T/2) after."""
+    path0 = touchdown.lowering_path(fairlead, h0, speed)  # checks fairlead, h0 and speed
+    speed, ramp_time = float(speed), positive("ramp_time", ramp_time, TouchdownError)
+
+    def path(t):
+        t = np.asarray(t, float)
+        u = np.clip(t / ramp_time, 0.0, 1.0)
+        drop = np.where(t < ramp_time, speed * ramp_time * _smootherstep_integral(u), speed * (t - ramp_time / 2))
+        hh = h0 - drop
+        if np.any(hh <= 0):
+            raise TouchdownError("the fairlead would reach the floor within the run")
+        return np.column_stack([path0(np.zeros_like(t))[:, 0], hh])
+
+    return path
+
+
+def measuring_time(h0: float, speed: float, ramp_time: float, height: float, band: float) -> float:
+    """The time the fairlead passes ``height``; refused unless the ramp has ended before the
+    fairlead enters the measuring band (h0 - V T/2 > height + band)."""
+    h0, speed, ramp_time, height, band = (positive(k, v, TouchdownError) for k, v in (
+        ("h0", h0), ("speed", speed), ("ramp_time", ramp_time), ("height", height), ("band", band)))
+    if not h0 - speed * ramp_time / 2 > height + band:
+        raise TouchdownError(f"ramp_time = {ramp_time:g} at speed {speed:g} lowers the fairlead by "
+                             f"{speed * ramp_time / 2:g} before the ramp ends: from h0 = {h0:g} it would still be "
+                             f"ramping inside the measuring band {height:g} +- {band:g}")
+    return (h0 - height) / speed + ramp_time / 2
+
+
+def lower(line: touchdown.Line, n_links: int, dt: float, speed: float, ramp_time: float, height: float,
+          band: float, record_dt: float = 0.01, max_halvings: int = 3) -> dict:
+    """One ramped lowering from rest, run until the fairlead is ``band`` below ``height``: the
+    touchdown's series (:func:`replicate.chain_scenes.touchdown.run`) with ``in_band`` (the
+    measuring records) and ``after_ramp`` masks, and the run's cost."""
+    t_m = measuring_time(line.height, speed, ramp_time, height, band)
+    path = ramped_path(line.fairlead, line.height, speed, ramp_time)
+    r = touchdown.run(line, path, n_links, dt, t_m + 1.5 * band / speed, record_dt=record_dt,
+                      max_halvings=max_halvings, lowering_speed=0.0)
+    s = r["series"]
+    s["in_band"] = np.abs(s["fairlead_y"] - height) <= band
+    s["after_ramp"] = s["t"] >= ramp_time
+    return r
+
+
+def tally_of(series: dict, mask: np.ndarray, reaction_min: float, slack_tension: float) -> dict:
+    """:func:`kink_records.tally` of the records ``mask``, with the fractions of the taut
+    records that are kinked (a reaction) and that meet the criterion (c > 1)."""
+    m = np.asarray(mask, bool)
+    t = kink_records.tally(series["force"][m], series["criterion"][m], series["sigma"][m], reaction_min,
+                           slack_tension)
+    taut = t["taut"]
+    t["kinked_fraction"] = (t["above_with_reaction"] + t["below_with_reaction"]) / taut if taut else None
+    t["criterion_fraction"] = (t["above_with_reaction"] + t["above_without_reaction"]) / taut if taut else None
+    return t
+
+
+def noise_floor(series: dict, quantile: float = 0.99) -> float | None:
+    """The ``quantile`` of |P.N| over the taut records after the ramp of a slowly lowered line:
+    the floor's reaction the discrete chain reads where no kink can form."""
+    m = series["after_ramp"] & np.isfinite(series["force"]) & np.isfinite(series["criterion"])
+    return float(np.quantile(np.abs(series["force"][m]), quantile)) if m.any() else None
+
+
+def rising_crossing(xs: Sequence[float], ys: Sequence[float | None], level: float) -> float | None:
+    """The first x where y rises through ``level`` (linear between the grid's points; a missing
+    y breaks the grid), or None if it never does."""
+    for i in range(len(xs) - 1):
+        a, b = ys[i], ys[i + 1]
+        if a is None or b is None:
+            continue
+        if a <= level < b:
+            return float(xs[i] + (level - a) * (xs[i + 1] - xs[i]) / (b - a))
+    return None
+
+
+def relative_spread(values: Sequence[float | None], reference: float | None) -> float | None:
+    """max |v/reference - 1| over ``values``; None if any is missing (no threshold found)."""
+    if reference is None or any(v is None for v in values) or reference == 0:
+        return None
+    return float(max(abs(v / reference - 1.0) for v in values))
+
+
+def quasi_static_threshold(height: float) -> float:
+    """This project's quasi-static estimate of the threshold at the fairlead height ``height``
+    (a = 1): V_c = sqrt(h) sqrt(q (1 + q)), q = 1/(1 + h) (``lowering_critical_speed``)."""
+    from replicate.continuum.admissibility import lowering_critical_speed
+
+    h = positive("height", height, TouchdownError)
+    return float(lowering_critical_speed(1.0 / h) * math.sqrt(h))

@@ -1,0 +1,212 @@
+"""Workflow tasks of the lowering threshold from rest: one job per line (N, dt, initial height,
+length, ramp time) over the grid of lowering speeds, and the summary over the lines."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from replicate.chain_scenes import lowering_threshold as lt
+from replicate.chain_scenes import touchdown
+from replicate.infra.provenance import provenance, read_json, write_csv, write_json
+from replicate.numerics.refinement import Gate, study, sweep_of
+from replicate.reporting import claims as cl
+from replicate.tasks.contacts import finite_or_none
+
+FORCE, SPEED = "mu g a", "sqrt(g a)"
+AXES = ("initial_height", "length", "ramp_time")
+COUNTS = ("above_with_reaction", "above_without_reaction", "below_with_reaction", "below_without_reaction",
+          "slack", "no_contact", "taut")
+RECORD_COLUMNS = {
+    "speed": SPEED + " (lowering speed V)", "t": "sqrt(a/g)", "fairlead_y": "a", "in_band": "1 (0/1)",
+    "reaction": FORCE + " (floor's concentrated reaction P.N)", "criterion": "1 (|s0'| / sqrt(sigma-/mu))",
+    "sigma": FORCE + " (sigma-)", "jump_deg": "deg", "touchdown_speed": SPEED + " (|s0'|)",
+}
+THRESHOLD_COLUMNS = {
+    "initial_height": "a", "length": "a", "ramp_time": "sqrt(a/g)", "N": "1", "dt": "sqrt(a/g)",
+    "threshold": SPEED + " (half the taut measuring records kinked; measured, discrete chain)",
+    "criterion_threshold": SPEED + " (half the taut measuring records with c > 1; measured)",
+    "slack_threshold": SPEED + " (half the measuring records slack, sigma- <= slack_tension; measured)",
+    "quasi_static_threshold": SPEED + " (this project's quasi-static estimate)",
+    "noise_floor": FORCE + " (99 % of |P.N| on the slowly lowered line; empty off the fixed line)",
+    "wall_time_s": "s",
+}
+TALLY_COLUMNS = {
+    "initial_height": "a", "length": "a", "ramp_time": "sqrt(a/g)", "N": "1", "dt": "sqrt(a/g)",
+    "speed": SPEED, "records": "1 (band: the measuring records; all: every record of the run)",
+    **{k: "1 (records)" for k in COUNTS},
+    "kinked_fraction": "1 (of taut records)", "criterion_fraction": "1 (of taut records)",
+}
+
+
+def sweep(params: dict):
+    """The lines of the study: the N and dt series at the fixed line, and one series each of
+    the initial height, the length and the ramp time (:func:`sweep_of`)."""
+    return sweep_of(params, **{a: (params[a]["values"], params[a]["fixed"]) for a in AXES})
+
+
+def tag(run: dict) -> str:
+    """The file name of one line's job."""
+    return (f"N{run['N']}_dt{run['dt']:g}_h{run['initial_height']:g}_L{run['length']:g}"
+            f"_T{run['ramp_time']:g}")
+
+
+def _line(params: dict, h0: float, length: float) -> touchdown.Line:
+    return touchdown.Line(length=length, height=h0, **params["line"])
+
+
+def _records(speed: float, s: dict) -> dict:
+    m = s["in_band"]
+    return {"speed": np.full(int(m.sum()), speed), "t": s["t"][m], "fairlead_y": s["fairlead_y"][m],
+            "in_band": np.ones(int(m.sum()), int), "reaction": s["force"][m], "criterion": s["criterion"][m],
+            "sigma": s["sigma"][m], "jump_deg": np.degrees(s["jump"][m]), "touchdown_speed": np.abs(s["speed"][m])}
+
+
+def threshold_one(n_links: int, dt: float, h0: float, length: float, ramp_time: float, params: dict,
+                  records_csv, out_json) -> dict:
+    """Lower one line from rest at every speed of ``speeds``: per speed the tally of its
+    measuring records and of all its records; on the fixed line, also at ``slow_speed`` (the
+    noise floor of the reaction and the claim's control)."""
+    line, th = _line(params, h0, length), params["thresholds"]
+    fixed = all(math.isclose(v, params[a]["fixed"]) for a, v in zip(AXES, (h0, length, ramp_time), strict=True))
+    speeds = sorted(params["speeds"]) + ([params["slow_speed"]] if fixed else [])
+    per, rec, wall = [], [], 0.0
+    for v in speeds:
+        r = lt.lower(line, n_links, dt, v, ramp_time, params["measure_height"], params["band"],
+                     params["record_dt"], params["max_halvings"])
+        s, wall = r["series"], wall + r["wall_time_s"]
+        row = {"speed": v, "control": v == params["slow_speed"] and fixed, "wall_time_s": r["wall_time_s"],
+               "band": lt.tally_of(s, s["in_band"], th["reaction_min"], th["slack_tension"]),
+               "all": lt.tally_of(s, np.ones(len(s["t"]), bool), th["reaction_min"], th["slack_tension"]),
+               "criterion_median": _median(s["criterion"][s["in_band"]]),
+               "reaction_median": _median(s["force"][s["in_band"]]),
+               "sigma_median": _median(s["sigma"][s["in_band"]]),
+               "jump_deg_median": _median(np.degrees(s["jump"][s["in_band"]]))}
+        if row["control"]:
+            row["noise_floor"] = lt.noise_floor(s)
+        per.append(row)
+        rec.append(_records(v, s))
+    grid = [p for p in per if not p["control"]]
+    out = {"N": n_links, "dt": dt, "initial_height": h0, "length": length, "ramp_time": ramp_time,
+           "speeds": per, "wall_time_s": wall,
+           "threshold": lt.rising_crossing([p["speed"] for p in grid], [p["band"]["kinked_fraction"] for p in grid],
+                                           th["kinked_level"]),
+           "criterion_threshold": lt.rising_crossing([p["speed"] for p in grid],
+                                                     [p["band"]["criterion_fraction"] for p in grid],
+                                                     th["kinked_level"]),
+           "slack_threshold": lt.rising_crossing([p["speed"] for p in grid], [_slack(p["band"]) for p in grid],
+                                                 th["kinked_level"]),
+           "noise_floor": next((p["noise_floor"] for p in per if p["control"]), None)}
+    prov = provenance(params, wall, N=n_links, dt=dt, initial_height=h0, length=length, ramp_time=ramp_time)
+    cols = {k: [finite_or_none(v) for v in np.concatenate([r[k] for r in rec])] for k in RECORD_COLUMNS}
+    write_csv(records_csv, cols, RECORD_COLUMNS, prov)  # empty: no value (slack: no criterion)
+    write_json(out_json, out, prov)
+    return out
+
+
+def _slack(t: dict) -> float | None:
+    n = t["slack"] + t["taut"]
+    return t["slack"] / n if n else None
+
+
+def _median(x) -> float | None:
+    x = np.asarray(x, float)
+    x = x[np.isfinite(x)]
+    return float(np.median(x)) if x.size else None
+
+
+def _pool(rows: list[dict], key: str) -> dict:
+    return {k: int(sum(r[key][k] for r in rows)) for k in COUNTS}
+
+
+def _rates(c: dict) -> dict:
+    """How often a reaction appears with the criterion above and below 1."""
+    above = c["above_with_reaction"] + c["above_without_reaction"]
+    below = c["below_with_reaction"] + c["below_without_reaction"]
+    return {"reaction_given_above": c["above_with_reaction"] / above if above else None,
+            "reaction_given_below": c["below_with_reaction"] / below if below else None,
+            "above": above, "below": below}
+
+
+def threshold_summary(inputs: list[str | Path], params: dict, out_csv, tally_csv, out_json,
+                      claim_thresholds: dict) -> dict:
+    """The thresholds of every line (``threshold.csv``), the per-speed tallies (``tally.csv``),
+    their studies in N and dt and across the initial height, the length and the ramp time,
+    the pooled per-record table of ``projection_momentum`` and the claims block."""
+    lines = [read_json(p) for p in inputs]
+    wall = sum(x["wall_time_s"] for x in lines)
+    qs = lt.quasi_static_threshold(params["measure_height"])
+    prov = provenance(params, wall, quasi_static_threshold=qs)
+    lines.sort(key=lambda x: (x["initial_height"], x["length"], x["ramp_time"], -x["dt"], x["N"]))
+    write_csv(out_csv, {k: [qs if k == "quasi_static_threshold" else x[k] for x in lines]
+                        for k in THRESHOLD_COLUMNS}, THRESHOLD_COLUMNS, prov)
+    rows = [{**{a: x[a] for a in ("initial_height", "length", "ramp_time", "N", "dt")}, "speed": p["speed"],
+             "records": which, **{k: p[which][k] for k in (*COUNTS, "kinked_fraction", "criterion_fraction")}}
+            for x in lines for p in x["speeds"] for which in ("band", "all")]
+    write_csv(tally_csv, {k: [r[k] for r in rows] for k in TALLY_COLUMNS}, TALLY_COLUMNS, prov)
+    sw, gate = sweep(params), Gate(**params["refinement"])
+    out = {"quasi_static_threshold": qs, "wall_time_s": wall, "lines": len(lines),
+           "runs": sum(len(x["speeds"]) for x in lines)}
+    for key in ("threshold", "criterion_threshold", "slack_threshold"):
+        def q(x, key=key):
+            return x[key]
+
+        st = study(sw.along(lines, "N", q), sw.along(lines, "dt", q), gate=gate)
+        fixed_line = sw.along(lines, "N")[-1]
+        across = {a: {str(x[a]): x[key] for x in sw.along(lines, a)} for a in AXES}
+        out[key] = {"finest": st.finest, "N": fixed_line["N"], "dt": fixed_line["dt"], "richardson": st.richardson,
+                    "reason": st.reason, "change_in_n": st.change_in_n, "change_in_dt": st.change_in_dt,
+                    "by_n": {str(x["N"]): x[key] for x in sw.along(lines, "N")},
+                    "by_dt": {str(x["dt"]): x[key] for x in sw.along(lines, "dt")},
+                    "across": across,
+                    "spread": {a: lt.relative_spread(list(across[a].values()), st.finest) for a in AXES}}
+    grid = [p for x in lines for p in x["speeds"] if not p["control"]]
+    control = [p for x in lines for p in x["speeds"] if p["control"]]
+    out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
+    floors = {str(x["N"]) + "_" + f"{x['dt']:g}": x["noise_floor"] for x in lines if x["noise_floor"] is not None}
+    out["noise_floor"] = {"by_run": floors, "max": max(floors.values()) if floors else None,
+                          "reaction_min": params["thresholds"]["reaction_min"]}
+    out["noise_floor"]["below_reaction_min"] = (out["noise_floor"]["max"] is not None
+                                                and out["noise_floor"]["max"] < params["thresholds"]["reaction_min"])
+    out["control"] = {"speed": params["slow_speed"], **_pool(control, "band"), **_rates(_pool(control, "band"))}
+    out["claims"] = threshold_claims(out, params["thresholds"], claim_thresholds, cl.relative(inputs, out_json))
+    write_json(out_json, out, prov)
+    return out
+
+
+def _verdict(records: dict, spreads: dict, found: bool, th: dict, claim_th: dict) -> tuple[str, dict]:
+    """The lowering-threshold test on a set of records: reproduced if a threshold is found,
+    independent of every protocol axis within ``independence_rel``, and reactions follow the
+    criterion (a reaction on at most ``violation_max`` of the records below 1, on more than it
+    above 1); partly if the per-record test alone passes."""
+    tol, vmax = claim_th["independence_rel"], claim_th["violation_max"]
+    below, above = records["reaction_given_below"], records["reaction_given_above"]
+    follows = below is not None and above is not None and below <= vmax < above
+    independent = found and all(s is not None and s <= tol for s in spreads.values())
+    return cl.verdict(follows and independent, follows), {"reactions_follow_criterion": follows,
+                                                         "independent": independent}
+
+
+def threshold_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> dict:
+    """The lowering-threshold claim (``claim_th``: config ``claims.lowering_threshold``) and its
+    control, the line lowered slowly at ``slow_speed``."""
+    t = s["threshold"]
+    call, flags = _verdict(s["records"]["band"], t["spread"], t["finest"] is not None and
+                           s["noise_floor"]["below_reaction_min"], th, claim_th)
+    ctrl_call, ctrl_flags = _verdict(s["control"], t["spread"], False, th, claim_th)
+    measured = {"threshold": t["finest"], "criterion_threshold": s["criterion_threshold"]["finest"],
+                "N": t["N"], "dt": t["dt"], "quasi_static_threshold": s["quasi_static_threshold"],
+                "slack_threshold": s["slack_threshold"]["finest"],
+                "spread": t["spread"], "criterion_spread": s["criterion_threshold"]["spread"],
+                "slack_spread": s["slack_threshold"]["spread"],
+                "records": s["records"]["band"], "noise_floor": s["noise_floor"]["max"], **flags}
+    keys = {"claims.lowering_threshold.independence_rel": claim_th["independence_rel"],
+            "claims.lowering_threshold.violation_max": claim_th["violation_max"],
+            "lowering_threshold.thresholds.reaction_min": th["reaction_min"],
+            "lowering_threshold.thresholds.slack_tension": th["slack_tension"],
+            "lowering_threshold.thresholds.kinked_level": th["kinked_level"]}
+    ctrl = cl.control(f"the line lowered slowly (V = {s['control']['speed']:g} sqrt(g a)), where no kink can form",
+                      {**s["control"], **ctrl_flags}, ctrl_call)
+    return {"lowering-threshold": cl.entry(measured, keys, call, ctrl, inputs)}
