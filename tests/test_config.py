@@ -106,7 +106,10 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "lowering_threshold_summary"}
+    # the lowering threshold's reaction cut: its runs (the per-speed tallies) and its summary
+    assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.03)) == {
+        "lowering_threshold_run", "lowering_threshold_summary"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs
@@ -247,6 +250,10 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
         (lambda c: c["lowering"].__setitem__("speeds", [0.3, 0.9, 0.5]), "lowering.speeds", ["must rise"]),
         (lambda c: c["refinement"].__setitem__("order_min", 20.0), "refinement.order_min", ["below", "order_max"]),
         (lambda c: c["lowering"].__setitem__("frames_speed", 0.55), "lowering.frames_speed", ["speeds"]),
+        (lambda c: c["lowering_threshold"].__setitem__("speeds", [0.7, 0.9, 0.8]), "lowering_threshold.speeds",
+         ["must rise"]),
+        (lambda c: c["lowering_threshold"]["length"].__setitem__("fixed", 4.7), "lowering_threshold.length.fixed",
+         ["one of its values"]),
         (
             lambda c: c["fidelities"]["ci"]["folded_discrete"]["frames_run"].update(N=50, dt=4e-4),
             "fidelities.ci.folded_discrete.frames_run",

@@ -1,0 +1,70 @@
+"""Figures of the lowering threshold from rest, drawn from results/lowering/threshold*.
+
+- ``threshold``: the lines' thresholds (kinks, the criterion, slack) against N, dt and the
+  protocol's axes (initial height, length, ramp time), with this project's quasi-static estimate;
+- ``records``: every measuring record's floor reaction against the criterion
+  |s0'|/sqrt(sigma-/mu), with ``reaction_min`` and c = 1 (the test of ``projection_momentum``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from replicate.infra.provenance import read_csv, read_json
+
+from .common import plt, save
+
+KEYS = (("threshold", "kinks (reaction)", "o"), ("criterion_threshold", "criterion c > 1", "s"),
+        ("slack_threshold", "slack touchdown", "^"))
+AXES = (("N", "N (links)"), ("dt", r"dt / $\sqrt{a/g}$"), ("initial_height", "initial height h0 / a"),
+        ("length", "length L / a"), ("ramp_time", r"ramp time / $\sqrt{a/g}$"))
+
+
+def plot_all(inputs, figures: Mapping[str, str | Path]) -> list[Path]:
+    summary = read_json(inputs.summary)
+    return [_thresholds(summary, figures["threshold"]), _records(inputs.records, summary, figures["records"])]
+
+
+def _thresholds(s: dict, path) -> Path:
+    fig, axs = plt.subplots(1, len(AXES), figsize=(12.5, 3.0), sharey=True)
+    for ax, (axis, label) in zip(axs, AXES, strict=True):
+        for key, name, marker in KEYS:
+            by = s[key]["by_n"] if axis == "N" else s[key]["by_dt"] if axis == "dt" else s[key]["across"][axis]
+            pts = sorted((float(x), v) for x, v in by.items() if v is not None)
+            if pts:
+                ax.plot(*zip(*pts, strict=True), marker + "-", ms=4, label=name)
+        ax.axhline(s["quasi_static_threshold"], color="k", ls="--", lw=0.8, label="quasi-static estimate")
+        ax.set_xlabel(label)
+        if axis == "dt":
+            ax.set_xscale("log")
+    axs[0].set_ylabel(r"lowering speed / $\sqrt{g a}$")
+    axs[0].legend(fontsize=7)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def _records(paths, s: dict, path) -> Path:
+    th = s["provenance"]["config"]["thresholds"]
+    fig, ax = plt.subplots(figsize=(5.2, 3.6))
+    c_all, r_all = [], []
+    for p in paths:
+        c, _, _ = read_csv(p)
+        crit = np.array([np.nan if v is None else v for v in c["criterion"]], float)
+        reac = np.array([np.nan if v is None else v for v in c["reaction"]], float)
+        c_all.append(crit)
+        r_all.append(reac)
+    crit, reac = np.concatenate(c_all), np.concatenate(r_all)
+    ok = np.isfinite(crit) & np.isfinite(reac)
+    ax.scatter(crit[ok], np.abs(reac[ok]), s=3, alpha=0.4, color="C0", label="taut measuring records")
+    ax.axvline(1.0, color="k", lw=0.8, label="c = 1")
+    ax.axhline(th["reaction_min"], color="C3", lw=0.8, ls="--", label="reaction_min")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$|\dot s_0| / \sqrt{\sigma^-/\mu}$")
+    ax.set_ylabel(r"$|P\cdot N|$ / $\mu g a$")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return save(fig, path)

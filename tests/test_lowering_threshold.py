@@ -1,0 +1,137 @@
+"""The lowering threshold from rest: the ramped path, the measuring time, the threshold's reading
+and the claim's verdict and control."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import quad
+
+from replicate.chain_scenes import kink_records, touchdown
+from replicate.chain_scenes import lowering_threshold as lt
+from replicate.tasks import lowering_threshold as task
+
+
+def _smootherstep(u):
+    return 6 * u**5 - 15 * u**4 + 10 * u**3
+
+
+@pytest.mark.parametrize("t", [0.0, 0.3, 1.0, 1.7, 2.0, 2.5, 4.0])
+def test_ramped_path_against_a_quadrature_of_the_ramped_speed(t):
+    h0, v, ramp = 3.0, 0.8, 2.0
+    drop = quad(lambda s: v * _smootherstep(min(s / ramp, 1.0)), 0.0, t, points=[ramp] if t > ramp else None)[0]
+    y = lt.ramped_path(2.0, h0, v, ramp)(np.array([t]))
+    assert y[0, 0] == 2.0
+    assert y[0, 1] == pytest.approx(h0 - drop, abs=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(above=st.floats(0.1, 10.0), v=st.floats(0.05, 2.0), ramp=st.floats(0.1, 5.0))
+def test_the_ramp_starts_at_rest_and_ends_at_speed(above, v, ramp):
+    h0 = above + 2 * v * ramp  # the fairlead stays above the floor up to t = 2 ramp
+    path = lt.ramped_path(0.0, h0, v, ramp)
+    eps = 1e-6 * ramp
+    y = path(np.array([0.0, eps, ramp - eps, ramp, ramp + eps]))[:, 1]
+    assert y[0] == h0
+    assert (h0 - y[1]) / eps < 1e-9 * v + 1e-12  # at rest: the speed grows as t^3
+    assert (y[2] - y[4]) / (2 * eps) == pytest.approx(v, rel=1e-5)  # the speed V, continuously, at the ramp's end
+    assert np.all(np.diff(path(np.linspace(0, 2 * ramp, 50))[:, 1]) <= 0)
+
+
+def test_measuring_time_is_when_the_fairlead_passes_the_height():
+    t = lt.measuring_time(3.0, 0.9, 2.0, 1.0, 0.1)
+    assert t == pytest.approx(2.0 / 0.9 + 1.0)
+    assert lt.ramped_path(2.0, 3.0, 0.9, 2.0)(np.array([t]))[0, 1] == pytest.approx(1.0, abs=1e-12)
+
+
+def test_a_ramp_that_ends_inside_the_band_is_refused():
+    with pytest.raises(touchdown.TouchdownError, match="ramp_time"):
+        lt.measuring_time(1.6, 1.0, 1.2, 1.0, 0.1)  # still ramping at h = 1.0
+    with pytest.raises(touchdown.TouchdownError, match="ramp_time"):
+        lt.ramped_path(0.0, 1.0, 0.5, 0.0)
+
+
+def test_rising_crossing_is_linear_between_grid_points():
+    assert lt.rising_crossing([0.7, 0.8, 0.9], [0.0, 0.25, 0.75], 0.5) == pytest.approx(0.85)
+    assert lt.rising_crossing([0.7, 0.8, 0.9], [0.6, 0.2, 0.4], 0.5) is None  # starts above, never rises through
+    assert lt.rising_crossing([0.7, 0.8, 0.9, 1.0], [0.0, None, 0.2, 1.0], 0.5) == pytest.approx(0.9375)
+
+
+def test_relative_spread():
+    assert lt.relative_spread([0.9, 1.0, 1.05], 1.0) == pytest.approx(0.1)
+    assert lt.relative_spread([0.9, None], 1.0) is None
+    assert lt.relative_spread([0.9], None) is None
+
+
+def test_tally_of_reads_the_fractions_of_the_taut_records():
+    s = {"force": np.array([0.05, 0.0, 0.05, 0.0, 0.3, np.nan]),
+         "criterion": np.array([2.0, 2.0, 0.5, 0.5, np.inf, np.nan]),
+         "sigma": np.array([1.0, 1.0, 1.0, 1.0, 0.0, np.nan])}
+    t = lt.tally_of(s, np.ones(6, bool), 0.02, 0.05)
+    ref = kink_records.tally(s["force"], s["criterion"], s["sigma"], 0.02, 0.05)
+    assert {k: t[k] for k in ref} == ref
+    assert t["taut"] == 4 and t["slack"] == 1 and t["no_contact"] == 1
+    assert t["kinked_fraction"] == pytest.approx(0.5)  # two of four taut records with a reaction
+    assert t["criterion_fraction"] == pytest.approx(0.5)
+
+
+def test_the_quasi_static_estimate_at_a_over_h_1_is_root_3_over_2():
+    assert lt.quasi_static_threshold(1.0) == pytest.approx(math.sqrt(3) / 2, rel=1e-14)
+
+
+def test_the_catenary_at_rest_is_an_equilibrium_of_the_chain():
+    """The start of every run: the static catenary at rest with the tensioner H = 1; run with the
+    fairlead held (a ramp too slow to move it), its nodes stay at rest."""
+    line = touchdown.Line(length=4.5, height=3.0, fairlead=2.0, window=0.05)
+    path = lt.ramped_path(2.0, 3.0, 1e-9, 1.0)
+    r = touchdown.run(line, path, 90, 2e-3, 1.0, record_dt=0.05)
+    x0 = touchdown.catenary_line(90, 4.5, 3.0, 2.0)
+    sigma = r["series"]["sigma"]
+    assert np.max(np.abs(sigma - 1.0)) < 0.05  # the bottom's tension stays H
+    assert np.max(np.abs(r["frames"]["y"][-1] - x0[:, 1])) < 5e-3
+
+
+def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
+    rec = {"reaction_given_below": below_rate, "reaction_given_above": above_rate}
+    t = {"finest": 0.9 if found else None, "N": 450, "dt": 2e-3, "spread": spreads}
+    return {"threshold": t, "criterion_threshold": {"finest": 0.93, "spread": spreads},
+            "slack_threshold": {"finest": 1.05, "spread": spreads}, "quasi_static_threshold": 0.866,
+            "records": {"band": rec}, "noise_floor": {"max": 0.01, "below_reaction_min": floor_ok},
+            "control": {"speed": 0.3, "reaction_given_below": 0.0, "reaction_given_above": None}}
+
+
+TH = {"reaction_min": 0.02, "slack_tension": 0.05, "kinked_level": 0.5}
+CLAIM = {"independence_rel": 0.02, "violation_max": 0.05}
+SPREAD_OK = {"initial_height": 0.01, "length": 0.015, "ramp_time": 0.0}
+
+
+def test_the_claim_is_reproduced_only_with_an_independent_threshold_and_reactions_following_the_criterion():
+    c = task.threshold_claims(_summary(0.01, 0.6, SPREAD_OK), TH, CLAIM, [])["lowering-threshold"]
+    assert c["call"] == "reproduced"
+    assert c["control"]["call"] == "not reproduced"  # the slowly lowered line: no record above 1
+    moved = task.threshold_claims(_summary(0.01, 0.6, {**SPREAD_OK, "length": 0.11}), TH, CLAIM, [])
+    assert moved["lowering-threshold"]["call"] == "partly"
+    none = task.threshold_claims(_summary(0.01, 0.6, SPREAD_OK, found=False), TH, CLAIM, [])
+    assert none["lowering-threshold"]["call"] == "partly"
+    noisy = task.threshold_claims(_summary(0.01, 0.6, SPREAD_OK, floor_ok=False), TH, CLAIM, [])
+    assert noisy["lowering-threshold"]["call"] == "partly"  # a reaction cut inside the noise decides nothing
+    broken = task.threshold_claims(_summary(0.2, 0.6, SPREAD_OK), TH, CLAIM, [])
+    assert broken["lowering-threshold"]["call"] == "not reproduced"  # reactions below the criterion
+    assert set(c["thresholds"]) == {"claims.lowering_threshold.independence_rel",
+                                    "claims.lowering_threshold.violation_max",
+                                    "lowering_threshold.thresholds.reaction_min",
+                                    "lowering_threshold.thresholds.slack_tension",
+                                    "lowering_threshold.thresholds.kinked_level"}
+
+
+def test_the_sweep_is_the_n_and_dt_series_and_one_series_per_protocol_axis():
+    p = {"n_values": [225, 450, 900], "n_fixed": 450, "dt_values": [4e-3, 2e-3, 1e-3], "dt_fixed": 2e-3,
+         "initial_height": {"values": [2.6, 3.0, 3.4], "fixed": 3.0}, "length": {"values": [4.5, 5.0], "fixed": 4.5},
+         "ramp_time": {"values": [1.5, 2.0, 3.0], "fixed": 2.0}}
+    runs = task.sweep(p).runs()
+    assert len(runs) == 1 + 2 + 2 + 2 + 1 + 2  # the fixed line, and the others of each series
+    assert task.tag(runs[0]).startswith("N")
+    assert {task.tag(r) for r in runs} >= {"N450_dt0.002_h3_L4.5_T2", "N900_dt0.002_h3_L4.5_T2",
+                                           "N450_dt0.002_h3_L5_T2", "N450_dt0.002_h3_L4.5_T1.5"}
