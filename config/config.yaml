@@ -93,7 +93,8 @@ lowering_threshold:            # the line lowered from rest, its speed ramped to
   length: {values: [4.5, 5.0, 5.5], fixed: 4.5}           # the line's length, a
   ramp_time: {values: [1.5, 2.0, 3.0], fixed: 2.0}        # the time over which the speed is ramped to V, sqrt(a/g)
   thresholds:
-    reaction_min: 0.02         # a record whose floor reaction P.N exceeds this (mu g a) is kinked; above the noise floor
+    reaction_min: 0.03         # a record whose floor reaction |P.N| exceeds this (mu g a) is kinked: above the noise floor
+                               # (99 % of |P.N| on the slowly lowered line: 0.020 at N = 225, 0.011 at 450, 0.007 at 900)
     slack_tension: 0.05        # a record with sigma- at or below this (mu g a) is slack: apart, never a kink
     kinked_level: 0.5          # a line's threshold: the speed at which this fraction of its taut measuring records is kinked
 

@@ -108,7 +108,7 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
         "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "lowering_threshold_summary"}
     # the lowering threshold's reaction cut: its runs (the per-speed tallies) and its summary
-    assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.03)) == {
+    assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.04)) == {
         "lowering_threshold_run", "lowering_threshold_summary"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}

@@ -72,9 +72,24 @@ def test_tally_of_reads_the_fractions_of_the_taut_records():
     t = lt.tally_of(s, np.ones(6, bool), 0.02, 0.05)
     ref = kink_records.tally(s["force"], s["criterion"], s["sigma"], 0.02, 0.05)
     assert {k: t[k] for k in ref} == ref
-    assert t["taut"] == 4 and t["slack"] == 1 and t["no_contact"] == 1
+    assert (t["taut"], t["slack"], t["no_contact"]) == (4, 1, 1)
     assert t["kinked_fraction"] == pytest.approx(0.5)  # two of four taut records with a reaction
     assert t["criterion_fraction"] == pytest.approx(0.5)
+
+
+def test_the_surge_period_against_a_finite_difference_of_the_catenary():
+    """The laid part's surge: the tension at the touchdown against the laid end's position at a
+    fixed fairlead, by differences of the span and length of catenaries (an independent route)."""
+    h, length = 1.0, 4.5
+
+    def laid_end(a):  # the laid part's end, the fairlead at x = 0
+        return -a * math.acosh(1 + h / a) - (length - math.sqrt(h * h + 2 * a * h))
+
+    da = 1e-6
+    stiffness = 2 * da / (laid_end(1 - da) - laid_end(1 + da))  # mu g da / dx, restoring
+    mass = length - math.sqrt(3.0)
+    assert lt.surge_period(h, length) == pytest.approx(2 * math.pi * math.sqrt(mass / stiffness), rel=1e-8)
+    assert lt.surge_period(h, length) == pytest.approx(4.22, abs=0.01)
 
 
 def test_the_quasi_static_estimate_at_a_over_h_1_is_root_3_over_2():

@@ -1,8 +1,6 @@
-"""Rule lowering_threshold_run: one line lowered from rest at every configured speed."""
+"""Rule lowering_threshold_run: every line of the study lowered from rest at every configured speed."""
 from replicate.infra.logs import logged
-from replicate.tasks.lowering_threshold import threshold_one
+from replicate.tasks.lowering_threshold import threshold_runs
 
 with logged(snakemake.log[0]):
-    w, out = snakemake.wildcards, snakemake.output
-    threshold_one(int(w.N), float(w.dt), float(w.h0), float(w.L), float(w.T), snakemake.params.cfg, out.records,
-                  out.json)
+    threshold_runs(snakemake.params.cfg, snakemake.output.records, snakemake.output.json)

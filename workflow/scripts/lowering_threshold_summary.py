@@ -4,4 +4,5 @@ from replicate.tasks.lowering_threshold import threshold_summary
 
 with logged(snakemake.log[0]):
     out = snakemake.output
-    threshold_summary(snakemake.input.runs, snakemake.params.cfg, out.csv, out.tally, out.json, snakemake.params.claims)
+    threshold_summary(snakemake.input.lines, snakemake.params.cfg, out.csv, out.tally, out.json,
+                      snakemake.params.claims)

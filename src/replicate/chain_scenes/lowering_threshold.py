@@ -119,6 +119,20 @@ def relative_spread(values: Sequence[float | None], reference: float | None) -> 
     return float(max(abs(v / reference - 1.0) for v in values))
 
 
+def surge_period(height: float, length: float) -> float:
+    """This project's estimate of the period of the line's slowest mode, the laid part surging
+    on the catenary under the constant tension H = mu g a (a = 1): moving the laid part's end by
+    dx changes the catenary's parameter by da = dx / (dX/da - dL_s/da) (X the catenary's span,
+    L_s its length, at a fixed fairlead), so the tension at the touchdown by mu g da; with the
+    laid part's mass mu (L - L_s) alone (the suspended part's share of the inertia neglected, a
+    lower bound), T = 2 pi sqrt((L - L_s) (dX/da - dL_s/da)).  Undamped on a smooth floor: a
+    start that is not slow compared with it leaves it ringing."""
+    _, length, height, a, suspended = touchdown._suspended(2, length, height, 1.0)
+    r = height / a
+    dspan = math.acosh(1 + r) - r / math.sqrt(r * r + 2 * r)  # dX/da
+    return 2 * math.pi * math.sqrt((length - suspended) * (dspan - height / suspended))
+
+
 def quasi_static_threshold(height: float) -> float:
     """This project's quasi-static estimate of the threshold at the fairlead height ``height``
     (a = 1): V_c = sqrt(h) sqrt(q (1 + q)), q = 1/(1 + h) (``lowering_critical_speed``)."""

@@ -46,17 +46,12 @@ def _thresholds(s: dict, path) -> Path:
     return save(fig, path)
 
 
-def _records(paths, s: dict, path) -> Path:
+def _records(records_csv, s: dict, path) -> Path:
     th = s["provenance"]["config"]["thresholds"]
     fig, ax = plt.subplots(figsize=(5.2, 3.6))
-    c_all, r_all = [], []
-    for p in paths:
-        c, _, _ = read_csv(p)
-        crit = np.array([np.nan if v is None else v for v in c["criterion"]], float)
-        reac = np.array([np.nan if v is None else v for v in c["reaction"]], float)
-        c_all.append(crit)
-        r_all.append(reac)
-    crit, reac = np.concatenate(c_all), np.concatenate(r_all)
+    c, _, _ = read_csv(records_csv)
+    crit = np.array([np.nan if v is None else v for v in c["criterion"]], float)
+    reac = np.array([np.nan if v is None else v for v in c["reaction"]], float)
     ok = np.isfinite(crit) & np.isfinite(reac)
     ax.scatter(crit[ok], np.abs(reac[ok]), s=3, alpha=0.4, color="C0", label="taut measuring records")
     ax.axvline(1.0, color="k", lw=0.8, label="c = 1")

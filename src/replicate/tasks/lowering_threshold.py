@@ -20,6 +20,7 @@ AXES = ("initial_height", "length", "ramp_time")
 COUNTS = ("above_with_reaction", "above_without_reaction", "below_with_reaction", "below_without_reaction",
           "slack", "no_contact", "taut")
 RECORD_COLUMNS = {
+    "N": "1", "dt": "sqrt(a/g)", "initial_height": "a", "length": "a", "ramp_time": "sqrt(a/g)",
     "speed": SPEED + " (lowering speed V)", "t": "sqrt(a/g)", "fairlead_y": "a", "in_band": "1 (0/1)",
     "reaction": FORCE + " (floor's concentrated reaction P.N)", "criterion": "1 (|s0'| / sqrt(sigma-/mu))",
     "sigma": FORCE + " (sigma-)", "jump_deg": "deg", "touchdown_speed": SPEED + " (|s0'|)",
@@ -31,6 +32,8 @@ THRESHOLD_COLUMNS = {
     "slack_threshold": SPEED + " (half the measuring records slack, sigma- <= slack_tension; measured)",
     "quasi_static_threshold": SPEED + " (this project's quasi-static estimate)",
     "noise_floor": FORCE + " (99 % of |P.N| on the slowly lowered line; empty off the fixed line)",
+    "sigma_median": FORCE + " (sigma- over the measuring records, median over the speeds; H = 1)",
+    "surge_period_at_measuring_height": "sqrt(a/g) (the laid part's surge on the catenary, this project's estimate)",
     "wall_time_s": "s",
 }
 TALLY_COLUMNS = {
@@ -64,11 +67,11 @@ def _records(speed: float, s: dict) -> dict:
             "sigma": s["sigma"][m], "jump_deg": np.degrees(s["jump"][m]), "touchdown_speed": np.abs(s["speed"][m])}
 
 
-def threshold_one(n_links: int, dt: float, h0: float, length: float, ramp_time: float, params: dict,
-                  records_csv, out_json) -> dict:
+def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: float, params: dict) -> tuple[dict, dict]:
     """Lower one line from rest at every speed of ``speeds``: per speed the tally of its
     measuring records and of all its records; on the fixed line, also at ``slow_speed`` (the
-    noise floor of the reaction and the claim's control)."""
+    noise floor of the reaction and the claim's control).  Returns the line's results and its
+    measuring records (columns of :data:`RECORD_COLUMNS`)."""
     line, th = _line(params, h0, length), params["thresholds"]
     fixed = all(math.isclose(v, params[a]["fixed"]) for a, v in zip(AXES, (h0, length, ramp_time), strict=True))
     speeds = sorted(params["speeds"]) + ([params["slow_speed"]] if fixed else [])
@@ -89,21 +92,40 @@ def threshold_one(n_links: int, dt: float, h0: float, length: float, ramp_time: 
         per.append(row)
         rec.append(_records(v, s))
     grid = [p for p in per if not p["control"]]
+    vs = [p["speed"] for p in grid]
+    level = th["kinked_level"]
     out = {"N": n_links, "dt": dt, "initial_height": h0, "length": length, "ramp_time": ramp_time,
            "speeds": per, "wall_time_s": wall,
-           "threshold": lt.rising_crossing([p["speed"] for p in grid], [p["band"]["kinked_fraction"] for p in grid],
-                                           th["kinked_level"]),
-           "criterion_threshold": lt.rising_crossing([p["speed"] for p in grid],
-                                                     [p["band"]["criterion_fraction"] for p in grid],
-                                                     th["kinked_level"]),
-           "slack_threshold": lt.rising_crossing([p["speed"] for p in grid], [_slack(p["band"]) for p in grid],
-                                                 th["kinked_level"]),
-           "noise_floor": next((p["noise_floor"] for p in per if p["control"]), None)}
-    prov = provenance(params, wall, N=n_links, dt=dt, initial_height=h0, length=length, ramp_time=ramp_time)
-    cols = {k: [finite_or_none(v) for v in np.concatenate([r[k] for r in rec])] for k in RECORD_COLUMNS}
-    write_csv(records_csv, cols, RECORD_COLUMNS, prov)  # empty: no value (slack: no criterion)
-    write_json(out_json, out, prov)
-    return out
+           "threshold": lt.rising_crossing(vs, [p["band"]["kinked_fraction"] for p in grid], level),
+           "criterion_threshold": lt.rising_crossing(vs, [p["band"]["criterion_fraction"] for p in grid], level),
+           "slack_threshold": lt.rising_crossing(vs, [_slack(p["band"]) for p in grid], level),
+           "noise_floor": next((p["noise_floor"] for p in per if p["control"]), None),
+           "sigma_median": _median([p["sigma_median"] for p in grid if p["sigma_median"] is not None]),
+           "surge_period_at_measuring_height": lt.surge_period(params["measure_height"], length),
+           "surge_period_at_start": lt.surge_period(h0, length)}
+    cols = {k: np.concatenate([r[k] for r in rec]) for k in RECORD_COLUMNS if k not in LINE_KEYS}
+    n = len(cols["speed"])
+    cols.update({k: np.full(n, out[k], float) for k in LINE_KEYS})
+    return out, cols
+
+
+LINE_KEYS = ("N", "dt", "initial_height", "length", "ramp_time")
+
+
+def threshold_runs(params: dict, records_csv, out_json) -> dict:
+    """Every line of the study (:func:`sweep`), one after another: their results (``out_json``)
+    and their measuring records (``records_csv``: empty where a record has no value)."""
+    lines, recs = [], []
+    for run in sweep(params).runs():
+        out, cols = line_study(run["N"], run["dt"], run["initial_height"], run["length"], run["ramp_time"], params)
+        lines.append(out)
+        recs.append(cols)
+    wall = sum(x["wall_time_s"] for x in lines)
+    prov = provenance(params, wall)
+    cols = {k: [finite_or_none(v) for v in np.concatenate([r[k] for r in recs])] for k in RECORD_COLUMNS}
+    write_csv(records_csv, cols, RECORD_COLUMNS, prov)
+    write_json(out_json, {"lines": lines, "wall_time_s": wall}, prov)
+    return {"lines": lines}
 
 
 def _slack(t: dict) -> float | None:
@@ -130,12 +152,12 @@ def _rates(c: dict) -> dict:
             "above": above, "below": below}
 
 
-def threshold_summary(inputs: list[str | Path], params: dict, out_csv, tally_csv, out_json,
+def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, out_json,
                       claim_thresholds: dict) -> dict:
     """The thresholds of every line (``threshold.csv``), the per-speed tallies (``tally.csv``),
     their studies in N and dt and across the initial height, the length and the ramp time,
     the pooled per-record table of ``projection_momentum`` and the claims block."""
-    lines = [read_json(p) for p in inputs]
+    lines = list(read_json(lines_json)["lines"])
     wall = sum(x["wall_time_s"] for x in lines)
     qs = lt.quasi_static_threshold(params["measure_height"])
     prov = provenance(params, wall, quasi_static_threshold=qs)
@@ -155,13 +177,14 @@ def threshold_summary(inputs: list[str | Path], params: dict, out_csv, tally_csv
 
         st = study(sw.along(lines, "N", q), sw.along(lines, "dt", q), gate=gate)
         fixed_line = sw.along(lines, "N")[-1]
-        across = {a: {str(x[a]): x[key] for x in sw.along(lines, a)} for a in AXES}
+        across = {a: {f"{x[a]:g}": x[key] for x in sw.along(lines, a)} for a in AXES}
+        at_fixed = {a: across[a][f"{params[a]['fixed']:g}"] for a in AXES}
         out[key] = {"finest": st.finest, "N": fixed_line["N"], "dt": fixed_line["dt"], "richardson": st.richardson,
                     "reason": st.reason, "change_in_n": st.change_in_n, "change_in_dt": st.change_in_dt,
                     "by_n": {str(x["N"]): x[key] for x in sw.along(lines, "N")},
                     "by_dt": {str(x["dt"]): x[key] for x in sw.along(lines, "dt")},
                     "across": across,
-                    "spread": {a: lt.relative_spread(list(across[a].values()), st.finest) for a in AXES}}
+                    "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES}}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
     out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
@@ -171,7 +194,7 @@ def threshold_summary(inputs: list[str | Path], params: dict, out_csv, tally_csv
     out["noise_floor"]["below_reaction_min"] = (out["noise_floor"]["max"] is not None
                                                 and out["noise_floor"]["max"] < params["thresholds"]["reaction_min"])
     out["control"] = {"speed": params["slow_speed"], **_pool(control, "band"), **_rates(_pool(control, "band"))}
-    out["claims"] = threshold_claims(out, params["thresholds"], claim_thresholds, cl.relative(inputs, out_json))
+    out["claims"] = threshold_claims(out, params["thresholds"], claim_thresholds, cl.relative([lines_json], out_json))
     write_json(out_json, out, prov)
     return out
 
