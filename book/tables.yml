@@ -693,6 +693,50 @@ bubble_kinks:
   - header: wall time (s)
     field: wall_time_s
     format: .1f
+lowering_threshold:
+  csv: lowering/threshold.csv
+  columns:
+  - header: "h0"
+    field: initial_height
+    format: g
+  - header: "L"
+    field: length
+    format: g
+  - header: "ramp time"
+    field: ramp_time
+    format: g
+  - header: "N"
+    field: N
+    format: .0f
+  - header: "dt"
+    field: dt
+    format: g
+  - header: "kinks (V)"
+    field: threshold
+    format: .3f
+    default: "none"
+  - header: "criterion (V)"
+    field: criterion_threshold
+    format: .3f
+    default: "none"
+  - header: "slack (V)"
+    field: slack_threshold
+    format: .3f
+    default: "none"
+  - header: "sigma- (median)"
+    field: sigma_median
+    format: .2f
+    default: "–"
+  - header: "surge period at a/h = 1"
+    field: surge_period_at_measuring_height
+    format: .1f
+  - header: "noise floor"
+    field: noise_floor
+    format: .4f
+    default: "–"
+  - header: "wall time (s)"
+    field: wall_time_s
+    format: .1f
 lowering_touchdown:
   csv: lowering/touchdown.csv
   columns:

@@ -176,6 +176,63 @@ lowering_height: {source: lowering/summary.json#provenance.config.line.height, f
 lowering_measure_height: {source: lowering/summary.json#provenance.config.measure_height, format: g}
 lowering_frames_speed: {source: lowering/summary.json#provenance.config.frames_speed, format: g}
 lowering_wall: {source: lowering/summary.json#wall_time_s, format: .1f}
+# the lowering threshold from rest (lowering_threshold_summary)
+lt_h0: {source: lowering/threshold_summary.json#provenance.config.initial_height.fixed, format: g}
+lt_h0_values: {source: lowering/threshold_summary.json#provenance.config.initial_height.values, format: g}
+lt_length: {source: lowering/threshold_summary.json#provenance.config.length.fixed, format: g}
+lt_length_values: {source: lowering/threshold_summary.json#provenance.config.length.values, format: g}
+lt_ramp: {source: lowering/threshold_summary.json#provenance.config.ramp_time.fixed, format: g}
+lt_ramp_values: {source: lowering/threshold_summary.json#provenance.config.ramp_time.values, format: g}
+lt_hm: {source: lowering/threshold_summary.json#provenance.config.measure_height, format: g}
+lt_band: {source: lowering/threshold_summary.json#provenance.config.band, format: g}
+lt_speeds: {source: lowering/threshold_summary.json#provenance.config.speeds, format: g}
+lt_slow: {source: lowering/threshold_summary.json#provenance.config.slow_speed, format: g}
+lt_reaction_min: {source: lowering/threshold_summary.json#provenance.config.thresholds.reaction_min, format: g}
+lt_slack_tension: {source: lowering/threshold_summary.json#provenance.config.thresholds.slack_tension, format: g}
+lt_level: {source: lowering/threshold_summary.json#provenance.config.thresholds.kinked_level, format: g}
+lt_noise: {source: lowering/threshold_summary.json#noise_floor.by_run, format: .4f}
+lt_noise_ok: lowering/threshold_summary.json#noise_floor.below_reaction_min
+lt_qs: {source: lowering/threshold_summary.json#quasi_static_threshold, format: .4f}
+lt_threshold: {source: lowering/threshold_summary.json#threshold.finest, format: .3f}
+lt_threshold_by_n: {source: lowering/threshold_summary.json#threshold.by_n, format: .3f}
+lt_n: lowering/threshold_summary.json#criterion_threshold.N
+lt_dt: {source: lowering/threshold_summary.json#criterion_threshold.dt, format: g}
+lt_crit: {source: lowering/threshold_summary.json#criterion_threshold.finest, format: .3f}
+lt_crit_by_n: {source: lowering/threshold_summary.json#criterion_threshold.by_n, format: .3f}
+lt_crit_by_dt: {source: lowering/threshold_summary.json#criterion_threshold.by_dt, format: .3f}
+lt_crit_reason: lowering/threshold_summary.json#criterion_threshold.reason
+lt_crit_h0: {source: lowering/threshold_summary.json#criterion_threshold.across.initial_height, format: .3f}
+lt_crit_length: {source: lowering/threshold_summary.json#criterion_threshold.across.length, format: .3f}
+lt_crit_ramp: {source: lowering/threshold_summary.json#criterion_threshold.across.ramp_time, format: .3f}
+lt_crit_spread: {source: lowering/threshold_summary.json#criterion_threshold.spread, format: .3f}
+lt_slack: {source: lowering/threshold_summary.json#slack_threshold.finest, format: .3f}
+lt_slack_by_n: {source: lowering/threshold_summary.json#slack_threshold.by_n, format: .3f}
+lt_slack_by_dt: {source: lowering/threshold_summary.json#slack_threshold.by_dt, format: .3f}
+lt_slack_h0: {source: lowering/threshold_summary.json#slack_threshold.across.initial_height, format: .3f}
+lt_slack_length: {source: lowering/threshold_summary.json#slack_threshold.across.length, format: .3f}
+lt_slack_ramp: {source: lowering/threshold_summary.json#slack_threshold.across.ramp_time, format: .3f}
+lt_slack_spread: {source: lowering/threshold_summary.json#slack_threshold.spread, format: .3f}
+lt_above: lowering/threshold_summary.json#records.band.above
+lt_below: lowering/threshold_summary.json#records.band.below
+lt_slack_records: lowering/threshold_summary.json#records.band.slack
+lt_rate_above: {source: lowering/threshold_summary.json#records.band.reaction_given_above, format: .3f}
+lt_rate_below: {source: lowering/threshold_summary.json#records.band.reaction_given_below, format: .3f}
+lt_all_rate_above: {source: lowering/threshold_summary.json#records.all.reaction_given_above, format: .3f}
+lt_all_rate_below: {source: lowering/threshold_summary.json#records.all.reaction_given_below, format: .3f}
+lt_control_below: {source: lowering/threshold_summary.json#control.reaction_given_below, format: .3f}
+lt_control_records: lowering/threshold_summary.json#control.taut
+lt_sigma: {source: lowering/threshold_summary.json#fixed_line.sigma_median, format: .2f}
+lt_sigma_length: {source: lowering/threshold_summary.json#sigma_median_across.length, format: .2f}
+lt_sigma_ramp: {source: lowering/threshold_summary.json#sigma_median_across.ramp_time, format: .2f}
+lt_surge_start: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_start, format: .1f}
+lt_surge_measure: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_measuring_height, format: .1f}
+lt_ramp_over_surge: {source: lowering/threshold_summary.json#fixed_line.ramp_over_surge_period, format: .2f}
+lt_runs: lowering/threshold_summary.json#runs
+lt_lines: lowering/threshold_summary.json#lines
+lt_wall: {source: lowering/threshold_summary.json#wall_time_s, format: .1f}
+lt_tol: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.independence_rel]', format: g}
+cl_lt2_independent: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independent, style: yesno}
+cl_lt2_follows: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.reactions_follow_criterion, style: yesno}
 vibration_amplitude: {source: vibration/summary.json#provenance.config.amplitude, format: g}
 vibration_omega: {source: vibration/summary.json#provenance.config.omega, format: g}
 vibration_down: {source: vibration/summary.json#parts.down, format: .3g}
@@ -379,13 +436,14 @@ cl_if_vibration: {source: vibration/summary.json#claims.impact-force.measured.fo
 cl_impact_force_verdict: {source: status/status.json#by_id.impact-force.verdict, style: bold}
 cl_impact_force_thresholds: {source: status/status.json#by_id.impact-force.thresholds, format: g}
 cl_impact_force_control: status/status.json#by_id.impact-force.control_summary
-cl_lt_n: lowering/summary.json#claims.lowering-threshold.measured.N
-cl_lt_crit: {source: lowering/summary.json#claims.lowering-threshold.measured.criterion_threshold, format: .3f}
-cl_lt_force: {source: lowering/summary.json#claims.lowering-threshold.measured.force_threshold, format: .3f}
-cl_lt_agree: {source: lowering/summary.json#claims.lowering-threshold.measured.agree, style: yesno}
-cl_lt_vc: {source: lowering/summary.json#claims.lowering-threshold.measured.predicted, format: .3f}
-cl_lt_near: {source: lowering/summary.json#claims.lowering-threshold.measured.near_prediction, style: yesno}
-cl_lt_qs: {source: lowering/summary.json#claims.lowering-threshold.measured.quasi_static_speed_error_below_threshold, format: .0%}
+cl_lt_threshold: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.threshold, format: .3f}
+cl_lt_crit: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.criterion_threshold, format: .3f}
+cl_lt_slack: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.slack_threshold, format: .3f}
+cl_lt_n: lowering/threshold_summary.json#claims.lowering-threshold.measured.N
+cl_lt_vc: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.quasi_static_threshold, format: .3f}
+cl_lt_spread: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.criterion_spread, format: .3f}
+cl_lt_above: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.records.reaction_given_above, format: .3f}
+cl_lt_below: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.records.reaction_given_below, format: .3f}
 cl_lowering_threshold_verdict: {source: status/status.json#by_id.lowering-threshold.verdict, style: bold}
 cl_lowering_threshold_thresholds: {source: status/status.json#by_id.lowering-threshold.thresholds, format: g}
 cl_lowering_threshold_control: status/status.json#by_id.lowering-threshold.control_summary

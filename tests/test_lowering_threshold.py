@@ -66,15 +66,15 @@ def test_relative_spread():
 
 
 def test_tally_of_reads_the_fractions_of_the_taut_records():
-    s = {"force": np.array([0.05, 0.0, 0.05, 0.0, 0.3, np.nan]),
-         "criterion": np.array([2.0, 2.0, 0.5, 0.5, np.inf, np.nan]),
-         "sigma": np.array([1.0, 1.0, 1.0, 1.0, 0.0, np.nan])}
-    t = lt.tally_of(s, np.ones(6, bool), 0.02, 0.05)
+    s = {"force": np.array([0.05, 0.0, 0.0, 0.05, 0.0, 0.3, np.nan]),
+         "criterion": np.array([2.0, 2.0, 3.0, 0.5, 0.5, np.inf, np.nan]),
+         "sigma": np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0, np.nan])}
+    t = lt.tally_of(s, np.ones(7, bool), 0.02, 0.05)
     ref = kink_records.tally(s["force"], s["criterion"], s["sigma"], 0.02, 0.05)
     assert {k: t[k] for k in ref} == ref
-    assert (t["taut"], t["slack"], t["no_contact"]) == (4, 1, 1)
-    assert t["kinked_fraction"] == pytest.approx(0.5)  # two of four taut records with a reaction
-    assert t["criterion_fraction"] == pytest.approx(0.5)
+    assert (t["taut"], t["slack"], t["no_contact"]) == (5, 1, 1)
+    assert t["kinked_fraction"] == pytest.approx(2 / 5)  # two of five taut records with a reaction
+    assert t["criterion_fraction"] == pytest.approx(3 / 5)  # three above the criterion
 
 
 def test_the_surge_period_against_a_finite_difference_of_the_catenary():

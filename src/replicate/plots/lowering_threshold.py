@@ -36,10 +36,15 @@ def _thresholds(s: dict, path) -> Path:
             pts = sorted((float(x), v) for x, v in by.items() if v is not None)
             if pts:
                 ax.plot(*zip(*pts, strict=True), marker + "-", ms=4, label=name)
+            elif axis == "N":
+                ax.plot([], [], marker, label=f"{name}: none in the grid")
         ax.axhline(s["quasi_static_threshold"], color="k", ls="--", lw=0.8, label="quasi-static estimate")
         ax.set_xlabel(label)
         if axis == "dt":
             ax.set_xscale("log")
+            ax.minorticks_off()
+            ticks = sorted(float(x) for x in s["criterion_threshold"]["by_dt"])
+            ax.set_xticks(ticks, [f"{x:g}" for x in ticks])
     axs[0].set_ylabel(r"lowering speed / $\sqrt{g a}$")
     axs[0].legend(fontsize=7)
     fig.tight_layout()

@@ -185,6 +185,11 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
                     "by_dt": {str(x["dt"]): x[key] for x in sw.along(lines, "dt")},
                     "across": across,
                     "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES}}
+    fixed_line = sw.along(lines, "N")[[x["N"] for x in sw.along(lines, "N")].index(params["n_fixed"])]
+    out["fixed_line"] = {k: fixed_line[k] for k in (*LINE_KEYS, "sigma_median", "surge_period_at_measuring_height",
+                                                    "surge_period_at_start")}
+    out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
+    out["sigma_median_across"] = {a: {f"{x[a]:g}": x["sigma_median"] for x in sw.along(lines, a)} for a in AXES}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
     out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
