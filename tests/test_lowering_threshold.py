@@ -150,3 +150,52 @@ def test_the_sweep_is_the_n_and_dt_series_and_one_series_per_protocol_axis():
     assert task.tag(runs[0]).startswith("N")
     assert {task.tag(r) for r in runs} >= {"N450_dt0.002_h3_L4.5_T2", "N900_dt0.002_h3_L4.5_T2",
                                            "N450_dt0.002_h3_L5_T2", "N450_dt0.002_h3_L4.5_T1.5"}
+
+
+def _fake_line(run, crit, slack):
+    counts = {"above_with_reaction": 3, "above_without_reaction": 7, "below_with_reaction": 0,
+              "below_without_reaction": 10, "slack": 2, "no_contact": 0, "taut": 20,
+              "kinked_fraction": 0.15, "criterion_fraction": 0.5}
+    fixed = (run["initial_height"], run["length"], run["ramp_time"]) == (3.0, 4.5, 2.0)
+    speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts}]
+    if fixed:
+        quiet = {**counts, "above_with_reaction": 0, "above_without_reaction": 0, "below_with_reaction": 0,
+                 "below_without_reaction": 20}
+        speeds.append({"speed": 0.3, "control": True, "wall_time_s": 0.1, "band": quiet, "all": quiet,
+                       "noise_floor": 0.01})
+    return {**run, "speeds": speeds, "wall_time_s": 0.2, "threshold": None, "criterion_threshold": crit,
+            "slack_threshold": slack, "noise_floor": 0.01 if fixed else None, "sigma_median": 0.7,
+            "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6}
+
+
+def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
+    from replicate.infra.provenance import read_csv, read_json, write_json
+
+    p = {"n_values": [225, 450, 900], "n_fixed": 450, "dt_values": [4e-3, 2e-3, 1e-3], "dt_fixed": 2e-3,
+         "initial_height": {"values": [2.6, 3.0, 3.4], "fixed": 3.0}, "length": {"values": [4.5, 5.0], "fixed": 4.5},
+         "ramp_time": {"values": [1.5, 2.0], "fixed": 2.0}, "measure_height": 1.0, "slow_speed": 0.3,
+         "thresholds": TH, "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
+    lines = []
+    for run in task.sweep(p).runs():
+        crit = 0.9 * (1.1 if run["length"] == 5.0 else 1.0) * (1.0 + 0.01 * (run["N"] == 900))
+        lines.append(_fake_line(run, crit, None if run["ramp_time"] == 1.5 else 1.05))
+    write_json(tmp_path / "lines.json", {"lines": lines}, {"config": p})
+    s = task.threshold_summary(tmp_path / "lines.json", p, tmp_path / "t.csv", tmp_path / "tally.csv",
+                               tmp_path / "s.json", CLAIM)
+    c = s["criterion_threshold"]
+    assert c["N"] == 900  # the finest of the N series
+    assert c["finest"] == pytest.approx(0.909)
+    assert c["spread"]["length"] == pytest.approx(0.1)  # against the fixed line (N = 450), not the finest N
+    assert c["spread"]["initial_height"] == pytest.approx(0.0)
+    assert s["slack_threshold"]["spread"]["ramp_time"] is None  # a line without a threshold
+    assert s["records"]["band"]["reaction_given_below"] == 0.0
+    assert s["records"]["band"]["reaction_given_above"] == pytest.approx(0.3)
+    assert s["noise_floor"]["below_reaction_min"] is True
+    assert s["fixed_line"]["ramp_over_surge_period"] == pytest.approx(2.0 / 3.6)
+    claim = read_json(tmp_path / "s.json")["claims"]["lowering-threshold"]
+    assert claim["call"] == "partly"  # reactions follow the criterion; no kink threshold was found
+    assert claim["control"]["call"] == "not reproduced"
+    cols, units, _ = read_csv(tmp_path / "t.csv")
+    assert {"initial_height", "length", "ramp_time", "N", "dt", "threshold"} <= set(cols)
+    assert units["threshold"].startswith("sqrt(g a)")
+    assert len(read_csv(tmp_path / "tally.csv")[0]["speed"]) == 2 * sum(len(x["speeds"]) for x in lines)
