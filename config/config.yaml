@@ -194,7 +194,7 @@ fidelities:
     # the contact scenes as at ci (25 s in all): coarser chains do not yet tell smooth from kinked
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
-    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 225, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
@@ -276,7 +276,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
-    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 225, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 200
@@ -358,7 +358,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
-    # the lowering threshold from rest: the protocol series at N = 450, dt = 1e-3 (at ci, N = 225, dt = 2e-3)
+    # the lowering threshold from rest: the protocol series at N = 450, dt = 1e-3 (at ci and draft, dt = 2e-3)
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
