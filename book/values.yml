@@ -231,6 +231,7 @@ lt_runs: lowering/threshold_summary.json#runs
 lt_lines: lowering/threshold_summary.json#lines
 lt_wall: {source: lowering/threshold_summary.json#wall_time_s, format: .1f}
 lt_tol: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.independence_rel]', format: g}
+lt_violation_max: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.violation_max]', format: g}
 cl_lt2_independent: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independent, style: yesno}
 cl_lt2_follows: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.reactions_follow_criterion, style: yesno}
 vibration_amplitude: {source: vibration/summary.json#provenance.config.amplitude, format: g}
