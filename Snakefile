@@ -18,6 +18,7 @@ include: "workflow/rules/chain.smk"
 include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
 include: "workflow/rules/touchdown.smk"
+include: "workflow/rules/vibration_sweep.smk"
 include: "workflow/rules/moving_string.smk"
 include: "workflow/rules/book.smk"
 
@@ -38,6 +39,7 @@ rule all:
         "results/bubble/characteristics.json",
         "results/lowering/touchdown.csv",
         "results/vibration/phases.csv",
+        "results/vibration/sweep.csv",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -164,6 +164,11 @@ claims:
   section: VI
   statement: >-
     A vibrated pendant chain kinks at touchdown during sufficiently rapid downward motion and picks up
-    smoothly during upward motion (Gobat & Grosenbaugh).
-  paper: prose of section VI
-  source: vibration/summary.json#claims.vibrated-touchdown
+    smoothly during upward motion (Gobat & Grosenbaugh's observation). Tested on a taut line
+    ($A\omega^2 < g$) swept over the forcing: a run kinks if enough of its taut laying records carry a
+    floor reaction with $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$ (slack records apart, never a kink), and a
+    threshold in the fairlead's speed $A\omega$ is found if some runs kink and slower ones do not; the
+    pick-up is smooth if its turn width converges in $N$. Control: $A\omega^2 > g$, the width read at its
+    slack landing.
+  paper: prose of section VI; the kink criterion of projection_momentum
+  source: vibration/sweep.json#claims.vibrated-touchdown

@@ -95,6 +95,20 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
   bins: 12                     # phase bins
   thresholds:                  # as the bubble's; force: a concentrated floor force above this counts, mu g a
     {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, falling_ratio: 0.8, force: 0.005}
+  sweep:                       # the taut sweep (replicate.tasks.vibration_sweep): A omega^2 < g at every point
+    line: {length: 5.0, height: 2.0, fairlead: 3.0, window: 0.05, anchored: false}  # held by the tensioner H = mu g a
+    omegas: [0.6, 1.0]         # sqrt(g/a)
+    peak_speeds: [0.24, 0.48, 0.72, 0.96]   # the fairlead's A omega, sqrt(g a): A = speed / omega
+    control: {omega: 1.25, amplitude: 0.8}  # A omega^2 = 1.25 g: the bottom goes slack
+    study: {omega: 0.6, peak_speed: 0.48}   # the sweep point whose pick-up width is refined in N
+    ramp_periods: 0.5          # the amplitude ramped in over this many periods, then forgotten
+    measure_periods: 1.0       # records measured after the ramp
+    thresholds:
+      reaction_min: 0.05       # mu g a: a floor reaction above this counts (above the measured noise floor)
+      slack_tension: 0.05      # mu g a: sigma- at or below this is slack (no wave speed), never a kink
+      kinked_fraction: 0.1     # a run kinks at touchdown if this share of its taut laying records is kinked
+      turn_angle_deg: 10.0     # the turn width: arclength from the touchdown to this tangent angle
+      width_rel_tol: 0.1       # a turn width has converged in N if its error estimate is within this fraction
 
 # When a summary reports a Richardson extrapolate in N (replicate.numerics.refinement.study): its measured
 # order within [order_min, order_max] and, with four values or more, its error estimate below
@@ -176,6 +190,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    vibration_sweep: {n_values: [50, 100, 200], n_fixed: 100, dt_fixed: 4.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -257,6 +272,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    vibration_sweep: {n_values: [100, 200, 400], n_fixed: 200, dt_fixed: 2.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -340,6 +356,7 @@ fidelities:
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    vibration_sweep: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 400
       n_stiffness: 200

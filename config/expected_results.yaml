@@ -236,4 +236,4 @@ claims:
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
-  vibrated-touchdown: partly       # no reaction at the upward pick-up; its bend keeps its length at publication, still narrows at ci
+  vibrated-touchdown: partly       # the taut sweep: the pick-up width converges in N; no taut laying kinks, the bottom goes slack first

@@ -10,7 +10,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "folded_discrete": FOLDED_DISCRETE_FIGURES,
     "peers": ["peers"],
     "bubble": BUBBLE_FIGURES,
-    "touchdown": TOUCHDOWN_FIGURES,
+    "touchdown": TOUCHDOWN_FIGURES + VIBRATION_SWEEP_FIGURES,
 }
 BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,
                    "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}

@@ -277,6 +277,17 @@ $defs:
       bubble: {$ref: "#/$defs/contact_numerics"}
       lowering: {$ref: "#/$defs/contact_numerics"}
       vibration: {$ref: "#/$defs/contact_numerics"}
+      vibration_sweep:
+        type: object
+        additionalProperties: false
+        required: [n_values, n_fixed, dt_fixed, record_dt, max_halvings]
+        description: the taut vibration sweep's runs at (n_fixed, dt_fixed), its pick-up width along n_values
+        properties:
+          n_values: {$ref: "#/$defs/link_counts"}
+          n_fixed: {$ref: "#/$defs/links"}
+          dt_fixed: {$ref: "#/$defs/time_step"}
+          record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
+          max_halvings: {type: integer, minimum: 0, maximum: 10}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
       peers: {$ref: "#/$defs/peers_numerics"}
@@ -453,8 +464,46 @@ properties:
   vibration:
     type: object
     additionalProperties: false
-    required: [line, amplitude, omega, periods, bins, thresholds]
+    required: [line, amplitude, omega, periods, bins, thresholds, sweep]
     properties:
+      sweep:
+        type: object
+        additionalProperties: false
+        required: [line, omegas, peak_speeds, control, study, ramp_periods, measure_periods, thresholds]
+        description: the taut sweep (replicate.tasks.vibration_sweep); A omega^2 = peak_speed omega < 1 at every point
+        properties:
+          line: {$ref: "#/$defs/line"}
+          omegas: {type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}}
+          peak_speeds: {type: array, minItems: 2, items: {$ref: "#/$defs/positive_number"},
+                        description: "the fairlead's A omega, rising"}
+          control:
+            type: object
+            additionalProperties: false
+            required: [omega, amplitude]
+            description: a forcing with A omega^2 > g
+            properties:
+              omega: {$ref: "#/$defs/positive_number"}
+              amplitude: {$ref: "#/$defs/positive_number"}
+          study:
+            type: object
+            additionalProperties: false
+            required: [omega, peak_speed]
+            description: the sweep point whose pick-up turn width is refined in N
+            properties:
+              omega: {$ref: "#/$defs/positive_number"}
+              peak_speed: {$ref: "#/$defs/positive_number"}
+          ramp_periods: {type: number, exclusiveMinimum: 0, maximum: 10}
+          measure_periods: {type: number, exclusiveMinimum: 0, maximum: 20}
+          thresholds:
+            type: object
+            additionalProperties: false
+            required: [reaction_min, slack_tension, kinked_fraction, turn_angle_deg, width_rel_tol]
+            properties:
+              reaction_min: {$ref: "#/$defs/positive_number", description: "a floor reaction above this counts, mu g a"}
+              slack_tension: {$ref: "#/$defs/positive_number", description: "sigma- at or below this is slack, mu g a"}
+              kinked_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+              turn_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+              width_rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1}
       line: {$ref: "#/$defs/line"}
       amplitude: {$ref: "#/$defs/positive_number"}
       omega: {$ref: "#/$defs/positive_number"}

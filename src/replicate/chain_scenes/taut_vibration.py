@@ -31,6 +31,7 @@ from replicate.chain_scenes.kink_records import tally
 from replicate.infra.validate import count, numbers, positive
 
 TouchdownError = touchdown.TouchdownError
+STILL = 1e-9  # |ds0/dt| below this is a touchdown at rest (the slope of a constant staircase, to roundoff)
 
 
 def turn_width(x: np.ndarray, y: np.ndarray, contact: int, spacing: float, angle: float) -> float:
@@ -90,13 +91,14 @@ def run_point(line: touchdown.Line, omega: float, amplitude: float, n_links: int
 
 def classify(series: dict, reaction_min: float, slack_tension: float) -> dict:
     """The records of one run: ``tally`` over all of them, over the laying records (ds0/dt > 0)
-    and over the pick-up records (ds0/dt < 0); the taut fraction (sigma- above ``slack_tension``)
+    and over the pick-up records (ds0/dt < 0; a touchdown at rest, |ds0/dt| <= ``STILL``, is
+    neither); the taut fraction (sigma- above ``slack_tension``)
     of the records with a touchdown; the kinked records' share of the laying ones that are taut."""
     sigma, speed = np.asarray(series["sigma"], float), np.asarray(series["speed"], float)
     reaction, crit = np.asarray(series["force"], float), np.asarray(series["criterion"], float)
     contact = np.isfinite(sigma) & np.isfinite(speed) & np.isfinite(reaction)
     out = {}
-    for name, sel in (("all", contact), ("laying", contact & (speed > 0)), ("pickup", contact & (speed < 0))):
+    for name, sel in (("all", contact), ("laying", contact & (speed > STILL)), ("pickup", contact & (speed < -STILL))):
         out[name] = tally(reaction[sel], crit[sel], sigma[sel], reaction_min, slack_tension)
     n = int(contact.sum())
     out["records"] = n
@@ -104,7 +106,7 @@ def classify(series: dict, reaction_min: float, slack_tension: float) -> dict:
     lay = out["laying"]
     out["laying_kinked_fraction"] = lay["above_with_reaction"] / lay["taut"] if lay["taut"] else None
     taut = contact & (sigma > slack_tension)
-    c = crit[taut & (speed > 0)]
+    c = crit[taut & (speed > STILL)]
     out["laying_criterion_median"] = float(np.median(c)) if c.size else None
     out["laying_criterion_max"] = float(np.max(c)) if c.size else None
     out["criterion_median"] = float(np.median(crit[taut])) if taut.any() else None

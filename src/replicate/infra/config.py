@@ -397,6 +397,8 @@ JOB_PARAMS = {
     "lowering_summary": _contact_summary("lowering"),
     "vibration_run": _vibration_run,
     "vibration_summary": _contact_summary("vibration"),
+    "vibration_sweep": lambda c: _with_fidelity(c, {**c["vibration"]["sweep"], **fidelity_block(c, "vibration_sweep"),
+                                                    "refinement": c["refinement"]}),
     "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),
                                                   "thresholds": _pick(c["bubble"]["thresholds"],
                                                                       "carried_kink_rel_tolerance", "keeps_fraction",

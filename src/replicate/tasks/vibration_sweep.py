@@ -54,8 +54,8 @@ def _point(line, p: dict, role: str, omega: float, amplitude: float, n_links: in
     s = r["series"]
     c = tv.classify(s, th["reaction_min"], th["slack_tension"])
     taut = np.isfinite(s["sigma"]) & (s["sigma"] > th["slack_tension"]) & np.isfinite(s["force"])
-    pick = taut & (s["speed"] < 0) & np.isfinite(s["turn_width"])
-    lay = np.isfinite(s["sigma"]) & (s["speed"] > 0) & np.isfinite(s["turn_width"])
+    pick = taut & (s["speed"] < -tv.STILL) & np.isfinite(s["turn_width"])
+    lay = np.isfinite(s["sigma"]) & (s["speed"] > tv.STILL) & np.isfinite(s["turn_width"])
     frac = c["laying_kinked_fraction"]
     row = {
         "role": role, "omega": omega, "amplitude": amplitude, "peak_speed": amplitude * omega,
@@ -106,17 +106,25 @@ def _width_study(rows: list[dict], p: dict, limit, key: str = "pickup_turn_width
 
 
 def _thresholds(rows: list[dict]) -> dict:
-    """Per omega: the lowest peak fairlead speed A omega of a down-kinked taut run, with the
-    highest below it that is not (None where no run kinks)."""
+    """Per omega: the lowest peak fairlead speed A omega of a down-kinked run (by the criterion,
+    taut records only), with the highest below it that is not (None where no run kinks); and the
+    lowest A omega whose laying touchdown turns within two links (a kink in the geometry alone,
+    slack or taut), with that run's taut fraction."""
     out = {}
     for om in sorted({r["omega"] for r in rows}):
         rr = sorted((r for r in rows if r["omega"] == om), key=lambda r: r["peak_speed"])
         first = next((r for r in rr if r["down_kinked"]), None)
         below = [r["peak_speed"] for r in rr if not r["down_kinked"] and (first is None or
                                                                            r["peak_speed"] < first["peak_speed"])]
+        sharp = next((r for r in rr if r["laying_turn_width"] is not None and r["laying_turn_width"] < 2 * r["link"]),
+                     None)
         out[str(om)] = {"kinked_from": None if first is None else first["peak_speed"],
                         "smooth_up_to": max(below) if below else None,
-                        "taut_fractions": [r["taut_fraction"] for r in rr]}
+                        "peak_speeds": [r["peak_speed"] for r in rr],
+                        "taut_fractions": [r["taut_fraction"] for r in rr],
+                        "criterion_medians": [r["criterion_median"] for r in rr],
+                        "geometric_kink_from": None if sharp is None else sharp["peak_speed"],
+                        "taut_fraction_there": None if sharp is None else sharp["taut_fraction"]}
     return out
 
 
