@@ -153,8 +153,6 @@ bubble_free_impact_bend_by_n: {source: bubble/summary.json#phases.free.impact_be
 bubble_free_impact_narrowing: {source: bubble/summary.json#phases.free.impact_bend.narrowing, format: .2f}
 vibration_up_bend_by_n: {source: vibration/summary.json#up_bend_by_n, format: .2g}
 vibration_up_narrowing: {source: vibration/summary.json#up_bend_narrowing, format: .2f}
-vibration_down_bend_by_n: {source: vibration/summary.json#down_bend_by_n, format: .2g}
-vibration_down_narrowing: {source: vibration/summary.json#down_bend_narrowing, format: .2f}
 bubble_wave_ratio_by_dt: {source: bubble/summary.json#phases.free.pickup_criterion.by_dt, format: .3f}
 bubble_free_impact_by_dt: {source: bubble/summary.json#phases.free.impact_jump_deg.by_dt, format: .1f}
 bubble_blade_pickup_by_dt: {source: bubble/summary.json#phases.blade.pickup_jump_deg.by_dt, format: .1f}
@@ -182,16 +180,55 @@ vibration_down: {source: vibration/summary.json#parts.down, format: .3g}
 vibration_up: {source: vibration/summary.json#parts.up, format: .3g}
 vibration_by_n: {source: vibration/summary.json#by_n, format: .3g}
 vibration_by_dt: {source: vibration/summary.json#by_dt, format: .3g}
-vibration_down_change_in_n: {source: vibration/summary.json#down_jump_change_in_n, format: .2f}
-vibration_down_change_in_dt: {source: vibration/summary.json#down_jump_change_in_dt, format: .2f}
-vibration_down_kinked: {source: vibration/summary.json#down_kinked, style: yesno}
-vibration_up_smooth: {source: vibration/summary.json#up_smooth, style: yesno}
 vibration_up_call: {source: vibration/summary.json#up_contact.call, style: bold}
 bubble_smooth_narrowing: {source: bubble/summary.json#provenance.config.thresholds.smooth_narrowing, format: .2f}
-vibration_smooth_narrowing: {source: vibration/summary.json#provenance.config.thresholds.smooth_narrowing, format: .2f}
 vibration_agree: {source: vibration/summary.json#criterion_agrees_with_force, scale: 100, format: .0f, style: percent}
 vibration_finest_n: vibration/summary.json#finest.N
 vibration_wall: {source: vibration/summary.json#wall_time_s, format: .1f}
+vibration_down_slack: {source: vibration/summary.json#parts.down.slack_fraction, scale: 100, format: .0f, style: percent}
+vsw_length: {source: vibration/sweep.json#provenance.config.line.length, format: g}
+vsw_height: {source: vibration/sweep.json#provenance.config.line.height, format: g}
+vsw_omegas: {source: vibration/sweep.json#provenance.config.omegas, format: g}
+vsw_peak_speeds: {source: vibration/sweep.json#provenance.config.peak_speeds, format: g}
+vsw_ramp: {source: vibration/sweep.json#provenance.config.ramp_periods, format: g}
+vsw_measure: {source: vibration/sweep.json#provenance.config.measure_periods, format: g}
+vsw_n: vibration/sweep.json#provenance.config.n_fixed
+vsw_dt: {source: vibration/sweep.json#provenance.config.dt_fixed, format: g}
+vsw_n_values: vibration/sweep.json#provenance.config.n_values
+vsw_slack: {source: vibration/sweep.json#provenance.config.thresholds.slack_tension, format: g}
+vsw_reaction_min: {source: vibration/sweep.json#provenance.config.thresholds.reaction_min, format: g}
+vsw_kinked_fraction: {source: vibration/sweep.json#provenance.config.thresholds.kinked_fraction, scale: 100, format: .0f, style: percent}
+vsw_turn_angle: {source: vibration/sweep.json#provenance.config.thresholds.turn_angle_deg, format: g}
+vsw_width_tol: {source: vibration/sweep.json#provenance.config.thresholds.width_rel_tol, scale: 100, format: .0f, style: percent}
+vsw_noise: {source: vibration/sweep.json#noise_floor.reaction, format: .3f}
+vsw_slow_criterion_max: {source: vibration/sweep.json#noise_floor.slowest_criterion_max, format: .2g}
+vsw_taut_min: {source: vibration/sweep.json#taut_fraction_min, scale: 100, format: .0f, style: percent}
+vsw_taut_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].taut_fractions", format: .2f}
+vsw_taut_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].taut_fractions", format: .2f}
+vsw_crit_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].criterion_medians", format: .2f}
+vsw_crit_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].criterion_medians", format: .2f}
+vsw_geom_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].geometric_kink_from", format: g}
+vsw_geom_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].geometric_kink_from", format: g}
+vsw_kinked_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.kinked_points
+vsw_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.smooth_points
+vsw_width_by_n: {source: vibration/sweep.json#pickup_width.width, format: .3f}
+vsw_width_error: {source: vibration/sweep.json#pickup_width.error_estimate, format: .1e}
+vsw_width_links: {source: vibration/sweep.json#pickup_width.finest_in_links, format: .0f}
+vsw_width_call: {source: vibration/sweep.json#pickup_width.call, style: bold}
+vsw_study_omega: {source: vibration/sweep.json#provenance.config.study.omega, format: g}
+vsw_study_speed: {source: vibration/sweep.json#provenance.config.study.peak_speed, format: g}
+vsw_control_omega: {source: vibration/sweep.json#control.omega, format: g}
+vsw_control_amplitude: {source: vibration/sweep.json#control.amplitude, format: g}
+vsw_control_accel: {source: vibration/sweep.json#control.accel_over_g, format: .2f}
+vsw_control_taut: {source: vibration/sweep.json#control.taut_fraction, scale: 100, format: .0f, style: percent}
+vsw_control_kinked: vibration/sweep.json#control.laying_kinked
+vsw_control_width_by_n: {source: vibration/sweep.json#control.laying_width.width, format: .2g}
+vsw_control_width_links: {source: vibration/sweep.json#control.laying_width.finest_in_links, format: .2f}
+vsw_control_width_call: {source: vibration/sweep.json#control.laying_width.call, style: bold}
+vsw_call: {source: vibration/sweep.json#claims.vibrated-touchdown.call, style: bold}
+vsw_control_call: {source: vibration/sweep.json#claims.vibrated-touchdown.control.call, style: bold}
+vsw_runs: vibration/sweep.json#runs
+vsw_wall: {source: vibration/sweep.json#wall_time_s, format: .1f}
 pickup_order_rattle: {source: chain_validation/summary.json#pickup.order_in_dt.rattle, format: .2f}
 pickup_order_moreau: {source: chain_validation/summary.json#pickup.order_in_dt.moreau, format: .2f}
 pickup_fit_rattle: {source: chain_validation/summary.json#pickup.order_fit.rattle, format: .2f}
@@ -389,19 +426,16 @@ cl_lt_qs: {source: lowering/summary.json#claims.lowering-threshold.measured.quas
 cl_lowering_threshold_verdict: {source: status/status.json#by_id.lowering-threshold.verdict, style: bold}
 cl_lowering_threshold_thresholds: {source: status/status.json#by_id.lowering-threshold.thresholds, format: g}
 cl_lowering_threshold_control: status/status.json#by_id.lowering-threshold.control_summary
-cl_vt_down_jump: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.jump_deg, format: .1f}
-cl_vt_down_force: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.force, format: .3f}
-cl_vt_down_criterion: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down.criterion, format: .2f}
-cl_vt_down_kinked: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_kinked, style: yesno}
-cl_vt_up_jump: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.jump_deg, format: .1f}
-cl_vt_up_force: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.force, format: .4f}
-cl_vt_up_criterion: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up.criterion, format: .2f}
-cl_vt_up_smooth: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_smooth, style: yesno}
-cl_vt_up_bends: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_bend_by_n, format: .2g}
-cl_vt_up_narrowing: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_narrowing, format: .2f}
-cl_vt_up_call: {source: vibration/summary.json#claims.vibrated-touchdown.measured.up_call, style: bold}
-cl_vt_down_bends: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_bend_by_n, format: .2g}
-cl_vt_down_narrowing: {source: vibration/summary.json#claims.vibrated-touchdown.measured.down_narrowing, format: .2f}
+cl_vt_kinked_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.kinked_points
+cl_vt_smooth_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.smooth_points
+cl_vt_threshold: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.down.threshold, format: g}
+cl_vt_found: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.down.found, style: yesno}
+cl_vt_taut_min: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.taut_fraction_min, scale: 100, format: .0f, style: percent}
+cl_vt_noise: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.noise_floor.reaction, format: .3f}
+cl_vt_noise_ok: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.noise_floor.above, style: yesno}
+cl_vt_width_call: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width, style: bold}
+cl_vt_width: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_finest, format: .3f}
+cl_vt_width_error: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_error, format: .1e}
 cl_vibrated_touchdown_verdict: {source: status/status.json#by_id.vibrated-touchdown.verdict, style: bold}
 cl_vibrated_touchdown_thresholds: {source: status/status.json#by_id.vibrated-touchdown.thresholds, format: g}
 cl_vibrated_touchdown_control: status/status.json#by_id.vibrated-touchdown.control_summary

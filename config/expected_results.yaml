@@ -211,6 +211,20 @@ headlines:
   source: vibration/summary.json#parts.down.jump_deg
   expected: 42.3
   tolerance: {abs: 5.0}
+- id: vibration-pickup-width
+  description: >-
+    the taut sweep's pick-up turn width (to 10 deg) at its finest N, converged in N (measured 0.139 a at ci,
+    0.138 a at publication; a smooth catenary of parameter a reads about 0.17 a)
+  source: vibration/sweep.json#pickup_width.finest
+  expected: 0.139
+  tolerance: {abs: 0.01}
+- id: vibration-sweep-taut-min
+  description: >-
+    the lowest taut fraction of the records over the taut sweep's runs, all with A omega^2 < g
+    (measured 0.56 at ci and publication): the bottom goes slack below A omega^2 = g
+  source: vibration/sweep.json#taut_fraction_min
+  expected: 0.56
+  tolerance: {abs: 0.05}
 claims:
   jump-conditions: reproduced
   invariant-energy: reproduced

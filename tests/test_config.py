@@ -106,7 +106,10 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "vibration_sweep"}
+    # the taut sweep's reaction threshold: its one job, not the phase-binned run's
+    assert _changed(cfg, lambda c: c["vibration"]["sweep"]["thresholds"].__setitem__("reaction_min", 0.06)) == {
+        "vibration_sweep"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs

@@ -96,7 +96,7 @@ def test_a_width_that_converges_in_n_is_smooth_and_one_that_follows_the_link_is_
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):
     points = [{"peak_speed": v, "down_kinked": v in kinked_speeds, "omega": 1.0} for v in (0.2, 0.4, 0.6, 0.8)]
     return {"points": points, "pickup_width": {"call": width_call, "finest": 0.14, "error_estimate": 0.008},
-            "noise_floor": {"reaction": noise, "reaction_min": 0.05, "above": 0.05 > noise},
+            "noise_floor": {"reaction": noise, "reaction_min": 0.05, "above": noise < 0.05},
             "thresholds_by_omega": {}, "taut_fraction_min": 0.5,
             "control": {"omega": 1.25, "amplitude": 0.8, "accel_over_g": 1.25, "taut_fraction": 0.6,
                         "laying_kinked": 0, "down_kinked": control_kinked,
@@ -114,7 +114,8 @@ def test_the_claim_needs_a_threshold_above_the_noise_and_a_smooth_pickup_and_its
     noisy = vs.claims(_summary({0.6, 0.8}, "smooth", "kinked", noise=0.08), th, [])["vibrated-touchdown"]
     assert noisy["call"] == "partly"  # the reaction threshold does not clear the noise floor
     none = vs.claims(_summary(set(), "smooth", "kinked"), th, [])["vibrated-touchdown"]
-    assert none["call"] == "partly" and none["control"]["call"] != none["call"]
+    assert none["call"] == "partly"
+    assert none["control"]["call"] != none["call"]
 
 
 def test_a_sweep_point_at_or_beyond_a_omega_squared_g_is_refused(tmp_path):

@@ -78,7 +78,7 @@ def run_point(line: touchdown.Line, omega: float, amplitude: float, n_links: int
     width = np.full(s["t"].size, np.nan)
     for k in range(s["t"].size):
         if np.isfinite(s["touchdown_s"][k]):
-            node = int(round(s["touchdown_s"][k] / h)) // stride
+            node = round(float(s["touchdown_s"][k]) / h) // stride
             if node < f["x"].shape[1] - 1:
                 width[k] = turn_width(f["x"][k], f["y"][k], node, stride * h, turn_angle)
     keep = s["t"] >= ramp * period - 1e-9

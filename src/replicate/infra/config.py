@@ -396,7 +396,7 @@ JOB_PARAMS = {
     "lowering_run": _contact_run("lowering", "line", "measure_height", "band", "speeds", "frames_speed"),
     "lowering_summary": _contact_summary("lowering"),
     "vibration_run": _vibration_run,
-    "vibration_summary": _contact_summary("vibration"),
+    "vibration_summary": lambda c: {k: v for k, v in _contact_summary("vibration")(c).items() if k != "sweep"},
     "vibration_sweep": lambda c: _with_fidelity(c, {**c["vibration"]["sweep"], **fidelity_block(c, "vibration_sweep"),
                                                     "refinement": c["refinement"]}),
     "moving_string": lambda c: _with_fidelity(c, {**_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),

@@ -48,8 +48,8 @@ def _map(c, summary, path):
     ax.set_ylabel(r"$A\ [a]$")
     ax.set_ylim(0, 1.15 * amp.max())
     ax.legend(fontsize=7, loc="upper right")
-    ax.set_title(f"N = {cfg['n_fixed']}; labels: kinked share of taut laying records, laying turn width in links; "
-                 "grey: A omega = const", fontsize=7)
+    ax.set_title(f"N = {cfg['n_fixed']}. Labels: kinked share of the taut laying records,\n"
+                 "laying turn width in links h. Grey: A omega constant", fontsize=7)
     return save(fig, path)
 
 

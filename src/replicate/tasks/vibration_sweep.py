@@ -155,15 +155,18 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
                                                                                          sp["peak_speed"])), None)
     if at is None:
         raise touchdown.TouchdownError(f"the study point {sp!r} is not a sweep point")
-    study_rows = [at if n == n0 else _point(line, params, "study", sp["omega"], sp["peak_speed"] / sp["omega"],
-                                             n, dt)[0] for n in params["n_values"]]
+    study_amplitude = sp["peak_speed"] / sp["omega"]
+    study_rows = [at if n == n0 else _point(line, params, "study", sp["omega"], study_amplitude, n, dt)[0]
+                  for n in params["n_values"]]
     width = _width_study(study_rows, params, gate(params))
-    control_rows = [control_row if n == n0 else _point(line, params, "control", ctl["omega"], ctl["amplitude"], n, dt)[0]
+    om_c, amp_c = ctl["omega"], ctl["amplitude"]
+    control_rows = [control_row if n == n0 else _point(line, params, "control", om_c, amp_c, n, dt)[0]
                     for n in params["n_values"]]
     control_width = _width_study(control_rows, params, gate(params), "laying_turn_width")
     slow = [min((r for r in rows if r["omega"] == om), key=lambda r: r["peak_speed"]) for om in params["omegas"]]
     noise = max(r["reaction_max"] or 0.0 for r in slow)
-    table = rows + control_rows + [r for r in study_rows if r is not at]
+    table = [*rows, control_row, *(r for r in control_rows if r is not control_row),
+             *(r for r in study_rows if r is not at)]
     wall = time.perf_counter() - start
     prov = provenance(params, wall)
     write_csv(sweep_csv, {k: [r[k] for r in table] for k in SWEEP_COLUMNS}, SWEEP_COLUMNS, prov)
