@@ -209,10 +209,15 @@ vsw_crit_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].criterion_m
 vsw_crit_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].criterion_medians", format: .2f}
 vsw_geom_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].geometric_kink_from", format: g}
 vsw_geom_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].geometric_kink_from", format: g}
+vsw_laid_error: {source: vibration/sweep.json#laid_balance_error_max, format: .3f}
+vsw_laid_taut_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].laid_balance_taut_fractions", format: .2f}
+vsw_laid_taut_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].laid_balance_taut_fractions", format: .2f}
 vsw_kinked_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.kinked_points
 vsw_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.smooth_points
 vsw_width_by_n: {source: vibration/sweep.json#pickup_width.width, format: .3f}
 vsw_width_error: {source: vibration/sweep.json#pickup_width.error_estimate, format: .1e}
+vsw_dt_check: {source: vibration/sweep.json#provenance.config.dt_check, format: g}
+vsw_width_change_dt: {source: vibration/sweep.json#pickup_width.change_in_dt, format: .1e}
 vsw_width_links: {source: vibration/sweep.json#pickup_width.finest_in_links, format: .0f}
 vsw_width_call: {source: vibration/sweep.json#pickup_width.call, style: bold}
 vsw_study_omega: {source: vibration/sweep.json#provenance.config.study.omega, format: g}

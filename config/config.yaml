@@ -190,7 +190,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
-    vibration_sweep: {n_values: [50, 100, 200], n_fixed: 100, dt_fixed: 4.0e-3, record_dt: 0.02, max_halvings: 3}
+    vibration_sweep: {n_values: [50, 100, 200], n_fixed: 100, dt_fixed: 4.0e-3, dt_check: 2.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 80
       n_stiffness: 40
@@ -272,7 +272,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
-    vibration_sweep: {n_values: [100, 200, 400], n_fixed: 200, dt_fixed: 2.0e-3, record_dt: 0.02, max_halvings: 3}
+    vibration_sweep: {n_values: [100, 200, 400], n_fixed: 200, dt_fixed: 2.0e-3, dt_check: 1.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 200
       n_stiffness: 100
@@ -356,7 +356,7 @@ fidelities:
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
-    vibration_sweep: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, record_dt: 0.02, max_halvings: 3}
+    vibration_sweep: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, dt_check: 5.0e-4, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 400
       n_stiffness: 200

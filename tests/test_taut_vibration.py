@@ -74,6 +74,26 @@ def test_records_split_by_the_touchdown_s_motion_and_slack_never_kinks():
     assert c["laying_criterion_median"] == pytest.approx(np.median([1 / math.sqrt(0.5), 0.2 / math.sqrt(0.5)]))
 
 
+def test_the_laid_part_s_balance_is_exact_for_a_uniformly_accelerated_floor_end():
+    t = np.linspace(0.0, 1.0, 11)
+    series = {"t": t, "floor_end_x": -0.5 + 0.5 * (-0.3) * t**2, "touchdown_s": np.full(11, 2.0)}
+    assert tv.laid_tension(series) == pytest.approx(np.full(11, 1.0 - 2.0 * 0.3), rel=1e-12)
+    assert tv.laid_tension(series, tension=0.5) == pytest.approx(np.full(11, 0.5 - 0.6), rel=1e-12)
+
+
+def test_the_laid_part_s_balance_matches_the_chain_s_touchdown_tension_while_taut():
+    """An independent route to sigma-: Newton on the laid chain against the tension the engine's
+    constraint solve gives at the touchdown."""
+    line = touchdown.Line(length=5.0, height=2.0, fairlead=3.0, window=0.2)
+    r = tv.run_point(line, 1.0, 0.3, 60, 4e-3, ramp_periods=0.5, measure_periods=0.5, record_dt=0.04,
+                     max_halvings=3, turn_angle=math.radians(10.0))
+    s = r["series"]
+    balance = tv.laid_tension(s)
+    inner = slice(2, -2)  # away from the ends, where the second differences are one-sided
+    assert np.median(np.abs(s["sigma"][inner] - balance[inner])) < 0.05
+    assert np.ptp(s["sigma"][inner]) > 0.2  # the tension does swing: the agreement is not that of constants
+
+
 PARAMS = {"thresholds": {"width_rel_tol": 0.1, "reaction_min": 0.05, "slack_tension": 0.05, "kinked_fraction": 0.1,
                          "turn_angle_deg": 10.0}}
 
@@ -91,6 +111,16 @@ def test_a_width_that_converges_in_n_is_smooth_and_one_that_follows_the_link_is_
     assert kink["finest_in_links"] == pytest.approx(0.25)
     # still narrowing by more than the tolerance, but many links wide: not a call either way
     assert vs._width_study(_rows([0.4, 0.25, 0.16]), PARAMS, None)["call"] == "unclear"
+
+
+def test_a_width_that_moves_with_dt_is_not_called_smooth():
+    rows = _rows([0.16, 0.147, 0.139])
+    steady = [{"N": 200, "dt": 2e-3, "pickup_turn_width": 0.147}, {"N": 200, "dt": 1e-3, "pickup_turn_width": 0.146}]
+    moving = [steady[0], {"N": 200, "dt": 1e-3, "pickup_turn_width": 0.12}]
+    held = vs._width_study(rows, PARAMS, None, dt_rows=steady)
+    assert held["call"] == "smooth"
+    assert held["change_in_dt"] == pytest.approx(0.001, rel=1e-9)
+    assert vs._width_study(rows, PARAMS, None, dt_rows=moving)["call"] == "unclear"
 
 
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):

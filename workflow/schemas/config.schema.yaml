@@ -280,12 +280,15 @@ $defs:
       vibration_sweep:
         type: object
         additionalProperties: false
-        required: [n_values, n_fixed, dt_fixed, record_dt, max_halvings]
-        description: the taut vibration sweep's runs at (n_fixed, dt_fixed), its pick-up width along n_values
+        required: [n_values, n_fixed, dt_fixed, dt_check, record_dt, max_halvings]
+        description: >-
+          the taut vibration sweep's runs at (n_fixed, dt_fixed), its pick-up width along n_values (at
+          dt_fixed) and at dt_check (at n_fixed, the study point)
         properties:
           n_values: {$ref: "#/$defs/link_counts"}
           n_fixed: {$ref: "#/$defs/links"}
           dt_fixed: {$ref: "#/$defs/time_step"}
+          dt_check: {$ref: "#/$defs/time_step"}
           record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
           max_halvings: {type: integer, minimum: 0, maximum: 10}
       chain: {$ref: "#/$defs/chain_numerics"}

@@ -84,9 +84,23 @@ def run_point(line: touchdown.Line, omega: float, amplitude: float, n_links: int
     keep = s["t"] >= ramp * period - 1e-9
     series = {k: np.asarray(v)[keep] for k, v in s.items()}
     series["turn_width"] = width[keep]
+    series["floor_end_x"] = np.asarray(f["x"][:, 0], float)[keep]
     series["phase"] = (omega * series["t"]) % (2 * math.pi)
     cost = {k: r[k] for k in ("steps", "substepped_pieces", "length_error", "engine_wall_time_s", "wall_time_s")}
     return {"series": series, "cost": cost, "h": h, "period": period}
+
+
+def laid_tension(series: dict, tension: float = 1.0) -> np.ndarray:
+    """sigma- as the laid part's momentum balance gives it: the laid chain (length s0 from the
+    tensioned end, frictionless floor) is straight and moves as one, pulled back by the tensioner
+    ``tension`` and forward by sigma- at a smooth touchdown (the landing chain joins it at its own
+    velocity), so sigma- = H + mu s0 d^2x_0/dt^2 with x_0 the tensioned end (mu = 1).  The
+    acceleration is read from the records by second differences."""
+    t, x0 = np.asarray(series["t"], float), np.asarray(series["floor_end_x"], float)
+    if t.size < 3:
+        raise TouchdownError(f"{t.size} records are too few for an acceleration")
+    accel = np.gradient(np.gradient(x0, t, edge_order=2), t, edge_order=2)
+    return positive("tension", tension, TouchdownError) + np.asarray(series["touchdown_s"], float) * accel
 
 
 def classify(series: dict, reaction_min: float, slack_tension: float) -> dict:

@@ -33,7 +33,9 @@ SWEEP_COLUMNS = {
     "criterion_median": "1 (|s0'|/sqrt(sigma-/mu), median over taut laying records)",
     "criterion_max": "1 (the same, largest)", "reaction_max": FORCE + " (largest |P.N| over taut records)",
     "pickup_turn_width": "a (median over taut pick-up records)",
-    "laying_turn_width": "a (median over laying records, slack or taut)", "wall_time_s": "s",
+    "laying_turn_width": "a (median over laying records, slack or taut)",
+    "laid_balance_error": FORCE + " (median |sigma- - (H + mu s0 x0'')| over taut records; empty: anchored)",
+    "laid_balance_taut_fraction": "1 (records with H + mu s0 x0'' above the slack tension)", "wall_time_s": "s",
 }
 RECORD_COLUMNS = {
     "omega": "sqrt(g/a)", "peak_speed": SPEED, "N": "1", "t": "sqrt(a/g)", "phase_deg": "deg",
@@ -57,6 +59,8 @@ def _point(line, p: dict, role: str, omega: float, amplitude: float, n_links: in
     pick = taut & (s["speed"] < -tv.STILL) & np.isfinite(s["turn_width"])
     lay = np.isfinite(s["sigma"]) & (s["speed"] > tv.STILL) & np.isfinite(s["turn_width"])
     frac = c["laying_kinked_fraction"]
+    balance = None if line.anchored else tv.laid_tension(s)
+    known = np.isfinite(s["sigma"]) & (np.isfinite(balance) if balance is not None else False)
     row = {
         "role": role, "omega": omega, "amplitude": amplitude, "peak_speed": amplitude * omega,
         "accel_over_g": amplitude * omega**2, "N": n_links, "dt": dt, "records": c["records"],
@@ -67,6 +71,10 @@ def _point(line, p: dict, role: str, omega: float, amplitude: float, n_links: in
         "reaction_max": float(np.max(np.abs(s["force"][taut]))) if taut.any() else None,
         "pickup_turn_width": float(np.median(s["turn_width"][pick])) if pick.any() else None,
         "laying_turn_width": float(np.median(s["turn_width"][lay])) if lay.any() else None,
+        "laid_balance_error": (float(np.median(np.abs(s["sigma"] - balance)[known & taut]))
+                               if balance is not None and (known & taut).any() else None),
+        "laid_balance_taut_fraction": (float(np.mean(balance[known] > th["slack_tension"]))
+                                       if balance is not None and known.any() else None),
         "wall_time_s": r["cost"]["wall_time_s"], "tally": {k: c[k] for k in ("all", "laying", "pickup")},
         "link": r["h"],
     }
@@ -82,17 +90,24 @@ def _point(line, p: dict, role: str, omega: float, amplitude: float, n_links: in
     return row, {k: np.asarray(v)[keep] if np.ndim(v) else np.full(int(keep.sum()), v) for k, v in rec.items()}
 
 
-def _width_study(rows: list[dict], p: dict, limit, key: str = "pickup_turn_width") -> dict:
-    """A turn width (``key``: the pick-up's, or the laying touchdown's) along N, and its call:
-    smooth where it converges (its error estimate within ``width_rel_tol`` of the finest value)
-    to a width of two links or more; kinked where it is missing or under two links at the finest
-    N (it shrinks with the link); else unclear."""
+def _width_study(rows: list[dict], p: dict, limit, key: str = "pickup_turn_width", dt_rows=()) -> dict:
+    """A turn width (``key``: the pick-up's, or the laying touchdown's) along N, and along dt at
+    N = ``n_fixed`` where ``dt_rows`` give it (``dt_fixed`` then smaller), and its call: smooth
+    where it converges (its error estimate, and its change in dt, within ``width_rel_tol`` of the
+    finest value) to a width of two links or more; kinked where it is missing or under two links
+    at the finest N (it shrinks with the link); else unclear."""
     th = p["thresholds"]
     ns = sorted(r["N"] for r in rows)
     by_n = {r["N"]: r for r in rows}
     widths = [by_n[n][key] for n in ns]
-    st = study(Series("N", tuple(ns), tuple(widths)), gate=limit)
-    finest, err = st.finest, st.error_estimate
+    series = [Series("N", tuple(ns), tuple(widths))]
+    if dt_rows:
+        dts = sorted(dt_rows, key=lambda r: -r["dt"])
+        series.append(Series("dt", tuple(r["dt"] for r in dts), tuple(r[key] for r in dts)))
+    st = study(*series, gate=limit)
+    finest = st.finest
+    known = [e for e in (st.error_estimate, st.change_in_dt) if e is not None]
+    err = max(known) if known else None
     links = None if finest is None else finest / by_n[ns[-1]]["link"]
     if finest is not None and err is not None and err <= th["width_rel_tol"] * finest and links >= 2:
         call = "smooth"
@@ -102,7 +117,9 @@ def _width_study(rows: list[dict], p: dict, limit, key: str = "pickup_turn_width
         call = "unclear"
     return {"N": ns, "width": widths, "finest": finest, "finest_in_links": links,
             "extrapolated": st.extrapolated, "order": st.order, "reason": st.reason, "error_estimate": err,
-            "change_in_n": st.change_in_n, "width_rel_tol": th["width_rel_tol"], "call": call}
+            "change_in_n": st.change_in_n, "change_in_dt": st.change_in_dt,
+            "dt": [r["dt"] for r in sorted(dt_rows, key=lambda r: -r["dt"])],
+            "width_rel_tol": th["width_rel_tol"], "call": call}
 
 
 def _thresholds(rows: list[dict]) -> dict:
@@ -123,6 +140,7 @@ def _thresholds(rows: list[dict]) -> dict:
                         "peak_speeds": [r["peak_speed"] for r in rr],
                         "taut_fractions": [r["taut_fraction"] for r in rr],
                         "criterion_medians": [r["criterion_median"] for r in rr],
+                        "laid_balance_taut_fractions": [r["laid_balance_taut_fraction"] for r in rr],
                         "geometric_kink_from": None if sharp is None else sharp["peak_speed"],
                         "taut_fraction_there": None if sharp is None else sharp["taut_fraction"]}
     return out
@@ -158,7 +176,8 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     study_amplitude = sp["peak_speed"] / sp["omega"]
     study_rows = [at if n == n0 else _point(line, params, "study", sp["omega"], study_amplitude, n, dt)[0]
                   for n in params["n_values"]]
-    width = _width_study(study_rows, params, gate(params))
+    dt_rows = [at, _point(line, params, "study", sp["omega"], study_amplitude, n0, params["dt_check"])[0]]
+    width = _width_study(study_rows, params, gate(params), dt_rows=dt_rows)
     om_c, amp_c = ctl["omega"], ctl["amplitude"]
     control_rows = [control_row if n == n0 else _point(line, params, "control", om_c, amp_c, n, dt)[0]
                     for n in params["n_values"]]
@@ -166,7 +185,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     slow = [min((r for r in rows if r["omega"] == om), key=lambda r: r["peak_speed"]) for om in params["omegas"]]
     noise = max(r["reaction_max"] or 0.0 for r in slow)
     table = [*rows, control_row, *(r for r in control_rows if r is not control_row),
-             *(r for r in study_rows if r is not at)]
+             *(r for r in study_rows if r is not at), dt_rows[1]]
     wall = time.perf_counter() - start
     prov = provenance(params, wall)
     write_csv(sweep_csv, {k: [r[k] for r in table] for k in SWEEP_COLUMNS}, SWEEP_COLUMNS, prov)
@@ -174,6 +193,8 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     out = {
         "runs": len(table), "wall_time_s": wall,
         "taut_fraction_min": min(r["taut_fraction"] for r in rows),
+        "laid_balance_error_max": max((r["laid_balance_error"] for r in rows if r["laid_balance_error"] is not None),
+                                      default=None),
         "thresholds_by_omega": _thresholds(rows),
         "noise_floor": {"reaction": noise, "reaction_min": th["reaction_min"], "above": th["reaction_min"] > noise,
                         "slowest_criterion_max": max(r["criterion_max"] or 0.0 for r in slow),
