@@ -212,6 +212,8 @@ vsw_geom_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].geometric_k
 vsw_laid_error: {source: vibration/sweep.json#laid_balance_error_max, format: .3f}
 vsw_laid_taut_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].laid_balance_taut_fractions", format: .2f}
 vsw_laid_taut_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].laid_balance_taut_fractions", format: .2f}
+vsw_geom_taut_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].taut_fraction_there", format: .2f}
+vsw_geom_taut_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].taut_fraction_there", format: .2f}
 vsw_kinked_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.kinked_points
 vsw_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.smooth_points
 vsw_width_by_n: {source: vibration/sweep.json#pickup_width.width, format: .3f}
