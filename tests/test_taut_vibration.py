@@ -114,7 +114,9 @@ def test_a_width_that_converges_in_n_is_smooth_and_one_that_follows_the_link_is_
 
 
 def test_a_width_that_moves_with_dt_is_not_called_smooth():
-    rows = _rows([0.16, 0.147, 0.139])
+    # four N values converging geometrically: the extrapolate's own error estimate is small, and
+    # the dt change must still be counted
+    rows = _rows([0.17, 0.15, 0.14, 0.135], ns=(50, 100, 200, 400))
     steady = [{"N": 200, "dt": 2e-3, "pickup_turn_width": 0.147}, {"N": 200, "dt": 1e-3, "pickup_turn_width": 0.146}]
     moving = [steady[0], {"N": 200, "dt": 1e-3, "pickup_turn_width": 0.12}]
     held = vs._width_study(rows, PARAMS, None, dt_rows=steady)
