@@ -25,6 +25,8 @@ RULES = {
     "lowering_summary",
     "vibration_run",
     "vibration_summary",
+    "vibration_sweep",
+    "vibration_sweep_figures",
     "touchdown_figures",
     "audit",
     "audit_mutations",
