@@ -222,6 +222,13 @@ vsw_dt_check: {source: vibration/sweep.json#provenance.config.dt_check, format: 
 vsw_width_change_dt: {source: vibration/sweep.json#pickup_width.change_in_dt, format: .1e}
 vsw_width_links: {source: vibration/sweep.json#pickup_width.finest_in_links, format: .0f}
 vsw_width_call: {source: vibration/sweep.json#pickup_width.call, style: bold}
+vsw_fast_speed: {source: "vibration/sweep.json#pickup_widths[1].peak_speed", format: g}
+vsw_fast_width_by_n: {source: "vibration/sweep.json#pickup_widths[1].width", format: .3f}
+vsw_fast_width_change_dt: {source: "vibration/sweep.json#pickup_widths[1].change_in_dt", format: .1e}
+vsw_fast_width_error: {source: "vibration/sweep.json#pickup_widths[1].error_estimate", format: .1e}
+vsw_fast_width_links: {source: "vibration/sweep.json#pickup_widths[1].finest_in_links", format: .0f}
+vsw_fast_width_call: {source: "vibration/sweep.json#pickup_widths[1].call", style: bold}
+vsw_pickup_call: {source: vibration/sweep.json#pickup_call, style: bold}
 vsw_study_omega: {source: vibration/sweep.json#provenance.config.study.omega, format: g}
 vsw_study_speed: {source: vibration/sweep.json#provenance.config.study.peak_speed, format: g}
 vsw_control_omega: {source: vibration/sweep.json#control.omega, format: g}
@@ -442,6 +449,7 @@ cl_vt_noise: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.no
 cl_vt_noise_ok: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.noise_floor.above, style: yesno}
 cl_vt_width_call: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width, style: bold}
 cl_vt_width: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_finest, format: .3f}
+cl_vt_width_speeds: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_study_speeds, format: g}
 cl_vt_width_error: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_error, format: .1e}
 cl_vibrated_touchdown_verdict: {source: status/status.json#by_id.vibrated-touchdown.verdict, style: bold}
 cl_vibrated_touchdown_thresholds: {source: status/status.json#by_id.vibrated-touchdown.thresholds, format: g}

@@ -100,7 +100,9 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
     omegas: [0.6, 1.0]         # sqrt(g/a)
     peak_speeds: [0.24, 0.48, 0.72, 0.96]   # the fairlead's A omega, sqrt(g a): A = speed / omega
     control: {omega: 1.25, amplitude: 0.8}  # A omega^2 = 1.25 g: the bottom goes slack
-    study: {omega: 0.6, peak_speed: 0.48}   # the sweep point whose pick-up width is refined in N
+    study:                     # the sweep points whose pick-up width is refined in N and dt: a slow one, the fastest
+      - {omega: 0.6, peak_speed: 0.48}
+      - {omega: 0.6, peak_speed: 0.96}
     ramp_periods: 0.5          # the amplitude ramped in over this many periods, then forgotten
     measure_periods: 1.0       # records measured after the ramp
     thresholds:

@@ -127,7 +127,8 @@ def test_a_width_that_moves_with_dt_is_not_called_smooth():
 
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):
     points = [{"peak_speed": v, "down_kinked": v in kinked_speeds, "omega": 1.0} for v in (0.2, 0.4, 0.6, 0.8)]
-    return {"points": points, "pickup_width": {"call": width_call, "finest": 0.14, "error_estimate": 0.008},
+    widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4}]
+    return {"points": points, "pickup_widths": widths, "pickup_call": width_call,
             "noise_floor": {"reaction": noise, "reaction_min": 0.05, "above": noise < 0.05},
             "thresholds_by_omega": {}, "taut_fraction_min": 0.5,
             "control": {"omega": 1.25, "amplitude": 0.8, "accel_over_g": 1.25, "taut_fraction": 0.6,

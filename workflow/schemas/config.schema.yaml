@@ -488,13 +488,16 @@ properties:
               omega: {$ref: "#/$defs/positive_number"}
               amplitude: {$ref: "#/$defs/positive_number"}
           study:
-            type: object
-            additionalProperties: false
-            required: [omega, peak_speed]
-            description: the sweep point whose pick-up turn width is refined in N
-            properties:
-              omega: {$ref: "#/$defs/positive_number"}
-              peak_speed: {$ref: "#/$defs/positive_number"}
+            type: array
+            minItems: 1
+            description: the sweep points whose pick-up turn width is refined in N and dt
+            items:
+              type: object
+              additionalProperties: false
+              required: [omega, peak_speed]
+              properties:
+                omega: {$ref: "#/$defs/positive_number"}
+                peak_speed: {$ref: "#/$defs/positive_number"}
           ramp_periods: {type: number, exclusiveMinimum: 0, maximum: 10}
           measure_periods: {type: number, exclusiveMinimum: 0, maximum: 20}
           thresholds:

@@ -146,6 +146,23 @@ def _thresholds(rows: list[dict]) -> dict:
     return out
 
 
+def _pickup_study(line, params: dict, rows: list[dict], sp: dict) -> tuple[dict, list[dict]]:
+    """The pick-up's turn width at the sweep point ``sp`` (omega, peak_speed) along N (at
+    dt_fixed) and at dt_check (at n_fixed), the sweep's own run reused; the study and the runs
+    it added."""
+    n0, dt = params["n_fixed"], params["dt_fixed"]
+    at = next((r for r in rows if math.isclose(r["omega"], sp["omega"]) and math.isclose(r["peak_speed"],
+                                                                                         sp["peak_speed"])), None)
+    if at is None:
+        raise touchdown.TouchdownError(f"the study point {sp!r} is not a sweep point")
+    amplitude = sp["peak_speed"] / sp["omega"]
+    by_n = [at if n == n0 else _point(line, params, "study", sp["omega"], amplitude, n, dt)[0]
+            for n in params["n_values"]]
+    finer = _point(line, params, "study", sp["omega"], amplitude, n0, params["dt_check"])[0]
+    width = _width_study(by_n, params, gate(params), dt_rows=[at, finer])
+    return {"omega": sp["omega"], "peak_speed": sp["peak_speed"], **width}, [*(r for r in by_n if r is not at), finer]
+
+
 def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     """Every run of the sweep (``params``: config ``vibration.sweep`` with the preset's numerics),
     the table, the records and the summary with its claims block."""
@@ -168,16 +185,13 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
         raise touchdown.TouchdownError(f"the control {ctl!r} must have A omega^2 > g")
     control_row, rec = _point(line, params, "control", ctl["omega"], ctl["amplitude"], n0, dt)
     recs.append(rec)
-    sp = params["study"]
-    at = next((r for r in rows if math.isclose(r["omega"], sp["omega"]) and math.isclose(r["amplitude"] * r["omega"],
-                                                                                         sp["peak_speed"])), None)
-    if at is None:
-        raise touchdown.TouchdownError(f"the study point {sp!r} is not a sweep point")
-    study_amplitude = sp["peak_speed"] / sp["omega"]
-    study_rows = [at if n == n0 else _point(line, params, "study", sp["omega"], study_amplitude, n, dt)[0]
-                  for n in params["n_values"]]
-    dt_rows = [at, _point(line, params, "study", sp["omega"], study_amplitude, n0, params["dt_check"])[0]]
-    width = _width_study(study_rows, params, gate(params), dt_rows=dt_rows)
+    widths, extra = [], []
+    for sp in params["study"]:
+        w, more = _pickup_study(line, params, rows, sp)
+        widths.append(w)
+        extra += more
+    calls = {w["call"] for w in widths}
+    pickup_call = "smooth" if calls == {"smooth"} else "kinked" if "kinked" in calls else "unclear"
     om_c, amp_c = ctl["omega"], ctl["amplitude"]
     control_rows = [control_row if n == n0 else _point(line, params, "control", om_c, amp_c, n, dt)[0]
                     for n in params["n_values"]]
@@ -185,7 +199,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     slow = [min((r for r in rows if r["omega"] == om), key=lambda r: r["peak_speed"]) for om in params["omegas"]]
     noise = max(r["reaction_max"] or 0.0 for r in slow)
     table = [*rows, control_row, *(r for r in control_rows if r is not control_row),
-             *(r for r in study_rows if r is not at), dt_rows[1]]
+             *extra]
     wall = time.perf_counter() - start
     prov = provenance(params, wall)
     write_csv(sweep_csv, {k: [r[k] for r in table] for k in SWEEP_COLUMNS}, SWEEP_COLUMNS, prov)
@@ -200,7 +214,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
                         "slowest_criterion_max": max(r["criterion_max"] or 0.0 for r in slow),
                         "from": "the largest |P.N| over the taut records of the slowest forcing at each omega"},
         "control": {**{k: control_row[k] for k in SWEEP_COLUMNS if k != "role"}, "laying_width": control_width},
-        "pickup_width": width,
+        "pickup_width": widths[0], "pickup_widths": widths, "pickup_call": pickup_call,
         "points": [{k: r[k] for k in (*SWEEP_COLUMNS, "tally") if k != "role"} for r in rows],
     }
     out["claims"] = claims(out, th, cl.relative([], out_json))
@@ -219,10 +233,11 @@ def _down(points: list[dict]) -> dict:
 def claims(s: dict, th: dict, inputs: list[str]) -> dict:
     """The vibrated-touchdown claim: a taut forcing (A omega^2 < g) kinks the laying touchdown
     record by record above some peak speed and not below it (a threshold found), and the
-    pick-up's turn width converges in N (smooth).  The control: the same two tests on a forcing
-    beyond A omega^2 = g, the width read at its laying touchdown, where the bottom lands slack
-    with a turn that narrows with the links; its slack records never count as kinks."""
-    down, up = _down(s["points"]), s["pickup_width"]["call"]
+    pick-up's turn width converges in N and dt (smooth) at every study point.  The control: the
+    same two tests on a forcing beyond A omega^2 = g, the width read at its laying touchdown,
+    where the bottom lands slack with a turn that narrows with the links; its slack records
+    never count as kinks."""
+    down, up = _down(s["points"]), s["pickup_call"]
     noise_ok = s["noise_floor"]["above"]
     ok_down, ok_up = down["found"] and noise_ok, up == "smooth"
     keys = {f"vibration.sweep.thresholds.{k}": th[k] for k in
@@ -239,7 +254,9 @@ def claims(s: dict, th: dict, inputs: list[str]) -> dict:
         cl.verdict(ctl_down and ctl_up, ctl_down or ctl_up))
     measured = {"down": down, "down_threshold_by_omega": s["thresholds_by_omega"], "noise_floor": s["noise_floor"],
                 "taut_fraction_min": s["taut_fraction_min"], "pickup_width": up,
-                "pickup_width_finest": s["pickup_width"]["finest"],
-                "pickup_width_error": s["pickup_width"]["error_estimate"]}
+                "pickup_width_finest": [w["finest"] for w in s["pickup_widths"]],
+                "pickup_width_error": [w["error_estimate"] for w in s["pickup_widths"]],
+                "pickup_width_calls": [w["call"] for w in s["pickup_widths"]],
+                "pickup_study_speeds": [w["peak_speed"] for w in s["pickup_widths"]]}
     return {"vibrated-touchdown": cl.entry(measured, keys, cl.verdict(ok_down and ok_up, ok_down or ok_up),
                                            control, inputs)}
