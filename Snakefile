@@ -19,6 +19,7 @@ include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
 include: "workflow/rules/touchdown.smk"
 include: "workflow/rules/lowering_threshold.smk"
+include: "workflow/rules/vibration_sweep.smk"
 include: "workflow/rules/moving_string.smk"
 include: "workflow/rules/book.smk"
 
@@ -43,6 +44,7 @@ rule all:
         "results/lowering/threshold.csv",
         "results/lowering/figures/threshold.png",
         "results/vibration/phases.csv",
+        "results/vibration/sweep.csv",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -113,10 +113,13 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
         "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "bubble_withdrawal_summary",
-        "lowering_threshold_summary"}
+        "lowering_threshold_summary", "vibration_sweep"}
     # the lowering threshold's reaction cut: its runs (the per-speed tallies) and its summary
     assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.04)) == {
         "lowering_threshold_run", "lowering_threshold_summary"}
+    # the taut sweep's reaction threshold: its one job, not the phase-binned run's
+    assert _changed(cfg, lambda c: c["vibration"]["sweep"]["thresholds"].__setitem__("reaction_min", 0.06)) == {
+        "vibration_sweep"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs

@@ -28,6 +28,8 @@ RULES = {
     "lowering_threshold_figures",
     "vibration_run",
     "vibration_summary",
+    "vibration_sweep",
+    "vibration_sweep_figures",
     "touchdown_figures",
     "audit",
     "audit_mutations",
