@@ -19,6 +19,7 @@ include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
 include: "workflow/rules/touchdown.smk"
 include: "workflow/rules/moving_string.smk"
+include: "workflow/rules/impact.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -38,6 +39,8 @@ rule all:
         "results/bubble/characteristics.json",
         "results/lowering/touchdown.csv",
         "results/vibration/phases.csv",
+        "results/impact/summary.json",
+        "results/impact/figures/impact.png",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

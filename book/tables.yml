@@ -292,7 +292,7 @@ status_claims:
   - header: §
     field: section
   - header: verdict
-    field: verdict
+    field: verdict_shown
     style: bold
   - header: claim of the paper
     field: claim

@@ -8,6 +8,9 @@
 # reproduced or partly, else partly.  For the audit's claims, labels (records of the audit) or
 # sections (all records of those sections) say which records the claim reads; the audit_mutations
 # rule writes their entries.  The lowest acceptable verdict of each claim is in expected_results.yaml.
+# kind (optional, default reproduction): identity for a relation evaluated numerically on a grid that
+# holds by construction (it cannot fail on the paper's cases; its control plants a sign error); the status
+# page labels it an identity verified numerically, not a reproduction.
 claims:
 - id: jump-conditions
   section: II
@@ -58,6 +61,7 @@ claims:
   section: VI
   statement: Admissibility diagrams and maps over tangent angles and speeds.
   paper: Figs. 3b, 4b
+  kind: identity
   source: admissibility/checks.json#claims.admissibility-maps
 - id: catenary
   section: VI
@@ -78,6 +82,7 @@ claims:
     The criterion always holds for a steady concave-down catenary arch, but need not hold for transient
     configurations.
   paper: prose of section VI
+  kind: identity
   source: admissibility/checks.json#claims.kink-criterion-arches
 - id: clausius-duhem
   section: A
@@ -144,14 +149,14 @@ claims:
   section: VI
   statement: Later, the impact point undergoes a transition from smooth to kinked (Fig. 5 (e)-(f)).
   paper: Fig. 5; prose of section VI
-  source: bubble/summary.json#claims.bubble-impact
+  source: impact/summary.json#claims.bubble-impact
 - id: impact-force
   section: VI
   statement: >-
     At a kinked impact the surface's reaction is
     $\bP\cdot\uvc{N} = -(\sigma^- - \mu \partial_t s_0^2)\sin\theta$.
   paper: projection_momentum (eq. 37)
-  source: [bubble/summary.json#claims.impact-force, vibration/summary.json#claims.impact-force]
+  source: [impact/summary.json#claims.impact-force, vibration/summary.json#claims.impact-force]
 - id: lowering-threshold
   section: VI
   statement: >-

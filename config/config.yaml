@@ -71,6 +71,11 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
                                # change of its angle is below this part of gravity's alone
     law_fraction: 0.25         # the transport law accounts for the kept angle if it misses by less than this part
 
+impact:                        # the bubble's impact point read record by record (a record kinked: its jump above
+  thresholds:                  # bubble.thresholds.kink_deg); smooth before the withdrawal, kinked after it
+    smooth_fraction: 0.25      # before: at most this fraction of the records kinked, and not rising with N
+    kinked_fraction: 0.9       # after: at least this fraction kinked
+
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
     length: 2.7
@@ -175,6 +180,7 @@ fidelities:
     # the contact scenes as at ci (25 s in all): coarser chains do not yet tell smooth from kinked
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
@@ -256,6 +262,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 200
@@ -337,6 +344,7 @@ fidelities:
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 3600, dt_values: [2.5e-4, 1.25e-4, 6.25e-5]}   # the bubble's force ratio in dt at its finest N
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}

@@ -12,6 +12,7 @@ from replicate.infra.config import (
     fidelity_block,
     folded_discrete_sweep,
     folded_gap_sweeps,
+    impact_sweep,
     job_params,
     load_schema,
 )

@@ -5,7 +5,8 @@ description: >-
   them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, lowering, vibration, refinement, claims, fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, impact, lowering, vibration, refinement, claims,
+           fidelities]
 
 $defs:
   tolerance:
@@ -173,6 +174,14 @@ $defs:
       dt_values: {$ref: "#/$defs/time_steps"}
       record_dt: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "time between records"}
       max_halvings: {type: integer, minimum: 0, maximum: 10}
+  impact_numerics:
+    type: object
+    additionalProperties: false
+    required: [n, dt_values]
+    description: the dt series at the bubble's finest N that the impact's force ratio is studied along
+    properties:
+      n: {$ref: "#/$defs/links"}
+      dt_values: {$ref: "#/$defs/time_steps"}
   contact_thresholds:
     type: object
     properties:
@@ -271,12 +280,13 @@ $defs:
     type: object
     additionalProperties: false
     required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, vibration, peeling,
-               admissibility]
+               admissibility, impact]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       bubble: {$ref: "#/$defs/contact_numerics"}
       lowering: {$ref: "#/$defs/contact_numerics"}
       vibration: {$ref: "#/$defs/contact_numerics"}
+      impact: {$ref: "#/$defs/impact_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
       peers: {$ref: "#/$defs/peers_numerics"}
@@ -436,6 +446,21 @@ properties:
               carried_kink_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
               keeps_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
               law_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a fraction in (0, 1]"}
+  impact:
+    type: object
+    additionalProperties: false
+    required: [thresholds]
+    description: the bubble's impact point read record by record (replicate.tasks.impact)
+    properties:
+      thresholds:
+        type: object
+        additionalProperties: false
+        required: [smooth_fraction, kinked_fraction]
+        properties:
+          smooth_fraction: {type: number, minimum: 0, exclusiveMaximum: 1,
+                            description: "before the withdrawal, at most this fraction of the records kinked: smooth"}
+          kinked_fraction: {type: number, exclusiveMinimum: 0, maximum: 1,
+                            description: "after it, at least this fraction kinked: kinked"}
   lowering:
     type: object
     additionalProperties: false

@@ -366,6 +366,23 @@ def _contact_summary(scene: str):
     return get
 
 
+def _impact_summary(c):
+    """The bubble's impact read record by record: the bubble's windows, kink angle, force tolerance and
+    sweep, the impact's dt series and thresholds, and the refinement gate."""
+    return _with_fidelity(c, {"scene": _pick(c["bubble"]["scene"], "blade_window", "free_window"),
+                              "thresholds": _pick(c["bubble"]["thresholds"], "kink_deg", "force_rel_tolerance"),
+                              **_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),
+                              "impact": {**fidelity_block(c, "impact"), **c["impact"]},
+                              "refinement": c["refinement"]})
+
+
+def impact_sweep(config: Mapping) -> Sweep:
+    """The bubble runs the impact's summary reads: the N series at the bubble's dt_fixed and the dt
+    series of ``fidelities.<f>.impact`` at its N."""
+    b, i = fidelity_block(config, "bubble"), fidelity_block(config, "impact")
+    return Sweep({"N": tuple(b["n_values"]), "dt": tuple(i["dt_values"])}, {"N": i["n"], "dt": b["dt_fixed"]})
+
+
 def _vibration_run(c):
     p = _contact_run("vibration", "line", "amplitude", "omega", "periods", "bins")(c)
     return {**p, "thresholds": _pick(c["vibration"]["thresholds"], "force")}
@@ -402,6 +419,7 @@ JOB_PARAMS = {
                                                                       "carried_kink_rel_tolerance", "keeps_fraction",
                                                                       "law_fraction"),
                                                   "refinement": c["refinement"]}),
+    "impact_summary": _impact_summary,
     "status": lambda c: _with_fidelity(c, {}),
     "book": lambda c: _with_fidelity(c, {}),
 }

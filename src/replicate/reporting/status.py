@@ -109,6 +109,11 @@ def load_expected(path: str | Path) -> dict:
 
 
 CLAIM_KEYS = {"id", "section", "statement", "paper", "source"}
+OPTIONAL_KEYS = {"labels", "sections", "kind"}
+#: A claim's ``kind`` (default ``reproduction``): an ``identity`` is a relation the project evaluates
+#: numerically on a grid of cases, which holds by construction and cannot fail; its verdict says the
+#: evaluation agrees, not that a measurement reproduced the paper.
+KINDS = {"reproduction": "", "identity": "an identity verified numerically, not a reproduction"}
 
 
 def load_claims(path: str | Path) -> list[dict]:
@@ -118,8 +123,11 @@ def load_claims(path: str | Path) -> list[dict]:
         raise StatusError(f"{path}: expected one key 'claims' holding a list")
     out, seen = [], set()
     for c in data["claims"]:
-        if not isinstance(c, dict) or not set(c) >= CLAIM_KEYS or not set(c) <= CLAIM_KEYS | {"labels", "sections"}:
-            raise StatusError(f"{path}: a claim has the keys {sorted(CLAIM_KEYS)} (and labels or sections): {c!r}")
+        if not isinstance(c, dict) or not set(c) >= CLAIM_KEYS or not set(c) <= CLAIM_KEYS | OPTIONAL_KEYS:
+            raise StatusError(f"{path}: a claim has the keys {sorted(CLAIM_KEYS)} (and labels or sections, "
+                              f"kind): {c!r}")
+        if c.get("kind", "reproduction") not in KINDS:
+            raise StatusError(f"{path}: claim {c['id']}: kind {c['kind']!r} is not one of {sorted(KINDS)}")
         if c["id"] in seen:
             raise StatusError(f"{path}: claim id {c['id']!r} is repeated")
         seen.add(c["id"])
@@ -129,7 +137,7 @@ def load_claims(path: str | Path) -> list[dict]:
                 parse(s)
         except SourceError as exc:
             raise StatusError(f"{path}: claim {c['id']}: {exc}") from None
-        out.append({**c, "source": sources})
+        out.append({**c, "source": sources, "kind": c.get("kind", "reproduction")})
     return out
 
 
@@ -219,7 +227,8 @@ def claims(files: Files, claim_defs: list[dict]) -> list[dict]:
     entries hold; a claim whose entry cannot be read is not reproduced, and says why."""
     out = []
     for c in claim_defs:
-        row = {"id": c["id"], "section": c["section"], "claim": c["statement"], "paper": c["paper"]}
+        row = {"id": c["id"], "section": c["section"], "claim": c["statement"], "paper": c["paper"],
+               "kind": c.get("kind", "reproduction")}
         row["source"] = _sources(c)
         try:
             entries = [_entry(files, s) for s in row["source"]]
@@ -310,6 +319,8 @@ def run(files: Files, expected_yaml: str | Path, claims_yaml: str | Path, out_js
             "freshness": freshness(files)}
     _verdicts(data["claims"], expected)
     for c in data["claims"]:
+        note = KINDS[c["kind"]]
+        c["verdict_shown"] = f"{c['verdict']} ({note})" if note else c["verdict"]
         ctrl = c["control"]
         c["control_summary"] = ("none yet" if ctrl == NO_CONTROL else
                                 f"{ctrl['call']}: " + ("came out differently" if ctrl["differs"] else
@@ -324,6 +335,7 @@ def run(files: Files, expected_yaml: str | Path, claims_yaml: str | Path, out_js
         "headlines": len(data["headlines"]),
         "headlines_ok": sum(h["ok"] for h in data["headlines"]),
         "controls": sum(c["control"] != NO_CONTROL for c in data["claims"]),
+        "identities": sum(c["kind"] == "identity" for c in data["claims"]),
         "controls_differ": sum(c["control"] != NO_CONTROL and c["control"]["differs"]
                                for c in data["claims"]),
         "files_stale_or_missing": sum(f["problem"] != "input gone" for f in data["freshness"]),

@@ -131,7 +131,7 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
         k: []
         for k in ("height", "flow_speed", "contact_angle", "arch_exists", "ratio", "margin", "ratio_closed_form")
     }
-    arches, cat_err, closed_err = [], 0.0, 0.0
+    arches, cat_err, closed_err, sagging = [], 0.0, 0.0, []
     for H in heights:
         arch = steady_arch.solve_arch(float(H), tol=p["arch_tol"])
         arches.append(arch)
@@ -143,6 +143,8 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
                 margin = steady_arch.criterion_margin(arch, float(c))
             except steady_arch.ArchError:  # compressive: no string arch at this speed
                 ratio = margin = None
+            else:
+                sagging.append(sagging_margin(arch.tau_minus, float(c)))
             closed = None
             if ratio is not None:
                 closed = float(admissibility.catenary_arch_criterion(c * c / a, arch.contact_angle))
@@ -160,6 +162,9 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
         "min_ratio": min(exists) if exists else None,
         "min_margin": min(margins) if margins else None,
         "criterion_holds_everywhere": bool(margins) and all(m > 0.0 for m in margins),
+        # the control: the same arches and flow speeds with gravity's side of the curve flipped
+        "sagging_criterion_holds_everywhere": bool(sagging) and all(m > 0.0 for m in sagging),
+        "sagging_max_margin": max(sagging) if sagging else None,
         "tau_minus_max": max(x.tau_minus for x in arches),
         "contact_angle_range_deg": [float(np.degrees(min(x.contact_angle for x in arches))),
                                     float(np.degrees(max(x.contact_angle for x in arches)))],
@@ -170,6 +175,16 @@ def catenary(p: dict) -> tuple[dict[str, list], dict]:
         "wall_time_s": time.perf_counter() - start,
     }
     return rows, summary
+
+
+def sagging_margin(tau_minus: float, flow_speed: float) -> float:
+    """The control of the arches' criterion: mu s0'^2/sigma- - 1 for the same touchdown with the
+    curvature term's sign flipped, a line sagging (concave up) under the same flow.  The arch's
+    effective tension tau- = sigma- - mu T^2 < 0 (``prose:steady_catenary_tension``) becomes
+    -tau- > 0, so sigma- = mu T^2 - tau- exceeds mu T^2 and the margin is negative: the test of
+    the claim must fail on it."""
+    q = (tau_minus / flow_speed) / flow_speed  # tau-/c^2 < 0, without overflow of c^2
+    return q / (1.0 - q)
 
 
 def _touchdown_speed(a: float, h: float, rate: float, step: float = 1e-4) -> float:
@@ -287,6 +302,18 @@ def claims(data: dict) -> dict:
     arches.update(lowering_smooth=low["smooth_touchdowns"], lowering_examples=len(low["examples"]),
                   lowering_critical_speed_at_a_over_h_1=low["critical_speed_at_a_over_h_1"],
                   criterion_can_fail=low["criterion_can_fail"])
-    return {"admissibility-maps": cl.entry(maps, {}, cl.verdict(ok)),
+    # control of the maps: the impact's test read on the pick-up's map and the pick-up's on the
+    # impact's (the kinematics of the contact reversed); the sign identity must then fail
+    swapped = {"pickup_admissible_fraction_where_reaction": p["admissible_fraction_where_reaction"],
+               "impact_admissible_points": i["admissible_points"], "impact_points": i["points"]}
+    ctrl_ok = p["admissible_fraction_where_reaction"] == 1.0 and i["admissible_points"] == 0
+    ctrl_maps = cl.control("the contact's kinematics reversed: the impact's test read on the pick-up map, and the "
+                           "pick-up's on the impact map", swapped, cl.verdict(ctrl_ok))
+    ctrl_arches = cl.control(
+        "the curvature term's sign flipped: the same touchdowns of a line sagging (concave up) under the same flow",
+        {"criterion_holds_everywhere": c["sagging_criterion_holds_everywhere"],
+         "max_margin": c["sagging_max_margin"]},
+        cl.verdict(c["sagging_criterion_holds_everywhere"] and low["criterion_can_fail"]))
+    return {"admissibility-maps": cl.entry(maps, {}, cl.verdict(ok), ctrl_maps),
             "kink-criterion-arches": cl.entry(
-                arches, {}, cl.verdict(c["criterion_holds_everywhere"] and low["criterion_can_fail"]))}
+                arches, {}, cl.verdict(c["criterion_holds_everywhere"] and low["criterion_can_fail"]), ctrl_arches)}

@@ -169,10 +169,14 @@ def claims(rows: list[dict], reference_dps: int, th: dict, inputs: list[str]) ->
     e = max(r["fall_time_rel_error"] for r in rows)
     q = max(r["fall_time_quadrature_rel_error"] for r in rows)
     o = max(r["ode_fall_time_rel_error"] for r in rows)
+    # control: the f-dependence removed, every f's solved fall time against the f = 0 reference
+    off = max(abs(r["fall_time"] / cm_time - 1.0) for r in rows)
     out["fall-time"] = cl.entry(
         {"n_f": len(rows), "rel_error_max": e, "quadrature_rel_error_max": q, "ode_rel_error_max": o,
          "reference_dps": reference_dps},
-        t_key, cl.verdict(max(e, o) < t_err), cl.NO_CONTROL, inputs)
+        t_key, cl.verdict(max(e, o) < t_err),
+        cl.control("the f-dependence removed: every f's fall time against the f = 0 (Calkin-March) reference",
+                   {"rel_error_max": off, "calkin_march_fall_time": cm_time}, cl.verdict(off < t_err)), inputs)
     r_max = max(r["energy_residual_max"] for r in rows)
     b_max = max(r["energy_budget_residual_max"] for r in rows)
     lossy = max(rows, key=lambda r: r["f"])

@@ -88,6 +88,7 @@ def checks(p: dict, audit_json: str | Path) -> dict:
     ]:
         num = float(peeling.kendall_force(th, lam))
         ref = peeling.kendall_force_mp(th, lam, dps)
+        naive = textbook_root(th, lam)
         extremes.append(
             {
                 "theta": th,
@@ -95,6 +96,7 @@ def checks(p: dict, audit_json: str | Path) -> dict:
                 "force": num,
                 "reference": mp.nstr(ref, 25),
                 "rel_error": float(abs(num - ref) / ref),
+                "textbook_rel_error": float(abs(naive - ref) / ref) if math.isfinite(naive) else None,
             }
         )
     gap_refs = []
@@ -113,6 +115,9 @@ def checks(p: dict, audit_json: str | Path) -> dict:
         "extremes": extremes,
         "gap_against_mpmath": gap_refs,
         "max_rel_error": max(x["rel_error"] for x in extremes + gap_refs),
+        "textbook_root_max_rel_error": max((x["textbook_rel_error"] for x in extremes
+                                            if x["textbook_rel_error"] is not None), default=None),
+        "textbook_root_not_finite": sum(x["textbook_rel_error"] is None for x in extremes),
         "small_angle_coefficient": float(theta_small**2 * peeling.rivlin_force(theta_small)),
         "force_at_pi": float(peeling.rivlin_force(math.pi)),
         "angle_as_adhesion_vanishes": [
@@ -173,5 +178,21 @@ def claims(ch: dict, th: dict, inputs: list[str]) -> dict:
             "derived_equals_law_with_inertia", "quasi_static_equals_rivlin_kendall")
     ok = (ch["max_rel_error"] < tol and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
           and ch["quasi_static_equals_rivlin_kendall"])
+    naive, lost = ch["textbook_root_max_rel_error"], ch["textbook_root_not_finite"]
+    ctrl = cl.control("the textbook root lambda (sqrt(a^2 + 2/lambda) - a), a = 1 - cos theta, at the same extremes "
+                      "against mpmath", {"max_rel_error": naive, "not_finite": lost},
+                      cl.verdict(lost == 0 and naive is not None and naive < tol and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
+                                 and ch["quasi_static_equals_rivlin_kendall"]))
     return {"peeling-numerics": cl.entry({k: ch[k] for k in keys}, {"claims.peeling.rel_error_max": tol},
-                                         cl.verdict(ok), cl.NO_CONTROL, inputs)}
+                                         cl.verdict(ok), ctrl, inputs)}
+
+
+def textbook_root(theta: float, stiffness: float) -> float:
+    """Kendall's root as textbooks write it, lambda (sqrt(a^2 + 2/lambda) - a) with a = 1 - cos theta
+    in floating point (the inextensible law 1/a at lambda = inf): the control of the extremes, which
+    loses the digits :func:`replicate.continuum.peeling.kendall_force` keeps (inf where a rounds to 0)."""
+    a = 1.0 - math.cos(theta)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if math.isinf(stiffness):
+            return float(np.float64(1.0) / a)
+        return float(stiffness * (math.sqrt(a * a + 2.0 / stiffness) - a))

@@ -1,0 +1,37 @@
+# The chain bubble's impact point read record by record, and its floor reaction converged in dt at the
+# finest N: reads the bubble's runs (rule bubble_run makes them, the extra dt values too).
+
+
+def impact_runs(suffix):
+    """The bubble runs the impact's summary reads (replicate.infra.config.impact_sweep)."""
+    return [f"results/bubble/runs/N{r['N']}_dt{r['dt']:g}{suffix}" for r in impact_sweep(config).runs()]
+
+
+rule impact_summary:
+    input:
+        runs=impact_runs(".json"),
+        series=impact_runs("_series.csv"),
+        code=code("impact_summary"),
+    output:
+        csv="results/impact/records.csv",
+        json="results/impact/summary.json",
+    params:
+        cfg=job("impact_summary"),
+    log:
+        "logs/impact/summary.log",
+    script:
+        "../scripts/impact_summary.py"
+
+
+rule impact_figures:
+    input:
+        records="results/impact/records.csv",
+        summary="results/impact/summary.json",
+        code=code("impact_figures"),
+    output:
+        **figures("impact", ["impact"]),
+        meta=figure_meta("impact", ["impact"]),
+    log:
+        "logs/impact/figures.log",
+    script:
+        "../scripts/impact_figures.py"
