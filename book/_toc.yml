@@ -16,3 +16,4 @@ chapters:
   - file: discrete_chain
   - file: contact_scenes
   - file: bubble_characteristics
+  - file: impact

@@ -363,18 +363,16 @@ cl_bf_ctrl_call: {source: bubble/summary.json#claims.bubble-free-pickup.control.
 cl_bubble_free_pickup_verdict: {source: status/status.json#by_id.bubble-free-pickup.verdict, style: bold}
 cl_bubble_free_pickup_thresholds: {source: status/status.json#by_id.bubble-free-pickup.thresholds, format: g}
 cl_bubble_free_pickup_control: status/status.json#by_id.bubble-free-pickup.control_summary
-cl_bi_blade_jumps: {source: bubble/summary.json#claims.bubble-impact.measured.blade.jump_deg_by_n, format: .1f}
-cl_bi_blade_bends: {source: bubble/summary.json#claims.bubble-impact.measured.blade.bend_by_n, format: .2g}
-cl_bi_blade_narrowing: {source: bubble/summary.json#claims.bubble-impact.measured.blade.narrowing, format: .2f}
-cl_bi_blade_call: {source: bubble/summary.json#claims.bubble-impact.measured.blade.call, style: bold}
-cl_bi_free_jumps: {source: bubble/summary.json#claims.bubble-impact.measured.free.jump_deg_by_n, format: .1f}
-cl_bi_free_bends: {source: bubble/summary.json#claims.bubble-impact.measured.free.bend_by_n, format: .2g}
-cl_bi_free_narrowing: {source: bubble/summary.json#claims.bubble-impact.measured.free.narrowing, format: .2f}
-cl_bi_free_call: {source: bubble/summary.json#claims.bubble-impact.measured.free.call, style: bold}
+cl_bi_blade: {source: impact/summary.json#claims.bubble-impact.measured.blade.kinked_fraction, format: .2f}
+cl_bi_blade_kinked: {source: impact/summary.json#claims.bubble-impact.measured.blade.kinked_mean_deg, format: .1f}
+cl_bi_free: {source: impact/summary.json#claims.bubble-impact.measured.free.kinked_fraction, format: .2f}
+cl_bi_ctrl: {source: impact/summary.json#claims.bubble-impact.control.call, style: bold}
 cl_bubble_impact_verdict: {source: status/status.json#by_id.bubble-impact.verdict, style: bold}
 cl_bubble_impact_thresholds: {source: status/status.json#by_id.bubble-impact.thresholds, format: g}
 cl_bubble_impact_control: status/status.json#by_id.bubble-impact.control_summary
-cl_if_bubble: {source: bubble/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
+cl_if_bubble: {source: impact/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
+cl_if_bubble_change_dt: {source: impact/summary.json#claims.impact-force.measured.change_in_dt, format: .3f}
+cl_if_ctrl: {source: impact/summary.json#claims.impact-force.control.measured.predicted, format: .4f}
 cl_if_vibration: {source: vibration/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
 cl_impact_force_verdict: {source: status/status.json#by_id.impact-force.verdict, style: bold}
 cl_impact_force_thresholds: {source: status/status.json#by_id.impact-force.thresholds, format: g}
@@ -484,3 +482,38 @@ gap_two_chi2: {source: folded_discrete/summary.json#finite_gap.fit_derived_order
 gap_alt_chi2: {source: folded_discrete/summary.json#finite_gap.fit_without_leading_order.chi2_per_dof, format: .2g}
 gap_leading_supported: {source: folded_discrete/summary.json#finite_gap.leading_order_supported, style: bold}
 gap_resolved_fraction: folded_discrete/summary.json#finite_gap.resolved_fraction
+imp_kink_deg: {source: "impact/summary.json#claims.bubble-impact.thresholds[bubble.thresholds.kink_deg]", format: g}
+imp_smooth_fraction: {source: "impact/summary.json#claims.bubble-impact.thresholds[impact.thresholds.smooth_fraction]", format: g}
+imp_kinked_fraction: {source: "impact/summary.json#claims.bubble-impact.thresholds[impact.thresholds.kinked_fraction]", format: g}
+imp_blade_fraction: {source: impact/summary.json#claims.bubble-impact.measured.blade.kinked_fraction, format: .2f}
+imp_blade_kinked: {source: impact/summary.json#claims.bubble-impact.measured.blade.kinked_mean_deg, format: .1f}
+imp_blade_rest: {source: impact/summary.json#claims.bubble-impact.measured.blade.rest_mean_deg, format: .1f}
+imp_free_fraction: {source: impact/summary.json#claims.bubble-impact.measured.free.kinked_fraction, format: .2f}
+imp_free_kinked: {source: impact/summary.json#claims.bubble-impact.measured.free.kinked_mean_deg, format: .1f}
+imp_smooth_before: {source: impact/summary.json#claims.bubble-impact.measured.smooth_before, style: yesno}
+imp_kinked_after: {source: impact/summary.json#claims.bubble-impact.measured.kinked_after, style: yesno}
+imp_call: {source: impact/summary.json#claims.bubble-impact.call, style: bold}
+imp_ctrl_call: {source: impact/summary.json#claims.bubble-impact.control.call, style: bold}
+imp_slack: {source: impact/summary.json#claims.impact-force.measured.slack_fraction, format: .0%}
+imp_sigma_ratio: {source: impact/summary.json#claims.impact-force.measured.sigma_over_mu_speed_squared, format: .3f}
+imp_force_n: impact/summary.json#claims.impact-force.measured.N
+imp_by_dt: {source: impact/summary.json#claims.impact-force.measured.by_dt, format: .3f}
+imp_by_n: {source: impact/summary.json#claims.impact-force.measured.by_n, format: .3f}
+imp_change_dt: {source: impact/summary.json#claims.impact-force.measured.change_in_dt, format: .3f}
+imp_change_n: {source: impact/summary.json#claims.impact-force.measured.change_in_n, format: .3f}
+imp_reason: impact/summary.json#force.reason
+imp_ratio: {source: impact/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
+imp_tol: {source: "impact/summary.json#claims.impact-force.thresholds[bubble.thresholds.force_rel_tolerance]", format: g}
+imp_force_call: {source: impact/summary.json#claims.impact-force.call, style: bold}
+imp_ctrl_predicted: {source: impact/summary.json#claims.impact-force.control.measured.predicted, format: .4f}
+imp_force: {source: impact/summary.json#claims.impact-force.control.measured.force, format: .4f}
+imp_force_ctrl_call: {source: impact/summary.json#claims.impact-force.control.call, style: bold}
+status_identities: status/status.json#counts.identities
+cl_am_ctrl_fraction: {source: admissibility/checks.json#claims.admissibility-maps.control.measured.pickup_admissible_fraction_where_reaction, format: .0%}
+cl_am_ctrl_points: admissibility/checks.json#claims.admissibility-maps.control.measured.impact_admissible_points
+cl_ka_ctrl_holds: {source: admissibility/checks.json#claims.kink-criterion-arches.control.measured.criterion_holds_everywhere, style: yesno}
+cl_ka_ctrl_margin: {source: admissibility/checks.json#claims.kink-criterion-arches.control.measured.max_margin, format: .3g}
+cl_ft_ctrl_ref: {source: folded_chain/claims.json#claims.fall-time.control.measured.calkin_march_fall_time, format: .6f}
+cl_ft_ctrl_off: {source: folded_chain/claims.json#claims.fall-time.control.measured.rel_error_max, format: .3f}
+cl_pn_ctrl_error: {source: peeling/checks.json#claims.peeling-numerics.control.measured.max_rel_error, format: .1e}
+cl_pn_ctrl_lost: peeling/checks.json#claims.peeling-numerics.control.measured.not_finite

@@ -11,6 +11,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "peers": ["peers"],
     "bubble": BUBBLE_FIGURES,
     "touchdown": TOUCHDOWN_FIGURES,
+    "impact": ["impact"],
 }
 BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,
                    "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}

@@ -25,7 +25,6 @@ rule impact_summary:
 
 rule impact_figures:
     input:
-        records="results/impact/records.csv",
         summary="results/impact/summary.json",
         code=code("impact_figures"),
     output:

@@ -5,5 +5,5 @@ from replicate.plots.impact import plot_impact
 
 with logged(snakemake.log[0]):
     i, out = snakemake.input, snakemake.output
-    plot_impact(i.records, i.summary, out.impact)
+    plot_impact(i.summary, out.impact)
     describe({"impact": out.impact}, snakemake.rule, snakemake.input)

@@ -1,6 +1,6 @@
 """The bubble's impact point: the kinked fraction of the records and their angle by N, and the
 floor's reaction over projection_momentum's prediction along dt at the finest N (read from the
-results files of replicate.tasks.impact)."""
+summary of replicate.tasks.impact)."""
 
 from __future__ import annotations
 
@@ -8,12 +8,11 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 
-from replicate.infra.provenance import read_csv, read_json
+from replicate.infra.provenance import read_json
 from replicate.plots.common import save
 
 
-def plot_impact(records_csv: str | Path, summary_json: str | Path, path: str | Path) -> Path:
-    cols, _units, _prov = read_csv(records_csv)
+def plot_impact(summary_json: str | Path, path: str | Path) -> Path:
     s = read_json(summary_json)
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(10, 3.2))
     for phase, style in (("blade", "o-"), ("free", "s-")):

@@ -88,8 +88,7 @@ def summarize(run_jsons: list[str | Path], series_csvs: list[str | Path], params
     """The per-record table of the bubble's impact (every series given), the claims it measures,
     and the free impact's force ratio studied in dt and N (``run_jsons``: every run of
     :func:`sweep`)."""
-    th, imp = params["thresholds"], params["impact"]
-    scene = params["scene"]
+    th, scene = params["thresholds"], params["scene"]
     windows = {"blade": tuple(scene["blade_window"]), "free": tuple(scene["free_window"])}
     rows = []
     for path in series_csvs:

@@ -179,9 +179,10 @@ def claims(ch: dict, th: dict, inputs: list[str]) -> dict:
     ok = (ch["max_rel_error"] < tol and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
           and ch["quasi_static_equals_rivlin_kendall"])
     naive, lost = ch["textbook_root_max_rel_error"], ch["textbook_root_not_finite"]
+    naive_ok = lost == 0 and naive is not None and naive < tol
     ctrl = cl.control("the textbook root lambda (sqrt(a^2 + 2/lambda) - a), a = 1 - cos theta, at the same extremes "
                       "against mpmath", {"max_rel_error": naive, "not_finite": lost},
-                      cl.verdict(lost == 0 and naive is not None and naive < tol and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
+                      cl.verdict(naive_ok and ch["kendall_tends_to_rivlin"] and ch["derived_equals_law_with_inertia"]
                                  and ch["quasi_static_equals_rivlin_kendall"]))
     return {"peeling-numerics": cl.entry({k: ch[k] for k in keys}, {"claims.peeling.rel_error_max": tol},
                                          cl.verdict(ok), ctrl, inputs)}
