@@ -502,6 +502,7 @@ imp_by_n: {source: impact/summary.json#claims.impact-force.measured.by_n, format
 imp_change_dt: {source: impact/summary.json#claims.impact-force.measured.change_in_dt, format: .3f}
 imp_change_n: {source: impact/summary.json#claims.impact-force.measured.change_in_n, format: .3f}
 imp_reason: impact/summary.json#force.reason
+imp_richardson: {source: impact/summary.json#force.richardson_in_dt, format: .4g}
 imp_ratio: {source: impact/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
 imp_tol: {source: "impact/summary.json#claims.impact-force.thresholds[bubble.thresholds.force_rel_tolerance]", format: g}
 imp_force_call: {source: impact/summary.json#claims.impact-force.call, style: bold}

@@ -168,3 +168,24 @@ def test_bad_states_are_refused():
         ad.supplies("impact", 4.0, 1.0)
     with pytest.raises(ad.InadmissibleState, match="kind"):
         ad.tangents("slide", 1.0)
+
+
+def test_the_sagging_control_fails_where_the_arch_holds():
+    """The arches' control: the same touchdown with the curvature term's sign flipped has
+    sigma- = mu c^2 - tau- > mu c^2, so mu c^2/sigma- - 1 = q/(1 - q) with q = tau-/c^2 < 0."""
+    from replicate.tasks.admissibility import sagging_margin
+
+    assert sagging_margin(-0.5, 1.0) == pytest.approx(1.0 / 1.5 - 1.0)
+    assert sagging_margin(-2.0, 10.0) == pytest.approx(1.0 / 1.02 - 1.0)
+    assert sagging_margin(-1e-300, 1e-100) < 0 < 1  # no overflow of c^2
+
+
+def test_the_arches_control_is_the_claims_test_on_sagging_lines():
+    from replicate.tasks import admissibility as task
+
+    p = {"arch_height_min": 0.1, "arch_height_max": 1.0, "n_arch_height": 2, "arch_speed_min": 1.0,
+         "arch_speed_max": 3.0, "n_arch_speed": 2, "arch_tol": 1e-8}
+    _rows, s = task.catenary(p)
+    assert s["criterion_holds_everywhere"] is True
+    assert s["sagging_criterion_holds_everywhere"] is False
+    assert s["sagging_max_margin"] < 0

@@ -54,7 +54,11 @@ def test_the_folded_chain_claims_and_their_controls():
     assert c["free-fall"]["control"]["call"] == cl.NOT
     assert c["energy-balance"]["control"]["measured"] == {"f": 1.0, "budget_residual": 0.25}
     assert c["fall-time"]["call"] == cl.REPRODUCED
-    assert c["fall-time"]["control"] == cl.NO_CONTROL
+    # every f's fall time against the f = 0 reference: f = 1 falls 18 % slower, the control fails
+    assert c["fall-time"]["control"]["call"] == cl.NOT
+    assert c["fall-time"]["control"]["measured"]["rel_error_max"] == pytest.approx(1.41421356 / 1.19814 - 1)
+    only_f0 = [rows[0], {**rows[1], "fall_time": 1.19814}]  # were the fall time the same for every f
+    assert folded_chain.claims(only_f0, 30, FOLDED_TH, [])["fall-time"]["control"]["call"] == cl.REPRODUCED
     # the threshold decides: an error of 1e-11 passed the old hard-coded 1e-10, not the config's 1e-12
     rows[0]["calkin_march_error"] = 1e-11
     assert folded_chain.claims(rows, 30, FOLDED_TH, [])["calkin-march"]["call"] == cl.NOT
@@ -142,21 +146,31 @@ def test_the_vibration_claims():
 
 def test_the_peeling_and_admissibility_claims():
     ch = {"max_rel_error": 1e-14, "small_angle_coefficient": 2.0, "kendall_tends_to_rivlin": True,
-          "derived_equals_law_with_inertia": True, "quasi_static_equals_rivlin_kendall": True}
-    assert peeling.claims(ch, {"rel_error_max": 1e-12}, [])["peeling-numerics"]["call"] == cl.REPRODUCED
+          "derived_equals_law_with_inertia": True, "quasi_static_equals_rivlin_kendall": True,
+          "textbook_root_max_rel_error": 1e-4, "textbook_root_not_finite": 1}
+    pn = peeling.claims(ch, {"rel_error_max": 1e-12}, [])["peeling-numerics"]
+    assert pn["call"] == cl.REPRODUCED
+    assert pn["control"]["call"] == cl.NOT
+    exact = {**ch, "textbook_root_max_rel_error": 1e-14, "textbook_root_not_finite": 0}
+    assert peeling.claims(exact, {"rel_error_max": 1e-12}, [])["peeling-numerics"]["control"]["call"] == cl.REPRODUCED
     coarse = peeling.claims({**ch, "max_rel_error": 1e-11}, {"rel_error_max": 1e-12}, [])
     assert coarse["peeling-numerics"]["call"] == cl.NOT
     side = {"admissible_fraction_where_reaction": 1.0, "admissible_points": 0, "points": 100,
             "E_two_ways_max_difference": 1e-16}
     cat = {"arches": 4, "heights": 2, "flow_speeds": 2, "closed_form_ratio_rel_error_max": 1e-9,
-           "criterion_holds_everywhere": True, "min_ratio": 1.2}
-    data = {"kink_map": {"impact": side, "pickup": side}, "catenary": cat,
+           "criterion_holds_everywhere": True, "min_ratio": 1.2, "sagging_criterion_holds_everywhere": False,
+           "sagging_max_margin": -0.1}
+    pick = {**side, "admissible_fraction_where_reaction": 0.0}
+    data = {"kink_map": {"impact": side, "pickup": pick}, "catenary": cat,
             "lowering": {"smooth_touchdowns": 3, "examples": [1, 2, 3, 4], "critical_speed_at_a_over_h_1": 0.866,
                          "criterion_can_fail": True}}
     c = admissibility.claims(data)
     assert c["admissibility-maps"]["call"] == cl.REPRODUCED
     assert c["kink-criterion-arches"]["call"] == cl.REPRODUCED
-    data["kink_map"]["pickup"] = {**side, "admissible_points": 3}
+    # the controls: the maps with the kinematics reversed, the arches sagging, both fail
+    assert c["admissibility-maps"]["control"]["call"] == cl.NOT
+    assert c["kink-criterion-arches"]["control"]["call"] == cl.NOT
+    data["kink_map"]["pickup"] = {**pick, "admissible_points": 3}
     data["lowering"]["criterion_can_fail"] = False
     c = admissibility.claims(data)
     assert c["admissibility-maps"]["call"] == cl.NOT

@@ -168,7 +168,8 @@ def test_malformed_claims_are_refused(tmp_path):
     for text, match in [("claims: {a: 1}\n", "holding a list"), ("- x\n", "holding a list"),
                         (yaml.safe_dump({"claims": [{"id": "a"}]}), "has the keys"),
                         (yaml.safe_dump({"claims": [CLAIM, CLAIM]}), "repeated"),
-                        (yaml.safe_dump({"claims": [{**CLAIM, "source": "x.json"}]}), "write it as")]:
+                        (yaml.safe_dump({"claims": [{**CLAIM, "source": "x.json"}]}), "write it as"),
+                        (yaml.safe_dump({"claims": [{**CLAIM, "kind": "theorem"}]}), "kind 'theorem'")]:
         path.write_text(text)
         with pytest.raises(status.StatusError, match=match):
             status.load_claims(path)
@@ -344,3 +345,17 @@ def test_check_through_the_command_line(tmp_path, results):
     assert main([*args, "--claims", str(tmp_path / "claims.yaml")]) == 0
     write_json(results / "scene/checks.json", {"a": {"b": math.pi}}, {})
     assert main(args) == 1
+
+
+def test_an_identity_is_labelled_so_on_the_page(tmp_path, results):
+    """A claim of kind identity keeps its verdict, labelled an identity verified numerically; the
+    default kind is a reproduction, shown as its verdict alone."""
+    defs = [CLAIM, {**CLAIM, "id": "c2", "source": "scene/entries.json#claims.c2", "kind": "identity"}]
+    _write_entries(results, c1=_entry(cl.REPRODUCED, cl.NOT), c2=_entry(cl.REPRODUCED, cl.NOT))
+    path = tmp_path / "claims.yaml"
+    path.write_text(yaml.safe_dump({"claims": defs}))
+    assert [c["kind"] for c in status.load_claims(path)] == ["reproduction", "identity"]
+    out = status.run(_files(results), _expected(tmp_path, [HEAD], defs=defs), path, tmp_path / "status.json", CI)
+    shown = {c["id"]: c["verdict_shown"] for c in out["claims"]}
+    assert shown == {"c1": cl.REPRODUCED, "c2": "reproduced (an identity verified numerically, not a reproduction)"}
+    assert out["counts"]["identities"] == 1
