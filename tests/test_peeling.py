@@ -121,3 +121,15 @@ def test_wave_speed_limit():
 def test_bad_input_is_refused(bad):
     with pytest.raises(pl.InadmissiblePeel):
         bad()
+
+
+def test_the_controls_textbook_root_loses_what_the_stable_root_keeps():
+    """The peeling claim's control: the textbook root at the extremes misses mpmath far beyond the
+    claim's tolerance (cancellation at large lambda a^2, 1 - cos theta = 0 at tiny theta)."""
+    from replicate.tasks.peeling import textbook_root
+
+    ref = float(pl.kendall_force_mp(math.pi, 1e12, 40))
+    assert abs(textbook_root(math.pi, 1e12) / ref - 1) > 1e-8
+    assert abs(float(pl.kendall_force(math.pi, 1e12)) / ref - 1) < 1e-14
+    assert math.isinf(textbook_root(1e-8, math.inf))
+    assert textbook_root(1.0, 10.0) == pytest.approx(float(pl.kendall_force(1.0, 10.0)), rel=1e-12)
