@@ -102,16 +102,22 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     # one more f value: no solve's params change (the new solve is a new job), nor any other rule's
     assert _changed(cfg, lambda c: c["folded_chain"]["f_values"].append(0.1)) == set()
     # a threshold of the kink call: the summary only, not the runs
-    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("kink_deg", 20.0)) == {"bubble_summary"}
+    # (and the impact's, which reads the bubble's records by the same kink angle)
+    assert _changed(cfg, lambda c: c["bubble"]["thresholds"].__setitem__("kink_deg", 20.0)) == {
+        "bubble_summary", "impact_summary"}
+    assert _changed(cfg, lambda c: c["impact"]["thresholds"].__setitem__("smooth_fraction", 0.2)) == {
+        "impact_summary"}
+    assert _changed(cfg, lambda c: c["fidelities"]["publication"]["impact"]["dt_values"].append(3.125e-5)) == {
+        "impact_summary"}
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "impact_summary"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs
     assert _changed(cfg, lambda c: c["fidelities"]["publication"]["bubble"]["n_values"].append(7200)) == {
-        "bubble_summary", "moving_string"}
+        "bubble_summary", "moving_string", "impact_summary"}
     # a preset's tolerance: only the routes' study, which names the cheapest route of every preset
     assert _changed(cfg, lambda c: c["fidelities"]["draft"]["folded_chain"].__setitem__("tolerance", 1e-5)) == {
         "folded_chain_pareto"}
