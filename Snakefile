@@ -21,6 +21,7 @@ include: "workflow/rules/touchdown.smk"
 include: "workflow/rules/lowering_threshold.smk"
 include: "workflow/rules/vibration_sweep.smk"
 include: "workflow/rules/moving_string.smk"
+include: "workflow/rules/impact.smk"
 include: "workflow/rules/book.smk"
 
 
@@ -45,6 +46,8 @@ rule all:
         "results/lowering/figures/threshold.png",
         "results/vibration/phases.csv",
         "results/vibration/sweep.csv",
+        "results/impact/summary.json",
+        "results/impact/figures/impact.png",
         "results/status/status.json",
         "results/book/html/index.html",
     default_target: True

@@ -76,6 +76,11 @@ bubble:                        # the chain bubble of Fig. 5 (units c = g = mu = 
     law_fraction: 0.25         # the transport law accounts for the kept angle if it misses by less than this part
     smooth_width: 0.03         # withdrawal: a pick-up turn wider than this (c^2/g) reads as smooth on a record
 
+impact:                        # the bubble's impact point read record by record (a record kinked: its jump above
+  thresholds:                  # bubble.thresholds.kink_deg); smooth before the withdrawal, kinked after it
+    smooth_fraction: 0.25      # before: at most this fraction of the records kinked, and not rising with N
+    kinked_fraction: 0.9       # after: at least this fraction kinked
+
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
     length: 2.7
@@ -219,6 +224,7 @@ fidelities:
     bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration_sweep: {n_values: [50, 100, 200], n_fixed: 100, dt_fixed: 4.0e-3, dt_check: 2.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
@@ -304,6 +310,7 @@ fidelities:
     bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration_sweep: {n_values: [100, 200, 400], n_fixed: 200, dt_fixed: 2.0e-3, dt_check: 1.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
@@ -390,6 +397,7 @@ fidelities:
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     # the lowering threshold from rest: the protocol series at N = 450, dt = 1e-3 (at ci and draft, dt = 2e-3)
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    impact: {n: 3600, dt_values: [2.5e-4, 1.25e-4, 6.25e-5]}   # the bubble's force ratio in dt at its finest N
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}

@@ -12,6 +12,7 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "bubble": BUBBLE_FIGURES + WITHDRAWAL_FIGURES,
     "touchdown": TOUCHDOWN_FIGURES + VIBRATION_SWEEP_FIGURES,
     "lowering": LOWERING_THRESHOLD_FIGURES,
+    "impact": ["impact"],
 }
 BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,
                    "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}

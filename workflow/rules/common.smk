@@ -13,6 +13,7 @@ from replicate.infra.config import (
     folded_discrete_sweep,
     folded_gap_sweeps,
     withdrawal_runs,
+    impact_sweep,
     job_params,
     load_schema,
 )
