@@ -715,6 +715,10 @@ lowering_threshold:
     field: threshold
     format: .3f
     default: "none"
+  - header: "largest share kinked"
+    field: kinked_fraction_max
+    format: .2f
+    default: "–"
   - header: "criterion (V)"
     field: criterion_threshold
     format: .3f

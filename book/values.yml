@@ -194,6 +194,7 @@ lt_noise: {source: lowering/threshold_summary.json#noise_floor.by_run, format: .
 lt_noise_ok: lowering/threshold_summary.json#noise_floor.below_reaction_min
 lt_qs: {source: lowering/threshold_summary.json#quasi_static_threshold, format: .4f}
 lt_threshold: {source: lowering/threshold_summary.json#threshold.finest, format: .3f}
+lt_kinked_max: {source: lowering/threshold_summary.json#kinked_fraction_max, format: .2f}
 lt_threshold_by_n: {source: lowering/threshold_summary.json#threshold.by_n, format: .3f}
 lt_n: lowering/threshold_summary.json#criterion_threshold.N
 lt_dt: {source: lowering/threshold_summary.json#criterion_threshold.dt, format: g}

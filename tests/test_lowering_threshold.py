@@ -164,8 +164,8 @@ def _fake_line(run, crit, slack):
         speeds.append({"speed": 0.3, "control": True, "wall_time_s": 0.1, "band": quiet, "all": quiet,
                        "noise_floor": 0.01})
     return {**run, "speeds": speeds, "wall_time_s": 0.2, "threshold": None, "criterion_threshold": crit,
-            "slack_threshold": slack, "noise_floor": 0.01 if fixed else None, "sigma_median": 0.7,
-            "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6}
+            "slack_threshold": slack, "kinked_fraction_max": 0.15, "noise_floor": 0.01 if fixed else None,
+            "sigma_median": 0.7, "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6}
 
 
 def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):

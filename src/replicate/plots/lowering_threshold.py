@@ -19,6 +19,7 @@ from .common import plt, save
 
 KEYS = (("threshold", "kinks (reaction)", "o"), ("criterion_threshold", "criterion c > 1", "s"),
         ("slack_threshold", "slack touchdown", "^"))
+XLIM, YLIM = (1e-2, 1e2), (1e-5, 10.0)  # the records' criterion and |P.N| drawn within these
 AXES = (("N", "N (links)"), ("dt", r"dt / $\sqrt{a/g}$"), ("initial_height", "initial height h0 / a"),
         ("length", "length L / a"), ("ramp_time", r"ramp time / $\sqrt{a/g}$"))
 
@@ -58,11 +59,16 @@ def _records(records_csv, s: dict, path) -> Path:
     crit = np.array([np.nan if v is None else v for v in c["criterion"]], float)
     reac = np.array([np.nan if v is None else v for v in c["reaction"]], float)
     ok = np.isfinite(crit) & np.isfinite(reac)
-    ax.scatter(crit[ok], np.abs(reac[ok]), s=3, alpha=0.4, color="C0", label="taut measuring records")
+    x, y = np.clip(crit[ok], *XLIM), np.clip(np.abs(reac[ok]), *YLIM)  # beyond the axes: at their edges
+    kinked = y > th["reaction_min"]
+    ax.scatter(x[~kinked], y[~kinked], s=3, alpha=0.4, color="C0", label="taut measuring records")
+    ax.scatter(x[kinked], y[kinked], s=5, alpha=0.7, color="C3", label="with a reaction (kinked)")
     ax.axvline(1.0, color="k", lw=0.8, label="c = 1")
     ax.axhline(th["reaction_min"], color="C3", lw=0.8, ls="--", label="reaction_min")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_xlim(*XLIM)
+    ax.set_ylim(*YLIM)
     ax.set_xlabel(r"$|\dot s_0| / \sqrt{\sigma^-/\mu}$")
     ax.set_ylabel(r"$|P\cdot N|$ / $\mu g a$")
     ax.legend(fontsize=7)

@@ -29,6 +29,7 @@ THRESHOLD_COLUMNS = {
     "initial_height": "a", "length": "a", "ramp_time": "sqrt(a/g)", "N": "1", "dt": "sqrt(a/g)",
     "threshold": SPEED + " (half the taut measuring records kinked; measured, discrete chain)",
     "criterion_threshold": SPEED + " (half the taut measuring records with c > 1; measured)",
+    "kinked_fraction_max": "1 (the largest share of a speed's taut measuring records that is kinked)",
     "slack_threshold": SPEED + " (half the measuring records slack, sigma- <= slack_tension; measured)",
     "quasi_static_threshold": SPEED + " (this project's quasi-static estimate)",
     "noise_floor": FORCE + " (99 % of |P.N| on the slowly lowered line; empty off the fixed line)",
@@ -99,6 +100,8 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
            "threshold": lt.rising_crossing(vs, [p["band"]["kinked_fraction"] for p in grid], level),
            "criterion_threshold": lt.rising_crossing(vs, [p["band"]["criterion_fraction"] for p in grid], level),
            "slack_threshold": lt.rising_crossing(vs, [_slack(p["band"]) for p in grid], level),
+           "kinked_fraction_max": max((p["band"]["kinked_fraction"] for p in grid
+                                       if p["band"]["kinked_fraction"] is not None), default=None),
            "noise_floor": next((p["noise_floor"] for p in per if p["control"]), None),
            "sigma_median": _median([p["sigma_median"] for p in grid if p["sigma_median"] is not None]),
            "surge_period_at_measuring_height": lt.surge_period(params["measure_height"], length),
@@ -187,7 +190,9 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
                     "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES}}
     fixed_line = sw.along(lines, "N")[[x["N"] for x in sw.along(lines, "N")].index(params["n_fixed"])]
     out["fixed_line"] = {k: fixed_line[k] for k in (*LINE_KEYS, "sigma_median", "surge_period_at_measuring_height",
-                                                    "surge_period_at_start")}
+                                                    "surge_period_at_start", "kinked_fraction_max")}
+    out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
+                                     default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
     out["sigma_median_across"] = {a: {f"{x[a]:g}": x["sigma_median"] for x in sw.along(lines, a)} for a in AXES}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
