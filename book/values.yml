@@ -222,6 +222,9 @@ lt_all_rate_above: {source: lowering/threshold_summary.json#records.all.reaction
 lt_all_rate_below: {source: lowering/threshold_summary.json#records.all.reaction_given_below, format: .3f}
 lt_control_below: {source: lowering/threshold_summary.json#control.reaction_given_below, format: .3f}
 lt_control_records: lowering/threshold_summary.json#control.taut
+lt_fast_speed: {source: lowering/threshold_summary.json#fixed_line.fastest.speed, format: g}
+lt_fast_jump: {source: lowering/threshold_summary.json#fixed_line.fastest.jump_deg_median, format: .0f}
+lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack_fraction, format: .2f}
 lt_sigma: {source: lowering/threshold_summary.json#fixed_line.sigma_median, format: .2f}
 lt_sigma_length: {source: lowering/threshold_summary.json#sigma_median_across.length, format: .2f}
 lt_sigma_ramp: {source: lowering/threshold_summary.json#sigma_median_across.ramp_time, format: .2f}

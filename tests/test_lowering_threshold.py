@@ -157,7 +157,8 @@ def _fake_line(run, crit, slack):
               "below_without_reaction": 10, "slack": 2, "no_contact": 0, "taut": 20,
               "kinked_fraction": 0.15, "criterion_fraction": 0.5}
     fixed = (run["initial_height"], run["length"], run["ramp_time"]) == (3.0, 4.5, 2.0)
-    speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts}]
+    speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts,
+               "jump_deg_median": 70.0, "sigma_median": 0.0}]
     if fixed:
         quiet = {**counts, "above_with_reaction": 0, "above_without_reaction": 0, "below_with_reaction": 0,
                  "below_without_reaction": 20}
@@ -192,6 +193,8 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     assert s["records"]["band"]["reaction_given_above"] == pytest.approx(0.3)
     assert s["noise_floor"]["below_reaction_min"] is True
     assert s["fixed_line"]["ramp_over_surge_period"] == pytest.approx(2.0 / 3.6)
+    assert s["fixed_line"]["fastest"] == {"speed": 0.9, "jump_deg_median": 70.0, "sigma_median": 0.0,
+                                          "slack_fraction": pytest.approx(2 / 22)}
     claim = read_json(tmp_path / "s.json")["claims"]["lowering-threshold"]
     assert claim["call"] == "partly"  # reactions follow the criterion; no kink threshold was found
     assert claim["control"]["call"] == "not reproduced"

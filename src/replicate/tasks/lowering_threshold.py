@@ -194,6 +194,9 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
                                      default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
+    fastest = max((p for p in fixed_line["speeds"] if not p["control"]), key=lambda p: p["speed"])
+    out["fixed_line"]["fastest"] = {k: fastest[k] for k in ("speed", "jump_deg_median", "sigma_median")}
+    out["fixed_line"]["fastest"]["slack_fraction"] = _slack(fastest["band"])
     out["sigma_median_across"] = {a: {f"{x[a]:g}": x["sigma_median"] for x in sw.along(lines, a)} for a in AXES}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
