@@ -235,5 +235,5 @@ claims:
   bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
-  lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
+  lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the threshold moves with the start
   vibrated-touchdown: partly       # no reaction at the upward pick-up; its bend keeps its length at publication, still narrows at ci
