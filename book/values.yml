@@ -192,6 +192,7 @@ lt_noise: {source: lowering/threshold_summary.json#noise_floor.by_run, format: .
 lt_noise_ok: lowering/threshold_summary.json#noise_floor.below_reaction_min
 lt_qs: {source: lowering/threshold_summary.json#quasi_static_threshold, format: .4f}
 lt_threshold: {source: lowering/threshold_summary.json#threshold.finest, format: .3f}
+lt_kinked_max: {source: lowering/threshold_summary.json#kinked_fraction_max, format: .2f}
 lt_threshold_by_n: {source: lowering/threshold_summary.json#threshold.by_n, format: .3f}
 lt_n: lowering/threshold_summary.json#criterion_threshold.N
 lt_dt: {source: lowering/threshold_summary.json#criterion_threshold.dt, format: g}
@@ -219,6 +220,9 @@ lt_all_rate_above: {source: lowering/threshold_summary.json#records.all.reaction
 lt_all_rate_below: {source: lowering/threshold_summary.json#records.all.reaction_given_below, format: .3f}
 lt_control_below: {source: lowering/threshold_summary.json#control.reaction_given_below, format: .3f}
 lt_control_records: lowering/threshold_summary.json#control.taut
+lt_fast_speed: {source: lowering/threshold_summary.json#fixed_line.fastest.speed, format: g}
+lt_fast_jump: {source: lowering/threshold_summary.json#fixed_line.fastest.jump_deg_median, format: .0f}
+lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack_fraction, format: .2f}
 lt_sigma: {source: lowering/threshold_summary.json#fixed_line.sigma_median, format: .2f}
 lt_sigma_length: {source: lowering/threshold_summary.json#sigma_median_across.length, format: .2f}
 lt_sigma_ramp: {source: lowering/threshold_summary.json#sigma_median_across.ramp_time, format: .2f}

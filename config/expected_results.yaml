@@ -250,5 +250,5 @@ claims:
   bubble-free-pickup-stiff: partly     # a bending stiffness spreads the turn over a width that converges in N
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
-  lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
+  lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the threshold moves with the start
   vibrated-touchdown: partly       # the taut sweep: the pick-up width converges in N; no taut laying kinks, the bottom goes slack first
