@@ -76,6 +76,21 @@ impact:                        # the bubble's impact point read record by record
     smooth_fraction: 0.25      # before: at most this fraction of the records kinked, and not rising with N
     kinked_fraction: 0.9       # after: at least this fraction kinked
 
+taut_impact:                   # a chain laid onto the floor by a drive, its airborne side held under tension by a
+  scene:                       # load on the floor end (replicate.chain_scenes.taut_impact; units c = mu = 1, the
+    angle_deg: 45.0            # chain's length 1): the airborne side's angle
+    airborne: 0.7              # its length at the start
+    gravity: 0.1               # holds the laid chain on the floor
+    window: 0.05               # arclength over which the contact's jump and tension are read
+    t_end: 0.5
+    t_measure: 0.15            # records from here on are measured
+  tension_ratios: [0.2, 0.5, 0.8]   # sigma- / (mu c^2) the floor load sets (r series at n_fixed, dt_fixed)
+  r_fixed: 0.5                 # the N and dt series' tension ratio
+  thresholds:
+    kink_deg: 15.0             # a record is kinked above this jump
+    slack_tension: 0.01        # and taut above this sigma-, mu c^2
+    taut_kinked_min: 0.5       # the tension term is tested where at least this fraction of the records is both
+
 lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
   line:
     length: 2.7
@@ -181,6 +196,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
+    taut_impact: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 5.0e-5, dt_values: [2.0e-4, 1.0e-4, 5.0e-5], record_dt: 0.005, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 80
@@ -263,6 +279,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
+    taut_impact: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 5.0e-5, dt_values: [2.0e-4, 1.0e-4, 5.0e-5], record_dt: 0.005, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
       n_theta: 200
@@ -345,6 +362,7 @@ fidelities:
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     impact: {n: 3600, dt_values: [2.5e-4, 1.25e-4, 6.25e-5]}   # the bubble's force ratio in dt at its finest N
+    taut_impact: {n_values: [200, 400, 800, 1600], n_fixed: 800, dt_fixed: 2.5e-5, dt_values: [1.0e-4, 5.0e-5, 2.5e-5], record_dt: 0.005, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
     # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
     vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}

@@ -234,6 +234,6 @@ claims:
   bubble-blade-pickup: reproduced
   bubble-free-pickup: not reproduced   # the discrete chain keeps a kink riding at the wave speed
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
-  impact-force: reproduced
+  impact-force: partly            # the momentum flux term is reproduced; the tension term is not tested: a kinked record of the taut impact is slack
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
   vibrated-touchdown: partly       # no reaction at the upward pick-up; its bend keeps its length at publication, still narrows at ci

@@ -55,7 +55,16 @@ PARAMS = {"thresholds": {"kink_deg": 15.0, "force_rel_tolerance": 0.3},
           "n_values": [100, 200], "n_fixed": 100, "dt_fixed": 2e-3, "dt_values": [4e-3, 2e-3],
           "impact": {"n": 200, "dt_values": [4e-3, 2e-3, 1e-3],
                      "thresholds": {"smooth_fraction": 0.25, "kinked_fraction": 0.9}},
-          "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
+          "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}, "taut_kinked_min": 0.5}
+
+
+def _taut(tmp_path, fraction=0.03, ratio=None):
+    p = tmp_path / "taut.json"
+    t = {"finest": {"N": 800}, "taut_kinked_fraction": {"finest": fraction, "by_n": {"800": fraction}},
+         "by_tension_ratio": {}, "slack_fraction_finest": 0.4, "kinked_fraction_finest": 0.43,
+         "tension_term_tested": fraction >= 0.5, "taut_kinked_force_over_predicted": ratio}
+    write_json(p, t, {"created_utc": "2026-01-01T00:00:00+00:00"})
+    return p
 
 
 def _run(n, dt, ratio, sigma=0.0, jump_deg=60.0, force=0.4):
@@ -83,7 +92,8 @@ def _files(tmp_path, ratios, blade_kinked):
 def test_summary_reads_the_records_and_the_force_in_dt(tmp_path):
     ratios = {(100, 2e-3): 1.1, (200, 4e-3): 0.9, (200, 2e-3): 1.05, (200, 1e-3): 1.02}
     runs, series = _files(tmp_path, ratios, {100: 0.3, 200: 0.1})
-    out = impact.summarize(runs, series, PARAMS, tmp_path / "records.csv", tmp_path / "summary.json")
+    out = impact.summarize(runs, series, PARAMS, tmp_path / "records.csv", tmp_path / "summary.json",
+                           _taut(tmp_path, 0.9, 1.05))
     f = out["force"]
     assert (f["N"], f["dt"], f["finest"]) == (200, 1e-3, 1.02)
     assert f["by_dt"] == {"0.004": 0.9, "0.002": 1.05, "0.001": 1.02}
@@ -106,9 +116,20 @@ def test_an_unconverged_force_ratio_is_partly(tmp_path):
     """Within the tolerance at the finest dt but changing by more than it over the last halving."""
     ratios = {(100, 2e-3): 1.0, (200, 4e-3): 0.5, (200, 2e-3): 0.6, (200, 1e-3): 1.0}
     runs, series = _files(tmp_path, ratios, {100: 0.3, 200: 0.1})
-    out = impact.summarize(runs, series, PARAMS, tmp_path / "r.csv", tmp_path / "s.json")
+    out = impact.summarize(runs, series, PARAMS, tmp_path / "r.csv", tmp_path / "s.json", _taut(tmp_path, 0.9, 1.05))
     assert out["force"]["change_in_dt"] == pytest.approx(0.4)
     assert out["claims"]["impact-force"]["call"] == cl.PARTLY
+
+
+def test_an_untested_tension_term_is_partly(tmp_path):
+    """The bubble's flux term converged, but the taut impact's kinked records are slack: partly."""
+    ratios = {(100, 2e-3): 1.1, (200, 4e-3): 0.9, (200, 2e-3): 1.05, (200, 1e-3): 1.02}
+    runs, series = _files(tmp_path, ratios, {100: 0.3, 200: 0.1})
+    out = impact.summarize(runs, series, PARAMS, tmp_path / "r.csv", tmp_path / "s.json", _taut(tmp_path))
+    c = out["claims"]["impact-force"]
+    assert c["call"] == cl.PARTLY
+    assert c["measured"]["taut"]["tension_term_tested"] is False
+    assert c["control"]["call"] == cl.NOT  # the flux dropped: differs from partly
 
 
 def test_the_flux_free_control_would_pass_a_taut_impact():

@@ -7,10 +7,27 @@ def impact_runs(suffix):
     return [f"results/bubble/runs/N{r['N']}_dt{r['dt']:g}{suffix}" for r in impact_sweep(config).runs()]
 
 
+rule taut_impact:
+    input:
+        code=code("taut_impact"),
+    output:
+        csv="results/impact/taut.csv",
+        json="results/impact/taut.json",
+    params:
+        cfg=job("taut_impact"),
+    log:
+        "logs/impact/taut.log",
+    benchmark:
+        "results/benchmarks/snakemake/taut_impact.tsv"
+    script:
+        "../scripts/taut_impact.py"
+
+
 rule impact_summary:
     input:
         runs=impact_runs(".json"),
         series=impact_runs("_series.csv"),
+        taut="results/impact/taut.json",
         code=code("impact_summary"),
     output:
         csv="results/impact/records.csv",

@@ -5,8 +5,8 @@ description: >-
   them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, impact, lowering, vibration, refinement, claims,
-           fidelities]
+required: [folded_chain, peeling, admissibility, chain, bubble, impact, taut_impact, lowering, vibration, refinement,
+           claims, fidelities]
 
 $defs:
   tolerance:
@@ -280,13 +280,14 @@ $defs:
     type: object
     additionalProperties: false
     required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, vibration, peeling,
-               admissibility, impact]
+               admissibility, impact, taut_impact]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       bubble: {$ref: "#/$defs/contact_numerics"}
       lowering: {$ref: "#/$defs/contact_numerics"}
       vibration: {$ref: "#/$defs/contact_numerics"}
       impact: {$ref: "#/$defs/impact_numerics"}
+      taut_impact: {$ref: "#/$defs/contact_numerics"}
       chain: {$ref: "#/$defs/chain_numerics"}
       folded_discrete: {$ref: "#/$defs/folded_discrete_numerics"}
       peers: {$ref: "#/$defs/peers_numerics"}
@@ -461,6 +462,37 @@ properties:
                             description: "before the withdrawal, at most this fraction of the records kinked: smooth"}
           kinked_fraction: {type: number, exclusiveMinimum: 0, maximum: 1,
                             description: "after it, at least this fraction kinked: kinked"}
+  taut_impact:
+    type: object
+    additionalProperties: false
+    required: [scene, tension_ratios, r_fixed, thresholds]
+    description: the taut impact (replicate.chain_scenes.taut_impact.Scene checks the relations between keys)
+    properties:
+      scene:
+        type: object
+        additionalProperties: false
+        required: [angle_deg, airborne, gravity, window, t_end, t_measure]
+        properties:
+          angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          airborne: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          gravity: {type: number, minimum: 0}
+          window: {$ref: "#/$defs/positive_number"}
+          t_end: {$ref: "#/$defs/positive_number"}
+          t_measure: {$ref: "#/$defs/positive_number"}
+      tension_ratios:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        description: sigma- / (mu c^2) in (0, 1), rising
+      r_fixed: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      thresholds:
+        type: object
+        additionalProperties: false
+        required: [kink_deg, slack_tension, taut_kinked_min]
+        properties:
+          kink_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+          slack_tension: {$ref: "#/$defs/positive_number"}
+          taut_kinked_min: {type: number, exclusiveMinimum: 0, maximum: 1}
   lowering:
     type: object
     additionalProperties: false

@@ -4,4 +4,4 @@ from replicate.tasks.impact import summarize
 
 with logged(snakemake.log[0]):
     i, out = snakemake.input, snakemake.output
-    summarize(i.runs, i.series, snakemake.params.cfg, out.csv, out.json)
+    summarize(i.runs, i.series, snakemake.params.cfg, out.csv, out.json, i.taut)

@@ -373,6 +373,7 @@ def _impact_summary(c):
                               "thresholds": _pick(c["bubble"]["thresholds"], "kink_deg", "force_rel_tolerance"),
                               **_pick(fidelity_block(c, "bubble"), *SWEEP_KEYS),
                               "impact": {**fidelity_block(c, "impact"), **c["impact"]},
+                              "taut_kinked_min": c["taut_impact"]["thresholds"]["taut_kinked_min"],
                               "refinement": c["refinement"]})
 
 
@@ -420,6 +421,8 @@ JOB_PARAMS = {
                                                                       "law_fraction"),
                                                   "refinement": c["refinement"]}),
     "impact_summary": _impact_summary,
+    "taut_impact": lambda c: _with_fidelity(c, {**c["taut_impact"], **fidelity_block(c, "taut_impact"),
+                                                "refinement": c["refinement"]}),
     "status": lambda c: _with_fidelity(c, {}),
     "book": lambda c: _with_fidelity(c, {}),
 }

@@ -84,10 +84,10 @@ def sweep(bubble: dict, impact: dict) -> Sweep:
 
 
 def summarize(run_jsons: list[str | Path], series_csvs: list[str | Path], params: dict, records_csv,
-              out_json) -> dict:
+              out_json, taut_json: str | Path) -> dict:
     """The per-record table of the bubble's impact (every series given), the claims it measures,
-    and the free impact's force ratio studied in dt and N (``run_jsons``: every run of
-    :func:`sweep`)."""
+    the free impact's force ratio studied in dt and N (``run_jsons``: every run of :func:`sweep`),
+    and the taut impact's summary (``taut_json``, :mod:`replicate.tasks.taut_impact`)."""
     th, scene = params["thresholds"], params["scene"]
     windows = {"blade": tuple(scene["blade_window"]), "free": tuple(scene["free_window"])}
     rows = []
@@ -102,9 +102,13 @@ def summarize(run_jsons: list[str | Path], series_csvs: list[str | Path], params
     wall = sum(r["cost"]["wall_time_s"] for r in runs)
     prov = provenance(params, wall)
     write_csv(records_csv, {k: [r[k] for r in rows] for k in RECORD_COLUMNS}, RECORD_COLUMNS, prov)
+    taut = read_json(taut_json)
     out = {"records": _records_by_n(rows, params["dt_fixed"]), "force": force_study(runs, params),
+           "taut": {k: taut[k] for k in ("finest", "taut_kinked_fraction", "by_tension_ratio", "slack_fraction_finest",
+                                         "kinked_fraction_finest", "tension_term_tested",
+                                         "taut_kinked_force_over_predicted")},
            "wall_time_s": wall, "runs": len(runs)}
-    out["claims"] = claims(out, params, cl.relative([*run_jsons, *series_csvs], out_json))
+    out["claims"] = claims(out, params, cl.relative([*run_jsons, *series_csvs, taut_json], out_json))
     write_json(out_json, out, prov)
     return out
 
@@ -178,11 +182,20 @@ def claims(s: dict, params: dict, inputs: list[str]) -> dict:
     near = ratio is not None and abs(ratio - 1.0) <= tol
     converged = len(changes) == 2 and max(changes) <= tol
     ctrl = f["without_flux_by_dt"][f"{f['dt']:g}"]
+    t = s["taut"]
+    taut_ratio = t["taut_kinked_force_over_predicted"]
+    taut_ok = t["tension_term_tested"] and taut_ratio is not None and abs(taut_ratio - 1.0) <= tol
     out["impact-force"] = cl.entry(
         {"scene": "bubble, free phase", "N": f["N"], "dt": f["dt"], "force_over_predicted": ratio,
          "by_dt": f["by_dt"], "by_n": f["by_n"], "change_in_dt": f["change_in_dt"], "change_in_n": f["change_in_n"],
-         "sigma_over_mu_speed_squared": f["sigma_over_mu_speed_squared"], "slack_fraction": f["slack_fraction"]},
-        {"bubble.thresholds.force_rel_tolerance": tol}, cl.verdict(near and converged, near),
+         "sigma_over_mu_speed_squared": f["sigma_over_mu_speed_squared"], "slack_fraction": f["slack_fraction"],
+         "taut": {"taut_kinked_fraction": t["taut_kinked_fraction"]["finest"],
+                  "taut_kinked_fraction_by_n": t["taut_kinked_fraction"]["by_n"],
+                  "slack_fraction": t["slack_fraction_finest"], "kinked_fraction": t["kinked_fraction_finest"],
+                  "tension_term_tested": t["tension_term_tested"], "force_over_predicted": taut_ratio}},
+        {"bubble.thresholds.force_rel_tolerance": tol,
+         "taut_impact.thresholds.taut_kinked_min": params["taut_kinked_min"]},
+        cl.verdict(near and converged and taut_ok, near),
         cl.control("the momentum flux dropped: the reaction over -sigma- sin(theta)",
                    {"force_over_predicted": ctrl, "force": f["force"], "predicted": f["predicted_without_flux"]},
                    cl.verdict(ctrl is not None and abs(ctrl - 1.0) <= tol)), inputs)
