@@ -518,3 +518,19 @@ cl_ft_ctrl_ref: {source: folded_chain/claims.json#claims.fall-time.control.measu
 cl_ft_ctrl_off: {source: folded_chain/claims.json#claims.fall-time.control.measured.rel_error_max, format: .3f}
 cl_pn_ctrl_error: {source: peeling/checks.json#claims.peeling-numerics.control.measured.max_rel_error, format: .1e}
 cl_pn_ctrl_lost: peeling/checks.json#claims.peeling-numerics.control.measured.not_finite
+taut_angle: {source: impact/taut.json#provenance.config.scene.angle_deg, format: g}
+taut_ratios: {source: impact/taut.json#provenance.config.tension_ratios, format: g}
+taut_gravity: {source: impact/taut.json#provenance.config.scene.gravity, format: g}
+taut_kink_deg: {source: impact/taut.json#provenance.config.thresholds.kink_deg, format: g}
+taut_slack: {source: impact/taut.json#provenance.config.thresholds.slack_tension, format: g}
+taut_min: {source: impact/taut.json#provenance.config.thresholds.taut_kinked_min, format: g}
+taut_r: {source: impact/taut.json#finest.tension_ratio, format: g}
+taut_n: impact/taut.json#finest.N
+taut_kinked: {source: impact/taut.json#kinked_fraction_finest, format: .2f}
+taut_slack_fraction: {source: impact/taut.json#slack_fraction_finest, format: .2f}
+taut_both: {source: impact/taut.json#taut_kinked_fraction.finest, format: .2f}
+taut_both_by_n: {source: impact/taut.json#taut_kinked_fraction.by_n, format: .2f}
+taut_both_by_dt: {source: impact/taut.json#taut_kinked_fraction.by_dt, format: .2f}
+taut_by_r: {source: impact/taut.json#taut_kinked_fraction_by_r, format: .2f}
+taut_sigma_by_r: {source: impact/taut.json#taut_kinked_sigma_by_r, format: .3f}
+taut_tested: {source: impact/taut.json#tension_term_tested, style: yesno}

@@ -1,6 +1,7 @@
 """The bubble's impact point: the kinked fraction of the records and their angle by N, and the
-floor's reaction over projection_momentum's prediction along dt at the finest N (read from the
-summary of replicate.tasks.impact)."""
+floor's reaction over projection_momentum's prediction along dt at the finest N; the taut impact's
+records, slack, kinked and both, by the tension ratio (read from the summary of
+replicate.tasks.impact)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from replicate.plots.common import save
 
 def plot_impact(summary_json: str | Path, path: str | Path) -> Path:
     s = read_json(summary_json)
-    fig, (a, b, c) = plt.subplots(1, 3, figsize=(10, 3.2))
+    fig, (a, b, c, d) = plt.subplots(1, 4, figsize=(13, 3.2))
     for phase, style in (("blade", "o-"), ("free", "s-")):
         q = s["records"][phase]
         ns = [int(n) for n in q["kinked_fraction"]]
@@ -44,4 +45,13 @@ def plot_impact(summary_json: str | Path, path: str | Path) -> Path:
     c.set_xlabel("dt (c/g)")
     c.set_ylabel(r"$P\cdot N$ / $-(\sigma^- - \mu \dot s_0^2)\sin\theta$")
     c.legend()
+    t = s["taut"]["by_tension_ratio"]
+    rs = [float(r) for r in t]
+    for key, style, label in (("slack_fraction", "o-", "slack"), ("kinked_fraction", "s--", "kinked"),
+                              ("taut_kinked_fraction", "^-", "taut and kinked")):
+        d.plot(rs, [t[r][key] for r in t], style, label=label)
+    d.set_xlabel(r"$\sigma^-/(\mu c^2)$ set by the floor load")
+    d.set_ylabel("fraction of the taut impact's records")
+    d.set_ylim(-0.03, 1.03)
+    d.legend()
     return save(fig, path)

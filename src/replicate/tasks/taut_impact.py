@@ -75,6 +75,9 @@ def summary(rows: list[dict], params: dict) -> dict:
         "by_tension_ratio": {f"{r['tension_ratio']:g}": {k: r[k] for k in (
             "slack_fraction", "kinked_fraction", "taut_kinked_fraction", "taut_kinked_sigma_over_mu_speed_squared",
             "force_over_predicted")} for r in by_r},
+        "taut_kinked_fraction_by_r": {f"{r['tension_ratio']:g}": r["taut_kinked_fraction"] for r in by_r},
+        "taut_kinked_sigma_by_r": {f"{r['tension_ratio']:g}": r["taut_kinked_sigma_over_mu_speed_squared"]
+                                   for r in by_r},
         "slack_fraction_finest": finest["slack_fraction"],
         "kinked_fraction_finest": finest["kinked_fraction"],
         "tension_term_tested": bool(tested),
