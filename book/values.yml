@@ -373,6 +373,9 @@ cl_bubble_impact_control: status/status.json#by_id.bubble-impact.control_summary
 cl_if_bubble: {source: impact/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
 cl_if_bubble_change_dt: {source: impact/summary.json#claims.impact-force.measured.change_in_dt, format: .3f}
 cl_if_ctrl: {source: impact/summary.json#claims.impact-force.control.measured.predicted, format: .4f}
+cl_if_taut: {source: impact/summary.json#claims.impact-force.measured.taut.taut_kinked_fraction, format: .2f}
+cl_if_taut_slack: {source: impact/summary.json#claims.impact-force.measured.taut.slack_fraction, format: .2f}
+cl_if_taut_tested: {source: impact/summary.json#claims.impact-force.measured.taut.tension_term_tested, style: yesno}
 cl_if_vibration: {source: vibration/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
 cl_impact_force_verdict: {source: status/status.json#by_id.impact-force.verdict, style: bold}
 cl_impact_force_thresholds: {source: status/status.json#by_id.impact-force.thresholds, format: g}

@@ -112,7 +112,9 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "impact_summary"}
+        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "impact_summary", "taut_impact"}
+    # the taut impact's tension ratios: its own runs, not the bubble's
+    assert _changed(cfg, lambda c: c["taut_impact"]["tension_ratios"].append(0.9)) == {"taut_impact"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs

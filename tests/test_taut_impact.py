@@ -61,3 +61,28 @@ def test_classify_counts_taut_kinked_records_and_their_ratio():
         ti.classify(series, 0.9, 15.0, 0.01)
     none = ti.classify({**series, "sigma": np.zeros(11)}, 0.0, 15.0, 0.01)
     assert none["taut_kinked"]["force_over_predicted"] is None
+
+
+def test_the_summary_says_whether_the_tension_term_is_tested():
+    from replicate.tasks import taut_impact as task
+
+    params = {"n_values": [200, 400], "n_fixed": 200, "dt_fixed": 1e-4, "dt_values": [2e-4, 1e-4],
+              "tension_ratios": [0.2, 0.5], "r_fixed": 0.5, "thresholds": {"taut_kinked_min": 0.5},
+              "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
+    rows = []
+    for run in task.sweep(params).runs():
+        frac = 0.6 if run["N"] == 400 else 0.1
+        rows.append({**run, "taut_kinked_fraction": frac, "slack_fraction": 0.3, "kinked_fraction": 0.7,
+                     "taut_kinked_sigma_over_mu_speed_squared": 0.45, "force_over_predicted": 1.0,
+                     "taut_kinked_force_over_predicted": 0.98})
+    s = task.summary(rows, params)
+    assert s["finest"] == {"N": 400, "dt": 1e-4, "tension_ratio": 0.5}
+    assert s["taut_kinked_fraction"]["by_n"] == {"200": 0.1, "400": 0.6}
+    assert s["tension_term_tested"] is True
+    assert s["taut_kinked_force_over_predicted"] == 0.98
+    assert set(s["taut_kinked_fraction_by_r"]) == {"0.2", "0.5"}
+    for r in rows:
+        r["taut_kinked_fraction"] = 0.03
+    s = task.summary(rows, params)
+    assert s["tension_term_tested"] is False
+    assert s["taut_kinked_force_over_predicted"] is None  # not reported where it is not tested
