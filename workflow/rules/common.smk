@@ -75,6 +75,11 @@ def contact_runs(scene, pattern):
     return [pattern.format(N=r["N"], dt=f"{r['dt']:g}") for r in contact_sweep(fidelity_block(config, scene)).runs()]
 
 
+def impact_runs(suffix):
+    """The bubble runs the impact's summary reads (replicate.infra.config.impact_sweep)."""
+    return [f"results/bubble/runs/N{r['N']}_dt{r['dt']:g}{suffix}" for r in impact_sweep(config).runs()]
+
+
 def shown_run(scene, pattern):
     """The run of a contact scene whose frames the snapshots and the animation show."""
     p = fidelity_block(config, scene)

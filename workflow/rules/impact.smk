@@ -2,11 +2,6 @@
 # finest N: reads the bubble's runs (rule bubble_run makes them, the extra dt values too).
 
 
-def impact_runs(suffix):
-    """The bubble runs the impact's summary reads (replicate.infra.config.impact_sweep)."""
-    return [f"results/bubble/runs/N{r['N']}_dt{r['dt']:g}{suffix}" for r in impact_sweep(config).runs()]
-
-
 rule taut_impact:
     input:
         code=code("taut_impact"),
