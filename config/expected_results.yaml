@@ -249,6 +249,6 @@ claims:
   bubble-free-pickup: not reproduced   # the ideal chain keeps a kink riding at the wave speed, its width set by the links
   bubble-free-pickup-stiff: partly     # a bending stiffness spreads the turn over a width that converges in N
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
-  impact-force: reproduced
+  impact-force: partly            # the momentum flux term is reproduced; the tension term is not tested: a kinked record of the taut impact is slack
   lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the threshold moves with the start
   vibrated-touchdown: partly       # the taut sweep: the pick-up width converges in N; no taut laying kinks, the bottom goes slack first

@@ -114,7 +114,7 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
         "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
         "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "bubble_withdrawal_summary",
-        "lowering_threshold_summary", "vibration_sweep", "impact_summary"}
+        "lowering_threshold_summary", "vibration_sweep", "impact_summary", "taut_impact"}
     # the lowering threshold's reaction cut: its runs (the per-speed tallies) and its summary
     assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.04)) == {
         "lowering_threshold_run", "lowering_threshold_summary"}
@@ -125,6 +125,8 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
         "impact_summary"}
     assert _changed(cfg, lambda c: c["fidelities"]["publication"]["impact"]["dt_values"].append(3.125e-5)) == {
         "impact_summary"}
+    # the taut impact's tension ratios: its own runs, not the bubble's
+    assert _changed(cfg, lambda c: c["taut_impact"]["tension_ratios"].append(0.9)) == {"taut_impact"}
     # one physical setting of the chain: its one study
     assert _changed(cfg, lambda c: c["chain"].__setitem__("pull_speed", 3.0)) == {"chain_heap"}
     # another N in the bubble's N series: its summary (the new run is a new job), not the runs
