@@ -27,7 +27,17 @@ def test_a_smooth_turn_reads_angle_over_curvature_at_every_spacing(h):
     kappa, angle = 1.0, math.radians(10.0)
     x, y = _arc(kappa, h, 200)
     w = tv.turn_width(x, y, 5, h, angle)
-    assert w == pytest.approx(angle / kappa, abs=h)  # the chord angle at midpoint s is kappa s, to O(h^2)
+    assert w == pytest.approx(angle / kappa, rel=1e-9)  # the chord at midpoint s lies at angle kappa s exactly
+
+
+@given(st.floats(min_value=0.2, max_value=5.0), st.floats(min_value=2.0, max_value=40.0),
+       st.integers(min_value=20, max_value=200))
+def test_any_circular_turn_reads_its_angle_over_its_curvature_to_a_link(kappa, angle_deg, links_per_radius):
+    h, angle = 1.0 / (kappa * links_per_radius), math.radians(angle_deg)
+    n = math.ceil(1.5 * angle / (kappa * h)) + 10
+    x, y = _arc(kappa, h, n)
+    # a chord of a circle lies at the angle of its midpoint: linear interpolation is exact
+    assert tv.turn_width(x, y, 5, h, angle) == pytest.approx(angle / kappa, rel=1e-9)
 
 
 def test_a_kink_turns_within_its_first_link():
