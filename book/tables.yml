@@ -784,3 +784,36 @@ folded_discrete_gap:
   - header: release transient (estimate)
     field: predicted_offset
     format: .2e
+vibration_pickup_widths:
+  json: vibration/sweep.json
+  path:
+  - pickup_widths
+  columns:
+  - header: omega
+    field: omega
+    format: g
+  - header: A omega
+    field: peak_speed
+    format: g
+  - header: taut fraction
+    field: taut_fraction
+    format: .2f
+  - header: decides the call (taut)
+    field: taut
+  - header: turn width by N (a)
+    field: width
+    format: .4f
+  - header: N
+    field: N
+  - header: change in dt (a)
+    field: change_in_dt
+    format: .1e
+  - header: error estimate (a)
+    field: error_estimate
+    format: .1e
+  - header: links at finest N
+    field: finest_in_links
+    format: .1f
+  - header: call
+    field: call
+    style: bold

@@ -216,21 +216,10 @@ vsw_geom_taut_lo: {source: "vibration/sweep.json#thresholds_by_omega[0.6].taut_f
 vsw_geom_taut_hi: {source: "vibration/sweep.json#thresholds_by_omega[1.0].taut_fraction_there", format: .2f}
 vsw_kinked_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.kinked_points
 vsw_points: vibration/sweep.json#claims.vibrated-touchdown.measured.down.smooth_points
-vsw_width_by_n: {source: vibration/sweep.json#pickup_width.width, format: .3f}
-vsw_width_error: {source: vibration/sweep.json#pickup_width.error_estimate, format: .1e}
 vsw_dt_check: {source: vibration/sweep.json#provenance.config.dt_check, format: g}
-vsw_width_change_dt: {source: vibration/sweep.json#pickup_width.change_in_dt, format: .1e}
-vsw_width_links: {source: vibration/sweep.json#pickup_width.finest_in_links, format: .0f}
-vsw_width_call: {source: vibration/sweep.json#pickup_width.call, style: bold}
-vsw_fast_speed: {source: "vibration/sweep.json#pickup_widths[1].peak_speed", format: g}
-vsw_fast_width_by_n: {source: "vibration/sweep.json#pickup_widths[1].width", format: .3f}
-vsw_fast_width_change_dt: {source: "vibration/sweep.json#pickup_widths[1].change_in_dt", format: .1e}
-vsw_fast_width_error: {source: "vibration/sweep.json#pickup_widths[1].error_estimate", format: .1e}
-vsw_fast_width_links: {source: "vibration/sweep.json#pickup_widths[1].finest_in_links", format: .0f}
-vsw_fast_width_call: {source: "vibration/sweep.json#pickup_widths[1].call", style: bold}
 vsw_pickup_call: {source: vibration/sweep.json#pickup_call, style: bold}
-vsw_study_omega: {source: vibration/sweep.json#provenance.config.study.omega, format: g}
-vsw_study_speed: {source: vibration/sweep.json#provenance.config.study.peak_speed, format: g}
+vsw_pickup_call_all: {source: vibration/sweep.json#pickup_call_all, style: bold}
+vsw_taut_min_study: {source: vibration/sweep.json#provenance.config.thresholds.taut_min, scale: 100, format: .0f, style: percent}
 vsw_control_omega: {source: vibration/sweep.json#control.omega, format: g}
 vsw_control_amplitude: {source: vibration/sweep.json#control.amplitude, format: g}
 vsw_control_accel: {source: vibration/sweep.json#control.accel_over_g, format: .2f}
@@ -450,6 +439,8 @@ cl_vt_noise_ok: {source: vibration/sweep.json#claims.vibrated-touchdown.measured
 cl_vt_width_call: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width, style: bold}
 cl_vt_width: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_finest, format: .3f}
 cl_vt_width_speeds: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_study_speeds, format: g}
+cl_vt_width_taut: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_study_taut, style: yesno}
+cl_vt_width_calls: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_calls
 cl_vt_width_error: {source: vibration/sweep.json#claims.vibrated-touchdown.measured.pickup_width_error, format: .1e}
 cl_vibrated_touchdown_verdict: {source: status/status.json#by_id.vibrated-touchdown.verdict, style: bold}
 cl_vibrated_touchdown_thresholds: {source: status/status.json#by_id.vibrated-touchdown.thresholds, format: g}

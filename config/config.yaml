@@ -100,8 +100,9 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
     omegas: [0.6, 1.0]         # sqrt(g/a)
     peak_speeds: [0.24, 0.48, 0.72, 0.96]   # the fairlead's A omega, sqrt(g a): A = speed / omega
     control: {omega: 1.25, amplitude: 0.8}  # A omega^2 = 1.25 g: the bottom goes slack
-    study:                     # the sweep points whose pick-up width is refined in N and dt: a slow one, the fastest
+    study:                     # the sweep points whose pick-up width is refined in N and dt: slow, fastest taut, fastest
       - {omega: 0.6, peak_speed: 0.48}
+      - {omega: 1.0, peak_speed: 0.72}
       - {omega: 0.6, peak_speed: 0.96}
     ramp_periods: 0.5          # the amplitude ramped in over this many periods, then forgotten
     measure_periods: 1.0       # records measured after the ramp
@@ -111,6 +112,7 @@ vibration:                     # a mooring line's fairlead moved up and down (Go
       kinked_fraction: 0.1     # a run kinks at touchdown if this share of its taut laying records is kinked
       turn_angle_deg: 10.0     # the turn width: arclength from the touchdown to this tangent angle
       width_rel_tol: 0.1       # a turn width has converged in N if its error estimate is within this fraction
+      taut_min: 0.9            # a study point speaks for a taut line (and decides the pick-up call) if this share of its records is taut
 
 # When a summary reports a Richardson extrapolate in N (replicate.numerics.refinement.study): its measured
 # order within [order_min, order_max] and, with four values or more, its error estimate below

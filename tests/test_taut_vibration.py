@@ -105,7 +105,7 @@ def test_the_laid_part_s_balance_matches_the_chain_s_touchdown_tension_while_tau
 
 
 PARAMS = {"thresholds": {"width_rel_tol": 0.1, "reaction_min": 0.05, "slack_tension": 0.05, "kinked_fraction": 0.1,
-                         "turn_angle_deg": 10.0}}
+                         "turn_angle_deg": 10.0, "taut_min": 0.9}}
 
 
 def _rows(widths, ns=(100, 200, 400), length=5.0, key="pickup_turn_width"):
@@ -135,9 +135,16 @@ def test_a_width_that_moves_with_dt_is_not_called_smooth():
     assert vs._width_study(rows, PARAMS, None, dt_rows=moving)["call"] == "unclear"
 
 
+def test_the_pickup_call_needs_every_call_smooth_and_one_at_least():
+    assert vs._combined(["smooth", "smooth"]) == "smooth"
+    assert vs._combined(["smooth", "unclear"]) == "unclear"
+    assert vs._combined(["unclear", "kinked"]) == "kinked"
+    assert vs._combined([]) == "unclear"
+
+
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):
     points = [{"peak_speed": v, "down_kinked": v in kinked_speeds, "omega": 1.0} for v in (0.2, 0.4, 0.6, 0.8)]
-    widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4}]
+    widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4, "taut": True}]
     return {"points": points, "pickup_widths": widths, "pickup_call": width_call,
             "noise_floor": {"reaction": noise, "reaction_min": 0.05, "above": noise < 0.05},
             "thresholds_by_omega": {}, "taut_fraction_min": 0.5,

@@ -503,13 +503,15 @@ properties:
           thresholds:
             type: object
             additionalProperties: false
-            required: [reaction_min, slack_tension, kinked_fraction, turn_angle_deg, width_rel_tol]
+            required: [reaction_min, slack_tension, kinked_fraction, turn_angle_deg, width_rel_tol, taut_min]
             properties:
               reaction_min: {$ref: "#/$defs/positive_number", description: "a floor reaction above this counts, mu g a"}
               slack_tension: {$ref: "#/$defs/positive_number", description: "sigma- at or below this is slack, mu g a"}
               kinked_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
               turn_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
               width_rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1}
+              taut_min: {type: number, exclusiveMinimum: 0, maximum: 1,
+                         description: "a study point's taut share of records for it to decide the pick-up call"}
       line: {$ref: "#/$defs/line"}
       amplitude: {$ref: "#/$defs/positive_number"}
       omega: {$ref: "#/$defs/positive_number"}

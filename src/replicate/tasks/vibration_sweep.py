@@ -146,10 +146,16 @@ def _thresholds(rows: list[dict]) -> dict:
     return out
 
 
+def _combined(calls: list[str]) -> str:
+    """smooth if every call is, kinked if any is, else unclear (also with no call at all)."""
+    return "smooth" if calls and set(calls) == {"smooth"} else "kinked" if "kinked" in calls else "unclear"
+
+
 def _pickup_study(line, params: dict, rows: list[dict], sp: dict) -> tuple[dict, list[dict]]:
     """The pick-up's turn width at the sweep point ``sp`` (omega, peak_speed) along N (at
-    dt_fixed) and at dt_check (at n_fixed), the sweep's own run reused; the study and the runs
-    it added."""
+    dt_fixed) and at dt_check (at n_fixed), the sweep's own run reused; the study (``taut``: the
+    run's taut fraction reaches ``taut_min``, so that it speaks for a taut line) and the runs it
+    added."""
     n0, dt = params["n_fixed"], params["dt_fixed"]
     at = next((r for r in rows if math.isclose(r["omega"], sp["omega"]) and math.isclose(r["peak_speed"],
                                                                                          sp["peak_speed"])), None)
@@ -160,7 +166,9 @@ def _pickup_study(line, params: dict, rows: list[dict], sp: dict) -> tuple[dict,
             for n in params["n_values"]]
     finer = _point(line, params, "study", sp["omega"], amplitude, n0, params["dt_check"])[0]
     width = _width_study(by_n, params, gate(params), dt_rows=[at, finer])
-    return {"omega": sp["omega"], "peak_speed": sp["peak_speed"], **width}, [*(r for r in by_n if r is not at), finer]
+    taut = at["taut_fraction"] is not None and at["taut_fraction"] >= params["thresholds"]["taut_min"]
+    return ({"omega": sp["omega"], "peak_speed": sp["peak_speed"], "taut_fraction": at["taut_fraction"],
+             "taut": taut, **width}, [*(r for r in by_n if r is not at), finer])
 
 
 def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
@@ -190,8 +198,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
         w, more = _pickup_study(line, params, rows, sp)
         widths.append(w)
         extra += more
-    calls = {w["call"] for w in widths}
-    pickup_call = "smooth" if calls == {"smooth"} else "kinked" if "kinked" in calls else "unclear"
+    pickup_call = _combined([w["call"] for w in widths if w["taut"]])
     om_c, amp_c = ctl["omega"], ctl["amplitude"]
     control_rows = [control_row if n == n0 else _point(line, params, "control", om_c, amp_c, n, dt)[0]
                     for n in params["n_values"]]
@@ -215,6 +222,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
                         "from": "the largest |P.N| over the taut records of the slowest forcing at each omega"},
         "control": {**{k: control_row[k] for k in SWEEP_COLUMNS if k != "role"}, "laying_width": control_width},
         "pickup_width": widths[0], "pickup_widths": widths, "pickup_call": pickup_call,
+        "pickup_call_all": _combined([w["call"] for w in widths]),
         "points": [{k: r[k] for k in (*SWEEP_COLUMNS, "tally") if k != "role"} for r in rows],
     }
     out["claims"] = claims(out, th, cl.relative([], out_json))
@@ -233,7 +241,7 @@ def _down(points: list[dict]) -> dict:
 def claims(s: dict, th: dict, inputs: list[str]) -> dict:
     """The vibrated-touchdown claim: a taut forcing (A omega^2 < g) kinks the laying touchdown
     record by record above some peak speed and not below it (a threshold found), and the
-    pick-up's turn width converges in N and dt (smooth) at every study point.  The control: the
+    pick-up's turn width converges in N and dt (smooth) at every taut study point.  The control: the
     same two tests on a forcing beyond A omega^2 = g, the width read at its laying touchdown,
     where the bottom lands slack with a turn that narrows with the links; its slack records
     never count as kinks."""
@@ -241,7 +249,7 @@ def claims(s: dict, th: dict, inputs: list[str]) -> dict:
     noise_ok = s["noise_floor"]["above"]
     ok_down, ok_up = down["found"] and noise_ok, up == "smooth"
     keys = {f"vibration.sweep.thresholds.{k}": th[k] for k in
-            ("reaction_min", "slack_tension", "kinked_fraction", "turn_angle_deg", "width_rel_tol")}
+            ("reaction_min", "slack_tension", "kinked_fraction", "turn_angle_deg", "width_rel_tol", "taut_min")}
     c = s["control"]
     ctl_down, ctl_up = c["down_kinked"] and noise_ok, c["laying_width"]["call"] == "smooth"
     control = cl.control(
@@ -257,6 +265,7 @@ def claims(s: dict, th: dict, inputs: list[str]) -> dict:
                 "pickup_width_finest": [w["finest"] for w in s["pickup_widths"]],
                 "pickup_width_error": [w["error_estimate"] for w in s["pickup_widths"]],
                 "pickup_width_calls": [w["call"] for w in s["pickup_widths"]],
+                "pickup_study_taut": [w["taut"] for w in s["pickup_widths"]],
                 "pickup_study_speeds": [w["peak_speed"] for w in s["pickup_widths"]]}
     return {"vibrated-touchdown": cl.entry(measured, keys, cl.verdict(ok_down and ok_up, ok_down or ok_up),
                                            control, inputs)}
