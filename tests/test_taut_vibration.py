@@ -142,6 +142,13 @@ def test_the_pickup_call_needs_every_call_smooth_and_one_at_least():
     assert vs._combined([]) == "unclear"
 
 
+def test_only_the_taut_study_points_decide_the_pickup_call():
+    widths = [{"call": "smooth", "taut": True}, {"call": "unclear", "taut": False}]
+    assert vs._pickup_call(widths) == "smooth"
+    assert vs._pickup_call([{**w, "taut": True} for w in widths]) == "unclear"
+    assert vs._pickup_call([{**w, "taut": False} for w in widths]) == "unclear"  # no taut point: no call
+
+
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):
     points = [{"peak_speed": v, "down_kinked": v in kinked_speeds, "omega": 1.0} for v in (0.2, 0.4, 0.6, 0.8)]
     widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4, "taut": True}]

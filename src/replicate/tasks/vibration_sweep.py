@@ -151,6 +151,11 @@ def _combined(calls: list[str]) -> str:
     return "smooth" if calls and set(calls) == {"smooth"} else "kinked" if "kinked" in calls else "unclear"
 
 
+def _pickup_call(widths: list[dict]) -> str:
+    """The pick-up's call from the study points whose runs are taut (``taut``) alone."""
+    return _combined([w["call"] for w in widths if w["taut"]])
+
+
 def _pickup_study(line, params: dict, rows: list[dict], sp: dict) -> tuple[dict, list[dict]]:
     """The pick-up's turn width at the sweep point ``sp`` (omega, peak_speed) along N (at
     dt_fixed) and at dt_check (at n_fixed), the sweep's own run reused; the study (``taut``: the
@@ -198,7 +203,7 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
         w, more = _pickup_study(line, params, rows, sp)
         widths.append(w)
         extra += more
-    pickup_call = _combined([w["call"] for w in widths if w["taut"]])
+    pickup_call = _pickup_call(widths)
     om_c, amp_c = ctl["omega"], ctl["amplitude"]
     control_rows = [control_row if n == n0 else _point(line, params, "control", om_c, amp_c, n, dt)[0]
                     for n in params["n_values"]]
