@@ -218,6 +218,10 @@ def sweep(params: dict, sweep_csv, records_csv, out_json) -> dict:
     write_csv(records_csv, {k: np.concatenate([r[k] for r in recs]) for k in RECORD_COLUMNS}, RECORD_COLUMNS, prov)
     out = {
         "runs": len(table), "wall_time_s": wall,
+        "whose": {"kinks_downward_smooth_upward": "Gobat & Grosenbaugh (2001)'s observation, as the paper reports it",
+                  "criterion": "the paper's: |ds0/dt| > sqrt(sigma-/mu) for a kinked contact (projection_momentum)",
+                  "laid_balance": "this project's derivation: sigma- = H + mu s0 x0'' (Newton on the laid chain)",
+                  "numbers": "measurements of the discrete chain"},
         "taut_fraction_min": min(r["taut_fraction"] for r in rows),
         "laid_balance_error_max": max((r["laid_balance_error"] for r in rows if r["laid_balance_error"] is not None),
                                       default=None),
