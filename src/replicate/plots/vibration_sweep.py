@@ -23,7 +23,7 @@ def _map(c, summary, path):
     """The forcing plane (omega, A): every run at n_fixed, coloured by its taut fraction, marked by
     its call (kinked: laying records kinked above the config's share), with A omega^2 = g."""
     cfg = summary["provenance"]["config"]
-    sel = np.asarray(c["N"]) == cfg["n_fixed"]
+    sel = (np.asarray(c["N"]) == cfg["n_fixed"]) & np.isclose(np.asarray(c["dt"], float), cfg["dt_fixed"])
     om, amp = np.asarray(c["omega"], float)[sel], np.asarray(c["amplitude"], float)[sel]
     taut = np.asarray(c["taut_fraction"], float)[sel]
     kinked = np.asarray(c["down_kinked"])[sel].astype(str) == "True"
