@@ -27,7 +27,17 @@ def test_a_smooth_turn_reads_angle_over_curvature_at_every_spacing(h):
     kappa, angle = 1.0, math.radians(10.0)
     x, y = _arc(kappa, h, 200)
     w = tv.turn_width(x, y, 5, h, angle)
-    assert w == pytest.approx(angle / kappa, abs=h)  # the chord angle at midpoint s is kappa s, to O(h^2)
+    assert w == pytest.approx(angle / kappa, rel=1e-9)  # the chord at midpoint s lies at angle kappa s exactly
+
+
+@given(st.floats(min_value=0.2, max_value=5.0), st.floats(min_value=2.0, max_value=40.0),
+       st.integers(min_value=20, max_value=200))
+def test_any_circular_turn_reads_its_angle_over_its_curvature_to_a_link(kappa, angle_deg, links_per_radius):
+    h, angle = 1.0 / (kappa * links_per_radius), math.radians(angle_deg)
+    n = math.ceil(1.5 * angle / (kappa * h)) + 10
+    x, y = _arc(kappa, h, n)
+    # a chord of a circle lies at the angle of its midpoint: linear interpolation is exact
+    assert tv.turn_width(x, y, 5, h, angle) == pytest.approx(angle / kappa, rel=1e-9)
 
 
 def test_a_kink_turns_within_its_first_link():
@@ -95,7 +105,7 @@ def test_the_laid_part_s_balance_matches_the_chain_s_touchdown_tension_while_tau
 
 
 PARAMS = {"thresholds": {"width_rel_tol": 0.1, "reaction_min": 0.05, "slack_tension": 0.05, "kinked_fraction": 0.1,
-                         "turn_angle_deg": 10.0}}
+                         "turn_angle_deg": 10.0, "taut_min": 0.9}}
 
 
 def _rows(widths, ns=(100, 200, 400), length=5.0, key="pickup_turn_width"):
@@ -125,9 +135,23 @@ def test_a_width_that_moves_with_dt_is_not_called_smooth():
     assert vs._width_study(rows, PARAMS, None, dt_rows=moving)["call"] == "unclear"
 
 
+def test_the_pickup_call_needs_every_call_smooth_and_one_at_least():
+    assert vs._combined(["smooth", "smooth"]) == "smooth"
+    assert vs._combined(["smooth", "unclear"]) == "unclear"
+    assert vs._combined(["unclear", "kinked"]) == "kinked"
+    assert vs._combined([]) == "unclear"
+
+
+def test_only_the_taut_study_points_decide_the_pickup_call():
+    widths = [{"call": "smooth", "taut": True}, {"call": "unclear", "taut": False}]
+    assert vs._pickup_call(widths) == "smooth"
+    assert vs._pickup_call([{**w, "taut": True} for w in widths]) == "unclear"
+    assert vs._pickup_call([{**w, "taut": False} for w in widths]) == "unclear"  # no taut point: no call
+
+
 def _summary(kinked_speeds, width_call, control_width_call, noise=0.03, control_kinked=False):
     points = [{"peak_speed": v, "down_kinked": v in kinked_speeds, "omega": 1.0} for v in (0.2, 0.4, 0.6, 0.8)]
-    widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4}]
+    widths = [{"call": width_call, "finest": 0.14, "error_estimate": 0.008, "peak_speed": 0.4, "taut": True}]
     return {"points": points, "pickup_widths": widths, "pickup_call": width_call,
             "noise_floor": {"reaction": noise, "reaction_min": 0.05, "above": noise < 0.05},
             "thresholds_by_omega": {}, "taut_fraction_min": 0.5,
