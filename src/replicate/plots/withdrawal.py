@@ -21,7 +21,7 @@ def _width_vs_n(ax, summary: dict):
         ax.loglog([float(n) for n in ns], w, "o-", color=f"C{i}", label=f"free, tau = {tau} c/g")
         d = [s["predicted_dispersive_width"]["by_n"][n] for n in ns]
         ax.loglog([float(n) for n in ns], d, ":", color=f"C{i}")
-    fixed = next(iter(summary["ideal"].values()))
+    fixed = summary["fixed"]
     ns = sorted(fixed["blade_turn_width"]["by_n"], key=float)
     ax.loglog([float(n) for n in ns], [fixed["blade_turn_width"]["by_n"][n] for n in ns], "ks--",
               label="blade in place")
@@ -42,7 +42,7 @@ def _width_vs_b(ax, summary: dict):
                               ("dispersive", "^:", "Airy width (bending + links)")):
         p = [c["predictions_finest"]["width"][key] for c in cases]
         ax.loglog(b, [x if x is not None else np.nan for x in p], style, color="0.4", label=label)
-    ideal = next(iter(summary["ideal"].values()))["turn_width"]["finest"]
+    ideal = summary["fixed"]["turn_width"]["finest"]
     if ideal:
         ax.axhline(ideal, color="k", lw=0.6, label="B = 0 (finest N)")
     ax.set_xlabel("bending stiffness B (μ c⁴/g)")
@@ -59,6 +59,7 @@ def _plateau_vs_time(ax, runs: list[dict]):
         p = np.degrees(np.array([np.nan if v is None else v for v in s["plateau"]], float))
         ax.plot(t, p, lw=0.8, label=f"tau = {r['withdraw_time']:g}, N = {r['N']}")
     ax.axvline(0.0, color="0.5", lw=0.6)
+    ax.axhline(0.0, color="0.5", lw=0.6)
     ax.set_xlabel("time since the blade has gone (c/g)")
     ax.set_ylabel("pick-up plateau angle (deg)")
     ax.legend(fontsize=6, ncol=2)
@@ -67,8 +68,11 @@ def _plateau_vs_time(ax, runs: list[dict]):
 def plot_all(summary_json, run_jsons, figures: Mapping[str, str | Path]) -> list[Path]:
     summary = read_json(summary_json)
     runs = sorted((read_json(p) for p in run_jsons), key=lambda r: (r["withdraw_time"], r["N"], -r["dt"]))
-    finest = max(r["N"] for r in runs)
-    shown = [r for r in runs if r["N"] == finest and r["dt"] == min(q["dt"] for q in runs if q["N"] == finest)]
+    ideal = [r for r in runs if r["bending_stiffness"] == 0 and not r["lock_radius"]]
+    shown = []  # per withdrawal time, the ideal chain's finest run (the finest N, then the finest dt)
+    for tau in sorted({r["withdraw_time"] for r in ideal}):
+        at = [r for r in ideal if r["withdraw_time"] == tau]
+        shown.append(max(at, key=lambda r: (r["N"], -r["dt"])))
     out = []
     for name, draw, arg in (("withdrawal_width", _width_vs_n, summary), ("withdrawal_stiffness", _width_vs_b, summary),
                             ("withdrawal_plateau", _plateau_vs_time, shown)):
