@@ -60,11 +60,7 @@ rule bubble_figures:
 
 # The free pick-up after withdrawals of several durations, on the ideal chain and on stiffer ones
 # (bending stiffness B, joints that lock at a least radius R): one job per run, the table and the
-# claims, the figures (replicate.infra.config.withdrawal_runs).
-def withdrawal_files():
-    return [f"results/bubble/withdrawal/tau{r['withdraw_time']:g}_N{r['N']}_dt{r['dt']:g}"
-            f"_B{r['bending_stiffness']:g}_R{r['lock_radius']:g}.json"
-            for r in withdrawal_runs(fidelity_block(config, "bubble_withdrawal"))]
+# claims, the figures (replicate.infra.config.withdrawal_runs; withdrawal_files in common.smk).
 
 
 rule bubble_withdrawal_run:

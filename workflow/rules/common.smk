@@ -57,6 +57,13 @@ def figure_meta(scene, names):
     return [f"results/{scene}/figures/{name}.json" for name in names]
 
 
+def withdrawal_files():
+    """The bubble's withdrawal runs (replicate.infra.config.withdrawal_runs), one file each."""
+    return [f"results/bubble/withdrawal/tau{r['withdraw_time']:g}_N{r['N']}_dt{r['dt']:g}"
+            f"_B{r['bending_stiffness']:g}_R{r['lock_radius']:g}.json"
+            for r in withdrawal_runs(fidelity_block(config, "bubble_withdrawal"))]
+
+
 def folded_discrete_runs():
     """The releases: the N series at the smallest dt for every gap, the dt series at one N and gap."""
     return [f"results/folded_discrete/runs/N{r['N']}_gap{r['gap']:g}_dt{r['dt']:g}_{r['scheme']}.json"
