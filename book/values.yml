@@ -522,3 +522,8 @@ wd_stiff_predicted: {source: bubble/withdrawal.json#digest.stiff_predicted, form
 cl_bubble_free_pickup_stiff_verdict: {source: status/status.json#by_id.bubble-free-pickup-stiff.verdict, style: bold}
 cl_bubble_free_pickup_stiff_thresholds: {source: status/status.json#by_id.bubble-free-pickup-stiff.thresholds, format: g}
 cl_bubble_free_pickup_stiff_control: status/status.json#by_id.bubble-free-pickup-stiff.control_summary
+wd_plateau_rates: {source: bubble/withdrawal.json#digest.plateau_rate_finest, format: .1f}
+wd_width_rates: {source: bubble/withdrawal.json#digest.width_rate_finest, format: .3f}
+wd_speed_by_dt: {source: bubble/withdrawal.json#fixed.contact_speed_over_wave_speed.by_dt, format: .3f}
+wd_width_by_dt: {source: bubble/withdrawal.json#fixed.turn_width.by_dt, format: .3g}
+wd_n_fixed: bubble/withdrawal.json#provenance.config.n_fixed

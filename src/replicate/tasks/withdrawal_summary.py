@@ -104,6 +104,7 @@ def n_study(rows_n: list[dict], rows_dt: list[dict] | None, sweep_n, sweep_dt, g
                     "richardson": s.richardson if s else None, "change_in_dt": s.change_in_dt if s else None}
     for key in ("turn_width", "blade_turn_width"):
         out[key]["narrowing"] = narrowing(ns, [r[key] for r in rows_n])
+    out["width_rate_finest"], out["plateau_rate_finest"] = rows_n[-1]["width_rate"], rows_n[-1]["plateau_rate_deg"]
     out["call"] = call(out["plateau_deg"]["by_n"], out["turn_width"]["narrowing"], th)
     out["blade_call"] = call(out["blade_plateau_deg"]["by_n"], out["blade_turn_width"]["narrowing"], th)
     pred = [r["predicted_dispersive_width"] for r in rows_n]
@@ -122,9 +123,10 @@ def _gravity_rate(row) -> float | None:
     return math.degrees(float(ms.kink_angle_rate(math.radians(p), a, 0.0)))
 
 
-def _plateau_rate(row) -> float | None:
-    """The measured rate of the plateau over the window (deg per c/g), a least-squares line."""
-    t, p = (np.asarray(row["series"][k], dtype=float) for k in ("since", "plateau_deg"))
+def _plateau_rate(row, key: str = "plateau_deg") -> float | None:
+    """The measured rate of the plateau (or of another series, ``key``) over the window (per c/g),
+    a least-squares line."""
+    t, p = (np.asarray(row["series"][k], dtype=float) for k in ("since", key))
     lo, hi = row["window"]
     ok = (t >= lo) & (t <= hi) & np.isfinite(p)
     return float(np.polyfit(t[ok], p[ok], 1)[0]) if ok.sum() >= 3 else None
@@ -149,6 +151,7 @@ def summarize(inputs, params: dict, out_csv, out_json) -> dict:
         r["predicted_width"] = pr["width"]["dispersive"]
         r["gravity_rate_deg"] = _gravity_rate(r)
         r["plateau_rate_deg"] = _plateau_rate(r)
+        r["width_rate"] = _plateau_rate(r, "width")
         r["wall_time_s"] = r["cost"]["wall_time_s"]
         rows.append(r)
     wall = sum(r["wall_time_s"] for r in rows)
@@ -220,6 +223,8 @@ def digest(s: dict, finest: dict, p: dict) -> dict:
         "width_by_tau": {f"tau = {k}": _n(v["turn_width"]["by_n"]) for k, v in ideal.items()},
         "smooth_after": {f"tau = {k}": _n(v["smooth_after"]["by_n"]) for k, v in ideal.items()},
         "effective_tension_finest": finest["effective_tension"],
+        "width_rate_finest": {f"tau = {k}": v["width_rate_finest"] for k, v in ideal.items()},
+        "plateau_rate_finest": {f"tau = {k}": v["plateau_rate_finest"] for k, v in ideal.items()},
         "stiff_cases": [_case(c) for c in stiff],
         "stiff_calls": {_case(c): c["call"] for c in stiff},
         "stiff_widths": {_case(c): _n(c["turn_width"]["by_n"]) for c in stiff},
