@@ -52,12 +52,13 @@ def _width_vs_b(ax, summary: dict):
 
 def _plateau_vs_time(ax, runs: list[dict]):
     for r in runs:
-        if r["bending_stiffness"] > 0 or r["lock_radius"]:
-            continue
         s = r["series"]
         t = np.array(s["since"], float)
         p = np.degrees(np.array([np.nan if v is None else v for v in s["plateau"]], float))
-        ax.plot(t, p, lw=0.8, label=f"tau = {r['withdraw_time']:g}, N = {r['N']}")
+        stiff = r["bending_stiffness"] > 0 or r["lock_radius"]
+        case = (f", R = {r['lock_radius']:g}" if r["lock_radius"] else
+                f", B = {r['bending_stiffness']:g}" if r["bending_stiffness"] > 0 else "")
+        ax.plot(t, p, "--" if stiff else "-", lw=0.8, label=f"tau = {r['withdraw_time']:g}, N = {r['N']}{case}")
     ax.axvline(0.0, color="0.5", lw=0.6)
     ax.axhline(0.0, color="0.5", lw=0.6)
     ax.set_xlabel("time since the blade has gone (c/g)")
@@ -73,6 +74,9 @@ def plot_all(summary_json, run_jsons, figures: Mapping[str, str | Path]) -> list
     for tau in sorted({r["withdraw_time"] for r in ideal}):
         at = [r for r in ideal if r["withdraw_time"] == tau]
         shown.append(max(at, key=lambda r: (r["N"], -r["dt"])))
+    for case in sorted({(r["bending_stiffness"], r["lock_radius"] or 0.0) for r in runs} - {(0.0, 0.0)}):
+        at = [r for r in runs if (r["bending_stiffness"], r["lock_radius"] or 0.0) == case]
+        shown.append(max(at, key=lambda r: (r["N"], -r["dt"])))  # dashed: each stiffer chain's finest run
     out = []
     for name, draw, arg in (("withdrawal_width", _width_vs_n, summary), ("withdrawal_stiffness", _width_vs_b, summary),
                             ("withdrawal_plateau", _plateau_vs_time, shown)):
