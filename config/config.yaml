@@ -263,8 +263,8 @@ fidelities:
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
-    # the withdrawal study at ci: 11 runs, N <= 900
-    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
+    # the withdrawal study at ci: 9 runs, N <= 900 (about 40 CPU-s); the lock needs N >= 900 (its h/R below the turn)
+    bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     peeling:
@@ -346,7 +346,7 @@ fidelities:
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
-    # the withdrawal study at publication: the ideal chain's N series at every withdrawal time
+    # the withdrawal study at publication: the ideal chain's N series at every withdrawal time; 19 runs, 65 CPU-s
     bubble_withdrawal: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: true, stiff_n_values: [450, 900], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 2.0e-6, lock_radius: 0.0}, {bending_stiffness: 5.0e-6, lock_radius: 0.0}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
     lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
