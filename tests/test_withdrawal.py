@@ -157,3 +157,59 @@ def test_the_predictions_of_a_run():
     assert locked["width"]["layer"] is None
     assert "B = 0" in locked["why_not"]["layer"]
     assert locked["width"]["lock"] == pytest.approx(0.8 * 0.005)  # 20 deg within one link of 28.6
+
+
+def _params():
+    return {"n_values": [100, 200, 400], "n_fixed": 200, "dt_fixed": 2.5e-4, "dt_values": [1e-3, 5e-4, 2.5e-4],
+            "withdraw_times": [0.01, 0.05], "withdraw_time_fixed": 0.05, "cross_withdraw_times": True,
+            "stiff_n_values": [100, 200], "stiff_cases": [{"bending_stiffness": 1e-5, "lock_radius": 0.0}],
+            "record_dt": 0.01, "max_halvings": 3,
+            "thresholds": {**TH, "smooth_width": 0.03, "keeps_fraction": 0.5},
+            "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
+
+
+def _run_file(tmp_path, run, length=4.5):
+    """A run file as bubble_withdrawal_run writes it: the ideal chain's turn a kink (width 0.4 h, so it
+    narrows at order 1), a stiff chain's a ramp of width 0.04 at every N; the blade's a kink."""
+    from replicate.infra.provenance import provenance, write_json
+
+    h = length / run["N"]
+    since = np.round(np.arange(-0.4, 0.45, 0.01), 10)
+    stiff = run["bending_stiffness"] > 0
+    width = np.where(since < 0, 0.4 * h, 0.04 if stiff else 0.4 * h)
+    plateau = np.radians(np.where(since < 0, 38.0, 30.0 if stiff else 44.0 + 5.0 * since))
+    series = {"since": since, "plateau": plateau, "width": width, "deficit_width": width / 2,
+              "criterion": np.full(since.size, 0.95), "sigma": np.full(since.size, 0.2),
+              "speed": np.full(since.size, 0.95 * math.sqrt(0.2))}
+    out = {**run, "lock_radius": run["lock_radius"] or None, "lock_angle_deg": None, "h": h, "window": [0.1, 0.4],
+           "blade_window": [-0.35, -0.05], "series": series,
+           "cost": {"steps": 1, "length_error": 0.0, "engine_wall_time_s": 0.1, "wall_time_s": 0.1}}
+    path = tmp_path / f"tau{run['withdraw_time']:g}_N{run['N']}_dt{run['dt']:g}_B{run['bending_stiffness']:g}.json"
+    write_json(path, out, provenance({}, 0.1))
+    return path
+
+
+def test_the_claims_of_a_kink_and_of_a_ramp_and_their_controls_differ(tmp_path):
+    from replicate.infra.config import withdrawal_runs
+    from replicate.infra.provenance import read_csv
+
+    p = _params()
+    runs = withdrawal_runs(p)
+    assert len(runs) == 2 * 3 + 2 + 2  # the N series at both withdrawal times, the dt series, the stiff series
+    files = [_run_file(tmp_path, r) for r in runs]
+    out = summary.summarize(files, p, tmp_path / "withdrawal.csv", tmp_path / "withdrawal.json")
+    assert out["fixed"]["turn_width"]["narrowing"] == pytest.approx([1.0, 1.0])
+    assert out["digest"]["calls"] == {"tau = 0.01": "kinked", "tau = 0.05": "kinked"}
+    assert out["digest"]["stiff_calls"] == {"B = 1e-05": "smooth"}
+    ideal, stiff = out["claims"]["bubble-free-pickup"], out["claims"]["bubble-free-pickup-stiff"]
+    assert (ideal["call"], ideal["control"]["call"]) == (cl.NOT, cl.REPRODUCED)
+    assert (stiff["call"], stiff["control"]["call"]) == (cl.REPRODUCED, cl.NOT)
+    assert ideal["measured"]["blade_in_place"]["call"] == "kinked"
+    assert out["gravity"]["plateau_rate_deg"] == pytest.approx(5.0)  # the plateau rises: gravity does not smooth
+    assert out["gravity"]["gravity_smooths"] is False
+    assert out["digest"]["stiff_smooth_after"]["B = 1e-05"]["N = 200"] == pytest.approx(0.0)  # 0.04 > 0.03 at once
+    cols, units, _ = read_csv(tmp_path / "withdrawal.csv")
+    assert {"withdraw_time", "N", "dt", "bending_stiffness", "lock_angle_deg", "plateau_deg", "turn_width",
+            "contact_speed_over_wave_speed"} <= set(cols)
+    assert len(cols["N"]) == len(runs)
+    assert units["turn_width"].startswith("c^2/g")
