@@ -122,12 +122,10 @@ def review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale):
 @njit(cache=True)
 def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2, ct1, ct2,
            on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen, lk, ls, ln, lt, Y, S, b,
-           p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links, locked, ca, cg, ct, cY, cS, cb, cp_, con, cidx,
-           crhs, cu, m_all):
+           p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links):
     """Phase 4: the primal-dual active-set iteration on the symmetric tridiagonal link system:
     the contacts first (the nodes' through their projectors, then the ``m_links`` link contacts,
-    settle_link_contacts, or with a lock the ``m_all`` link contacts and joints at the lock,
-    settle_constraints), then, once they have settled, the slack links.  Returns the iterations
+    settle_link_contacts), then, once they have settled, the slack links.  Returns the iterations
     taken, or -1 if the set did not settle within MAX_ACTIVE_SET."""
     for it in range(MAX_ACTIVE_SET):
         gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
@@ -139,12 +137,34 @@ def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, 
         scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
         for k in range(lam.size):
             scale = max(scale, abs(lam[k]))
-        if locked:
-            if m_all > 0 and settle_constraints(ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, e, active, lam, W,
-                                                base, f, lower, diag, upper, cp, dp, degen, m_all, scale) < 0:
-                return -1
-        elif m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
-                                                  base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
+        if m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
+                                                base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
+            return -1
+        changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
+                                               n1, n2, e, active, target, degen, scale)
+        if taut_only and not changed:
+            changed = review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale)
+        if not changed:
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
+def settle_locked(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2, ct1,
+                  ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen, ca, cg, ct, cY,
+                  cS, cb, cp_, con, cidx, crhs, cu, dt, ltol, vmax, contacts, m_all):
+    """As :func:`settle`, with the lock: the ``m_all`` link contacts and joints at the lock in one
+    set (:func:`._locks.settle_constraints`)."""
+    for it in range(MAX_ACTIVE_SET):
+        gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
+        node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
+        solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
+        link_forces(e, lam, f)
+        scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
+        for k in range(lam.size):
+            scale = max(scale, abs(lam[k]))
+        if m_all > 0 and settle_constraints(ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, e, active, lam, W, base,
+                                            f, lower, diag, upper, cp, dp, degen, m_all, scale) < 0:
             return -1
         changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
                                                n1, n2, e, active, target, degen, scale)
@@ -298,15 +318,61 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
             bias[:] = 0.0
         redo = 0
         while True:
-            it, de, status = _step(x, v, vstar, force, minv, mass, load, joint_k, lock, lock_k, h, gravity, taut_only,
-                                   d, drive, nobs, obs_r, obs_c, obs_on, disc_v, disc_links, capacity, has_floor,
-                                   floor_y, restitution, contacts, link_contacts, locked, e, length, lam, active,
-                                   target, was_taut, lam_p, active_p, lower, diag, upper, rhs, cp, dp, degen, W,
-                                   base, f, ncount, n1, n2, t1, t2, impulse, on_floor, ccount, cn1, cn2, ct1, ct2,
-                                   kind1, kind2, on1, on2, lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, ca, cg, ct,
-                                   cY, cS, cb, cp_, con, cidx, crhs, cu, forced, bias, cand, step, dt, ltol)
-            if status != OK:
-                return status, step, it
+            vmax = free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step,
+                                   dt)
+            for j in range(nobs):
+                disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+                disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+            unit_links(x, e, length)
+            engage_links(h, taut_only, length, active, target, dt)
+            if contacts:
+                contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on,
+                                   disc_v, ccount, cn1, cn2, ct1, ct2, kind1, kind2, step, dt, ltol)
+            m_links = 0
+            if link_contacts:
+                m_links = link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, disc_v, disc_links,
+                                                  capacity, lk, ls, ln, lt, step, dt, ltol)
+                if m_links < 0:
+                    return LINK_CONTACTS_FULL, step, -1 - m_links
+                p[:] = 0.0
+            m_all = 0
+            if locked:
+                link_contacts_as_constraints(lk, ls, ln, lt, ca, cg, ct, m_links)
+                m_all = lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m_links, ca.size, forced, bias, cand,
+                                        dt)
+                if m_all < 0:
+                    return LOCKS_FULL, step, 0
+                cp_[:] = 0.0
+            # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
+            for i in range(n + 1):
+                jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
+                on1[i] = ccount[i] >= 1 and not jerk
+                on2[i] = ccount[i] >= 2 and not jerk
+            if locked:
+                it = settle_locked(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount,
+                                   cn1, cn2, ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper,
+                                   rhs, cp, dp, degen, ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, dt, ltol, vmax,
+                                   contacts, m_all)
+            else:
+                it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1,
+                            cn2, ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp,
+                            degen, lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links)
+            if it < 0:
+                return ACTIVE_SET_FAILED, step, 0
+            for k in range(n):
+                was_taut[k] = active[k]
+            pp = cp_ if locked else p  # the link contacts' impulses (the first of the constraints' with a lock)
+            de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, pp, ccount, on1,
+                                on2, kind1, kind2, m_links)
+            for i in range(n + 1):
+                x[i, 0] += dt * v[i, 0]
+                x[i, 1] += dt * v[i, 1]
+            if d >= 0:
+                x[d, 0] = drive[step + 1, 0]
+                x[d, 1] = drive[step + 1, 1]
+            if project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e,
+                                 length, lam_p, active_p, active, lower, diag, upper, rhs, cp, dp, degen, step) < 0:
+                return PROJECTION_FAILED, step, it
             if not locked or redo == MAX_REDO or lock_violations(x, minv, lock, forced, bias, cand) == 0:
                 break
             x[:] = xs
@@ -322,66 +388,6 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
             iters = 0
             r += 1
     return OK, n_steps, 0
-
-
-@njit(cache=True)
-def _step(x, v, vstar, force, minv, mass, load, joint_k, lock, lock_k, h, gravity, taut_only, d, drive, nobs, obs_r,
-          obs_c, obs_on, disc_v, disc_links, capacity, has_floor, floor_y, restitution, contacts, link_contacts, locked,
-          e, length, lam, active, target, was_taut, lam_p, active_p, lower, diag, upper, rhs, cp, dp, degen, W, base,
-          f, ncount, n1, n2, t1, t2, impulse, on_floor, ccount, cn1, cn2, ct1, ct2, kind1, kind2, on1, on2, lk, ls,
-          ln, lt, Y, S, b, p, lon, idx, lrhs, u, ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, forced, bias, cand,
-          step, dt, ltol):
-    """One step (the phases of :func:`moreau_run`).  Returns (iterations, energy removed, status);
-    the detail of a failure in the iterations (the disc whose link contacts overflowed)."""
-    n = e.shape[0]
-    vmax = free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step, dt)
-    for j in range(nobs):
-        disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
-        disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
-    unit_links(x, e, length)
-    engage_links(h, taut_only, length, active, target, dt)
-    if contacts:
-        contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on, disc_v,
-                           ccount, cn1, cn2, ct1, ct2, kind1, kind2, step, dt, ltol)
-    m_links = 0
-    if link_contacts:
-        m_links = link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, disc_v, disc_links, capacity,
-                                          lk, ls, ln, lt, step, dt, ltol)
-        if m_links < 0:
-            return -1 - m_links, 0.0, LINK_CONTACTS_FULL
-        p[:] = 0.0
-    m_all = 0
-    if locked:
-        link_contacts_as_constraints(lk, ls, ln, lt, ca, cg, ct, m_links)
-        m_all = lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m_links, ca.size, forced, bias, cand, dt)
-        if m_all < 0:
-            return 0, 0.0, LOCKS_FULL
-        cp_[:] = 0.0
-    for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
-        jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
-        on1[i] = ccount[i] >= 1 and not jerk
-        on2[i] = ccount[i] >= 2 and not jerk
-    it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2,
-                ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen,
-                lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links, locked, ca, cg,
-                ct, cY, cS, cb, cp_, con, cidx, crhs, cu, m_all)
-    if it < 0:
-        return 0, 0.0, ACTIVE_SET_FAILED
-    for k in range(n):
-        was_taut[k] = active[k]
-    pp = cp_ if locked else p  # the link contacts' impulses (the first of the constraints' with a lock)
-    de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, pp, ccount, on1, on2,
-                        kind1, kind2, m_links)
-    for i in range(n + 1):
-        x[i, 0] += dt * v[i, 0]
-        x[i, 1] += dt * v[i, 1]
-    if d >= 0:
-        x[d, 0] = drive[step + 1, 0]
-        x[d, 1] = drive[step + 1, 1]
-    if project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e, length,
-                         lam_p, active_p, active, lower, diag, upper, rhs, cp, dp, degen, step) < 0:
-        return it, de, PROJECTION_FAILED
-    return it, de, OK
 
 
 @njit(cache=True)
