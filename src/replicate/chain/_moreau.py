@@ -5,7 +5,8 @@ Each step (:func:`moreau_run`) goes through the phases free_velocities, engage_l
 contact candidates (:mod:`._contacts`, :mod:`._link_contacts`), settle (the primal-dual active
 set on the tridiagonal link system), apply_impulses, then a drift and project_positions.  A new
 per-link force goes into :func:`._forces.applied_forces` (read by free_velocities); a new
-constraint on the links into settle's active set, beside review_links.
+constraint on the links into settle's active set, beside review_links, as the lock angle's
+(:mod:`._locks`) went.
 
 Speed: :func:`moreau_run` unpacks the structures of :mod:`._data` into arrays once a run, outside
 the time loop, and every phase takes plain arrays (a structure held in a variable or passed on
@@ -24,6 +25,7 @@ from ._data import (
     ACTIVE_SET_FAILED,
     LENGTH_TOL,
     LINK_CONTACTS_FULL,
+    LOCKS_FULL,
     MAX_PROJECTION,
     NONFINITE,
     OK,
@@ -37,6 +39,7 @@ from ._data import (
 from ._forces import applied_forces
 from ._linalg import assemble, link_forces, set_projector, solve_links, thomas, unit_links, velocity
 from ._link_contacts import link_contact_candidates, settle_link_contacts
+from ._locks import MAX_REDO, link_contacts_as_constraints, lock_candidates, lock_violations, settle_constraints
 from ._record import record
 
 MAX_ACTIVE_SET = 100  # iterations of the contact/slack-link active set in one step
@@ -136,6 +139,32 @@ def settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, 
             scale = max(scale, abs(lam[k]))
         if m_links > 0 and settle_link_contacts(lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, e, active, lam, W,
                                                 base, f, lower, diag, upper, cp, dp, degen, m_links, scale) < 0:
+            return -1
+        changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
+                                               n1, n2, e, active, target, degen, scale)
+        if taut_only and not changed:
+            changed = review_links(W, base, f, e, length, active, lam, h, dt, ltol, scale)
+        if not changed:
+            return it + 1
+    return -1
+
+
+@njit(cache=True)
+def settle_locked(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2, ct1,
+                  ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen, ca, cg, ct, cY,
+                  cS, cb, cp_, con, cidx, crhs, cu, dt, ltol, vmax, contacts, m_all):
+    """As :func:`settle`, with the lock: the ``m_all`` link contacts and joints at the lock in one
+    set (:func:`._locks.settle_constraints`)."""
+    for it in range(MAX_ACTIVE_SET):
+        gather(ccount, cn1, cn2, ct1, ct2, on1, on2, ncount, n1, n2, t1, t2)
+        node_operators(minv, vstar, ncount, n1, n2, t1, t2, W, base)
+        solve_links(e, W, base, active, target, lam, lower, diag, upper, rhs, cp, dp, degen)
+        link_forces(e, lam, f)
+        scale = mass[1] * (dt * gravity + vmax + h / dt * 1e-3)
+        for k in range(lam.size):
+            scale = max(scale, abs(lam[k]))
+        if m_all > 0 and settle_constraints(ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, e, active, lam, W, base,
+                                            f, lower, diag, upper, cp, dp, degen, m_all, scale) < 0:
             return -1
         changed = contacts and review_contacts(minv, ccount, cn1, cn2, ct1, ct2, on1, on2, W, base, f, vstar, ncount,
                                                n1, n2, e, active, target, degen, scale)
@@ -259,7 +288,7 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     minv, mass, h, gravity, taut_only = model.minv, model.mass, model.h, model.gravity, model.taut_only
     has_floor, floor_y, restitution = model.has_floor, model.floor_y, model.restitution
     d, load = model.drive_index, model.load
-    joint_k, lock, lock_k = model.joint_k, model.lock, model.lock_k
+    joint_k, locked, lock, lock_k = model.joint_k, model.locked, model.lock, model.lock_k
     obs_r, disc_links, capacity = model.disc_r, model.disc_links, model.disc_capacity
     drive, obs_c, obs_on = inputs.drive, inputs.disc_c, inputs.disc_on
     x, v = data.x, data.v
@@ -268,6 +297,7 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     vstar, force, W, base, f, ncount, n1, n2, t1, t2, impulse, on_floor = data.nodes
     ccount, cn1, cn2, ct1, ct2, kind1, kind2, on1, on2, disc_v = data.contacts
     lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u = data.link_contacts
+    ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, xs, vs, imps, tauts, forced, bias, cand = data.locks
     n = e.shape[0]
     nobs = obs_r.size
     ltol = LENGTH_TOL * h * n
@@ -279,44 +309,77 @@ def moreau_run(model: Model, inputs: Inputs, data: Data, rec: Records, dt, n_ste
     iters = 0
     r = 0
     for step in range(n_steps):
-        vmax = free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step, dt)
-        for j in range(nobs):
-            disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
-            disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
-        unit_links(x, e, length)
-        engage_links(h, taut_only, length, active, target, dt)
-        if contacts:
-            contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on, disc_v,
-                               ccount, cn1, cn2, ct1, ct2, kind1, kind2, step, dt, ltol)
-        m_links = 0
-        if link_contacts:
-            m_links = link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, disc_v, disc_links, capacity,
-                                              lk, ls, ln, lt, step, dt, ltol)
-            if m_links < 0:
-                return LINK_CONTACTS_FULL, step, -1 - m_links
-            p[:] = 0.0
-        for i in range(n + 1):  # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
-            jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
-            on1[i] = ccount[i] >= 1 and not jerk
-            on2[i] = ccount[i] >= 2 and not jerk
-        it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1, cn2,
-                    ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp, degen,
-                    lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links)
-        if it < 0:
-            return ACTIVE_SET_FAILED, step, 0
-        for k in range(n):
-            was_taut[k] = active[k]
-        de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, p, ccount, on1, on2,
-                            kind1, kind2, m_links)
-        for i in range(n + 1):
-            x[i, 0] += dt * v[i, 0]
-            x[i, 1] += dt * v[i, 1]
-        if d >= 0:
-            x[d, 0] = drive[step + 1, 0]
-            x[d, 1] = drive[step + 1, 1]
-        if project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e, length,
-                             lam_p, active_p, active, lower, diag, upper, rhs, cp, dp, degen, step) < 0:
-            return PROJECTION_FAILED, step, it
+        if locked:  # a step redone with a joint that crossed the lock unforeseen starts from here
+            xs[:] = x
+            vs[:] = v
+            imps[:] = impulse
+            tauts[:] = was_taut
+            forced[:] = False
+            bias[:] = 0.0
+        redo = 0
+        while True:
+            vmax = free_velocities(x, v, vstar, force, minv, load, joint_k, lock, lock_k, h, gravity, d, drive, step,
+                                   dt)
+            for j in range(nobs):
+                disc_v[j, 0] = (obs_c[j, step + 1, 0] - obs_c[j, step, 0]) / dt
+                disc_v[j, 1] = (obs_c[j, step + 1, 1] - obs_c[j, step, 1]) / dt
+            unit_links(x, e, length)
+            engage_links(h, taut_only, length, active, target, dt)
+            if contacts:
+                contact_candidates(x, v, vstar, minv, has_floor, floor_y, restitution, obs_r, obs_c, obs_on,
+                                   disc_v, ccount, cn1, cn2, ct1, ct2, kind1, kind2, step, dt, ltol)
+            m_links = 0
+            if link_contacts:
+                m_links = link_contact_candidates(x, vstar, minv, obs_r, obs_c, obs_on, disc_v, disc_links,
+                                                  capacity, lk, ls, ln, lt, step, dt, ltol)
+                if m_links < 0:
+                    return LINK_CONTACTS_FULL, step, -1 - m_links
+                p[:] = 0.0
+            m_all = 0
+            if locked:
+                link_contacts_as_constraints(lk, ls, ln, lt, ca, cg, ct, m_links)
+                m_all = lock_candidates(x, v, vstar, minv, lock, h, ca, cg, ct, m_links, ca.size, forced, bias, cand,
+                                        dt)
+                if m_all < 0:
+                    return LOCKS_FULL, step, 0
+                cp_[:] = 0.0
+            # contacts start engaged except at a node whose link has just gone taut: a jerk lifts it
+            for i in range(n + 1):
+                jerk = (i > 0 and active[i - 1] and not was_taut[i - 1]) or (i < n and active[i] and not was_taut[i])
+                on1[i] = ccount[i] >= 1 and not jerk
+                on2[i] = ccount[i] >= 2 and not jerk
+            if locked:
+                it = settle_locked(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount,
+                                   cn1, cn2, ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper,
+                                   rhs, cp, dp, degen, ca, cg, ct, cY, cS, cb, cp_, con, cidx, crhs, cu, dt, ltol, vmax,
+                                   contacts, m_all)
+            else:
+                it = settle(minv, mass, h, gravity, taut_only, vstar, ncount, n1, n2, t1, t2, W, base, f, ccount, cn1,
+                            cn2, ct1, ct2, on1, on2, e, length, lam, active, target, lower, diag, upper, rhs, cp, dp,
+                            degen, lk, ls, ln, lt, Y, S, b, p, lon, idx, lrhs, u, dt, ltol, vmax, contacts, m_links)
+            if it < 0:
+                return ACTIVE_SET_FAILED, step, 0
+            for k in range(n):
+                was_taut[k] = active[k]
+            pp = cp_ if locked else p  # the link contacts' impulses (the first of the constraints' with a lock)
+            de = apply_impulses(v, minv, mass, W, base, f, vstar, ncount, impulse, on_floor, lk, ls, pp, ccount, on1,
+                                on2, kind1, kind2, m_links)
+            for i in range(n + 1):
+                x[i, 0] += dt * v[i, 0]
+                x[i, 1] += dt * v[i, 1]
+            if d >= 0:
+                x[d, 0] = drive[step + 1, 0]
+                x[d, 1] = drive[step + 1, 1]
+            if project_positions(x, minv, h, taut_only, has_floor, floor_y, obs_r, obs_c, obs_on, on_floor, W, e,
+                                 length, lam_p, active_p, active, lower, diag, upper, rhs, cp, dp, degen, step) < 0:
+                return PROJECTION_FAILED, step, it
+            if not locked or redo == MAX_REDO or lock_violations(x, minv, lock, forced, bias, cand) == 0:
+                break
+            x[:] = xs
+            v[:] = vs
+            impulse[:] = imps
+            was_taut[:] = tauts
+            redo += 1
         iters = max(iters, it)
         loss += de
         if (step + 1) % record_every == 0:
