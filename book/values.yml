@@ -527,3 +527,4 @@ wd_width_rates: {source: bubble/withdrawal.json#digest.width_rate_finest, format
 wd_speed_by_dt: {source: bubble/withdrawal.json#fixed.contact_speed_over_wave_speed.by_dt, format: .3f}
 wd_width_by_dt: {source: bubble/withdrawal.json#fixed.turn_width.by_dt, format: .3g}
 wd_n_fixed: bubble/withdrawal.json#provenance.config.n_fixed
+wd_stiff_least: {source: bubble/withdrawal.json#digest.stiff_least_width, format: .3g}

@@ -88,6 +88,9 @@ def test_calls_and_verdicts():
     assert summary.call({"450": 8.0, "900": 3.0}, [0.9], TH) == "smooth"
     assert summary.call({"450": 10.0, "900": 10.0}, [0.9], TH) == "unclear"
     assert summary.call({"900": 40.0}, None, TH) == "unclear"
+    # a lock's least width, reached: the width the chain allows at any N, not a kink
+    assert summary.call({"450": 40.0, "900": 42.0}, [0.6], TH, width=0.015, least=0.014) == "smooth"
+    assert summary.call({"450": 40.0, "900": 42.0}, [0.6], TH, width=0.010, least=0.014) == "kinked"
     assert summary._verdict(["smooth", "smooth"], "smooth") == cl.REPRODUCED
     assert summary._verdict(["kinked", "kinked"], "smooth") == cl.NOT
     assert summary._verdict(["kinked", "smooth"], "smooth") == cl.PARTLY

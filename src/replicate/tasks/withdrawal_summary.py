@@ -72,16 +72,19 @@ def predictions(row: dict) -> dict:
     return {"width": out, "why_not": why, "whose": "this project's derivation (replicate.continuum.moving_string)"}
 
 
-def call(plateau_by_n: dict, orders: list | None, th: dict) -> str:
-    """A pick-up turn read by N: ``smooth`` if its plateau reads below smooth_deg at the finest N
-    or its width keeps its length as N grows (the finest narrowing order below smooth_narrowing);
-    ``kinked`` if the plateau reads above kink_deg and the width narrows with the links (order at
-    or above smooth_narrowing: a lattice kink's is 1, its Airy spreading's 2/3); else ``unclear``
-    (also with fewer than two N)."""
+def call(plateau_by_n: dict, orders: list | None, th: dict, width: float | None = None,
+         least: float | None = None) -> str:
+    """A pick-up turn read by N: ``smooth`` if its plateau reads below smooth_deg at the finest N,
+    or its width keeps its length as N grows (the finest narrowing order below smooth_narrowing),
+    or the finest ``width`` reads at least the ``least`` width the chain allows (a lock's, 0.8
+    theta R, which does not shrink with N); ``kinked`` if the plateau reads above kink_deg and the
+    width narrows with the links (order at or above smooth_narrowing: a lattice kink's is 1, its
+    Airy spreading's 2/3); else ``unclear`` (also with fewer than two N)."""
     vals = [v for _, v in sorted(plateau_by_n.items(), key=lambda kv: float(kv[0]))]
     if not vals or vals[-1] is None or orders is None:
         return "unclear"
-    if abs(vals[-1]) < th["smooth_deg"] or orders[-1] < th["smooth_narrowing"]:
+    at_least = least is not None and width is not None and width >= least
+    if abs(vals[-1]) < th["smooth_deg"] or orders[-1] < th["smooth_narrowing"] or at_least:
         return "smooth"
     return "kinked" if abs(vals[-1]) > th["kink_deg"] else "unclear"
 
@@ -105,7 +108,12 @@ def n_study(rows_n: list[dict], rows_dt: list[dict] | None, sweep_n, sweep_dt, g
     for key in ("turn_width", "blade_turn_width"):
         out[key]["narrowing"] = narrowing(ns, [r[key] for r in rows_n])
     out["width_rate_finest"], out["plateau_rate_finest"] = rows_n[-1]["width_rate"], rows_n[-1]["plateau_rate_deg"]
-    out["call"] = call(out["plateau_deg"]["by_n"], out["turn_width"]["narrowing"], th)
+    last = rows_n[-1]
+    # a lock forbids a turn sharper than its radius R: the least 10-90 % width, 0.8 theta R, at any N
+    out["least_width"] = (0.8 * math.radians(last["plateau_deg"]) * last["lock_radius"]
+                          if last["lock_radius"] and last["plateau_deg"] else None)
+    out["call"] = call(out["plateau_deg"]["by_n"], out["turn_width"]["narrowing"], th, last["turn_width"],
+                       out["least_width"])
     out["blade_call"] = call(out["blade_plateau_deg"]["by_n"], out["blade_turn_width"]["narrowing"], th)
     pred = [r["predicted_dispersive_width"] for r in rows_n]
     out["width_over_dispersive_by_n"] = {str(r["N"]): (r["turn_width"] / p if p and r["turn_width"] else None)
@@ -231,6 +239,7 @@ def digest(s: dict, finest: dict, p: dict) -> dict:
         "stiff_plateaus": {_case(c): _n(c["plateau_deg"]["by_n"]) for c in stiff},
         "stiff_smooth_after": {_case(c): _n(c["smooth_after"]["by_n"]) for c in stiff},
         "stiff_predicted": {_case(c): c["predictions_finest"]["width"] for c in stiff},
+        "stiff_least_width": {_case(c): c["least_width"] for c in stiff if c["least_width"] is not None},
     }
 
 
