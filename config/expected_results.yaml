@@ -233,7 +233,7 @@ claims:
   pile-kinematics: reproduced
   bubble-blade-pickup: reproduced
   bubble-free-pickup: not reproduced   # the ideal chain keeps a kink after quick withdrawals, its width set by the links (a slow one leaves a ramp: partly at publication)
-  bubble-free-pickup-stiff: partly     # bending or a lock spreads the turn over a width that does not narrow in N (reproduced at publication; ci's N = 225 is too coarse for the lock)
+  bubble-free-pickup-stiff: partly     # bending or a lock spreads the turn over a width that does not narrow in N (reproduced at ci and publication)
   bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
   impact-force: reproduced
   lowering-threshold: partly       # the criterion holds in the simulation; the quasi-static threshold does not
