@@ -678,3 +678,9 @@ taut_both_by_dt: {source: impact/taut.json#taut_kinked_fraction.by_dt, format: .
 taut_by_r: {source: impact/taut.json#taut_kinked_fraction_by_r, format: .2f}
 taut_sigma_by_r: {source: impact/taut.json#taut_kinked_sigma_by_r, format: .3f}
 taut_tested: {source: impact/taut.json#tension_term_tested, style: yesno}
+wd_plateau_rates: {source: bubble/withdrawal.json#digest.plateau_rate_finest, format: .1f}
+wd_width_rates: {source: bubble/withdrawal.json#digest.width_rate_finest, format: .3f}
+wd_speed_by_dt: {source: bubble/withdrawal.json#fixed.contact_speed_over_wave_speed.by_dt, format: .3f}
+wd_width_by_dt: {source: bubble/withdrawal.json#fixed.turn_width.by_dt, format: .3g}
+wd_n_fixed: bubble/withdrawal.json#provenance.config.n_fixed
+wd_stiff_least: {source: bubble/withdrawal.json#digest.stiff_least_width, format: .3g}
