@@ -5,9 +5,12 @@ projection back onto the links after every step; first order, dissipative at imp
 :mod:`._moreau`); ``method="rattle"``: RATTLE (rigid links; second order): symplectic with
 pinned ends only, and with a drive, loads and an inelastic floor held by a position-level active
 set (second order while the contacts do not change; a landing is an inelastic impact;
-:mod:`._rattle`).  The stepping loops are compiled (numba) and take the named structures of
-:mod:`._data`: the static model, the inputs sampled at the step times, and the data (state and
-workspace), allocated once a call: Python is not in the hot path.
+:mod:`._rattle`).  Both take the joints of :mod:`.joints` (bending stiffness, a lock angle: a
+constraint in Moreau-Jean's active set, a stiff joint in RATTLE), whose explicit kick limits dt
+(refused above the limit, or substepped with ``max_halvings``).  The stepping loops are
+compiled (numba) and take the named structures of :mod:`._data`: the static model, the inputs
+sampled at the step times, and the data (state and workspace), allocated once a call: Python is
+not in the hot path.
 """
 
 from __future__ import annotations
