@@ -30,7 +30,7 @@ PROJECTION_TOL = 1e-13  # (x L) the positions are projected onto the links to th
 MAX_PROJECTION = 60  # Newton iterations of the position projection
 MIN_LINK_CONTACTS = 8  # links one disc may touch in their interior within a step, at least
 EXTRA_LINK_CONTACTS = 4  # beyond one wrap of the disc (links crossing it, roundoff of the count)
-LOCK_CAPACITY = 64  # joints at (or about to reach) the lock at once, at most (Moreau-Jean)
+LOCK_CAPACITY = 256  # joints at (or about to reach) the lock at once, at most (Moreau-Jean)
 
 
 class Model(NamedTuple):

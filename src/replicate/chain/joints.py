@@ -1,5 +1,6 @@
 """The joints between links (bending stiffness and a lock angle): their stiffness, the time step
-they allow and the stiff joint that models the lock.
+they allow, the stiff joint that models the lock in RATTLE, and the turning angles phi_i of a
+chain's positions (:func:`turning_angles`, (..., N+1, 2) -> (..., N-1)) with the joints' energy.
 
 Bending.  A chain of links h with bending stiffness B has joints of stiffness k = B/h
 (``moving_string.joint_bending_stiffness``, B = k h).  Linearised about a straight chain, the
@@ -29,6 +30,11 @@ k <= (k + k_lock)/4: dt <= h^2/(8 sqrt(B/mu)) (RATTLE with a lock; Moreau-Jean k
 from __future__ import annotations
 
 import math
+
+from ._forces import joint_energy, turning_angles
+
+__all__ = ["highest_frequency", "joint_energy", "joint_stiffness", "lock_stiffness", "time_step_limit",
+           "turning_angles"]
 
 #: omega_max h^2 / sqrt(B/mu): the highest bending mode of a chain of links h (sqrt of 16)
 MODE_CONSTANT = 4.0
