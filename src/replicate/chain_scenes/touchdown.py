@@ -68,7 +68,8 @@ def catenary_line(n_links: int, length: float, height: float, fairlead: float, a
     n_links, length, height, a, suspended = _suspended(n_links, length, height, a)
     fairlead = _finite("fairlead", fairlead)
     laid = length - suspended
-    touchdown = fairlead - a * math.acosh(1.0 + height / a)
+    # acosh(1 + h/a) = asinh(L_s/a), L_s = sqrt(h (h + 2a)): the asinh form keeps its digits as h/a -> 0
+    touchdown = fairlead - a * math.asinh(suspended / a)
     s = np.linspace(0.0, length, n_links + 1)
     u = np.maximum(s - laid, 0.0)  # arclength from the touchdown
     with np.errstate(over="ignore", invalid="ignore"):  # refused below
