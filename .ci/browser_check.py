@@ -6,7 +6,8 @@ every figure loaded and fits, that at desktop width the status page's claims tab
 across lines (a verdict read "reprodu-ced") and lets no cell's content run over the next (or
 clip a formula; ``--strict-tables`` names other tables to hold to this), that the local MathJax typeset every formula, and that the page
 asked nothing of the network (resources are read from the Performance API; host names are also
-made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390].
+made unresolvable).  Usage: python .ci/browser_check.py results/book/html [--widths 1280 390] [--jobs 4].
+The pages load several at a time (``--jobs``): a page's check mostly waits on the browser, not on a core.
 Exit status 1 lists each problem; 2 if no Chromium is found.
 """
 
@@ -19,6 +20,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 PROBE = r"""
@@ -120,11 +122,11 @@ def chromium() -> str | None:
 
 
 STRICT_TABLES = "main table.status-claims"  # the tables whose words and cells the check reads at desktop width
-STRICT_SEEN = [0]  # how many such tables the pages held: none means the selector reads nothing
 
 
-def check_page(browser: str, page: Path, width: int, strict: str = STRICT_TABLES) -> list[str]:
-    probe = page.with_name(f".{page.stem}.browser-check.html")
+def check_page(browser: str, page: Path, width: int, strict: str = STRICT_TABLES) -> tuple[list[str], int]:
+    """The problems of ``page`` at ``width`` px, and how many tables ``strict`` selected there."""
+    probe = page.with_name(f".{page.stem}.browser-check-{width}.html")
     script = PROBE.replace("__STRICT__", json.dumps(strict))
     probe.write_text(page.read_text(encoding="utf-8").replace("</body>", script + "</body>"), encoding="utf-8")
     try:
@@ -140,10 +142,9 @@ def check_page(browser: str, page: Path, width: int, strict: str = STRICT_TABLES
         probe.unlink()
     m = re.search(r"<pre id=\"replicate-browser-check\"[^>]*>(.*?)</pre>", proc.stdout, re.S)
     if not m:
-        return [f"the probe did not report (exit {proc.returncode}): {proc.stderr[-300:]}"]
+        return [f"the probe did not report (exit {proc.returncode}): {proc.stderr[-300:]}"], 0
     data = json.loads(m.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
-    STRICT_SEEN[0] += data.get("strict", 0)
-    return data["problems"]
+    return data["problems"], data.get("strict", 0)
 
 
 def main(argv=None) -> int:
@@ -153,6 +154,7 @@ def main(argv=None) -> int:
     ap.add_argument("--strict-tables", default=STRICT_TABLES,
                     help="CSS selector of the tables whose words must not break and whose cells must hold their "
                          f"content at desktop width (default {STRICT_TABLES!r}; 'main table' reads every table)")
+    ap.add_argument("--jobs", type=int, default=4, help="pages loaded at once (default 4)")
     a = ap.parse_args(argv)
     browser = chromium()
     if browser is None:
@@ -163,15 +165,17 @@ def main(argv=None) -> int:
         for p in a.html.glob("*.html")
         if p.name not in ("genindex.html", "search.html") and "</body>" in p.read_text(encoding="utf-8")
     )  # index.html only redirects
-    bad = 0
-    for page in pages:
-        for width in a.widths:
-            problems = check_page(browser, page, width, a.strict_tables)
+    views = [(page, width) for page in pages for width in a.widths]
+    with ThreadPoolExecutor(max(1, a.jobs)) as pool:
+        results = pool.map(lambda view: check_page(browser, *view, a.strict_tables), views)
+        bad = strict_seen = 0
+        for (page, width), (problems, strict) in zip(views, results, strict=True):
             bad += len(problems)
-            print(f"{'ok  ' if not problems else 'FAIL'} {page.name} at {width} px")
+            strict_seen += strict
+            print(f"{'ok  ' if not problems else 'FAIL'} {page.name} at {width} px", flush=True)
             for p in problems:
                 print(f"     {p}")
-    if not STRICT_SEEN[0]:
+    if not strict_seen:
         bad += 1
         print(f"FAIL no page holds a table {a.strict_tables!r}: the check of its words and cells read nothing")
     print(f"{len(pages)} pages at {a.widths} px: {bad} problems")
