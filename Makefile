@@ -18,8 +18,9 @@ replicate: cores $(STAMP)
 # The unit and property tests, and the workflow's dry runs and lint.  The tests of a finished run
 # (its logs, provenance, book and reruns) read REPLICATE_RUN, a project folder where `make replicate`
 # has just run, at REPLICATE_RUN_FIDELITY; .ci/run sets both, and without them they are skipped.
-test: $(STAMP)
-	$(BIN)/python -m pytest
+# The tests run on CORES processes (pytest-xdist); one computes the audit, another the dry runs.
+test: cores $(STAMP)
+	$(BIN)/python -m pytest -n $(CORES)
 
 cores:  # --cores 0 would wait forever at "Select jobs to execute"
 	@if ! { case "$(CORES)" in ''|*[!0-9]*) false;; esac && [ "$(CORES)" -ge 1 ]; }; then \
@@ -27,10 +28,12 @@ cores:  # --cores 0 would wait forever at "Select jobs to execute"
 
 install: $(STAMP)
 
+# pip brings the pinned uv, which installs the pinned packages: the same versions as pip would, in a
+# fraction of the time (parallel downloads, no bytecode compiled ahead: Python compiles what it imports)
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --upgrade pip
-	$(BIN)/python -m pip install -c requirements.lock -e ".[workflow,test,slurm,peers]"
+	$(BIN)/python -m pip install -q -c requirements.lock uv
+	$(BIN)/uv pip install -q --python $(BIN)/python -c requirements.lock -e ".[workflow,test,slurm,peers]"
 	touch $(STAMP)
 
 lint: $(STAMP)
