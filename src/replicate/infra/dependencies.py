@@ -7,6 +7,7 @@ other modules, so that editing one reruns exactly the rules whose results it can
 from __future__ import annotations
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 PACKAGE = "replicate"
@@ -23,6 +24,14 @@ def _module_file(root: Path, parts: list[str]) -> Path | None:
 
 def _imports(path: Path, root: Path) -> set[Path]:
     """The package modules one file imports (absolute ``replicate.x`` or relative)."""
+    stat = path.stat()
+    return _parsed_imports(path, root, stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=4096)
+def _parsed_imports(path: Path, root: Path, mtime_ns: int, size: int) -> frozenset[Path]:
+    """:func:`_imports` of one version of a file (its time and size): each module is parsed once
+    however many closures hold it (the workflow asks for one closure per rule)."""
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     inside = path.resolve().is_relative_to(root.resolve())
     here = list(path.resolve().parent.relative_to(root.resolve()).parts) if inside else []
@@ -47,7 +56,7 @@ def _imports(path: Path, root: Path) -> set[Path]:
                     found.add(f)
             if not parts:
                 found.add(root / "__init__.py")
-    return found
+    return frozenset(found)
 
 
 def closure(script: str | Path, root: str | Path = "src/replicate") -> list[str]:
