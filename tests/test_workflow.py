@@ -17,6 +17,7 @@ from replicate.symbolic.audit import CHECKS
 
 ROOT = Path(__file__).resolve().parents[1]
 RULES = {
+    "chain_kernels",
     "chain_pickup",
     "bubble_run",
     "bubble_summary",

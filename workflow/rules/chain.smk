@@ -3,6 +3,20 @@
 CHAIN_FIGURES = ["hanging_modes", "falling", "energy", "heap", "cost"]
 
 
+rule chain_kernels:  # every rule whose code steps a chain reads its output (common.smk: code)
+    priority: 50  # first: the jobs that step a chain wait for it
+    input:
+        code=code("chain_kernels"),
+    output:
+        json=KERNELS,
+    log:
+        "logs/chain/kernels.log",
+    benchmark:
+        "results/benchmarks/snakemake/chain_kernels.tsv"
+    script:
+        "../scripts/chain_kernels.py"
+
+
 rule chain_hanging:
     input:
         code=code("chain_study"),

@@ -35,10 +35,18 @@ def job(rule):
     return lambda wildcards: job_params(config, rule)
 
 
+# the chain's stepping kernels, compiled by the rule chain_kernels into numba's cache
+KERNELS = "results/benchmarks/chain_kernels.json"
+ENGINE = "src/replicate/chain/engine.py"
+
+
 def code(script):
     """The package modules a rule's script runs (its import closure): editing one reruns exactly
-    the rules whose results it can change."""
-    return closure(f"workflow/scripts/{script}.py")
+    the rules whose results it can change.  A script that steps a chain (its closure holds the
+    engine) also reads the compiled kernels, so that they are compiled once, not in every job
+    that starts before numba's cache has them."""
+    modules = closure(f"workflow/scripts/{script}.py")
+    return modules + [KERNELS] if ENGINE in modules and script != "chain_kernels" else modules
 
 
 def figures(scene, names):

@@ -171,9 +171,40 @@ def _rational_ratio(numerator, denominator):
     return c if reduces_to_zero(numerator - c * denominator) else None
 
 
+def _ratio_varies(numerator, denominator, probes: int = 3) -> bool:
+    """Whether numerator/denominator changes with a field or a symbol of unknown sign, at a few
+    random points (the positive parameters held fixed), each field and derivative a value of its
+    own (a jet: any such values are those of some smooth field at a point).  Such a ratio is not
+    the constant :func:`proportional` asks for (positive parameters aside), and sympy's simplify
+    could not make it one.  False where a value is not a real number: simplify then decides."""
+    expr = sp.Tuple(numerator, denominator)
+    jet = {a: sp.Dummy(real=True) for a in expr.atoms(sp.Derivative, sp.core.function.AppliedUndef)}
+    numerator, denominator = sp.sympify(numerator).xreplace(jet), sp.sympify(denominator).xreplace(jet)
+    rng = random.Random(2)
+    symbols = sorted(sp.Tuple(numerator, denominator).free_symbols, key=str)
+    fixed = {x: sp.Float(rng.uniform(0.2, 0.9), 30) for x in symbols if x.is_positive}
+    values = []
+    for _ in range(probes):
+        at = fixed | {x: (-1 if x.is_negative else 1) * sp.Float(rng.uniform(0.2, 0.9), 30)
+                      for x in symbols if x not in fixed}
+        try:
+            n, d = complex(numerator.evalf(30, subs=at)), complex(denominator.evalf(30, subs=at))
+        except (TypeError, ValueError, ZeroDivisionError):
+            return False
+        if abs(d) < 1e-20 or abs(n.imag) > 1e-20 * (1 + abs(n)) or abs(d.imag) > 1e-20 * (1 + abs(d)):
+            return False
+        values.append(n.real / d.real)
+    return max(values) - min(values) > 1e-8 * max(1.0, *(abs(v) for v in values))
+
+
 def proportional(numerator, denominator, method: str, conditions: str):
-    """``numerator`` is a nonzero constant times ``denominator``: the two vanish together."""
+    """``numerator`` is a nonzero constant times ``denominator``: the two vanish together.  Where
+    only the verdict counts (the mutation study), a ratio that random points show to vary fails
+    without sympy's simplify."""
     c = _rational_ratio(numerator, denominator)
+    if c is None and not READABLE.get() and _ratio_varies(numerator, denominator):
+        return Outcome("fails", "", "the printed alternatives are not where the relation vanishes (their "
+                       "ratio varies)", method)
     c = sp.simplify(numerator / denominator) if c is None else c
     # a constant: no field, no derivative, and nonzero by the symbols' assumptions (1/mu is)
     constant = not c.has(sp.Derivative) and not c.atoms(sp.core.function.AppliedUndef) and c.is_zero is False
