@@ -29,11 +29,14 @@ cores:  # --cores 0 would wait forever at "Select jobs to execute"
 install: $(STAMP)
 
 # pip brings the pinned uv, which installs the pinned packages: the same versions as pip would, in a
-# fraction of the time (parallel downloads, no bytecode compiled ahead: Python compiles what it imports)
+# fraction of the time (parallel downloads and bytecode compilation).  The bytecode is compiled at
+# install, as pip does: where PYTHONDONTWRITEBYTECODE is set, every job would otherwise compile
+# each module it imports anew (seconds of CPU per job).
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q -c requirements.lock uv
-	$(BIN)/uv pip install -q --python $(BIN)/python -c requirements.lock -e ".[workflow,test,slurm,peers]"
+	$(BIN)/uv pip install -q --compile-bytecode --python $(BIN)/python -c requirements.lock \
+	  -e ".[workflow,test,slurm,peers]"
 	touch $(STAMP)
 
 lint: $(STAMP)
