@@ -44,7 +44,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint || true  # it asks for a conda environment per rule; tests/test_workflow.py accepts only that lint
 
 lock: $(STAMP)
-	( sed -n 1,2p requirements.lock; $(BIN)/python -m pip freeze --exclude-editable ) > requirements.lock.new
+	( sed -n 1,2p requirements.lock; $(BIN)/python -m pip freeze --exclude-editable --exclude replicate ) > requirements.lock.new
 	mv requirements.lock.new requirements.lock
 
 clean:
