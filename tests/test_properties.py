@@ -318,6 +318,12 @@ def test_sign_map(kind, n):
         assert np.all(np.abs(proj) <= 2.0)
 
 
+def test_sign_map_refuses_a_grid_it_cannot_hold():
+    with pytest.raises(ad.InadmissibleState, match="n must be at most"):
+        ad.sign_map("impact", ad.MAX_ANGLES + 1)
+    assert ad.sign_map("impact", 5)[1].shape == (5, 5)
+
+
 @FAST
 @given(height=st.floats(1e-100, 1e100))
 def test_catenary_parameter_solves_its_equation(height):

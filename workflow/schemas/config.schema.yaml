@@ -79,7 +79,7 @@ $defs:
     additionalProperties: false
     required: [n_angles, n_theta, n_speed, n_arch_height, n_arch_speed, arch_tol, n_a_over_h]
     properties:
-      n_angles: {$ref: "#/$defs/count"}
+      n_angles: {type: integer, minimum: 3, maximum: 4001, description: "angles of the n x n sign maps (admissibility.MAX_ANGLES)"}
       n_theta: {$ref: "#/$defs/count"}
       n_speed: {$ref: "#/$defs/count"}
       n_arch_height: {$ref: "#/$defs/count"}

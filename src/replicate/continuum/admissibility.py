@@ -211,12 +211,17 @@ def classify(s: dict, tol: float = 1e-12) -> np.ndarray:
     return out
 
 
+MAX_ANGLES = 4001  # the n x n maps of sign_map: about 1 GB of arrays at this size
+
+
 def sign_map(kind: str, n: int = 361):
-    """P.{t}/p for every pair of tangent angles (alpha-, alpha+) on a grid of ``n`` >= 3 angles
-    over [0, 2 pi], and which pairs the geometry allows at ``kind`` ('impact' or 'pickup'):
-    contact side along the plane, free side in the half-space above it."""
+    """P.{t}/p for every pair of tangent angles (alpha-, alpha+) on a grid of ``n`` angles
+    (3 <= n <= MAX_ANGLES) over [0, 2 pi], and which pairs the geometry allows at ``kind``
+    ('impact' or 'pickup'): contact side along the plane, free side in the half-space above it."""
     kind = _kind(kind)
     n = count("n", n, 3, InadmissibleState)
+    if n > MAX_ANGLES:
+        raise InadmissibleState(f"n must be at most {MAX_ANGLES} (the maps are n x n arrays), got {n}")
     a = np.linspace(0.0, 2.0 * np.pi, n)
     am, ap = np.meshgrid(a, a, indexing="ij")
     proj = np.sin(am) + np.sin(ap)  # N.(t+ + t-)
