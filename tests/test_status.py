@@ -357,5 +357,5 @@ def test_an_identity_is_labelled_so_on_the_page(tmp_path, results):
     assert [c["kind"] for c in status.load_claims(path)] == ["reproduction", "identity"]
     out = status.run(_files(results), _expected(tmp_path, [HEAD], defs=defs), path, tmp_path / "status.json", CI)
     shown = {c["id"]: c["verdict_shown"] for c in out["claims"]}
-    assert shown == {"c1": cl.REPRODUCED, "c2": "reproduced (an identity verified numerically, not a reproduction)"}
+    assert shown == {"c1": cl.REPRODUCED, "c2": "reproduced (identity)"}
     assert out["counts"]["identities"] == 1

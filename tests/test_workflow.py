@@ -22,6 +22,9 @@ RULES = {
     "bubble_run",
     "bubble_summary",
     "bubble_figures",
+    "bubble_withdrawal_run",
+    "bubble_withdrawal_summary",
+    "bubble_withdrawal_figures",
     "lowering_run",
     "lowering_summary",
     "lowering_threshold_run",
@@ -167,7 +170,7 @@ def test_book_shows_the_audit_table_and_status(scratch):
     for claim in data["claims"]:
         shown = [r for r in rows if len(r) == 5 and _plain(r[2]) == _plain(claim["claim"])]
         assert len(shown) == 1, claim["id"]
-        assert shown[0][1] == claim["verdict"], claim["id"]
+        assert shown[0][1] == claim["verdict_shown"], claim["id"]
         assert VERDICTS.index(claim["verdict"]) >= VERDICTS.index(expected[claim["id"]]), claim["id"]
     appb = (scratch / "results/book/html/appB_folded_chain.html").read_text()
     assert "pareto.png" in appb

@@ -113,7 +113,7 @@ OPTIONAL_KEYS = {"labels", "sections", "kind"}
 #: A claim's ``kind`` (default ``reproduction``): an ``identity`` is a relation the project evaluates
 #: numerically on a grid of cases, which holds by construction and cannot fail; its verdict says the
 #: evaluation agrees, not that a measurement reproduced the paper.
-KINDS = {"reproduction": "", "identity": "an identity verified numerically, not a reproduction"}
+KINDS = {"reproduction": "", "identity": "identity"}
 
 
 def load_claims(path: str | Path) -> list[dict]:
