@@ -143,9 +143,11 @@ def page_text_of(html):
 
 
 def _plain(text):
-    """Text as typed: Sphinx renders ' as a typographic apostrophe, and $x$ as \\(x\\) for MathJax."""
+    """Text as typed: Sphinx renders ' and " as typographic quotes, and $x$ as \\(x\\) for MathJax."""
     text = re.sub(r"\$([^$]+)\$", r"\\(\1\\)", text)
-    text = " ".join(text.replace("\u2019", "'").replace("\u2018", "'").split())
+    for typographic, typed in (("\u2019", "'"), ("\u2018", "'"), ("\u201c", '"'), ("\u201d", '"')):
+        text = text.replace(typographic, typed)
+    text = " ".join(text.split())
     return re.sub(r"(?<!\\)\( ", "(", re.sub(r" ([.,;:)])", r"\1", text))  # the page's spaces around a formula
 
 
