@@ -7,6 +7,9 @@ FIDELITY ?= publication
 CORES ?= 2
 ARGS ?=  # more snakemake options, e.g. ARGS=--rerun-incomplete (README: if a run stops)
 BIN := $(VENV)/bin
+# sympy's simplify takes paths that follow Python's string hashing: one fixed seed makes the audit's
+# and the tests' run the same on every rerun (a random seed once held one audit check for minutes)
+export PYTHONHASHSEED := 0
 STAMP := $(VENV)/.installed
 
 .PHONY: replicate test install lint lock clean cores
