@@ -17,7 +17,6 @@ include: "workflow/rules/admissibility.smk"
 include: "workflow/rules/chain.smk"
 include: "workflow/rules/folded_discrete.smk"
 include: "workflow/rules/bubble.smk"
-include: "workflow/rules/touchdown.smk"
 include: "workflow/rules/lowering_threshold.smk"
 include: "workflow/rules/vibration_sweep.smk"
 include: "workflow/rules/moving_string.smk"
@@ -41,10 +40,8 @@ rule all:
         "results/bubble/characteristics.json",
         "results/bubble/withdrawal.csv",
         "results/bubble/figures/withdrawal_width.png",
-        "results/lowering/touchdown.csv",
         "results/lowering/threshold.csv",
         "results/lowering/figures/threshold.png",
-        "results/vibration/phases.csv",
         "results/vibration/sweep.csv",
         "results/impact/summary.json",
         "results/impact/figures/impact.png",

@@ -741,37 +741,6 @@ lowering_threshold:
   - header: "wall time (s)"
     field: wall_time_s
     format: .1f
-lowering_touchdown:
-  csv: lowering/touchdown.csv
-  columns:
-  - header: N
-    field: N
-    format: .0f
-  - header: dt
-    field: dt
-    format: g
-  - header: V
-    field: speed
-    format: g
-  - header: jump (deg)
-    field: jump_deg
-    format: .2f
-  - header: "|s0'| / sqrt(sigma-/mu)"
-    field: criterion
-    format: .2f
-    default: slack
-  - header: floor force
-    field: force
-    format: .4f
-  - header: predicted
-    field: force_predicted
-    format: .4f
-  - header: touchdown speed
-    field: touchdown_speed
-    format: .3f
-  - header: quasi-static
-    field: quasi_static_touchdown_speed
-    format: .3f
 folded_discrete_cheapest:
   json: folded_discrete/summary.json
   path:
@@ -865,3 +834,27 @@ vibration_pickup_widths:
   - header: call
     field: call
     style: bold
+vibration_study_cost:
+  csv: vibration/sweep.csv
+  where:
+    role: study
+  columns:
+  - header: omega
+    field: omega
+    format: g
+  - header: A omega
+    field: peak_speed
+    format: g
+  - header: N
+    field: N
+    format: .0f
+  - header: dt
+    field: dt
+    format: g
+  - header: pick-up turn width (a)
+    field: pickup_turn_width
+    format: .4f
+    default: "–"
+  - header: wall time (s)
+    field: wall_time_s
+    format: .2f

@@ -151,8 +151,6 @@ bubble_blade_impact_bend_by_n: {source: bubble/summary.json#phases.blade.impact_
 bubble_blade_impact_narrowing: {source: bubble/summary.json#phases.blade.impact_bend.narrowing, format: .2f}
 bubble_free_impact_bend_by_n: {source: bubble/summary.json#phases.free.impact_bend.by_n, format: .2g}
 bubble_free_impact_narrowing: {source: bubble/summary.json#phases.free.impact_bend.narrowing, format: .2f}
-vibration_up_bend_by_n: {source: vibration/summary.json#up_bend_by_n, format: .2g}
-vibration_up_narrowing: {source: vibration/summary.json#up_bend_narrowing, format: .2f}
 bubble_wave_ratio_by_dt: {source: bubble/summary.json#phases.free.pickup_criterion.by_dt, format: .3f}
 bubble_free_impact_by_dt: {source: bubble/summary.json#phases.free.impact_jump_deg.by_dt, format: .1f}
 bubble_blade_pickup_by_dt: {source: bubble/summary.json#phases.blade.pickup_jump_deg.by_dt, format: .1f}
@@ -162,18 +160,6 @@ bubble_cheapest: {source: bubble/summary.json#cheapest_within_tolerance, format:
 bubble_ns_per_link: {source: bubble/summary.json#ns_per_link_step_finest, format: .0f}
 bubble_wall: {source: bubble/summary.json#wall_time_s, format: .1f}
 bubble_runs: bubble/summary.json#runs
-lowering_predicted: {source: lowering/summary.json#predicted_critical_speed, format: .4f}
-lowering_criterion_threshold: {source: lowering/summary.json#finest.criterion_threshold, format: .3f}
-lowering_force_threshold: {source: lowering/summary.json#finest.force_threshold, format: .3f}
-lowering_finest_n: lowering/summary.json#finest.N
-lowering_thresholds: {source: lowering/summary.json#thresholds, format: .3f}
-lowering_richardson: {source: lowering/summary.json#criterion_threshold_richardson, format: .3g}
-lowering_rel: {source: lowering/summary.json#criterion_threshold_rel_to_predicted, scale: 100, format: .0f, style: percent}
-lowering_qs_error: {source: lowering/summary.json#quasi_static_speed_error_below_threshold, scale: 100, format: .0f, style: percent}
-lowering_height: {source: lowering/summary.json#provenance.config.line.height, format: g}
-lowering_measure_height: {source: lowering/summary.json#provenance.config.measure_height, format: g}
-lowering_frames_speed: {source: lowering/summary.json#provenance.config.frames_speed, format: g}
-lowering_wall: {source: lowering/summary.json#wall_time_s, format: .1f}
 # the lowering threshold from rest (lowering_threshold_summary)
 lt_h0: {source: lowering/threshold_summary.json#provenance.config.initial_height.fixed, format: g}
 lt_h0_values: {source: lowering/threshold_summary.json#provenance.config.initial_height.values, format: g}
@@ -236,18 +222,7 @@ lt_tol: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thre
 lt_violation_max: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.violation_max]', format: g}
 cl_lt2_independent: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independent, style: yesno}
 cl_lt2_follows: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.reactions_follow_criterion, style: yesno}
-vibration_amplitude: {source: vibration/summary.json#provenance.config.amplitude, format: g}
-vibration_omega: {source: vibration/summary.json#provenance.config.omega, format: g}
-vibration_down: {source: vibration/summary.json#parts.down, format: .3g}
-vibration_up: {source: vibration/summary.json#parts.up, format: .3g}
-vibration_by_n: {source: vibration/summary.json#by_n, format: .3g}
-vibration_by_dt: {source: vibration/summary.json#by_dt, format: .3g}
-vibration_up_call: {source: vibration/summary.json#up_contact.call, style: bold}
 bubble_smooth_narrowing: {source: bubble/summary.json#provenance.config.thresholds.smooth_narrowing, format: .2f}
-vibration_agree: {source: vibration/summary.json#criterion_agrees_with_force, scale: 100, format: .0f, style: percent}
-vibration_finest_n: vibration/summary.json#finest.N
-vibration_wall: {source: vibration/summary.json#wall_time_s, format: .1f}
-vibration_down_slack: {source: vibration/summary.json#parts.down.slack_fraction, scale: 100, format: .0f, style: percent}
 vsw_length: {source: vibration/sweep.json#provenance.config.line.length, format: g}
 vsw_height: {source: vibration/sweep.json#provenance.config.line.height, format: g}
 vsw_omegas: {source: vibration/sweep.json#provenance.config.omegas, format: g}
@@ -482,7 +457,6 @@ cl_if_ctrl: {source: impact/summary.json#claims.impact-force.control.measured.pr
 cl_if_taut: {source: impact/summary.json#claims.impact-force.measured.taut.taut_kinked_fraction, format: .2f}
 cl_if_taut_slack: {source: impact/summary.json#claims.impact-force.measured.taut.slack_fraction, format: .2f}
 cl_if_taut_tested: {source: impact/summary.json#claims.impact-force.measured.taut.tension_term_tested, style: yesno}
-cl_if_vibration: {source: vibration/summary.json#claims.impact-force.measured.force_over_predicted, format: .3f}
 cl_impact_force_verdict: {source: status/status.json#by_id.impact-force.verdict, style: bold}
 cl_impact_force_thresholds: {source: status/status.json#by_id.impact-force.thresholds, format: g}
 cl_impact_force_control: status/status.json#by_id.impact-force.control_summary

@@ -166,7 +166,7 @@ claims:
     At a kinked impact the surface's reaction is
     $\bP\cdot\uvc{N} = -(\sigma^- - \mu \partial_t s_0^2)\sin\theta$.
   paper: projection_momentum (eq. 37)
-  source: [impact/summary.json#claims.impact-force, vibration/summary.json#claims.impact-force]
+  source: impact/summary.json#claims.impact-force
 - id: lowering-threshold
   section: VI
   statement: >-

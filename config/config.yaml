@@ -96,17 +96,6 @@ taut_impact:                   # a chain laid onto the floor by a drive, its air
     slack_tension: 0.01        # and taut above this sigma-, mu c^2
     taut_kinked_min: 0.5       # the tension term is tested where at least this fraction of the records is both
 
-lowering:                      # a line lowered onto the floor (units a = g = mu = 1, H = mu g a)
-  line:
-    length: 2.7
-    height: 1.6                # the fairlead's height at the start
-    fairlead: 2.0              # the fairlead's x
-    window: 0.05
-  measure_height: 1.0          # the touchdown is measured as the fairlead passes a/h = 1 ...
-  band: 0.05                   # ... within this of that height
-  speeds: [0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2]   # lowering speeds, sqrt(g a)
-  frames_speed: 0.9            # the run whose series and frames are written (snapshots, animation)
-
 lowering_threshold:            # the line lowered from rest, its speed ramped to V (units a = g = mu = 1, H = mu g a)
   line: {fairlead: 2.0, window: 0.05}   # the fairlead's x; the touchdown's window (arclength)
   measure_height: 1.0          # the touchdown is measured as the fairlead passes a/h = 1 ...
@@ -123,19 +112,7 @@ lowering_threshold:            # the line lowered from rest, its speed ramped to
     slack_tension: 0.05        # a record with sigma- at or below this (mu g a) is slack: apart, never a kink
     kinked_level: 0.5          # a line's threshold: the speed at which this fraction of its taut measuring records is kinked
 
-vibration:                     # a mooring line's fairlead moved up and down (Gobat & Grosenbaugh 2001)
-  line:
-    length: 4.0
-    height: 1.0
-    fairlead: 3.0
-    window: 0.05
-    anchored: true             # the floor end pinned
-  amplitude: 0.3               # of the fairlead's motion, a
-  omega: 2.0                   # its angular frequency, sqrt(g/a): peak speed 0.6 sqrt(g a)
-  periods: 4
-  bins: 12                     # phase bins
-  thresholds:                  # as the bubble's; force: a concentrated floor force above this counts, mu g a
-    {kink_deg: 15.0, smooth_deg: 5.0, smooth_narrowing: 0.25, falling_ratio: 0.8, force: 0.005}
+vibration:                     # a line's fairlead moved up and down (Gobat & Grosenbaugh 2001)
   sweep:                       # the taut sweep (replicate.tasks.vibration_sweep): A omega^2 < g at every point
     line: {length: 5.0, height: 2.0, fairlead: 3.0, window: 0.05, anchored: false}  # held by the tensioner H = mu g a
     omegas: [0.6, 1.0]         # sqrt(g/a)
@@ -162,20 +139,16 @@ refinement: {order_min: 0.3, order_max: 10.0, error_fraction: 0.5}
 
 # The thresholds that decide the verdicts of the claims on the status page (config/claims.yaml), by the
 # scene whose summary applies them; each is read from this one key (the contact scenes' calls read
-# bubble.thresholds and vibration.thresholds above).
+# bubble.thresholds and the scenes' own thresholds blocks above).
 claims:
   folded_chain:
     error_max: 1.0e-12         # calkin-march, free-fall, energy-balance: the error against the exact law below this
     fall_time_error_max: 1.0e-10   # fall-time: the closed form and the independent ODE route against the reference
   peeling:
     rel_error_max: 1.0e-12     # peeling-numerics: the extremes against mpmath
-  lowering:
-    agreement_rel: 0.1         # lowering-threshold: the criterion's and the reaction's thresholds agree, and meet the prediction
   lowering_threshold:
     independence_rel: 0.02     # lowering-threshold: the threshold independent of h0, L and the ramp time within this
     violation_max: 0.05        # ... and a reaction on at most this fraction of the taut records below the criterion
-  vibration:
-    force_rel_tolerance: 0.3   # impact-force: the vibrated line's reaction against -(sigma- - mu s0'^2) sin(theta)
 
 # Numerical parameters, by fidelity preset and scene.
 fidelities:
@@ -239,11 +212,9 @@ fidelities:
     # the withdrawal study of the free pick-up: the ideal chain's N series (at every withdrawal time if crossed),
     # its dt and withdrawal-time series at n_fixed; each stiffer case's N series at the fixed withdrawal time
     bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
-    lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     taut_impact: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 5.0e-5, dt_values: [2.0e-4, 1.0e-4, 5.0e-5], record_dt: 0.005, max_halvings: 3}
-    vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration_sweep: {n_values: [50, 100, 200], n_fixed: 100, dt_fixed: 4.0e-3, dt_check: 2.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 80
@@ -326,11 +297,9 @@ fidelities:
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
     # the withdrawal study at ci: 9 runs, N <= 900 (about 40 CPU-s); the lock needs N >= 900 (its h/R below the turn)
     bubble_withdrawal: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: false, stiff_n_values: [225, 450], stiff_cases: [{bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
-    lowering: {n_values: [270, 540, 1080], n_fixed: 540, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 2.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     impact: {n: 1800, dt_values: [5.0e-4, 2.5e-4, 1.25e-4]}   # the bubble's force ratio in dt at its finest N
     taut_impact: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 5.0e-5, dt_values: [2.0e-4, 1.0e-4, 5.0e-5], record_dt: 0.005, max_halvings: 3}
-    vibration: {n_values: [400, 800, 1600], n_fixed: 800, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
     vibration_sweep: {n_values: [100, 200, 400], n_fixed: 200, dt_fixed: 2.0e-3, dt_check: 1.0e-3, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 200
@@ -413,14 +382,12 @@ fidelities:
     bubble: {n_values: [450, 900, 1800, 3600], n_fixed: 1800, dt_fixed: 1.25e-4, dt_values: [5.0e-4, 2.5e-4, 1.25e-4], record_dt: 0.01, max_halvings: 3}
     # the withdrawal study at publication: the ideal chain's N series at every withdrawal time; 19 runs, 65 CPU-s
     bubble_withdrawal: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], withdraw_times: [0.01, 0.05, 0.2], withdraw_time_fixed: 0.05, cross_withdraw_times: true, stiff_n_values: [450, 900], stiff_cases: [{bending_stiffness: 0.0, lock_radius: 0.03}, {bending_stiffness: 2.0e-6, lock_radius: 0.0}, {bending_stiffness: 5.0e-6, lock_radius: 0.0}, {bending_stiffness: 1.2e-5, lock_radius: 0.0}], record_dt: 0.01, max_halvings: 3}
-    lowering: {n_values: [270, 540, 1080, 2160], n_fixed: 1080, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     # the lowering threshold from rest: the protocol series at N = 450, dt = 1e-3 (at ci and draft, dt = 2e-3)
     lowering_threshold: {n_values: [225, 450, 900], n_fixed: 450, dt_fixed: 1.0e-3, dt_values: [4.0e-3, 2.0e-3, 1.0e-3], record_dt: 0.01, max_halvings: 3}
+    # the bubble's finest chain needs its finest dt: at N = 3600 and dt 2.5e-4 its impact force over the
+    # prediction reads 0.52 (0.76 at 1.25e-4)
     impact: {n: 3600, dt_values: [2.5e-4, 1.25e-4, 6.25e-5]}   # the bubble's force ratio in dt at its finest N
     taut_impact: {n_values: [200, 400, 800, 1600], n_fixed: 800, dt_fixed: 2.5e-5, dt_values: [1.0e-4, 5.0e-5, 2.5e-5], record_dt: 0.005, max_halvings: 3}
-    # the contact scenes' finest chains need their finest dt: at N = 3600 and dt 2.5e-4 the bubble's impact
-    # force over the prediction reads 0.52 (0.76 at 1.25e-4), the vibrated line's at N = 3200, dt 1e-3 0.60
-    vibration: {n_values: [400, 800, 1600, 3200], n_fixed: 800, dt_fixed: 5.0e-4, dt_values: [2.0e-3, 1.0e-3, 5.0e-4], record_dt: 0.01, max_halvings: 3}
     vibration_sweep: {n_values: [200, 400, 800], n_fixed: 400, dt_fixed: 1.0e-3, dt_check: 5.0e-4, record_dt: 0.02, max_halvings: 3}
     peeling:
       n_theta: 400

@@ -199,18 +199,6 @@ headlines:
   source: bubble/summary.json#free_pickup_wave_speed_ratio
   expected: 1.0
   tolerance: {abs: 0.15}
-- id: lowering-criterion-threshold
-  description: >-
-    the lowering speed at which the simulated |s0'|/sqrt(sigma-/mu) passes 1 at a/h = 1, finest N (measured
-    0.688 at ci); the quasi-static prediction is sqrt(3)/2 = 0.866
-  source: lowering/summary.json#finest.criterion_threshold
-  expected: 0.69
-  tolerance: {abs: 0.05}
-- id: vibration-down-jump
-  description: the touchdown's tangent jump during fast downward motion, finest N (measured 42.3 deg at ci)
-  source: vibration/summary.json#parts.down.jump_deg
-  expected: 42.3
-  tolerance: {abs: 5.0}
 - id: vibration-pickup-width
   description: >-
     the taut sweep's pick-up turn width (to 10 deg) at its finest N, converged in N (measured 0.139 a at ci,

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from replicate.reporting import claims as cl
 from replicate.reporting import status
-from replicate.tasks import admissibility, bubble, folded_chain, peeling, symbolic, touchdown
+from replicate.tasks import admissibility, bubble, folded_chain, peeling, symbolic
 
 
 def test_an_entry_is_checked():
@@ -105,43 +105,6 @@ def test_the_bubble_claims_and_their_controls():
     assert bubble.claims(_bubble("unclear", "smooth"), BUBBLE_TH, [])["bubble-blade-pickup"]["call"] == cl.PARTLY
     smooth_after = bubble.claims(_bubble("kinked", "smooth", "smooth", "smooth"), BUBBLE_TH, [])
     assert smooth_after["bubble-impact"]["call"] == cl.NOT
-
-
-def _lowering(crit, force, predicted=0.866):
-    return {"finest": {"N": 1080, "criterion_threshold": crit, "force_threshold": force},
-            "predicted_critical_speed": predicted, "quasi_static_speed_error_below_threshold": 0.2}
-
-
-@pytest.mark.parametrize(("crit", "force", "call"), [
-    (0.69, 0.70, cl.PARTLY), (0.85, 0.86, cl.REPRODUCED), (0.69, 0.9, cl.NOT), (None, 0.7, cl.NOT)])
-def test_the_lowering_claim_reads_its_tolerance_from_the_config(crit, force, call):
-    c = touchdown.lowering_claims(_lowering(crit, force), {"agreement_rel": 0.1}, [])["lowering-threshold"]
-    assert c["call"] == call
-    assert c["thresholds"] == {"claims.lowering.agreement_rel": 0.1}
-    # a wider tolerance in the config, a different verdict: nothing in the code decides it
-    if crit is not None:
-        wide = touchdown.lowering_claims(_lowering(crit, force), {"agreement_rel": 0.5}, [])["lowering-threshold"]
-        assert wide["call"] == cl.REPRODUCED
-
-
-def _vibration(force, predicted, up_call="smooth", down_kinked=True, up_smooth=True):
-    part = {"jump_deg": 40.0, "force": force, "force_predicted": predicted, "criterion": 1.5}
-    return {"parts": {"down": part, "up": {**part, "force": 0.0}}, "down_kinked": down_kinked, "up_smooth": up_smooth,
-            "up_contact": {"call": up_call}, "up_bend_by_n": {}, "up_bend_narrowing": None, "down_bend_by_n": {},
-            "down_bend_narrowing": None}
-
-
-def test_the_vibration_claims():
-    th = {"kink_deg": 15.0, "force": 0.005, "smooth_deg": 5.0, "smooth_narrowing": 0.25}
-    c = touchdown.vibration_claims(_vibration(0.1, 0.11), th, {"force_rel_tolerance": 0.3}, [])
-    assert c["vibrated-touchdown"]["call"] == cl.REPRODUCED
-    assert c["impact-force"]["call"] == cl.REPRODUCED
-    c = touchdown.vibration_claims(_vibration(0.1, 0.2, "unclear"), th, {"force_rel_tolerance": 0.3}, [])
-    assert c["vibrated-touchdown"]["call"] == cl.PARTLY
-    assert c["impact-force"]["call"] == cl.NOT
-    c = touchdown.vibration_claims(_vibration(0.1, 0.0, up_smooth=False), th, {"force_rel_tolerance": 0.3}, [])
-    assert c["vibrated-touchdown"]["call"] == cl.NOT
-    assert c["impact-force"]["measured"]["force_over_predicted"] is None
 
 
 def test_the_peeling_and_admissibility_claims():

@@ -82,11 +82,13 @@ def test_the_shipped_config_is_valid_and_each_job_is_given_its_preset(cfg):
 def test_the_schema_defaults_are_filled_in_by_the_one_validation(cfg):
     raw = yaml.safe_load(CONFIG.read_text())
     del raw["fidelity"]
-    assert "anchored" not in raw["lowering"]["line"]
+    given = copy.deepcopy(raw)
+    del raw["vibration"]["sweep"]["line"]["anchored"]
     checked = check_config(raw)
     assert checked["fidelity"] == "publication"
-    assert checked["lowering"]["line"]["anchored"] is False  # inside a $ref
-    assert checked["vibration"]["line"]["anchored"] is True  # a value given is kept
+    assert checked["vibration"]["sweep"]["line"]["anchored"] is False  # inside a $ref
+    given["vibration"]["sweep"]["line"]["anchored"] = True
+    assert check_config(given)["vibration"]["sweep"]["line"]["anchored"] is True  # a value given is kept
 
 
 def _changed(cfg, edit):
@@ -110,15 +112,13 @@ def test_each_job_is_given_what_it_reads_and_no_more(cfg):
     # the withdrawal study's band: its runs (they read the turn at every record) and its summary
     assert _changed(cfg, lambda c: c["bubble"]["withdrawal"].__setitem__("band", [0.05, 0.12])) == {
         "bubble_withdrawal_run", "bubble_withdrawal_summary"}
-    assert _changed(cfg, lambda c: c["vibration"]["thresholds"].__setitem__("force", 0.01)) == {
-        "vibration_run", "vibration_summary"}
     assert _changed(cfg, lambda c: c["refinement"].__setitem__("order_max", 8.0)) == {
-        "bubble_summary", "lowering_summary", "vibration_summary", "moving_string", "bubble_withdrawal_summary",
-        "lowering_threshold_summary", "vibration_sweep", "impact_summary", "taut_impact"}
+        "bubble_summary", "moving_string", "bubble_withdrawal_summary", "lowering_threshold_summary",
+        "vibration_sweep", "impact_summary", "taut_impact"}
     # the lowering threshold's reaction cut: its runs (the per-speed tallies) and its summary
     assert _changed(cfg, lambda c: c["lowering_threshold"]["thresholds"].__setitem__("reaction_min", 0.04)) == {
         "lowering_threshold_run", "lowering_threshold_summary"}
-    # the taut sweep's reaction threshold: its one job, not the phase-binned run's
+    # the taut sweep's reaction threshold: its one job
     assert _changed(cfg, lambda c: c["vibration"]["sweep"]["thresholds"].__setitem__("reaction_min", 0.06)) == {
         "vibration_sweep"}
     assert _changed(cfg, lambda c: c["impact"]["thresholds"].__setitem__("smooth_fraction", 0.2)) == {
@@ -262,11 +262,9 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
         ),
         (lambda c: c["fidelities"]["ci"]["bubble"].__setitem__("n_fixed", 700), "fidelities.ci.bubble.n_fixed",
          ["n_values"]),
-        (lambda c: c["fidelities"]["ci"]["lowering"].__setitem__("dt_fixed", 3e-3), "fidelities.ci.lowering.dt_fixed",
+        (lambda c: c["fidelities"]["ci"]["bubble"].__setitem__("dt_fixed", 3e-4), "fidelities.ci.bubble.dt_fixed",
          ["dt_values"]),
-        (lambda c: c["lowering"].__setitem__("speeds", [0.3, 0.9, 0.5]), "lowering.speeds", ["must rise"]),
         (lambda c: c["refinement"].__setitem__("order_min", 20.0), "refinement.order_min", ["below", "order_max"]),
-        (lambda c: c["lowering"].__setitem__("frames_speed", 0.55), "lowering.frames_speed", ["speeds"]),
         (lambda c: c["lowering_threshold"].__setitem__("speeds", [0.7, 0.9, 0.8]), "lowering_threshold.speeds",
          ["must rise"]),
         (lambda c: c["lowering_threshold"]["length"].__setitem__("fixed", 4.7), "lowering_threshold.length.fixed",

@@ -10,12 +10,11 @@ BOOK_FIGURES = {  # scene: figures, as the figure rules name them
     "folded_discrete": FOLDED_DISCRETE_FIGURES,
     "peers": ["peers"],
     "bubble": BUBBLE_FIGURES + WITHDRAWAL_FIGURES,
-    "touchdown": TOUCHDOWN_FIGURES + VIBRATION_SWEEP_FIGURES,
+    "touchdown": VIBRATION_SWEEP_FIGURES,
     "lowering": LOWERING_THRESHOLD_FIGURES,
     "impact": ["impact"],
 }
-BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "touchdown": TOUCHDOWN_ANIMATIONS,
-                   "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}
+BOOK_ANIMATIONS = {"bubble": BUBBLE_ANIMATIONS, "folded_discrete": FOLDED_DISCRETE_ANIMATIONS}
 BOOK_FIGURE_KEYS = [f"{scene}/{name}" for scene, names in BOOK_FIGURES.items() for name in names] + [
     f"{scene}/{name}" for scene, names in BOOK_ANIMATIONS.items() for name in names
 ]

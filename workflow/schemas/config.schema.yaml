@@ -5,7 +5,7 @@ description: >-
   them before this schema is read.  Bounds are those of the library function that takes the key.
 type: object
 additionalProperties: false
-required: [folded_chain, peeling, admissibility, chain, bubble, impact, taut_impact, lowering, lowering_threshold, vibration,
+required: [folded_chain, peeling, admissibility, chain, bubble, impact, taut_impact, lowering_threshold, vibration,
            refinement, claims, fidelities]
 
 $defs:
@@ -317,15 +317,13 @@ $defs:
   fidelity_preset:
     type: object
     additionalProperties: false
-    required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering, lowering_threshold, vibration,
+    required: [symbolic, chain, folded_chain, folded_discrete, peers, bubble, lowering_threshold, vibration_sweep,
                peeling, admissibility, bubble_withdrawal, impact, taut_impact]
     properties:
       symbolic: {$ref: "#/$defs/symbolic_numerics"}
       bubble: {$ref: "#/$defs/contact_numerics"}
       bubble_withdrawal: {$ref: "#/$defs/withdrawal_numerics"}
-      lowering: {$ref: "#/$defs/contact_numerics"}
       lowering_threshold: {$ref: "#/$defs/contact_numerics"}
-      vibration: {$ref: "#/$defs/contact_numerics"}
       vibration_sweep:
         type: object
         additionalProperties: false
@@ -557,20 +555,6 @@ properties:
           kink_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
           slack_tension: {$ref: "#/$defs/positive_number"}
           taut_kinked_min: {type: number, exclusiveMinimum: 0, maximum: 1}
-  lowering:
-    type: object
-    additionalProperties: false
-    required: [line, measure_height, band, speeds, frames_speed]
-    properties:
-      frames_speed: {$ref: "#/$defs/positive_number"}
-      line: {$ref: "#/$defs/line"}
-      measure_height: {$ref: "#/$defs/positive_number"}
-      band: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-      speeds:
-        type: array
-        minItems: 3
-        items: {$ref: "#/$defs/positive_number"}
-        description: lowering speeds, rising, on both sides of the predicted threshold
   lowering_threshold:
     type: object
     additionalProperties: false
@@ -606,7 +590,7 @@ properties:
   vibration:
     type: object
     additionalProperties: false
-    required: [line, amplitude, omega, periods, bins, thresholds, sweep]
+    required: [sweep]
     properties:
       sweep:
         type: object
@@ -651,25 +635,6 @@ properties:
               width_rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1}
               taut_min: {type: number, exclusiveMinimum: 0, maximum: 1,
                          description: "a study point's taut share of records for it to decide the pick-up call"}
-      line: {$ref: "#/$defs/line"}
-      amplitude: {$ref: "#/$defs/positive_number"}
-      omega: {$ref: "#/$defs/positive_number"}
-      periods: {type: integer, minimum: 1, maximum: 100}
-      bins: {type: integer, minimum: 4, maximum: 360}
-      thresholds:
-        allOf:
-          - {$ref: "#/$defs/contact_thresholds"}
-          - type: object
-            additionalProperties: false
-            required: [smooth_deg, kink_deg, smooth_narrowing, falling_ratio, force]
-            properties:
-              smooth_deg: {}
-              kink_deg: {}
-              smooth_narrowing: {}
-              falling_ratio: {}
-              force:
-                $ref: "#/$defs/positive_number"
-                description: "a concentrated floor force above this counts (mu g a): the run's agreement and the calls"
   refinement:
     type: object
     additionalProperties: false
@@ -686,7 +651,7 @@ properties:
   claims:
     type: object
     additionalProperties: false
-    required: [folded_chain, peeling, lowering, lowering_threshold, vibration]
+    required: [folded_chain, peeling, lowering_threshold]
     description: the thresholds that decide the verdicts of the claims (config/claims.yaml), by scene
     properties:
       folded_chain:
@@ -702,12 +667,6 @@ properties:
         required: [rel_error_max]
         properties:
           rel_error_max: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6, description: "an error bound in (0, 1e-6]"}
-      lowering:
-        type: object
-        additionalProperties: false
-        required: [agreement_rel]
-        properties:
-          agreement_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
       lowering_threshold:
         type: object
         additionalProperties: false
@@ -715,12 +674,6 @@ properties:
         properties:
           independence_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
           violation_max: {type: number, minimum: 0, exclusiveMaximum: 1, description: "a fraction in [0, 1)"}
-      vibration:
-        type: object
-        additionalProperties: false
-        required: [force_rel_tolerance]
-        properties:
-          force_rel_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, description: "a relative tolerance in (0, 1]"}
   fidelities:
     type: object
     additionalProperties: false

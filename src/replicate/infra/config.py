@@ -169,7 +169,7 @@ def _series(where: str, node) -> list[str]:
     return msgs
 
 
-CONTACT_SCENES = ("bubble", "lowering", "vibration")
+CONTACT_SCENES = ("bubble",)
 
 
 def contact_sweep(p: Mapping) -> Sweep:
@@ -289,12 +289,6 @@ def cross_key_errors(config: Mapping, expected: Mapping | None = None) -> list[s
                     "a benchmark target reads it"
                 )
         msgs += _scene_runs(preset, settings)
-    speeds = config.get("lowering", {}).get("speeds", [])
-    if not all(b > a for a, b in itertools.pairwise(speeds)):
-        msgs.append(f"config key 'lowering.speeds' = {speeds!r} must rise: a threshold is read between them")
-    shown = config.get("lowering", {}).get("frames_speed")
-    if shown is not None and shown not in speeds:
-        msgs.append(f"config key 'lowering.frames_speed' = {shown!r} must be one of lowering.speeds")
     msgs += _lowering_threshold_errors(config.get("lowering_threshold", {}))
     f_values = [float(f) for f in config.get("folded_chain", {}).get("f_values", [])]
     for h in (expected or {}).get("headlines", []):
@@ -434,11 +428,6 @@ def impact_sweep(config: Mapping) -> Sweep:
     return Sweep({"N": tuple(b["n_values"]), "dt": tuple(i["dt_values"])}, {"N": i["n"], "dt": b["dt_fixed"]})
 
 
-def _vibration_run(c):
-    p = _contact_run("vibration", "line", "amplitude", "omega", "periods", "bins")(c)
-    return {**p, "thresholds": _pick(c["vibration"]["thresholds"], "force")}
-
-
 JOB_PARAMS = {
     "audit": lambda c: _pick(c, "paper"),
     "audit_mutations": lambda c: _with_fidelity(c, fidelity_block(c, "symbolic")),
@@ -461,12 +450,8 @@ JOB_PARAMS = {
     "peers_benchmark": lambda c: fidelity_block(c, "peers"),
     "bubble_run": _contact_run("bubble", "scene"),
     "bubble_summary": lambda c: {k: v for k, v in _contact_summary("bubble")(c).items() if k != "withdrawal"},
-    "lowering_run": _contact_run("lowering", "line", "measure_height", "band", "speeds", "frames_speed"),
-    "lowering_summary": _contact_summary("lowering"),
     "lowering_threshold_run": lambda c: {**c["lowering_threshold"], **fidelity_block(c, "lowering_threshold")},
     "lowering_threshold_summary": _contact_summary("lowering_threshold"),
-    "vibration_run": _vibration_run,
-    "vibration_summary": lambda c: {k: v for k, v in _contact_summary("vibration")(c).items() if k != "sweep"},
     "bubble_withdrawal_run": lambda c: {**_pick(c["bubble"], "scene", "withdrawal"),
                                         **_pick(fidelity_block(c, "bubble_withdrawal"), "record_dt", "max_halvings")},
     "bubble_withdrawal_summary": lambda c: _with_fidelity(c, {**_pick(c["bubble"], "scene", "withdrawal", "thresholds"),
