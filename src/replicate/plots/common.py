@@ -100,6 +100,9 @@ def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: 
             extra.extend(decorate(ax, k) or [])
         return [line, title, *extra]
 
+    draw(0)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")  # the layout of the first frame, kept: no frame changes the axes' decorations
     anim = FuncAnimation(fig, draw, frames=len(picks), blit=False)
     out_gif = Path(out_gif)
     out_gif.parent.mkdir(parents=True, exist_ok=True)
