@@ -79,7 +79,7 @@ def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: 
             size: tuple[float, float] = (6.4, 2.4)) -> Path:
     """A GIF (matplotlib's Pillow writer) of the chain at ``frames`` evenly spaced records;
     ``decorate(ax, k)`` draws what a scene adds at record k (a blade, reaction arrows)."""
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import PillowWriter
 
     picks = np.unique(np.linspace(0, t.size - 1, min(frames, t.size)).round().astype(int))
     fig, ax = plt.subplots(figsize=size)
@@ -103,10 +103,13 @@ def animate(t, x, y, out_gif, xlim, ylim, decorate=None, frames: int = 60, fps: 
     draw(0)
     fig.canvas.draw()
     fig.set_layout_engine("none")  # the layout of the first frame, kept: no frame changes the axes' decorations
-    anim = FuncAnimation(fig, draw, frames=len(picks), blit=False)
     out_gif = Path(out_gif)
     out_gif.parent.mkdir(parents=True, exist_ok=True)
-    anim.save(out_gif, writer=PillowWriter(fps=fps), dpi=80)
+    writer = PillowWriter(fps=fps)
+    with writer.saving(fig, out_gif, dpi=80):  # one draw per frame (FuncAnimation would draw each twice)
+        for i in range(len(picks)):
+            draw(i)
+            writer.grab_frame()
     plt.close(fig)
     return out_gif
 
