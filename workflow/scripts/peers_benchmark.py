@@ -1,4 +1,4 @@
-"""Rule peers_benchmark: this engine and MuJoCo on the same folded chain, one run per core."""
+"""Rule peers_benchmark: this engine and MuJoCo on the same folded chain, MuJoCo's runs one per core."""
 from replicate.infra.logs import logged
 from replicate.tasks.peers import benchmark
 

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import resource
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from replicate.chain_scenes import folded_discrete, peers
 from replicate.infra.provenance import provenance, write_csv, write_json
+
+# the engines are imported by the process that runs them (see :func:`benchmark`)
 
 UNITS = {
     "engine": "",
@@ -28,23 +30,38 @@ TARGET = {"rel_error": 1e-4, "speedup_min": 50.0, "N": 400}
 
 
 def _warm():
-    """Load this engine's compiled kernels in a fresh worker, so no timed run pays for it."""
+    """Load this engine's compiled kernels, so that no timed run pays for it."""
+    from replicate.chain_scenes import folded_discrete
+
     for scheme in ("rattle", "moreau"):
         folded_discrete.fall(4, 0.05, 1e-2, scheme)
 
 
 def _one(job):
+    """One run of ``job`` = (kind, N, dt, integrator or scheme, gap): the reference's t09, or a
+    row of the table with its cost to t(0.9 L)."""
+    from replicate.chain_scenes import folded_discrete, peers
+
     kind, n, dt, how, gap = job
     if kind == "reference":
         return folded_discrete.fall(n, gap, dt, "rattle").t09_over_freefall
-    return (peers.mujoco_fall if kind == "mujoco" else peers.engine_fall)(n, dt, how, gap)
+    r = (peers.mujoco_fall if kind == "mujoco" else peers.engine_fall)(n, dt, how, gap)
+    t09 = r["t09_over_freefall"]
+    r["cost_to_t09_s"] = None if t09 is None else (
+        r["us_per_step"] * 1e-6 * math.ceil(t09 * folded_discrete.FREEFALL_09 / dt))
+    return r
+
+
+def _max_rss_mb(who) -> float:
+    return resource.getrusage(who).ru_maxrss / 1024.0  # kB on Linux
 
 
 def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     """Every (engine, scheme, N, dt) of ``params``; for each N, each engine's cheapest run that
     reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N.
-    With ``params["processes"]`` > 1 the runs go that many at a time, one per core, MuJoCo's
-    first and then this engine's (the rule holds every core, so no other job shares them)."""
+    With ``params["processes"]`` > 1 MuJoCo's runs go that many at a time, one per core (the rule
+    holds every core, so no other job shares them), then this engine's one at a time.
+    ``peak_rss_mb`` of the result bounds the memory of every process that ran at once."""
     start = time.perf_counter()
     gap, dts = params["gap"], params["dt_values"]
     jobs = [("reference", n, min(dts) / 2, "rattle", gap) for n in params["n_values"]]
@@ -54,16 +71,23 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     jobs.sort(key=lambda j: -j[1] / j[2])  # the longest first, so that the cores finish together
     processes = params.get("processes", 1)
     done = {}
-    # each engine's timed runs share the machine only with runs of the same engine (and the
-    # untimed references go with MuJoCo's), so neither engine is timed beside the other
-    for group in (("mujoco", "reference"), ("replicate",)):
-        batch = [j for j in jobs if j[0] in group]
-        if processes > 1:
-            with ProcessPoolExecutor(processes, initializer=_warm) as pool:
-                done.update(zip(batch, pool.map(_one, batch), strict=True))
-        else:
-            _warm()
-            done.update((j, _one(j)) for j in batch)
+    # MuJoCo's runs first, one per core, in workers forked from this process before it loads
+    # either engine: a worker holds one copy of MuJoCo and of this engine's modules, none of
+    # its compiled kernels (the sum of the processes' memory stays near 400 MB at 2 cores)
+    mujoco_jobs = [j for j in jobs if j[0] == "mujoco"]
+    if processes > 1:
+        with ProcessPoolExecutor(processes) as pool:
+            done.update(zip(mujoco_jobs, pool.map(_one, mujoco_jobs), strict=True))
+    main_mb, workers = _max_rss_mb(resource.RUSAGE_SELF), processes if processes > 1 else 0
+    # then this engine's (and the untimed references), one at a time in this process with its
+    # kernels loaded once: they take seconds, and two processes holding the kernels would
+    # pass 500 MB; neither engine is timed beside the other
+    _warm()
+    done.update((j, _one(j)) for j in jobs if j not in done)
+    rss = {"main_before_workers_mb": main_mb, "worker_max_mb": _max_rss_mb(resource.RUSAGE_CHILDREN),
+           "workers": workers, "main_mb": _max_rss_mb(resource.RUSAGE_SELF)}
+    # at most the sum of every process that ran at once: this one and its workers, or this one
+    rss["peak_rss_mb"] = max(rss["main_before_workers_mb"] + workers * rss["worker_max_mb"], rss["main_mb"])
     rows, cheapest = [], {}
     for n in params["n_values"]:
         ref = done[("reference", n, min(dts) / 2, "rattle", gap)]
@@ -73,8 +97,6 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
             for r in runs:
                 t09 = r["t09_over_freefall"]
                 r["rel_error"] = None if t09 is None else abs(t09 - ref) / ref
-                r["cost_to_t09_s"] = None if t09 is None else (
-                    r["us_per_step"] * 1e-6 * math.ceil(t09 * folded_discrete.FREEFALL_09 / dt))
                 rows.append(r)
                 if r["success"] and r["rel_error"] is not None and r["rel_error"] <= TARGET["rel_error"]:
                     key = (n, r["engine"])
@@ -97,6 +119,10 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
         "speedup_at_largest_N": speedup,
         # the target is set at N = 400; a smaller largest N does not measure it
         "meets_target": None if n_max < 400 else (speedup is not None and speedup >= TARGET["speedup_min"]),
+        # the job's memory (resident set, MB): ``peak_rss_mb`` bounds the sum over its processes,
+        # the quantity a workflow's per-job limit reads
+        "peak_rss_mb": rss["peak_rss_mb"],
+        "rss_mb": rss,
     }
     prov = provenance(params, time.perf_counter() - start)
     write_csv(out_csv, {k: [r.get(k) for r in rows] for k in UNITS}, UNITS, prov)
