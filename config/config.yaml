@@ -303,9 +303,9 @@ fidelities:
         n_fixed: 100
         dt_fixed: 2.5e-5
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
-      benchmark:
-        n_values: [10, 30, 100, 300, 1000, 3000, 10000]
-        link_steps: 2000000
+      benchmark:                   # the fit's sizes (N >= 100) and the targets' (10, 1000) on half the steps: 5 s, not 11
+        n_values: [10, 100, 300, 1000, 3000, 10000]
+        link_steps: 1000000
         repeats: 3
     folded_discrete:
       n_values: [50, 100, 200, 400]
@@ -317,10 +317,10 @@ fidelities:
       gap_fixed: 0.01
       frames_run: {N: 200, gap: 0.01, dt: 1.0e-4, scheme: rattle}
       finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15, resolved_fraction: 0.5}
-    peers:
+    peers:                         # the cheapest runs are at 4e-4; MuJoCo's RK4 at 1e-4 took half the job
       n_values: [100]
       gap: 0.01
-      dt_values: [4.0e-4, 2.0e-4, 1.0e-4]
+      dt_values: [4.0e-4, 2.0e-4]
       integrators: [RK4, Euler]
       schemes: [rattle, moreau]
     bubble: {n_values: [450, 900, 1800], n_fixed: 900, dt_fixed: 2.5e-4, dt_values: [1.0e-3, 5.0e-4, 2.5e-4], record_dt: 0.01, max_halvings: 3}
@@ -358,7 +358,7 @@ fidelities:
         f_values: [0.0, 0.5, 1.0]
         repeats: 3
       benchmark:
-        repeats: 50
+        repeats: 20
   publication:
     symbolic:
       mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)
