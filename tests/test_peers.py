@@ -46,5 +46,10 @@ def test_the_benchmark_gives_the_same_table_one_run_per_core(tmp_path):
                                                                    cols["t09_over_freefall"], cols["rel_error"],
                                                                    strict=True)})
         assert data["cheapest"]["replicate_N20"]["scheme"] == "rattle"
+        rss = data["rss_mb"]  # the job's memory: this process, and its MuJoCo workers at 2 processes
+        assert rss["workers"] == (processes if processes > 1 else 0)
+        assert data["peak_rss_mb"] >= rss["main_mb"] >= rss["main_before_workers_mb"] > 0
+        if processes > 1:
+            assert data["peak_rss_mb"] >= rss["main_before_workers_mb"] + 2 * rss["worker_max_mb"] > rss["main_mb"]
     assert tables[0] == tables[1]  # each run lands in its own row, whichever process ran it
     assert len({t for t, _ in tables[0].values()}) == len(tables[0])  # and no two runs alike
