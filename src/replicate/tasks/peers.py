@@ -53,7 +53,17 @@ def _one(job):
 
 
 def _max_rss_mb(who) -> float:
+    """The peak resident set (MB) of this process or of its largest child waited for."""
     return resource.getrusage(who).ru_maxrss / 1024.0  # kB on Linux
+
+
+def _rss_mb() -> float:
+    """This process's resident set now (MB); its peak so far where /proc is not there."""
+    try:
+        pages = int(Path("/proc/self/statm").read_text().split()[1])
+    except (OSError, IndexError, ValueError):
+        return _max_rss_mb(resource.RUSAGE_SELF)
+    return pages * resource.getpagesize() / 2**20
 
 
 def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
@@ -61,7 +71,8 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     reaches t(0.9 L) to 1e-4, and the speed-up of this engine over MuJoCo at the largest N.
     With ``params["processes"]`` > 1 MuJoCo's runs go that many at a time, one per core (the rule
     holds every core, so no other job shares them), then this engine's one at a time.
-    ``peak_rss_mb`` of the result bounds the memory of every process that ran at once."""
+    ``peak_rss_mb`` of the result: the resident memory of the processes that ran at once, at their
+    peaks (this process's as the workers started), the sum a workflow's per-job limit reads."""
     start = time.perf_counter()
     gap, dts = params["gap"], params["dt_values"]
     jobs = [("reference", n, min(dts) / 2, "rattle", gap) for n in params["n_values"]]
@@ -75,10 +86,10 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     # either engine: a worker holds one copy of MuJoCo and of this engine's modules, none of
     # its compiled kernels (the sum of the processes' memory stays near 400 MB at 2 cores)
     mujoco_jobs = [j for j in jobs if j[0] == "mujoco"]
+    main_mb, workers = _rss_mb(), processes if processes > 1 else 0
     if processes > 1:
         with ProcessPoolExecutor(processes) as pool:
             done.update(zip(mujoco_jobs, pool.map(_one, mujoco_jobs), strict=True))
-    main_mb, workers = _max_rss_mb(resource.RUSAGE_SELF), processes if processes > 1 else 0
     # then this engine's (and the untimed references), one at a time in this process with its
     # kernels loaded once: they take seconds, and two processes holding the kernels would
     # pass 500 MB; neither engine is timed beside the other
@@ -86,7 +97,8 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     done.update((j, _one(j)) for j in jobs if j not in done)
     rss = {"main_before_workers_mb": main_mb, "worker_max_mb": _max_rss_mb(resource.RUSAGE_CHILDREN),
            "workers": workers, "main_mb": _max_rss_mb(resource.RUSAGE_SELF)}
-    # at most the sum of every process that ran at once: this one and its workers, or this one
+    # the processes that ran at once: this one (as the workers started) and its workers at their
+    # peaks, or this one alone at its peak
     rss["peak_rss_mb"] = max(rss["main_before_workers_mb"] + workers * rss["worker_max_mb"], rss["main_mb"])
     rows, cheapest = [], {}
     for n in params["n_values"]:
@@ -119,8 +131,7 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
         "speedup_at_largest_N": speedup,
         # the target is set at N = 400; a smaller largest N does not measure it
         "meets_target": None if n_max < 400 else (speedup is not None and speedup >= TARGET["speedup_min"]),
-        # the job's memory (resident set, MB): ``peak_rss_mb`` bounds the sum over its processes,
-        # the quantity a workflow's per-job limit reads
+        # the job's memory (resident set, MB), summed over the processes that ran at once
         "peak_rss_mb": rss["peak_rss_mb"],
         "rss_mb": rss,
     }
