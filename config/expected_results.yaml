@@ -182,9 +182,9 @@ headlines:
   tolerance: {min: 0.0, max: 1.0e-4}
 - id: peers-peak-memory
   description: >-
-    the peak memory of the MuJoCo benchmark's job (MB, resident, summed over the processes that ran at once,
-    an upper bound), within the workflow's limit of 500 MB a job at ci and at publication (measured 352 MB at
-    ci with 2 cores, where the runs held 521 MB when every worker loaded both engines)
+    the peak memory of the MuJoCo benchmark's job (MB, resident, summed over the processes that ran at once),
+    within the workflow's limit of 500 MB a job (measured 364 MB at ci and 380 at publication with 2 cores;
+    521 and 535 when every worker loaded both engines)
   source: benchmarks/peers.json#peak_rss_mb
   expected: 500.0
   tolerance: {min: 0.0, max: 500.0}
