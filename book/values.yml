@@ -112,6 +112,7 @@ peers_n: benchmarks/peers.json#N
 peers_speedup: {source: benchmarks/peers.json#speedup_at_largest_N, format: .0f}
 peers_cheapest: {source: benchmarks/peers.json#cheapest, format: .3g}
 peers_meets: {source: benchmarks/peers.json#meets_target, style: yesno}
+peers_peak_mb: {source: benchmarks/peers.json#peak_rss_mb, format: .0f}
 bubble_blade_radius: {source: bubble/summary.json#provenance.config.scene.blade_radius, format: g}
 bubble_protrusion: {source: bubble/summary.json#provenance.config.scene.blade_protrusion, format: g}
 bubble_back_tension: {source: bubble/summary.json#provenance.config.scene.back_tension, format: g}
