@@ -303,7 +303,7 @@ fidelities:
         n_fixed: 100
         dt_fixed: 2.5e-5
         dt_values: [4.0e-4, 2.0e-4, 1.0e-4, 5.0e-5]
-      benchmark:                   # the fit's sizes (N >= 100) and the targets' (10, 1000) on half the steps: 5 s, not 11
+      benchmark:                   # the fit's sizes (N >= 100) and the targets' (10, 1000) on half the steps: 6 CPU-s, not 11
         n_values: [10, 100, 300, 1000, 3000, 10000]
         link_steps: 1000000
         repeats: 3
@@ -317,7 +317,7 @@ fidelities:
       gap_fixed: 0.01
       frames_run: {N: 200, gap: 0.01, dt: 1.0e-4, scheme: rattle}
       finite_gap: {gaps: [0.16, 0.12, 0.08, 0.06], n_values: [50, 100, 200], dt: 1.0e-4, dt_check: 2.0e-4, order_tolerance: 0.15, resolved_fraction: 0.5}
-    peers:                         # the cheapest runs are at 4e-4; MuJoCo's RK4 at 1e-4 took half the job
+    peers:                         # the cheapest runs are at 4e-4; the runs at 1e-4 took half the job (9 CPU-s, not 16)
       n_values: [100]
       gap: 0.01
       dt_values: [4.0e-4, 2.0e-4]
@@ -358,7 +358,7 @@ fidelities:
         f_values: [0.0, 0.5, 1.0]
         repeats: 3
       benchmark:
-        repeats: 20
+        repeats: 50
   publication:
     symbolic:
       mutations_per_formula: 3      # typos planted in each derivable formula (mutation study)

@@ -175,7 +175,7 @@ headlines:
   description: >-
     t(0.9 L) of the folded chain from MuJoCo's RK4 (hinge joints) against this engine's RATTLE (node
     coordinates), same chain, at MuJoCo's finest dt: an independent engine, within the benchmark's own
-    accuracy target of 1e-4 (measured 2e-7 at N = 100; 5.2e-5 at N = 400, dt 6e-4, where RK4's own error
+    accuracy target of 1e-4 (measured 3.3e-6 at N = 100, dt 2e-4; 5.2e-5 at N = 400, dt 6e-4, where RK4's own error
     falls at order 4.3 from dt 8e-4)
   source: benchmarks/peers.json#mujoco_rk4_vs_rattle_rel_diff
   expected: 0.0
