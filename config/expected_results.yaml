@@ -183,7 +183,7 @@ headlines:
 - id: peers-peak-memory
   description: >-
     the peak memory of the MuJoCo benchmark's job (MB, resident, summed over the processes that ran at once),
-    within the workflow's limit of 500 MB a job (measured 364 MB at ci and 380 at publication with 2 cores;
+    within the workflow's limit of 500 MB a job (measured 364 MB at ci and 420 at publication with 2 cores;
     521 and 535 when every worker loaded both engines)
   source: benchmarks/peers.json#peak_rss_mb
   expected: 500.0

@@ -84,7 +84,7 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     done = {}
     # MuJoCo's runs first, one per core, in workers forked from this process before it loads
     # either engine: a worker holds one copy of MuJoCo and of this engine's modules, none of
-    # its compiled kernels (the sum of the processes' memory stays near 400 MB at 2 cores)
+    # its compiled kernels (the processes together: 364 MB at ci, 420 at publication, 2 cores)
     mujoco_jobs = [j for j in jobs if j[0] == "mujoco"]
     main_mb, workers = _rss_mb(), processes if processes > 1 else 0
     if processes > 1:
