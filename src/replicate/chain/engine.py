@@ -20,8 +20,8 @@ import time
 from collections.abc import Callable
 
 import numpy as np
-from scipy.optimize import OptimizeResult
 
+from replicate.infra.result import Result
 from replicate.infra.validate import count
 
 from . import _data as D
@@ -43,8 +43,8 @@ RECORDED = ("t", "x", "v", "tension", "contact_impulse", "kinetic_energy", "pote
             "impact_loss", "length_error", "active_set_iterations")
 
 
-class ChainResult(OptimizeResult):
-    """Result of :func:`simulate` (scipy ``OdeResult`` style).
+class ChainResult(Result):
+    """Result of :func:`simulate` (scipy ``OdeResult`` style: keys read as attributes).
 
     Arrays at the recorded times ``t``: ``x``, ``v`` (n_rec, N+1, 2), ``tension`` (n_rec, N),
     ``contact_impulse`` (n_rec, N+1, impulse since the previous record), ``kinetic_energy``,

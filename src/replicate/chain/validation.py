@@ -16,8 +16,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import eigh_tridiagonal
-from scipy.special import jn_zeros
 
 from replicate.numerics.refinement import Series, order, study, sweep_of
 
@@ -35,14 +33,18 @@ def run_in_pieces(model: ChainModel, state: ChainState, n_steps: int, dt: float,
 
 
 # ------------------------------------------------------------------------------------------
-# 1. hanging chain
+# 1. hanging chain (scipy's linalg and special imported here: the other studies never load them)
 # ------------------------------------------------------------------------------------------
 def continuum_frequencies(n_modes: int, length=1.0, gravity=1.0) -> np.ndarray:
+    from scipy.special import jn_zeros
+
     return jn_zeros(0, n_modes) / 2.0 * math.sqrt(gravity / length)
 
 
 def discrete_modes(n_links: int, n_modes: int, length=1.0, gravity=1.0):
     """Linear transverse modes of the lumped chain pinned at its top: frequencies and shapes u_i."""
+    from scipy.linalg import eigh_tridiagonal
+
     c = ChainModel(n_links, length, 1.0, gravity)
     h, m = c.h, c.mass[1:]  # nodes 1..N move
     T = gravity * np.cumsum(m[::-1])[::-1]  # tension of link k (k = 0..N-1) carries the mass below

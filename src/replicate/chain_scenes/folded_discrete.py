@@ -19,10 +19,11 @@ import math
 import time
 
 import numpy as np
-from scipy.optimize import OptimizeResult, brentq
+from scipy.optimize import brentq
 
 from replicate.chain import ChainError, ChainModel, simulate
 from replicate.continuum import folded_chain
+from replicate.infra.result import Result
 from replicate.infra.validate import count, positive
 
 DROP = 0.9  # the tip drop at which the fall is timed, a fraction of L
@@ -122,7 +123,7 @@ def release_acceleration(n_links: int, gap: float, t_fit: float = 0.004, dt: flo
     return float(2.0 * coef[0] / model.gravity - 1.0)
 
 
-class FallResult(OptimizeResult):
+class FallResult(Result):
     """Result of :func:`fall`: ``t``, ``tip_drop`` (fraction of L), ``energy_lost`` (fraction of
     the potential energy released so far); ``t09_over_freefall`` and ``f_effective`` (None if the
     tip never fell 0.9 L, or outside the family: ``f_effective_note`` says why); ``success`` (t09

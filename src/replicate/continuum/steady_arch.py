@@ -25,8 +25,9 @@ import time
 
 import numpy as np
 from scipy.integrate import solve_bvp
-from scipy.optimize import OptimizeResult, brentq
+from scipy.optimize import brentq
 
+from replicate.infra.result import Result
 from replicate.infra.validate import count, positive
 
 MAX_FLOW_SPEED = 1e100  # in sqrt(g w): faster, the criterion's margin -tau-/c^2 underflows
@@ -40,7 +41,7 @@ class ArchError(ValueError):
     """A parameter outside the arches that exist, or a boundary-value solve that failed."""
 
 
-class ArchResult(OptimizeResult):
+class ArchResult(Result):
     """Result of :func:`solve_arch`: arrays ``s``, ``x``, ``y``, ``phi``, ``tau`` (sigma - mu c^2)
     over the half arch, apex to touchdown; scalars ``height``, ``half_length``,
     ``contact_angle`` (theta, rad), ``tau_minus`` (tau at the touchdown), ``catenary_error``

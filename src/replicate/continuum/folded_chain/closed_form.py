@@ -10,8 +10,8 @@ import math
 import mpmath as mp
 import numpy as np
 from scipy import special
-from scipy.optimize import OptimizeResult
 
+from replicate.infra.result import Result
 from replicate.infra.validate import count, numbers, positive
 
 Y0 = 0.5  # initial falling length / l (released folded in the middle)
@@ -41,7 +41,7 @@ class FoldedChainError(ValueError):
     """An inadmissible parameter or a failed solve of the folded chain."""
 
 
-class FoldedChainResult(OptimizeResult):
+class FoldedChainResult(Result):
     """Result of :func:`solve`, in the style of scipy's ``OdeResult``.
 
     Arrays (dimensional, in the units of ``length``, ``gravity``, ``mass_per_length``) are

@@ -8,7 +8,6 @@ import math
 import time
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from replicate.continuum.folded_chain.closed_form import (
     Y0,
@@ -58,6 +57,8 @@ def _rhs_t(f):
 
 def _fall_in_t(f, method, rtol, atol, y_stop, route):
     """solve_ivp in t for (y, u, W) from rest until the falling length is y_stop."""
+    from scipy.integrate import solve_ivp  # here: the closed form's callers never load scipy.integrate
+
     sol = solve_ivp(
         _rhs_t(f),
         (0.0, 10.0 * _time_scale(f)),
@@ -113,6 +114,8 @@ def _ivp(method):
 
 def _regularized(method):
     def route(f, n_output, n_end, y_min, t_eval, rtol, atol, **_):
+        from scipy.integrate import solve_ivp
+
         # phase 1: in t from rest until half the falling length has gone
         y_switch = Y0 / 2
         p1 = _fall_in_t(f, method, rtol, atol, y_switch, "regularized route, phase 1")
