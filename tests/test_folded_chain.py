@@ -5,6 +5,7 @@ import math
 import mpmath as mp
 import numpy as np
 import pytest
+import scipy.integrate
 
 from replicate.continuum import folded_chain as fc
 from replicate.continuum.folded_chain import routes
@@ -226,14 +227,14 @@ def test_bad_arguments_of_the_references_are_refused():
 
 
 def test_failed_solve_is_reported_not_returned(monkeypatch):
-    real = routes.solve_ivp
+    real = scipy.integrate.solve_ivp  # the routes import it where they call it
 
     def give_up(*args, **kw):
         sol = real(*args, **{**kw, "max_step": 1e-3})
         sol.status, sol.message = -1, "Required step size is less than spacing between numbers."
         return sol
 
-    monkeypatch.setattr(routes, "solve_ivp", give_up)
+    monkeypatch.setattr(scipy.integrate, "solve_ivp", give_up)
     with pytest.raises(fc.FoldedChainError, match=r"did not reach|failed"):
         fc.solve(0.0, route="ivp:RK45")
     with pytest.raises(fc.FoldedChainError, match="phase 1"):

@@ -38,7 +38,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from replicate.infra.validate import numbers, positive
 
@@ -69,6 +68,8 @@ def derive_characteristics() -> dict:
     d'Alembert solution, all derived with sympy.  The ``*_residual`` entries simplify to 0 when
     the claim holds: the invariants' transport (rate -g along their characteristic, on any
     solution) and the d'Alembert solution F(x - (U+a)t) + G(x - (U-a)t) - g t^2/2."""
+    import sympy as sp  # in the three derivations alone: the numeric functions never load it
+
     x, t, U, lam = sp.symbols("x t U lambda", real=True)
     a, g = sp.symbols("a g", positive=True)
     y = sp.Function("y")(x, t)
@@ -123,6 +124,8 @@ def derive_kink_conditions() -> dict:
     paper's norm ||.|| is the squared length), all 0 when they hold; ``sigma_plus_smooth_floor``
     (sigma+ with P.e_x = 0), ``reaction_normal`` (P.N then, `projection_momentum`),
     ``free_solutions`` (every (sigma+, v) with P = 0) and ``free_energy`` (E on each)."""
+    import sympy as sp
+
     sp_, sm, v, u1, u2 = sp.symbols("sigma^+ sigma^- v u1 u2", real=True)
     mu = sp.Symbol("mu", positive=True)
     th = sp.Symbol("theta", positive=True)
@@ -171,6 +174,8 @@ def derive_kink_transport() -> dict:
     Returns ``theta_rate`` (d theta/dt), ``sigma_s_minus`` (the airborne tension gradient at the
     kink), ``rate_residual`` (theta_rate less -(g cos + x0'' sin)/(2 s0'), x0'' = s0'' + A:
     0 when it holds) and ``linear_slope_rate`` (the small-angle limit for the slope)."""
+    import sympy as sp
+
     t = sp.Symbol("t", real=True)
     mu, g = sp.symbols("mu g", positive=True)
     big_a, sig_s_m = sp.symbols("A sigma_s_minus", real=True)

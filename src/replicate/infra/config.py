@@ -15,12 +15,17 @@ import json
 import math
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import jsonschema
 import yaml
 
 from replicate.infra.sources import parse as parse_source
 from replicate.numerics.refinement import RefinementError, Sweep, sweep_of
+
+if TYPE_CHECKING:
+    import jsonschema
+# jsonschema (a tenth of a CPU-second) is imported by the validating functions alone: the workflow
+# validates once, before any job, and the jobs that read a sweep from here never load it
 
 ROOT = Path(__file__).resolve().parents[3]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -60,6 +65,8 @@ def _allowed(error: jsonschema.ValidationError) -> str:
 
 def _with_defaults(validator_class):
     """A validator that fills in every ``default`` of the schema where the config has no value."""
+    import jsonschema
+
     properties = validator_class.VALIDATORS["properties"]
 
     def fill(validator, props, instance, schema):
@@ -74,6 +81,8 @@ def _with_defaults(validator_class):
 
 def fill_defaults(config: dict, schema: Mapping) -> dict:
     """Fill in, in place, the schema's defaults where ``config`` has no value; return it."""
+    import jsonschema
+
     for _ in _with_defaults(jsonschema.Draft202012Validator)(schema).iter_errors(config):
         pass
     return config
@@ -106,6 +115,8 @@ def non_finite_errors(node, where: str = "") -> list[str]:
 def describe_errors(config: Mapping, schema: Mapping) -> list[str]:
     """One message per violation: the key, the offending value and what is allowed; NaN and
     infinite numbers first (:func:`non_finite_errors`)."""
+    import jsonschema
+
     msgs = non_finite_errors(config)
     if msgs:  # an infinite value also breaks a bound: one message per key is enough
         return msgs
