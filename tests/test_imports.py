@@ -12,6 +12,8 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from replicate.infra.result import Result
 
@@ -85,3 +87,22 @@ def test_result_reads_keys_as_attributes_and_pickles():
     assert [ln.split(":")[0].strip() for ln in lines] == ["message", "success", "t", "steps"]
     assert "..." in repr(r)
     assert repr(Result()) == "Result()"
+
+
+ONE_LINE = st.text(st.characters(blacklist_categories=("Cc", "Zl", "Zp")), max_size=5)  # no line break
+
+
+@given(st.dictionaries(st.from_regex(r"[a-z][a-z0-9_]{0,11}", fullmatch=True),
+                       st.one_of(st.integers(), st.floats(allow_nan=False), ONE_LINE, st.booleans())))
+def test_result_is_the_dict_it_was_given(d):
+    import pickle
+
+    r = Result(d)
+    assert r == d
+    assert list(r.keys()) == list(d)
+    for k, v in d.items():
+        assert getattr(r, k) == v
+    back = pickle.loads(pickle.dumps(r))
+    assert type(back) is Result
+    assert back == d
+    assert len(repr(r).splitlines()) == max(len(d), 1)  # one key a line
