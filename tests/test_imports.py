@@ -29,7 +29,6 @@ LIGHT = {
     "replicate.tasks.kernels": EVERY,
     "replicate.tasks.bubble": EVERY,
     "replicate.tasks.withdrawal_summary": EVERY,  # and the runs': moving_string's laws, not its sympy
-    "replicate.tasks.touchdown": EVERY,
     "replicate.tasks.lowering_threshold": EVERY,
     "replicate.tasks.vibration_sweep": EVERY,
     "replicate.tasks.taut_impact": EVERY,
