@@ -7,6 +7,9 @@ fidelity: publication
 # The paper's LaTeX, relative to the project root: the project's extract (equations, structure
 # and the inline formulas the audit checks), or a full source; both give the same audit.
 paper: paper/singh-hanna-pickup-and-impact.extract.tex
+# CPU seconds one audit check may spend before its record is an error (the slowest takes about 1 s;
+# sympy's simplify follows Python's hash seed, and under an unlucky seed could run for minutes)
+audit_check_budget_s: 60.0
 
 # Physical parameters, by scene.  Results are nondimensional (units of l, g, mu); these set the
 # dimensional scale of the histories written to results/.

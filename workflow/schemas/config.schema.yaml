@@ -369,6 +369,12 @@ properties:
     minLength: 1
     default: paper/singh-hanna-pickup-and-impact.extract.tex
     description: path of the paper's LaTeX (the project's extract or a full source), relative to the project root
+  audit_check_budget_s:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 3600
+    default: 60.0
+    description: CPU seconds one check of the sympy audit (or of its mutation study) may spend before its record is an error
   folded_chain:
     type: object
     additionalProperties: false

@@ -1,7 +1,7 @@
 """The workflow's configuration: JSON-Schema validation with plain messages, and fidelity presets.
 
 ``config/config.yaml`` holds every physical and numerical parameter.  The numerical ones sit in
-``fidelities.<preset>.<scene>`` and the user picks a preset with ``--config fidelity=...``.
+``fidelities.<preset>.<scene>``; the user picks a preset with ``--config fidelity=...``.
 :func:`check_config` fills the schema's defaults and validates (the workflow runs it before any
 job); :func:`job_params` gives each rule exactly the settings its job reads (:data:`JOB_PARAMS`),
 so that a change reruns only the jobs that read it; :func:`contact_sweep` and
@@ -315,8 +315,7 @@ def input_errors(config: Mapping, root: str | Path = ".") -> list[str]:
     path = config.get("paper")
     if path is None:
         return []
-    full = Path(root) / path
-    if not full.is_file():
+    if not (full := Path(root) / path).is_file():
         return [f"config key 'paper' = {path!r} is not allowed: no such file ({full.resolve()})"]
     if not full.read_text(encoding="utf-8", errors="replace").strip():
         return [f"config key 'paper' = {path!r} is not allowed: the file is empty; the audit reads the paper's LaTeX"]
@@ -367,6 +366,7 @@ def _pick(node: Mapping, *keys: str) -> dict:
 
 
 SWEEP_KEYS = ("n_values", "n_fixed", "dt_fixed", "dt_values")  # a contact scene's refinement study
+AUDIT_BUDGET = "audit_check_budget_s"  # the CPU seconds one audit check may spend (both audit rules read it)
 
 
 def _with_fidelity(config: Mapping, params: Mapping) -> dict:
@@ -440,8 +440,8 @@ def _vibration_run(c):
 
 
 JOB_PARAMS = {
-    "audit": lambda c: _pick(c, "paper"),
-    "audit_mutations": lambda c: _with_fidelity(c, fidelity_block(c, "symbolic")),
+    "audit": lambda c: _pick(c, "paper", AUDIT_BUDGET),
+    "audit_mutations": lambda c: _with_fidelity(c, {**fidelity_block(c, "symbolic"), **_pick(c, AUDIT_BUDGET)}),
     "folded_chain_solve": _folded_chain_solve,
     "folded_chain_summary": lambda c: _with_fidelity(c, _pick(fidelity_block(c, "folded_chain"), "reference_dps")),
     "folded_chain_pareto": _folded_chain_pareto,

@@ -21,12 +21,14 @@ from .checks import (  # noqa: F401  (each module registers its checks)
     invariance,
     peel,
 )
+from .checks.budget import CHECK_BUDGET_S
 from .checks.registry import CHECKS, KINDS, ORIGINS, VERDICTS, AuditError, Outcome, Record, run_checks
 
-__all__ = ["CHECKS", "KINDS", "ORIGINS", "VERDICTS", "AuditError", "Outcome", "Record", "run_audit"]
+__all__ = ["CHECKS", "CHECK_BUDGET_S", "KINDS", "ORIGINS", "VERDICTS", "AuditError", "Outcome", "Record", "run_audit"]
 
 
-def run_audit(paper: Paper, labels=None, overrides=None) -> list[Record]:
+def run_audit(paper: Paper, labels=None, overrides=None, budget: float | None = CHECK_BUDGET_S) -> list[Record]:
     """Run every check (or those of ``labels``) on ``paper``, with formulas replaced by
-    ``overrides`` (label: LaTeX) where given."""
-    return run_checks(paper, labels, overrides)
+    ``overrides`` (label: LaTeX) where given, each within ``budget`` CPU seconds (past it, its
+    record is an ``error``; see :mod:`replicate.symbolic.checks.budget`)."""
+    return run_checks(paper, labels, overrides, budget)

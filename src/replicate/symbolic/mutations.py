@@ -6,7 +6,8 @@ speed squared typeset as an acceleration, the range of a condition changed); the
 read that formula rerun on it.  A mutant is *killed* when the audit writes the record of one of
 those checks with the verdict ``fails`` or ``error`` (it could not read the formula); it
 *survives* when they all still pass, and is then listed for a reader to judge.  An exception
-that escapes the audit (no record written) is a ``crash``, and kills nothing.
+that escapes the audit (no record written) is a ``crash``, and kills nothing; so is a check that
+exceeds its time budget (``over-budget``: its record is an error, but it did not catch the typo).
 
 Each mutant belongs to a *family*: ``definition`` (a formula the paper posits, such as a chain
 printed inside a definition), ``inline`` (a formula in the text that a check once built for
@@ -23,6 +24,7 @@ from concurrent.futures import ProcessPoolExecutor
 from replicate.infra.paper import Paper
 
 from . import audit  # noqa: F401  (registers every check)
+from .checks.budget import CHECK_BUDGET_S, over_budget
 from .checks.registry import CHECKS, Source, run_checks
 from .shock import READABLE
 
@@ -218,20 +220,24 @@ def derivable(paper: Paper) -> list[str]:
 
 def _one(args):
     """Rerun the checks that read a mutated formula, its own first, until one of them kills it."""
-    paper, key, records, op, mutant, fam = args
+    paper, key, records, op, mutant, fam, *rest = args
+    budget = rest[0] if rest else CHECK_BUDGET_S
     start = time.perf_counter()
     token = READABLE.set(False)  # only the verdict counts: a nonzero residual need not be simplified
     order = sorted(records, key=lambda label: label != key)
     try:
-        failed, errors = [], []
+        failed, errors, slow = [], [], []
         for label in order:
-            (rec,) = run_checks(paper, [label], {key: mutant})
+            (rec,) = run_checks(paper, [label], {key: mutant}, budget)
+            if rec.verdict == "error" and over_budget(rec.error):
+                slow.append(rec.error)  # no verdict in time: it caught nothing, the next reader may
+                continue
             failed += [rec.label] if rec.verdict == "fails" else []
             errors += [rec.error] if rec.verdict == "error" else []
             if failed or errors:
                 break
-        verdict = "fails" if failed else ("error" if errors else "passes")
-        message = ", ".join(failed) if failed else "; ".join(errors)[:300]
+        verdict = "fails" if failed else ("error" if errors else ("over-budget" if slow else "passes"))
+        message = ", ".join(failed) if failed else "; ".join(errors or slow)[:300]
     except Exception as exc:  # escaped the audit: no record was written, so nothing is killed
         verdict, message = "crash", f"{type(exc).__name__}: {exc}"[:300]
     finally:
@@ -241,7 +247,7 @@ def _one(args):
             "seconds": time.perf_counter() - start, "family": fam}
 
 
-def jobs_for(paper: Paper, records, per_label: int = 4) -> list[tuple]:
+def jobs_for(paper: Paper, records, per_label: int = 4, budget: float | None = CHECK_BUDGET_S) -> list[tuple]:
     """The mutants to run: ``per_label`` of each derivable formula (taken in turn from each
     operator), with the audit's checks that read it."""
     if per_label < 1:
@@ -256,7 +262,7 @@ def jobs_for(paper: Paper, records, per_label: int = 4) -> list[tuple]:
         typos = select(candidates(tex), per_label)
         extra = [c for c in family_candidates(tex) if c[1] != tex and c not in typos]
         for op, mutant in typos + select(extra, per_label):
-            jobs.append((paper, key, readers_of, op, mutant, family(key, tex, op, mutant)))
+            jobs.append((paper, key, readers_of, op, mutant, family(key, tex, op, mutant), budget))
     return jobs
 
 
@@ -266,10 +272,12 @@ def _tally(rows, field: str) -> dict:
             for v in sorted({r[field] for r in rows})}
 
 
-def run_mutations(paper: Paper, records, per_label: int = 4, processes: int = 1):
+def run_mutations(paper: Paper, records, per_label: int = 4, processes: int = 1,
+                  budget: float | None = CHECK_BUDGET_S):
     """Mutate every derivable formula ``per_label`` times and rerun the checks that read it, as
-    the audit's ``records`` say; returns (rows, summary)."""
-    jobs = jobs_for(paper, records, per_label)
+    the audit's ``records`` say, each within ``budget`` CPU seconds (the workers of a process
+    pool stop a check at it as the main process does); returns (rows, summary)."""
+    jobs = jobs_for(paper, records, per_label, budget)
     if processes > 1:
         with ProcessPoolExecutor(processes) as pool:
             rows = list(pool.map(_one, jobs, chunksize=4))
@@ -284,6 +292,7 @@ def run_mutations(paper: Paper, records, per_label: int = 4, processes: int = 1)
         "n_killed": killed,
         "n_errors": sum(r["verdict"] == "error" for r in rows),
         "n_crashes": sum(r["verdict"] == "crash" for r in rows),
+        "n_over_budget": sum(r["verdict"] == "over-budget" for r in rows),
         "kill_rate": killed / len(rows) if rows else float("nan"),
         "survivors": [{k: r[k] for k in ("formula", "operator", "mutant", "family")} for r in survivors],
         "per_operator": per_operator,

@@ -9,7 +9,7 @@ from pathlib import Path
 from replicate.infra.paper import load_paper
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
 from replicate.reporting import claims as cl
-from replicate.symbolic.audit import VERDICTS, run_audit
+from replicate.symbolic.audit import CHECK_BUDGET_S, VERDICTS, run_audit
 from replicate.symbolic.mutations import MUTATION_FIELDS, run_mutations
 
 CSV_FIELDS = (
@@ -26,16 +26,22 @@ CSV_FIELDS = (
     "statement",
     "method",
     "seconds",
+    "cpu_seconds",
     "error",
     "read_by",
     "unchecked",
 )
 
 
+def _budget(params: dict) -> float:
+    """The CPU seconds one check may spend (config key audit_check_budget_s)."""
+    return float(params.get("audit_check_budget_s", CHECK_BUDGET_S))
+
+
 def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: dict) -> dict:
     start = time.perf_counter()
     doc = load_paper(paper)
-    records = [r.as_dict() for r in run_audit(doc)]
+    records = [r.as_dict() for r in run_audit(doc, budget=_budget(params))]
     wall = time.perf_counter() - start
     labels = {e.label for e in doc.equations}
     summary = {
@@ -52,7 +58,7 @@ def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: di
     prov = provenance(params, wall, paper=str(paper))
     write_json(out_json, {"summary": summary, "records": records}, prov)
     columns = {k: [("; ".join(r[k]) if isinstance(r[k], list) else r[k]) for r in records] for k in CSV_FIELDS}
-    units = {k: ("s" if k == "seconds" else "") for k in CSV_FIELDS}
+    units = {k: ("s" if k in ("seconds", "cpu_seconds") else "") for k in CSV_FIELDS}
     write_csv(out_csv, columns, units, prov)
     return summary
 
@@ -65,7 +71,7 @@ def mutations(paper: str | Path, audit_json: str | Path, out_csv: str | Path, ou
     start = time.perf_counter()
     records = read_json(audit_json)["records"]
     rows, summary = run_mutations(load_paper(paper), records, per_label=int(params["mutations_per_formula"]),
-                                  processes=int(params["processes"]))
+                                  processes=int(params["processes"]), budget=_budget(params))
     wall = time.perf_counter() - start
     prov = provenance(params, wall, paper=str(paper))
     columns = {k: [r[k] for r in rows] for k in MUTATION_FIELDS}

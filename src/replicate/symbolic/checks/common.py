@@ -13,7 +13,7 @@ import sympy as sp
 from scipy.stats import qmc
 
 from .. import models
-from ..evaluate import Model
+from ..evaluate import Model, dot
 from ..shock import READABLE, Shock, reduces_to_zero
 from .registry import Outcome, _verdict
 
@@ -211,6 +211,38 @@ def proportional(numerator, denominator, method: str, conditions: str):
     if not constant or not (c.is_number or all(s.is_positive for s in c.free_symbols)):
         return Outcome("fails", str(c), "the printed alternatives are not where the relation vanishes", method)
     return _verdict(numerator - c * denominator, f"{method} (ratio {c})", conditions)
+
+
+def linear_root(residual, x):
+    """The root in ``x`` of ``residual`` = 0 when the residual is linear in ``x`` with a coefficient
+    that is not identically zero, else None; both decided by the exact reduction of
+    :func:`replicate.symbolic.shock.reduces_to_zero`, whose cost does not depend on the order in
+    which sympy happens to visit the terms (sympy's solve simplifies its root, and that path
+    follows the hash seed: under one seed it ran for minutes)."""
+    if isinstance(residual, sp.MatrixBase) or not reduces_to_zero(sp.diff(residual, x, 2)):
+        return None
+    coefficient = sp.diff(residual, x)
+    if reduces_to_zero(coefficient):
+        return None
+    return -residual.subs(x, 0) / coefficient
+
+
+def in_kink_angle(expr, view):
+    """``expr``, a function of the two tangents' angles of the plane shock ``view`` through
+    cos theta = t+.t- alone, written in cos theta (as cos(alpha_m - alpha_p)): the angles are
+    turned to alpha_m = 0, alpha_p = theta, sin^2 theta = 1 - cos^2 theta, and the result is
+    factored and then proven equal to ``expr`` by the exact reduction.  None where ``expr`` is not
+    such a function or the proof fails (odd powers of sin theta left, or the rotation changes it)."""
+    (ap,), (am,) = view.t_p.free_symbols, view.t_m.free_symbols
+    theta, c = sp.Dummy("theta", real=True), sp.Dummy("c", real=True)
+    turned = sp.expand(sp.expand_trig(sp.sympify(expr).subs({am: 0, ap: theta})))
+    turned = turned.subs(sp.sin(theta) ** 2, 1 - c**2).subs(sp.cos(theta), c)
+    if turned.has(theta):
+        return None
+    form = sp.factor(sp.cancel(turned))
+    if not reduces_to_zero(expr - form.subs(c, dot(view.t_p, view.t_m))):
+        return None
+    return form.subs(c, sp.cos(ap - am))
 
 
 def as_nonpositive(rel):

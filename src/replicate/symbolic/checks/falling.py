@@ -5,7 +5,8 @@ from __future__ import annotations
 import sympy as sp
 
 from ..evaluate import Model, dot, value
-from .common import folded_view, proportional, range_is, shock_model
+from ..shock import READABLE
+from .common import folded_view, in_kink_angle, linear_root, proportional, range_is, shock_model, view
 from .registry import HALF, Outcome, _all_hold, _verdict, check, definition, equalities_hold
 
 SECTION = "falling"
@@ -315,14 +316,20 @@ def check_prose_folded_E_equals_Etilde(src):
        "only where {t} = 0 (the folded chain) is E free to be prescribed: elsewhere compatibility_relation fixes it")
 def check_prose_prescribing_E_folded_only(src):
     E_any = sp.Symbol("E_any", real=True)
-    general = shock_model(src, 2).copy()
+    S = view(src)
+    general = S.model
     general.set("E", E_any)
-    sols = [sp.solve(r.residual, E_any) for r in src.relations("compatibility_relation", general)]
-    if not all(len(s) == 1 for s in sols):
-        return Outcome("fails", str(sols), "compatibility_relation does not fix E where {t} != 0", "")
+    # E's root by linearity and the exact reduction, not sympy's solve (whose simplify of the root
+    # follows the hash seed); the root is shown through cos theta where it is a function of it
+    roots = [linear_root(r.residual, E_any) for r in src.relations("compatibility_relation", general)]
+    if any(root is None for root in roots):
+        return Outcome("fails", "", "compatibility_relation does not fix E where {t} != 0 (E's coefficient "
+                       "vanishes, or E enters it nonlinearly)", "")
+    shown = in_kink_angle(roots[0], S) if READABLE.get() else None
     _, folded = _folded_model(src)
     folded = folded.copy()
     folded.set("E", E_any)
     free = [sp.diff(r.residual, E_any) for r in src.relations("compatibility_relation", folded)]
     return _all_hold(_verdict(sp.Matrix(free), "folded: the relation does not involve E", "{t} != 0 off the fold"),
-                     Outcome("holds-if", "0", "{t} != 0 off the fold", f"general kink: E = {sols[0][0]}"))
+                     Outcome("holds-if", "0", "{t} != 0 off the fold",
+                             f"general kink: E = {roots[0] if shown is None else shown}"))

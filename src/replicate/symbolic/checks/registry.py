@@ -30,6 +30,7 @@ from replicate.infra.paper import Paper
 from ..evaluate import EvaluationError, FreeModel, Model, Relation, evaluate, value
 from ..latex import LatexError, Statement, parse_statement
 from ..shock import is_zero, simplify_residual
+from .budget import CHECK_BUDGET_S, OverBudget, Spent, cpu_budget
 
 HALF = sp.Rational(1, 2)
 VERDICTS = ("holds", "holds-if", "fails", "definition", "error")
@@ -66,7 +67,8 @@ class Record:
     section: str = ""
     latex: str = ""
     reads: list[str] = field(default_factory=list)  # the formulas of the paper its check read
-    seconds: float = 0.0
+    seconds: float = 0.0  # wall time of its check
+    cpu_seconds: float = 0.0  # CPU time of its check (its budget is in CPU time)
     error: str = ""  # verdict 'error': the label, the formula and why no verdict was reached
     read_by: list[str] = field(default_factory=list)  # the other records whose checks read its formula
     unchecked: str = ""  # nonempty when no formula of it is parsed and checked: what is not, and why
@@ -258,8 +260,22 @@ def _unread_condition(source: Source, label: str) -> str:
     return f"{label}: the printed condition of {source.latex(label)!r} is read by no check"
 
 
-def _run_one(c: Check, source: Source) -> tuple[Outcome, str]:
-    """The check's outcome, or an ``error`` outcome and its reason; never an exception."""
+def _run_one(c: Check, source: Source, budget: float | None = None) -> tuple[Outcome, str, float]:
+    """The check's outcome, or an ``error`` outcome and its reason, and the CPU seconds it took;
+    never an exception.  A check that spends more than ``budget`` CPU seconds is an error."""
+    spent = Spent(budget)
+    try:
+        with cpu_budget(spent):
+            out, why = _outcome(c, source)
+    except OverBudget:
+        pass
+    if spent.over:
+        return (Outcome("error", "", "no verdict: the check exceeded its time budget", "stopped at its time budget"),
+                spent.reason(c.label), spent.seconds)
+    return out, why, spent.seconds
+
+
+def _outcome(c: Check, source: Source) -> tuple[Outcome, str]:
     source.reset()
     try:
         out = c.run(source)
@@ -285,11 +301,13 @@ def _formula_or_empty(source: Source, label: str) -> str:
         return ""
 
 
-def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = None) -> list[Record]:
+def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = None,
+               budget: float | None = CHECK_BUDGET_S) -> list[Record]:
     """Run the checks of ``labels`` (all, by default) on ``paper`` with optional replaced formulas.
 
-    A check that raises gets the verdict ``error`` (its record says why); every other record
-    gets its own verdict."""
+    A check that raises, or spends more than ``budget`` CPU seconds (None: no budget; see
+    :mod:`.budget`), gets the verdict ``error`` (its record says why); every other record gets
+    its own verdict."""
     source = Source(paper, overrides)
     by_label = {e.label: e for e in paper.equations}
     missing = [e.label for e in paper.equations if e.label not in CHECKS]
@@ -305,7 +323,7 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
     for label in order:
         c = CHECKS[label]
         start = time.perf_counter()
-        out, error = _run_one(c, source)
+        out, error, cpu = _run_one(c, source, budget)
         reads = sorted(source.read)
         eq = by_label.get(label)
         latex = source.latex(label) if (eq or label in paper.prose or label in source.overrides) else ""
@@ -325,6 +343,7 @@ def run_checks(paper: Paper, labels=None, overrides: dict[str, str] | None = Non
                 latex=latex,
                 reads=reads,
                 seconds=time.perf_counter() - start,
+                cpu_seconds=cpu,
                 error=error,
                 unchecked=out.unchecked,
             )
