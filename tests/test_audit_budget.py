@@ -6,6 +6,7 @@ import multiprocessing
 import signal
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from pathlib import Path
 
 import pytest
 import sympy as sp
@@ -107,3 +108,43 @@ def test_linear_root_is_exact_and_refuses_what_is_not_linear(a, b):
     assert linear_root(a * x + b * sp.cos(y), x) == -b * sp.cos(y) / a
     assert linear_root(a * x**2 + b, x) is None
     assert linear_root((sp.sin(y) ** 2 + sp.cos(y) ** 2 - 1) * x + b, x) is None  # a coefficient that is 0
+
+
+_ONE_CHECK = """
+import json, sys
+from sympy.core.cache import clear_cache
+import sympy.core.random
+from replicate.infra.paper import load_paper
+from replicate.symbolic.audit import run_audit
+
+paper = load_paper(sys.argv[1])
+out = []
+for k in (0, 1):  # sympy's factor draws random evaluation points: its own seed too
+    clear_cache()
+    sympy.core.random.seed(k)
+    (rec,) = run_audit(paper, ["prose:prescribing_E_folded_only"], budget=20.0)
+    out.append({f: getattr(rec, f) for f in ("verdict", "residual", "conditions", "method", "error", "cpu_seconds")})
+print(json.dumps(out))
+"""
+
+
+def test_the_check_whose_cost_followed_the_hash_seed_takes_one_route(tmp_path):
+    """prose:prescribing_E_folded_only solved compatibility_relation for E with sympy's solve, whose
+    simplify of the root follows the hash seed and sympy's random state; it now finds the root by
+    linearity and the exact reduction: the same record, in about a second, under any seed."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    extract = Path(__file__).resolve().parents[1] / "paper" / "singh-hanna-pickup-and-impact.extract.tex"
+    env = {**os.environ, "PYTHONHASHSEED": "4"}
+    done = subprocess.run([sys.executable, "-c", _ONE_CHECK, str(extract)], env=env, capture_output=True,
+                          text=True, timeout=300, check=True)
+    records = json.loads(done.stdout)
+    for rec in records:
+        assert rec["cpu_seconds"] < 5.0, rec
+        assert (rec["verdict"], rec["residual"], rec["conditions"], rec["error"]) == (
+            "holds-if", "0", "{t} != 0 off the fold", "")
+        assert rec["method"] == ("folded: the relation does not involve E; "
+                                 "general kink: E = sdot*(sigma_m - sigma_p)*(cos(alpha_m - alpha_p) - 1)/2")
