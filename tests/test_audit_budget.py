@@ -25,7 +25,8 @@ def _spin(seconds):
         start = time.process_time()
         while time.process_time() - start < seconds:
             with contextlib.suppress(Exception):  # a check's own handler must not swallow the stop
-                sum(i * i for i in range(1000))
+                for _ in range(100):  # nearly all the time inside the handler's reach
+                    sum(i * i for i in range(1000))
         return registry.Outcome("holds", "0", "", "spun")
 
     return run
@@ -33,8 +34,8 @@ def _spin(seconds):
 
 @pytest.fixture
 def slow(monkeypatch):
-    """Two registered checks: 'prose:test_slow' spends 30 s of CPU, 'prose:test_quick' 0.4 s."""
-    for label, seconds in (("prose:test_slow", 30.0), ("prose:test_quick", 0.4)):
+    """Two registered checks: 'prose:test_slow' spends 8 s of CPU, 'prose:test_quick' 0.4 s."""
+    for label, seconds in (("prose:test_slow", 8.0), ("prose:test_quick", 0.4)):
         monkeypatch.setitem(registry.CHECKS, label,
                             registry.Check(label, "derived", (), "", "governing", func=_spin(seconds)))
 
@@ -43,7 +44,7 @@ def test_a_check_over_its_budget_is_stopped_and_is_an_error_record(paper, slow):
     before = signal.getsignal(signal.SIGPROF)
     start = time.process_time()
     recs = {r.label: r for r in A.run_audit(paper, ["prose:test_slow", "prose:test_quick"], budget=1.0)}
-    assert time.process_time() - start < 5
+    assert time.process_time() - start < 4
     rec = recs["prose:test_slow"]
     assert rec.verdict == "error"
     assert rec.error.startswith(f"prose:test_slow: {OVER} 1 s of CPU time (stopped")

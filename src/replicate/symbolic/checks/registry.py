@@ -10,7 +10,9 @@ A verdict is
                 chain of equalities printed inside it is checked, link by link);
 ``error``       the check could not reach a verdict on the formula as printed (it reads a symbol
                 its model lacks, or a construct the parser does not read): ``error`` names the
-                label, the formula and the reason, and every other record keeps its own verdict.
+                label, the formula and the reason, and every other record keeps its own verdict;
+                so is a check that spends more than its CPU budget (:mod:`.budget`), whose
+                record says so.
 
 A check reads the paper's formula through a :class:`Source`, so that a typo in the paper (or a
 mutation planted in a copy) reaches the verdict.
