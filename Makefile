@@ -8,7 +8,8 @@ CORES ?= 2
 ARGS ?=  # more snakemake options, e.g. ARGS=--rerun-incomplete (README: if a run stops)
 BIN := $(VENV)/bin
 # sympy's simplify takes paths that follow Python's string hashing: one fixed seed makes the audit's
-# and the tests' run the same on every rerun (a random seed once held one audit check for minutes)
+# and the tests' run the same on every rerun (a random seed once held one audit check for minutes;
+# a run without it is still bounded: each check stops at its CPU budget, audit_check_budget_s)
 export PYTHONHASHSEED := 0
 STAMP := $(VENV)/.installed
 

@@ -22,10 +22,12 @@ from __future__ import annotations
 
 import inspect
 import time
+import zlib
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 import sympy as sp
+import sympy.core.random
 
 from replicate.infra.paper import Paper
 
@@ -279,6 +281,10 @@ def _run_one(c: Check, source: Source, budget: float | None = None) -> tuple[Out
 
 def _outcome(c: Check, source: Source) -> tuple[Outcome, str]:
     source.reset()
+    # sympy's factor (Wang's algorithm, inside simplify and solve) draws random evaluation points
+    # from sympy's own generator, seeded afresh in every process: seeded here by the label, a check
+    # draws the same points in every run, whatever ran before it
+    sympy.core.random.seed(zlib.crc32(c.label.encode()))
     try:
         out = c.run(source)
     except Exception as exc:  # any failure of one check is its record's verdict
