@@ -1,15 +1,16 @@
 """A time budget for one audit check, in CPU seconds, so that no check can hang the audit silently.
 
 sympy's ``simplify`` and ``solve`` take paths that follow Python's string hashing (the order in
-which they visit a set), so a check that takes a second under one hash seed can run for minutes
-under another.  :func:`cpu_budget` measures the CPU time a check spends and, in the main thread
-of a process on a system with ``setitimer`` (Linux), stops it once it has spent its budget: the
-profiling timer ``ITIMER_PROF`` (process CPU time, not wall time, so that a loaded machine does
-not stop a check) raises :class:`OverBudget` in the check, and again every further CPU second if
-the check's code catches it.  In any other thread the check cannot be stopped; it runs to its
-end and is then judged by the CPU time its thread spent.  Workers of a ``ProcessPoolExecutor``
-or a ``multiprocessing`` pool run their tasks in their own main thread, so a check there is
-stopped as in the main process.
+which they visit a set) and sympy's random generator (the evaluation points of ``factor``), so a
+check that takes a second in one process can run for minutes in another.  :func:`cpu_budget`
+measures the CPU time a check spends and, in the main thread of a process on a system with
+``setitimer`` (Linux), stops it once it has spent its budget: the profiling timer ``ITIMER_PROF``
+(process CPU time, not wall time, so that a loaded machine does not stop a check) raises
+:class:`OverBudget` in the check, and again every further CPU second if the check's code catches
+it.  In any other thread the check cannot be stopped; it runs to its end and is then judged by
+the CPU time its thread spent.  Workers of a ``ProcessPoolExecutor`` or a ``multiprocessing``
+pool run their tasks in their own main thread, so a check there is stopped as in the main
+process.  The timer counts the CPU time of every thread of the process.
 """
 
 from __future__ import annotations

@@ -217,8 +217,8 @@ def linear_root(residual, x):
     """The root in ``x`` of ``residual`` = 0 when the residual is linear in ``x`` with a coefficient
     that is not identically zero, else None; both decided by the exact reduction of
     :func:`replicate.symbolic.shock.reduces_to_zero`, whose cost does not depend on the order in
-    which sympy happens to visit the terms (sympy's solve simplifies its root, and that path
-    follows the hash seed: under one seed it ran for minutes)."""
+    which sympy happens to visit the terms (sympy's solve simplifies its root, a path that follows
+    the hash seed and sympy's random generator)."""
     if isinstance(residual, sp.MatrixBase) or not reduces_to_zero(sp.diff(residual, x, 2)):
         return None
     coefficient = sp.diff(residual, x)

@@ -320,7 +320,7 @@ def check_prose_prescribing_E_folded_only(src):
     general = S.model
     general.set("E", E_any)
     # E's root by linearity and the exact reduction, not sympy's solve (whose simplify of the root
-    # follows the hash seed); the root is shown through cos theta where it is a function of it
+    # follows the hash seed and sympy's random generator); shown through cos theta where it can be
     roots = [linear_root(r.residual, E_any) for r in src.relations("compatibility_relation", general)]
     if any(root is None for root in roots):
         return Outcome("fails", "", "compatibility_relation does not fix E where {t} != 0 (E's coefficient "
