@@ -18,11 +18,25 @@ from replicate.infra.config import (
 )
 
 ROOT = CONFIG.parents[1]
+EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
+
+
+@pytest.fixture(scope="session")
+def _loaded():
+    """The shipped config, loaded and validated once (a YAML parse and a validation take a
+    tenth of a second or more each)."""
+    return load_config(), load_schema()
 
 
 @pytest.fixture
-def cfg():
-    return load_config()
+def cfg(_loaded):
+    return copy.deepcopy(_loaded[0])
+
+
+@pytest.fixture
+def schema(_loaded):
+    """The config's schema (load_schema), a fresh copy for each test."""
+    return copy.deepcopy(_loaded[1])
 
 
 @pytest.mark.parametrize(
@@ -53,11 +67,11 @@ def cfg():
         (lambda c: c.__setitem__("fidelity", "fast"), "fidelity", ["'fast'", "draft, ci or publication"]),
     ],
 )
-def test_bad_values_are_named(cfg, edit, key, words):
+def test_bad_values_are_named(cfg, schema, edit, key, words):
     bad = copy.deepcopy(cfg)
     edit(bad)
     with pytest.raises(ConfigError) as err:
-        check_config(bad)
+        check_config(bad, schema)
     msg = str(err.value)
     assert f"'{key}'" in msg
     for w in words:
@@ -155,19 +169,18 @@ NAN, INF = float("nan"), float("inf")
         (lambda c: c["bubble"]["scene"].__setitem__("chain_start", NAN), "bubble.scene.chain_start", "nan"),
     ],
 )
-def test_non_finite_numbers_are_refused_by_key(cfg, edit, key, shown):
+def test_non_finite_numbers_are_refused_by_key(cfg, schema, edit, key, shown):
     bad = copy.deepcopy(cfg)
     edit(bad)
-    msgs = describe_errors(bad, load_schema())
+    msgs = describe_errors(bad, schema)
     assert msgs == [f"config key '{key}' = {shown} is not allowed: a number must be finite"]
     with pytest.raises(ConfigError, match="finite"):
-        check_config(bad)
+        check_config(bad, schema)
 
 
-def test_the_schemas_bounds_are_the_librarys():
+def test_the_schemas_bounds_are_the_librarys(schema):
     from replicate.continuum import folded_chain as fc
 
-    schema = load_schema()
     numerics = schema["$defs"]["folded_chain_numerics"]["properties"]
     assert numerics["y_min"]["minimum"] == fc.Y_FLOOR
     assert numerics["y_min"]["exclusiveMaximum"] == 1e-2
@@ -182,10 +195,10 @@ def test_the_schemas_bounds_are_the_librarys():
         fc.solve(0.5, n_output=10, n_end=3, y_min=1e-200)
 
 
-def test_y_min_far_below_the_library_floor_is_refused(cfg):
+def test_y_min_far_below_the_library_floor_is_refused(cfg, schema):
     bad = copy.deepcopy(cfg)
     bad["fidelities"]["draft"]["folded_chain"]["y_min"] = 1e-200
-    (msg,) = describe_errors(bad, load_schema())
+    (msg,) = describe_errors(bad, schema)
     assert "'fidelities.draft.folded_chain.y_min' = 1e-200" in msg
     assert "minimum of 1e-100" in msg
 
@@ -203,20 +216,18 @@ def test_the_paper_must_exist_and_hold_text(tmp_path):
         load_config(paper="missing.tex")
 
 
+# Snakemake runs the one validation (check_config, in workflow/rules/common.smk) before any job:
+# one bad config file, one bad file named on the command line and one bad number of cores, each
+# refused by snakemake itself; the other refusals of the same validation are asserted in-process
+# below, with the arguments common.smk passes (a snakemake run costs seconds of CPU).
 @pytest.mark.workflow
 @pytest.mark.parametrize(
     "words",
     [
-        pytest.param(["folded_chain.f_values[1]", "2.0", "maximum of 1"],
-                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile",
-                                                 "tests/data/f-value-above-one.yaml"), id="f_values"),
         # YAML's own spelling of NaN, as a user would type it in a config file
         pytest.param(["folded_chain.gravity", "nan", "finite"],
                      marks=pytest.mark.snakemake("-n", "--cores", "1", "--configfile", "tests/data/nan-gravity.yaml"),
                      id="nan"),
-        pytest.param(["'paper' = 'missing.tex'", "no such file"],
-                     marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=missing.tex"),
-                     id="missing-paper"),
         pytest.param(["'paper' = 'tests/data/blank-paper.tex'", "empty"],
                      marks=pytest.mark.snakemake("-n", "--cores", "1", "--config", "paper=tests/data/blank-paper.tex"),
                      id="empty-paper"),
@@ -232,7 +243,33 @@ def test_snakemake_refuses_bad_config_before_any_job(snakemake_run, words):
     assert "Job stats" not in text
 
 
-EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
+def _merged(base, overlay):
+    """``overlay`` merged into ``base`` key by key, as snakemake merges --configfile and --config
+    into the Snakefile's configfile."""
+    for key, value in overlay.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merged(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
+@pytest.mark.parametrize(
+    ("overlay", "words"),
+    [
+        pytest.param(yaml.safe_load((ROOT / "tests/data/f-value-above-one.yaml").read_text()),
+                     ["folded_chain.f_values[1]", "2.0", "maximum of 1"], id="f_values"),
+        pytest.param({"paper": "missing.tex"}, ["'paper' = 'missing.tex'", "no such file"], id="missing-paper"),
+    ],
+)
+def test_the_workflows_validation_refuses_bad_config(overlay, words):
+    """What snakemake is given in ``snakemake -n --configfile tests/data/f-value-above-one.yaml``
+    and ``--config paper=missing.tex``, checked as common.smk checks it."""
+    config = _merged(yaml.safe_load(CONFIG.read_text()), overlay)
+    with pytest.raises(ConfigError) as err:
+        check_config(config, load_schema(ROOT / "workflow/schemas/config.schema.yaml"), EXPECTED, root=ROOT)
+    for w in words:
+        assert w in str(err.value), w
 
 
 @pytest.mark.parametrize(
@@ -278,12 +315,12 @@ EXPECTED = yaml.safe_load((ROOT / "config/expected_results.yaml").read_text())
         ),
     ],
 )
-def test_cross_key_constraints_are_named(cfg, edit, key, words):
+def test_cross_key_constraints_are_named(cfg, schema, edit, key, words):
     bad = copy.deepcopy(cfg)
     edit(bad)
-    assert describe_errors(bad, load_schema()) == []  # the schema alone accepts it
+    assert describe_errors(bad, schema) == []  # the schema alone accepts it
     with pytest.raises(ConfigError) as err:
-        check_config(bad, expected=EXPECTED)
+        check_config(bad, schema, expected=EXPECTED)
     msg = str(err.value)
     assert f"'{key}'" in msg
     for w in words:
