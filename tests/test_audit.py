@@ -242,11 +242,32 @@ def test_unit_tangent_identities_in_3d():
     assert simplify_residual(dot(S.st, S.jt)) == 0
 
 
-def test_full_source_gives_the_same_verdicts(full_source, audit):
+def _differing(full, paper):
+    """The labels whose equation (its line, number, section or lead) or inline formula reads
+    differently in ``full`` than in ``paper``; None if the two list different labels."""
+    mine, theirs = {e.label: e for e in paper.equations}, {e.label: e for e in full.equations}
+    if list(mine) != list(theirs) or set(paper.prose) != set(full.prose):
+        return None
+    return ({k for k in mine if mine[k] != theirs[k]}
+            | {k for k in paper.prose if paper.prose[k] != full.prose[k]})
+
+
+def test_full_source_gives_the_same_verdicts(full_source, paper, audit):
+    """The audit reads nothing of the paper but its equations and inline formulas (a Paper,
+    through registry.Source): the full source's records are the extract's wherever they read
+    only what the two read alike, and every record that reads anything else (or all of them, if
+    the two list different labels) is audited anew on the full source."""
     from replicate.infra.paper import load_paper
 
-    full = {r.label: r.verdict for r in A.run_audit(load_paper(full_source))}
-    assert full == {k: r.verdict for k, r in audit.items()}
+    full = load_paper(full_source)
+    differ = _differing(full, paper)
+    anew = None if differ is None else sorted(k for k, r in audit.items() if ({k, *r.reads} & differ))
+    verdicts = {k: r.verdict for k, r in audit.items()}
+    if anew is None:
+        verdicts = {r.label: r.verdict for r in A.run_audit(full)}
+    elif anew:
+        verdicts.update({r.label: r.verdict for r in A.run_audit(full, anew)})
+    assert verdicts == {k: r.verdict for k, r in audit.items()}
 
 
 def test_mutation_candidates_cover_every_operator():
