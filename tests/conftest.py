@@ -3,7 +3,6 @@ import multiprocessing
 import os
 import pickle
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -126,8 +125,9 @@ def _outcome(future):
 
 
 def _snakemake(args):
-    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=ROOT, capture_output=True, text=True,
-                          timeout=600)
+    from snakemake_forks import FORKS
+
+    return FORKS.run(args, ROOT)
 
 
 def pytest_unconfigure(config):
@@ -146,6 +146,8 @@ def pytest_unconfigure(config):
             for run in runs.values():
                 run.cancel()
         threads.shutdown(wait=True)
+    if "snakemake_forks" in sys.modules:
+        sys.modules["snakemake_forks"].FORKS.close()
     folder = config.stash.get(_SHARED, None)
     if folder is not None:
         shutil.rmtree(folder, ignore_errors=True)

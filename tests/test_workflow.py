@@ -6,7 +6,6 @@ import json
 import os
 import re
 import subprocess
-import sys
 from html import unescape
 from pathlib import Path
 
@@ -14,6 +13,7 @@ import pytest
 
 from replicate.reporting.status import VERDICTS, load_expected
 from replicate.symbolic.audit import CHECKS
+from snakemake_forks import FORKS
 
 ROOT = Path(__file__).resolve().parents[1]
 RULES = {
@@ -71,7 +71,7 @@ pytestmark = pytest.mark.workflow
 
 
 def snakemake(*args, cwd=ROOT, check=True):
-    out = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, capture_output=True, text=True)
+    out = FORKS.run(args, cwd)
     if check and out.returncode != 0:
         raise AssertionError(
             f"snakemake {' '.join(args)} failed:\n{out.stdout[-4000:]}\n{out.stderr[-4000:]}"
@@ -223,8 +223,7 @@ def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidel
 
 
 def test_a_mistyped_paper_is_an_error_when_results_exist(scratch, fidelity):
-    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", f"fidelity={fidelity}",
-                          "paper=missing.tex"], cwd=scratch, capture_output=True, text=True)
+    out = FORKS.run(["-n", "--cores", "1", "--config", f"fidelity={fidelity}", "paper=missing.tex"], scratch)
     assert out.returncode != 0
     assert "config key 'paper' = 'missing.tex' is not allowed: no such file" in out.stdout + out.stderr
     assert "Nothing to be done" not in out.stdout + out.stderr
