@@ -111,6 +111,11 @@ def test_lint_is_clean(snakemake_run):
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
 
 
+# the tests that dry-run the finished run after an edit (one edits a module in it for a while):
+# one after another, on one worker (pyproject.toml: --dist loadgroup)
+FINISHED_RUN_EDITS = pytest.mark.xdist_group("finished-run-edits")
+
+
 @pytest.fixture(scope="module")
 def scratch(finished_run):
     """The project folder of the finished run (a clone in CI: the tests below edit nothing in it
@@ -185,6 +190,7 @@ def test_book_shows_the_audit_table_and_status(scratch):
     assert not re.search(r'<script[^>]+src="https?://', html)
 
 
+@FINISHED_RUN_EDITS
 def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, fidelity, tmp_path):
     import yaml
 
@@ -213,6 +219,7 @@ def _touch_counts(scratch, fidelity, module):
         os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # nothing to rerun afterwards
 
 
+@FINISHED_RUN_EDITS
 def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidelity):
     peel = set(_touch_counts(scratch, fidelity, "continuum/peeling.py"))
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
@@ -242,6 +249,7 @@ FOLDED_CHAIN_TARGETS = ("results/folded_chain/summary.csv", "results/folded_chai
                         "results/benchmarks/folded_chain.json")
 
 
+@FINISHED_RUN_EDITS
 def test_adding_one_f_value_reruns_that_solve_and_the_summaries_only(scratch, fidelity, tmp_path):
     """On the finished run, a dry run with one more f value: one new solve and the summary, no
     other solve, neither the routes' study nor the benchmark (each job is given what it reads:
