@@ -5,17 +5,19 @@ spends two of the three or four CPU seconds of a dry run importing them).
 Each command runs in its own child process, as a subprocess would: it parses its arguments,
 reads the Snakefile, validates the config and builds the DAG afresh, in its own folder, its
 output written to files; only the imports are shared.  Run as a script, it reads one JSON
-request a line from stdin ({"args", "cwd", "out", "err"}) and answers each with
-{"returncode"} once the command has finished.
+request a line from stdin ({"args", "cwd", "out", "err", "timeout"}) and answers each with
+{"returncode"} once the command has finished, or {"timeout": true} once it has been killed.
 """
 
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
 import threading
+import time
 import traceback
 from pathlib import Path
 
@@ -64,8 +66,18 @@ def serve():
         pid = os.fork()
         if pid == 0:
             _child(request)
-        _, status = os.waitpid(pid, 0)
-        print(json.dumps({"returncode": os.waitstatus_to_exitcode(status)}), flush=True)
+        deadline = time.monotonic() + request["timeout"]
+        while True:
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                print(json.dumps({"returncode": os.waitstatus_to_exitcode(status)}), flush=True)
+                break
+            if time.monotonic() > deadline:  # as subprocess.run(timeout=...): killed, and said so
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+                print(json.dumps({"timeout": True}), flush=True)
+                break
+            time.sleep(0.02)
 
 
 class Forks:
@@ -74,9 +86,9 @@ class Forks:
     def __init__(self):
         self._server, self._lock, self._folder, self._count = None, threading.Lock(), None, 0
 
-    def run(self, args, cwd) -> subprocess.CompletedProcess:
-        """`python -m snakemake ARGS` in ``cwd``, as subprocess.run(capture_output=True, text=True)
-        gives it."""
+    def run(self, args, cwd, timeout=600) -> subprocess.CompletedProcess:
+        """`python -m snakemake ARGS` in ``cwd``, as subprocess.run(capture_output=True, text=True,
+        timeout=timeout) gives it: subprocess.TimeoutExpired if it runs longer than ``timeout`` s."""
         with self._lock:
             if self._server is None or self._server.poll() is not None:
                 self._folder = self._folder or Path(tempfile.mkdtemp(prefix="snakemake-forks-"))
@@ -84,18 +96,22 @@ class Forks:
                                                 stdout=subprocess.PIPE, text=True)
             self._count += 1
             out, err = (self._folder / f"{self._count}.{s}" for s in ("out", "err"))
-            request = {"args": [str(a) for a in args], "cwd": str(cwd), "out": str(out), "err": str(err)}
+            request = {"args": [str(a) for a in args], "cwd": str(cwd), "out": str(out), "err": str(err),
+                       "timeout": timeout}
             self._server.stdin.write(json.dumps(request) + "\n")
             self._server.stdin.flush()
             reply = self._server.stdout.readline()
             if not reply:
                 raise RuntimeError(f"the snakemake server stopped (exit {self._server.wait()}) "
                                    f"during snakemake {' '.join(request['args'])}")
-            code = json.loads(reply)["returncode"]
+            command = [sys.executable, "-m", "snakemake", *request["args"]]
             texts = [p.read_text(errors="replace") for p in (out, err)]
             for p in (out, err):
                 p.unlink()
-            return subprocess.CompletedProcess([sys.executable, "-m", "snakemake", *request["args"]], code, *texts)
+            reply = json.loads(reply)
+            if reply.get("timeout"):
+                raise subprocess.TimeoutExpired(command, timeout, *texts)
+            return subprocess.CompletedProcess(command, reply["returncode"], *texts)
 
     def close(self):
         with self._lock:
