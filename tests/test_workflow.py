@@ -6,7 +6,6 @@ import json
 import os
 import re
 import subprocess
-import sys
 from html import unescape
 from pathlib import Path
 
@@ -14,6 +13,7 @@ import pytest
 
 from replicate.reporting.status import VERDICTS, load_expected
 from replicate.symbolic.audit import CHECKS
+from snakemake_forks import FORKS
 
 ROOT = Path(__file__).resolve().parents[1]
 RULES = {
@@ -66,7 +66,7 @@ pytestmark = pytest.mark.workflow
 
 
 def snakemake(*args, cwd=ROOT, check=True):
-    out = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, capture_output=True, text=True)
+    out = FORKS.run(args, cwd)
     if check and out.returncode != 0:
         raise AssertionError(
             f"snakemake {' '.join(args)} failed:\n{out.stdout[-4000:]}\n{out.stderr[-4000:]}"
@@ -104,6 +104,11 @@ def test_lint_is_clean(snakemake_run):
     text = snakemake_run.stdout + snakemake_run.stderr
     lints = set(re.findall(r"^\s+\* (.+?):?$", text, re.M))
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
+
+
+# the tests that dry-run the finished run after an edit (one edits a module in it for a while):
+# one after another, on one worker (pyproject.toml: --dist loadgroup)
+FINISHED_RUN_EDITS = pytest.mark.xdist_group("finished-run-edits")
 
 
 @pytest.fixture(scope="module")
@@ -180,6 +185,7 @@ def test_book_shows_the_audit_table_and_status(scratch):
     assert not re.search(r'<script[^>]+src="https?://', html)
 
 
+@FINISHED_RUN_EDITS
 def test_changing_one_scene_reruns_that_scene_and_the_book_only(scratch, fidelity, tmp_path):
     import yaml
 
@@ -208,6 +214,7 @@ def _touch_counts(scratch, fidelity, module):
         os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns))  # nothing to rerun afterwards
 
 
+@FINISHED_RUN_EDITS
 def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidelity):
     peel = set(_touch_counts(scratch, fidelity, "continuum/peeling.py"))
     assert peel == {"peeling", "peeling_figures", "status", "book", "all"}
@@ -218,8 +225,7 @@ def test_editing_a_module_reruns_exactly_the_rules_that_import_it(scratch, fidel
 
 
 def test_a_mistyped_paper_is_an_error_when_results_exist(scratch, fidelity):
-    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", f"fidelity={fidelity}",
-                          "paper=missing.tex"], cwd=scratch, capture_output=True, text=True)
+    out = FORKS.run(["-n", "--cores", "1", "--config", f"fidelity={fidelity}", "paper=missing.tex"], scratch)
     assert out.returncode != 0
     assert "config key 'paper' = 'missing.tex' is not allowed: no such file" in out.stdout + out.stderr
     assert "Nothing to be done" not in out.stdout + out.stderr
@@ -238,6 +244,7 @@ FOLDED_CHAIN_TARGETS = ("results/folded_chain/summary.csv", "results/folded_chai
                         "results/benchmarks/folded_chain.json")
 
 
+@FINISHED_RUN_EDITS
 def test_adding_one_f_value_reruns_that_solve_and_the_summaries_only(scratch, fidelity, tmp_path):
     """On the finished run, a dry run with one more f value: one new solve and the summary, no
     other solve, neither the routes' study nor the benchmark (each job is given what it reads:
