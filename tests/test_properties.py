@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from replicate.chain import ChainError, ChainModel, simulate
@@ -277,6 +277,8 @@ def test_bubble_scene(value, name):
 
 @FAST
 @given(value=ANYTHING, name=st.sampled_from(["length", "height", "fairlead", "window", "anchored"]))
+@example(value=1.7976931348623157e308, name="length")  # once accepted: its product with the height overflowed
+@example(value=1.0e300, name="window")
 def test_touchdown_line(value, name):
     _holds(lambda: (lambda line: line.length * line.height * line.window)(td.Line(**{name: value})),
            td.TouchdownError, [name, "reach"])

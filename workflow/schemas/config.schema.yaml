@@ -182,6 +182,14 @@ $defs:
     properties:
       values: {type: array, minItems: 2, items: {$ref: "#/$defs/positive_number"}}
       fixed: {$ref: "#/$defs/positive_number"}
+  span_axis:
+    type: object
+    additionalProperties: false
+    required: [values, fixed]
+    description: a protocol axis of lengths in units of a, each in (0, 1e4] (replicate.chain_scenes.touchdown.MAX_SPAN)
+    properties:
+      values: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}}
+      fixed: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
   impact_numerics:
     type: object
     additionalProperties: false
@@ -204,9 +212,9 @@ $defs:
     additionalProperties: false
     required: [length, height, fairlead, window]
     properties:
-      length: {type: number, exclusiveMinimum: 0, description: "line length, a"}
-      height: {type: number, exclusiveMinimum: 0, description: "the fairlead's height at the start, a"}
-      fairlead: {type: number, description: "the fairlead's x, a"}
+      length: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "line length, a (at most 1e4)"}
+      height: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: "the fairlead's height at the start, a (at most 1e4)"}
+      fairlead: {type: number, minimum: -1.0e+4, maximum: 1.0e+4, description: "the fairlead's x, a (|x| at most 1e4)"}
       window: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "arclength of the touchdown's window"}
       anchored: {type: boolean, default: false, description: "floor end pinned (else held by the tensioner H)"}
   folded_discrete_numerics:
@@ -572,7 +580,7 @@ properties:
         additionalProperties: false
         required: [fairlead, window]
         properties:
-          fairlead: {type: number, description: "the fairlead's x, a"}
+          fairlead: {type: number, minimum: -1.0e+4, maximum: 1.0e+4, description: "the fairlead's x, a (|x| at most 1e4)"}
           window: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "arclength of the touchdown's window"}
       measure_height: {$ref: "#/$defs/positive_number"}
       band: {type: number, exclusiveMinimum: 0, maximum: 0.5}
@@ -582,8 +590,8 @@ properties:
         items: {$ref: "#/$defs/positive_number"}
         description: the grid of lowering speeds, rising; a threshold is read between them
       slow_speed: {$ref: "#/$defs/positive_number"}
-      initial_height: {$ref: "#/$defs/protocol_axis"}
-      length: {$ref: "#/$defs/protocol_axis"}
+      initial_height: {$ref: "#/$defs/span_axis"}
+      length: {$ref: "#/$defs/span_axis"}
       ramp_time: {$ref: "#/$defs/protocol_axis"}
       thresholds:
         type: object

@@ -127,9 +127,13 @@ def vibration_path(fairlead: float, h0: float, amplitude: float, omega: float, t
     return path
 
 
+MAX_SPAN = 1.0e4  # a line's length, height and fairlead, in units of a: the schema's bound too
+
+
 @dataclass(frozen=True)
 class Line:
-    """The line, in units a = g = mu = 1."""
+    """The line, in units a = g = mu = 1; its length, height and |fairlead| at most ``MAX_SPAN``
+    and its window at most 0.5."""
 
     length: float = 6.0
     height: float = 1.5  # the fairlead's height at the start
@@ -141,6 +145,9 @@ class Line:
         for name in ("length", "height", "window"):
             object.__setattr__(self, name, positive(name, getattr(self, name), TouchdownError))
         object.__setattr__(self, "fairlead", _finite("fairlead", self.fairlead))
+        for name, most in (("length", MAX_SPAN), ("height", MAX_SPAN), ("fairlead", MAX_SPAN), ("window", 0.5)):
+            if abs(getattr(self, name)) > most:
+                raise TouchdownError(f"{name} must be at most {most:g} in size (units of a), got {getattr(self, name)!r}")
         if not isinstance(self.anchored, bool):
             raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
         catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead
