@@ -147,7 +147,8 @@ class Line:
         object.__setattr__(self, "fairlead", _finite("fairlead", self.fairlead))
         for name, most in (("length", MAX_SPAN), ("height", MAX_SPAN), ("fairlead", MAX_SPAN), ("window", 0.5)):
             if abs(getattr(self, name)) > most:
-                raise TouchdownError(f"{name} must be at most {most:g} in size (units of a), got {getattr(self, name)!r}")
+                got = getattr(self, name)
+                raise TouchdownError(f"{name} must be at most {most:g} in size (units of a), got {got!r}")
         if not isinstance(self.anchored, bool):
             raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
         catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead
