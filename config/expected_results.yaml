@@ -244,7 +244,7 @@ claims:
   bubble-blade-pickup: reproduced
   bubble-free-pickup: not reproduced   # the ideal chain keeps a kink after quick withdrawals, its width set by the links (a slow one leaves a ramp: partly at publication)
   bubble-free-pickup-stiff: partly     # bending or a lock spreads the turn over a width that does not narrow in N (reproduced at ci and publication)
-  bubble-impact: partly           # with the blade the impact reads 6-11 deg; its bend widens at ci, narrows at 0.44 at publication's finest pair
+  bubble-impact: partly           # read record by record: kinked on at most 0.32 of the blade phase's records, 0.97-1 after it (reproduced at ci and publication)
   impact-force: partly            # the momentum flux term is reproduced; the tension term is not tested: a kinked record of the taut impact is slack
   lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the threshold moves with the start
   vibrated-touchdown: partly       # the taut sweep: the pick-up width converges in N; no taut laying kinks, the bottom goes slack first
