@@ -327,15 +327,16 @@ def test_the_papers_audit_has_no_error(audit):
 
 
 def test_a_mutant_is_killed_only_when_the_audit_wrote_its_record(paper):
+    from replicate.symbolic.checks.budget import CHECK_BUDGET_S
     from replicate.symbolic.mutations import _one
 
     tex = paper.equation("kinetic_energy_split").latex
     row = _one((paper, "kinetic_energy_split", ["kinetic_energy_split"], "sum-start", tex.replace("j=1", "j=0"),
-                "abort"))
+                "abort", CHECK_BUDGET_S))
     assert (row["verdict"], row["killed"]) == ("error", True)
     assert "m_0" in row["message"]
     # an exception that escapes the audit (here: a record no check has) writes nothing: not killed
-    row = _one((paper, "kinetic_energy_split", ["no_such_record"], "sign", tex, "typo"))
+    row = _one((paper, "kinetic_energy_split", ["no_such_record"], "sign", tex, "typo", CHECK_BUDGET_S))
     assert (row["verdict"], row["killed"]) == ("crash", False)
 
 

@@ -220,8 +220,7 @@ def derivable(paper: Paper) -> list[str]:
 
 def _one(args):
     """Rerun the checks that read a mutated formula, its own first, until one of them kills it."""
-    paper, key, records, op, mutant, fam, *rest = args
-    budget = rest[0] if rest else CHECK_BUDGET_S
+    paper, key, records, op, mutant, fam, budget = args
     start = time.perf_counter()
     token = READABLE.set(False)  # only the verdict counts: a nonzero residual need not be simplified
     order = sorted(records, key=lambda label: label != key)
