@@ -6,6 +6,7 @@ import time
 from collections import Counter
 from pathlib import Path
 
+from replicate.infra.config import AUDIT_BUDGET
 from replicate.infra.paper import load_paper
 from replicate.infra.provenance import provenance, read_json, write_csv, write_json
 from replicate.reporting import claims as cl
@@ -34,8 +35,8 @@ CSV_FIELDS = (
 
 
 def _budget(params: dict) -> float:
-    """The CPU seconds one check may spend (config key audit_check_budget_s)."""
-    return float(params.get("audit_check_budget_s", CHECK_BUDGET_S))
+    """The CPU seconds one check may spend (config key :data:`replicate.infra.config.AUDIT_BUDGET`)."""
+    return float(params.get(AUDIT_BUDGET, CHECK_BUDGET_S))
 
 
 def run(paper: str | Path, out_json: str | Path, out_csv: str | Path, params: dict) -> dict:
