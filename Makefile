@@ -7,9 +7,10 @@ FIDELITY ?= publication
 CORES ?= 2
 ARGS ?=  # more snakemake options, e.g. ARGS=--rerun-incomplete (README: if a run stops)
 BIN := $(VENV)/bin
-# sympy's simplify takes paths that follow Python's string hashing: one fixed seed makes the audit's
-# and the tests' run the same on every rerun (a random seed once held one audit check for minutes;
-# a run without it is still bounded: each check stops at its CPU budget, audit_check_budget_s)
+# sympy's simplify takes paths that follow Python's string hashing (and sympy's own random generator,
+# which each audit check seeds by its label): one fixed seed makes the audit's and the tests' run the
+# same on every rerun; a run without it is still bounded: each check stops at its CPU budget,
+# audit_check_budget_s
 export PYTHONHASHSEED := 0
 STAMP := $(VENV)/.installed
 
