@@ -262,12 +262,12 @@ def _merged(base, overlay):
         pytest.param({"paper": "missing.tex"}, ["'paper' = 'missing.tex'", "no such file"], id="missing-paper"),
     ],
 )
-def test_the_workflows_validation_refuses_bad_config(overlay, words):
+def test_the_workflows_validation_refuses_bad_config(schema, overlay, words):
     """What snakemake is given in ``snakemake -n --configfile tests/data/f-value-above-one.yaml``
     and ``--config paper=missing.tex``, checked as common.smk checks it."""
     config = _merged(yaml.safe_load(CONFIG.read_text()), overlay)
     with pytest.raises(ConfigError) as err:
-        check_config(config, load_schema(ROOT / "workflow/schemas/config.schema.yaml"), EXPECTED, root=ROOT)
+        check_config(config, schema, EXPECTED, root=ROOT)
     for w in words:
         assert w in str(err.value), w
 
