@@ -727,6 +727,22 @@ lowering_threshold:
     field: slack_threshold
     format: .3f
     default: "none"
+  - header: "lock onset (V)"
+    field: lock_onset
+    format: .3f
+    default: "none"
+  - header: "criterion, locked"
+    field: criterion_locked
+    format: .3f
+    default: "–"
+  - header: "balance below the lock"
+    field: balance_smooth
+    format: .2f
+    default: "–"
+  - header: "balance from the lock"
+    field: balance_locked
+    format: .2f
+    default: "–"
   - header: "sigma- (median)"
     field: sigma_median
     format: .2f

@@ -198,6 +198,31 @@ lt_slack_h0: {source: lowering/threshold_summary.json#slack_threshold.across.ini
 lt_slack_length: {source: lowering/threshold_summary.json#slack_threshold.across.length, format: .3f}
 lt_slack_ramp: {source: lowering/threshold_summary.json#slack_threshold.across.ramp_time, format: .3f}
 lt_slack_spread: {source: lowering/threshold_summary.json#slack_threshold.spread, format: .3f}
+lt_lock: {source: lowering/threshold_summary.json#lock_onset.finest, format: .3f}
+lt_lock_by_n: {source: lowering/threshold_summary.json#lock_onset.by_n, format: .3f}
+lt_lock_by_dt: {source: lowering/threshold_summary.json#lock_onset.by_dt, format: .3f}
+lt_lock_h0: {source: lowering/threshold_summary.json#lock_onset.across.initial_height, format: .3f}
+lt_lock_length: {source: lowering/threshold_summary.json#lock_onset.across.length, format: .3f}
+lt_lock_ramp: {source: lowering/threshold_summary.json#lock_onset.across.ramp_time, format: .3f}
+lt_lock_spread: {source: lowering/threshold_summary.json#lock_onset.spread, format: .3f}
+lt_lock_resolution: {source: lowering/threshold_summary.json#lock_onset.resolution, format: .3f}
+lt_crit_resolution: {source: lowering/threshold_summary.json#criterion_threshold.resolution, format: .3f}
+lt_lock_level: {source: lowering/threshold_summary.json#provenance.config.thresholds.lock_level, format: g}
+lt_locked_slack_max: {source: lowering/threshold_summary.json#provenance.config.thresholds.locked_slack_max, format: g}
+lt_crit_locked: {source: lowering/threshold_summary.json#criterion_locked.finest, format: .3f}
+lt_crit_locked_by_n: {source: lowering/threshold_summary.json#criterion_locked.by_n, format: .3f}
+lt_crit_locked_by_dt: {source: lowering/threshold_summary.json#criterion_locked.by_dt, format: .3f}
+lt_crit_locked_spread: {source: lowering/threshold_summary.json#criterion_locked.spread, format: .3f}
+lt_sigma_locked: {source: lowering/threshold_summary.json#fixed_line.sigma_locked, format: .2f}
+lt_sigma_locked_length: {source: lowering/threshold_summary.json#sigma_locked_across.length, format: .2f}
+lt_sdot_locked: {source: lowering/threshold_summary.json#fixed_line.touchdown_speed_locked, format: .2f}
+lt_bal_smooth: {source: lowering/threshold_summary.json#balance.smooth.median, format: .2f}
+lt_bal_smooth_min: {source: lowering/threshold_summary.json#balance.smooth.min, format: .2f}
+lt_bal_smooth_max: {source: lowering/threshold_summary.json#balance.smooth.max, format: .2f}
+lt_bal_locked: {source: lowering/threshold_summary.json#balance.locked.median, format: .2f}
+lt_bal_locked_min: {source: lowering/threshold_summary.json#balance.locked.min, format: .2f}
+lt_bal_locked_max: {source: lowering/threshold_summary.json#balance.locked.max, format: .2f}
+lt_bal_lines: lowering/threshold_summary.json#balance.smooth.lines
 lt_above: lowering/threshold_summary.json#records.band.above
 lt_below: lowering/threshold_summary.json#records.band.below
 lt_slack_records: lowering/threshold_summary.json#records.band.slack
@@ -210,9 +235,6 @@ lt_control_records: lowering/threshold_summary.json#control.taut
 lt_fast_speed: {source: lowering/threshold_summary.json#fixed_line.fastest.speed, format: g}
 lt_fast_jump: {source: lowering/threshold_summary.json#fixed_line.fastest.jump_deg_median, format: .0f}
 lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack_fraction, format: .2f}
-lt_sigma: {source: lowering/threshold_summary.json#fixed_line.sigma_median, format: .2f}
-lt_sigma_length: {source: lowering/threshold_summary.json#sigma_median_across.length, format: .2f}
-lt_sigma_ramp: {source: lowering/threshold_summary.json#sigma_median_across.ramp_time, format: .2f}
 lt_surge_start: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_start, format: .1f}
 lt_surge_measure: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_measuring_height, format: .1f}
 lt_ramp_over_surge: {source: lowering/threshold_summary.json#fixed_line.ramp_over_surge_period, format: .2f}
@@ -469,6 +491,12 @@ cl_lt_vc: {source: lowering/threshold_summary.json#claims.lowering-threshold.mea
 cl_lt_spread: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.criterion_spread, format: .3f}
 cl_lt_above: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.records.reaction_given_above, format: .3f}
 cl_lt_below: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.records.reaction_given_below, format: .3f}
+cl_lt_lock: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset, format: .3f}
+cl_lt_lock_spread: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset_spread, format: .3f}
+cl_lt_lock_resolution: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset_resolution, format: .3f}
+cl_lt_crit_locked: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.criterion_locked, format: .3f}
+cl_lt_bal_smooth: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.smooth_touchdown_balance.smooth.median, format: .2f}
+cl_lt_bal_locked: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.smooth_touchdown_balance.locked.median, format: .2f}
 cl_lowering_threshold_verdict: {source: status/status.json#by_id.lowering-threshold.verdict, style: bold}
 cl_lowering_threshold_thresholds: {source: status/status.json#by_id.lowering-threshold.thresholds, format: g}
 cl_lowering_threshold_control: status/status.json#by_id.lowering-threshold.control_summary

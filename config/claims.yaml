@@ -173,7 +173,8 @@ claims:
     A kink forms at impact iff $|\partial_t s_0| > \sqrt{\sigma^-/\mu}$: a line lowered onto a floor from
     rest touches down with a kink (a floor reaction) only where the criterion holds, above a lowering speed
     that does not depend on how the run starts. (The threshold $\tfrac{\sqrt3}{2}\sqrt{g h}$ at $a/h = 1$
-    is this project's quasi-static estimate; the paper gives no lowering threshold.)
+    is this project's quasi-static estimate; the paper gives no lowering threshold. The runs' threshold is the
+    lock onset, the speed from which the touchdown sits just under the criterion.)
   paper: projection_momentum; the kink criterion
   source: lowering/threshold_summary.json#claims.lowering-threshold
 - id: vibrated-touchdown

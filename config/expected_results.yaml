@@ -89,6 +89,20 @@ headlines:
   source: admissibility/checks.json#lowering.critical_speed_at_a_over_h_1
   expected: 0.8660254037844386
   tolerance: {rel: 1.0e-12}
+- id: lowering-smooth-touchdown-balance
+  description: >-
+    kappa (sigma- - mu s0'^2) / mu g at the lowered line's touchdown below the lock, median over the lines: 1 at
+    any smooth touchdown (replicate.chain_scenes.lowering_threshold.smooth_touchdown_balance; measured 0.95 at ci)
+  source: lowering/threshold_summary.json#balance.smooth.median
+  expected: 1.0
+  tolerance: {abs: 0.2}
+- id: lowering-locked-touchdown-is-not-smooth
+  description: >-
+    the same balance over the bands from the lock onset up, median over the lines: sigma- near mu s0'^2 at a
+    curvature of order one, so far below 1 (measured 0.06 at ci); the balance's control
+  source: lowering/threshold_summary.json#balance.locked.median
+  expected: 0.0
+  tolerance: {min: -0.5, max: 0.5}
 - id: chain-hanging-order-in-n
   description: discrete mode frequencies converge to the Bessel values at second order in 1/N
   source: chain_validation/summary.json#hanging.order_in_n.1
@@ -246,5 +260,5 @@ claims:
   bubble-free-pickup-stiff: partly     # bending or a lock spreads the turn over a width that does not narrow in N (reproduced at ci and publication)
   bubble-impact: partly           # read record by record: kinked on at most 0.32 of the blade phase's records, 0.97-1 after it (reproduced at ci and publication)
   impact-force: partly            # the momentum flux term is reproduced; the tension term is not tested: a kinked record of the taut impact is slack
-  lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the threshold moves with the start
+  lowering-threshold: partly       # from rest: reactions follow the criterion record by record; the lock onset moves with h0 and L
   vibrated-touchdown: partly       # the taut sweep: the pick-up width converges in N; no taut laying kinks, the bottom goes slack first

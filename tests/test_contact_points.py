@@ -118,6 +118,23 @@ def test_contact_angle_is_finite_and_exact_on_straight_runs(theta, w, h):
     assert got == pytest.approx(theta, abs=1e-9)
 
 
+@settings(max_examples=40, deadline=None)
+@given(theta=st.floats(-1.2, 1.2), kappa=st.floats(-5.0, 5.0), w=st.floats(0.02, 0.2),
+       h=st.sampled_from([0.001, 0.005]), direction=st.sampled_from([1, -1]))
+def test_contact_curvature_reads_a_constant_turning_rate_on_either_side(theta, kappa, w, h, direction):
+    s = (np.arange(300) + 0.5) * h
+    x = _chain(np.r_[np.zeros(40), theta + kappa * s], h)  # a kink theta, then curvature kappa
+    if direction == -1:  # mirrored: the airborne side before the floor
+        x = x[::-1].copy()
+        x[:, 0] *= -1
+    node = 40 if direction == 1 else 300
+    got = cp.contact_curvature(x, node, direction, w, h)
+    assert math.isfinite(got)
+    assert got == pytest.approx(kappa, abs=1e-6)
+    with pytest.raises(cp.ContactError, match="fewer than two links"):
+        cp.contact_curvature(x[:3], 2, 1, w, h)
+
+
 def test_a_window_fit_reads_the_speed_of_a_staircase_that_local_slopes_squared_read_high():
     # a contact point stepping from node to node (s0 = h floor(s(t)/h)) at a decelerating speed,
     # after a stretch of 8 h landed at once just before the window: one fit over the window's own

@@ -108,16 +108,76 @@ def test_the_catenary_at_rest_is_an_equilibrium_of_the_chain():
     assert np.max(np.abs(r["frames"]["y"][-1] - x0[:, 1])) < 5e-3
 
 
+def _catenary_touchdown(n, a, window=0.05):
+    x = touchdown.catenary_line(n, 6.0, 1.5, 3.0, a=a)
+    node = int(np.nonzero(x[:, 1] > 1e-12)[0][0]) - 1
+    return x, node
+
+
+@pytest.mark.parametrize("a", [0.5, 1.0, 2.0])
+def test_the_contact_curvature_of_a_catenary_is_one_over_a(a):
+    from replicate.chain_scenes import contact_points
+
+    x, node = _catenary_touchdown(3000, a)
+    k = contact_points.contact_curvature(x, node, 1, 0.05, 6.0 / 3000)
+    assert k == pytest.approx(1.0 / a, rel=0.02)
+    flat = x.copy()
+    flat[:, 1] = 0.0
+    assert contact_points.contact_curvature(flat, node, 1, 0.05, 6.0 / 3000) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_touchdown_at_rest_balances_its_weight_by_its_curvature():
+    """smooth_touchdown_balance at rest: kappa sigma- = mu g on the held line's records (sigma- = H,
+    kappa = 1/a); with the momentum flux's sign flipped the balance still reads 1 only because the
+    line is at rest, so the moving case is checked on a synthetic state."""
+    line = touchdown.Line(length=4.5, height=3.0, fairlead=2.0, window=0.1)
+    r = touchdown.run(line, lt.ramped_path(2.0, 3.0, 1e-9, 1.0), 450, 2e-3, 0.5, record_dt=0.05)
+    s = r["series"]
+    b = lt.smooth_touchdown_balance(s["curvature"], s["sigma"], np.zeros_like(s["sigma"]))
+    assert np.all(np.abs(b - 1.0) < 0.05)
+    # sigma- = mu s0'^2 + mu g / kappa: the balance is 1 for any speed below the wave speed
+    assert lt.smooth_touchdown_balance(2.0, 0.36 + 0.5, 0.6) == pytest.approx(1.0)
+    assert lt.smooth_touchdown_balance(2.0, 0.36 + 0.5, 0.0) != pytest.approx(1.0)
+
+
+def test_the_band_state_reads_one_slope_and_the_median_tension():
+    t = np.linspace(0.0, 0.2, 21)
+    s = {"t": t, "touchdown_s": 1.0 + 0.7 * t + 0.004 * (np.arange(21) % 2), "sigma": np.full(21, 0.49)}
+    s["sigma"][3] = 5.0  # a spike: the median ignores it
+    st = lt.band_state(s, np.ones(21, bool), 0.05)
+    assert st["touchdown_speed"] == pytest.approx(0.7, abs=0.01)
+    assert st["sigma"] == pytest.approx(0.49)
+    assert st["criterion"] == pytest.approx(st["touchdown_speed"] / 0.7)
+    slack = {**s, "sigma": np.full(21, 0.01)}
+    assert lt.band_state(slack, np.ones(21, bool), 0.05)["criterion"] is None
+    few = lt.band_state(s, np.arange(21) < 2, 0.05)
+    assert few["criterion"] is None
+    assert few["records"] == 2
+
+
+def test_the_lock_onset_is_read_below_the_last_speed_under_the_level():
+    assert lt.lock_onset([0.4, 0.5, 0.6, 0.7], [0.5, 0.2, 0.9, 0.95], 0.8) == pytest.approx(0.5 + 0.1 * 0.6 / 0.7)
+    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.9, None], 0.8) == 0.4  # never below: locked from the start
+    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.5, None], 0.8) == 0.6  # slack next: no later than there
+    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.9, 0.7], 0.8) is None  # the fastest below: no lock
+    assert lt.lock_onset([0.4, 0.5, 0.6, 0.7], [0.2, 0.9, 0.5, 0.9], 0.8) == pytest.approx(0.6 + 0.1 * 0.3 / 0.4)
+    with pytest.raises(touchdown.TouchdownError, match="level"):
+        lt.lock_onset([0.4], [0.5], 0.0)
+
+
 def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
     rec = {"reaction_given_below": below_rate, "reaction_given_above": above_rate}
     t = {"finest": 0.9 if found else None, "N": 450, "dt": 2e-3, "spread": spreads}
     return {"threshold": t, "criterion_threshold": {"finest": 0.93, "spread": spreads},
             "slack_threshold": {"finest": 1.05, "spread": spreads}, "quasi_static_threshold": 0.866,
             "records": {"band": rec}, "noise_floor": {"max": 0.01, "below_reaction_min": floor_ok},
-            "control": {"speed": 0.3, "reaction_given_below": 0.0, "reaction_given_above": None}}
+            "control": {"speed": 0.3, "reaction_given_below": 0.0, "reaction_given_above": None},
+            "lock_onset": {"finest": 0.6 if found else None, "spread": spreads, "resolution": 0.01},
+            "criterion_locked": {"finest": 0.95, "by_n": {}, "spread": spreads},
+            "balance": {"smooth": {"median": 1.0}, "locked": {"median": 0.0}}}
 
 
-TH = {"reaction_min": 0.02, "slack_tension": 0.05, "kinked_level": 0.5}
+TH = {"reaction_min": 0.02, "slack_tension": 0.05, "kinked_level": 0.5, "lock_level": 0.8, "locked_slack_max": 0.05}
 CLAIM = {"independence_rel": 0.02, "violation_max": 0.05}
 SPREAD_OK = {"initial_height": 0.01, "length": 0.015, "ramp_time": 0.0}
 
@@ -138,7 +198,9 @@ def test_the_claim_is_reproduced_only_with_an_independent_threshold_and_reaction
                                     "claims.lowering_threshold.violation_max",
                                     "lowering_threshold.thresholds.reaction_min",
                                     "lowering_threshold.thresholds.slack_tension",
-                                    "lowering_threshold.thresholds.kinked_level"}
+                                    "lowering_threshold.thresholds.kinked_level",
+                                    "lowering_threshold.thresholds.lock_level",
+                                    "lowering_threshold.thresholds.locked_slack_max"}
 
 
 def test_the_sweep_is_the_n_and_dt_series_and_one_series_per_protocol_axis():
@@ -157,16 +219,18 @@ def _fake_line(run, crit, slack):
               "below_without_reaction": 10, "slack": 2, "no_contact": 0, "taut": 20,
               "kinked_fraction": 0.15, "criterion_fraction": 0.5}
     fixed = (run["initial_height"], run["length"], run["ramp_time"]) == (3.0, 4.5, 2.0)
+    state = {"touchdown_speed": 0.7, "sigma": 0.5, "criterion": 0.99, "records": 20}
     speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts,
-               "jump_deg_median": 70.0, "sigma_median": 0.0}]
+               "jump_deg_median": 70.0, "sigma_median": 0.0, "band_state": state, "balance": 0.05}]
     if fixed:
         quiet = {**counts, "above_with_reaction": 0, "above_without_reaction": 0, "below_with_reaction": 0,
                  "below_without_reaction": 20}
         speeds.append({"speed": 0.3, "control": True, "wall_time_s": 0.1, "band": quiet, "all": quiet,
-                       "noise_floor": 0.01})
+                       "noise_floor": 0.01, "band_state": {**state, "criterion": 0.4}, "balance": 0.98})
     return {**run, "speeds": speeds, "wall_time_s": 0.2, "threshold": None, "criterion_threshold": crit,
             "slack_threshold": slack, "kinked_fraction_max": 0.15, "noise_floor": 0.01 if fixed else None,
-            "sigma_median": 0.7, "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6}
+            "sigma_median": 0.7, "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6,
+            **task._lock([speeds[0]], speeds, 0.8, 0.2), "lock_onset": 0.6 * (1.1 if run["length"] == 5.0 else 1.0)}
 
 
 def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
@@ -196,9 +260,17 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     assert s["fixed_line"]["fastest"] == {"speed": 0.9, "jump_deg_median": 70.0, "sigma_median": 0.0,
                                           "slack_fraction": pytest.approx(2 / 22)}
     claim = read_json(tmp_path / "s.json")["claims"]["lowering-threshold"]
-    assert claim["call"] == "partly"  # reactions follow the criterion; no kink threshold was found
+    assert claim["call"] == "partly"  # reactions follow the criterion; the lock onset moves with the length
+    assert claim["measured"]["lock_onset_spread"]["length"] == pytest.approx(0.1)
     assert claim["control"]["call"] == "not reproduced"
     cols, units, _ = read_csv(tmp_path / "t.csv")
     assert {"initial_height", "length", "ramp_time", "N", "dt", "threshold"} <= set(cols)
     assert units["threshold"].startswith("sqrt(g a)")
-    assert len(read_csv(tmp_path / "tally.csv")[0]["speed"]) == 2 * sum(len(x["speeds"]) for x in lines)
+    tally = read_csv(tmp_path / "tally.csv")[0]
+    assert len(tally["speed"]) == 2 * sum(len(x["speeds"]) for x in lines)
+    assert tally["band_criterion"][0] == pytest.approx(0.99)
+    assert math.isnan(tally["band_criterion"][1])  # band rows only
+    assert task._lock([lines[0]["speeds"][0]], lines[0]["speeds"], 0.8, 0.2)["lock_onset"] == 0.9  # above the level
+    assert s["fixed_line"]["locked_speeds"] == [0.9]
+    assert s["fixed_line"]["balance_smooth"] == pytest.approx(0.98)  # the slow control, below the level
+    assert s["balance"]["locked"]["median"] == pytest.approx(0.05)

@@ -1,7 +1,7 @@
 # The lowering threshold from rest (replicate.tasks.lowering_threshold): every line of the study
 # (N, dt, initial height, length, ramp time) over the grid of lowering speeds in one job (the
 # lines are short: one job spares a process start per line); the summary, its figures.
-LOWERING_THRESHOLD_FIGURES = ["threshold", "records"]
+LOWERING_THRESHOLD_FIGURES = ["threshold", "records", "state"]
 
 
 rule lowering_threshold_run:
@@ -41,6 +41,7 @@ rule lowering_threshold_figures:
     input:
         summary="results/lowering/threshold_summary.json",
         records="results/lowering/threshold/records.csv",
+        tally="results/lowering/threshold_tally.csv",
         code=code("lowering_threshold_figures"),
     output:
         **figures("lowering", LOWERING_THRESHOLD_FIGURES),

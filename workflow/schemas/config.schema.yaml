@@ -596,11 +596,15 @@ properties:
       thresholds:
         type: object
         additionalProperties: false
-        required: [reaction_min, slack_tension, kinked_level]
+        required: [reaction_min, slack_tension, kinked_level, lock_level, locked_slack_max]
         properties:
           reaction_min: {$ref: "#/$defs/positive_number", description: "a floor reaction above this is a kink, mu g a"}
           slack_tension: {$ref: "#/$defs/positive_number", description: "sigma- at or below this is slack, mu g a"}
           kinked_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a fraction in (0, 1)"}
+          lock_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1,
+                       description: "the band's criterion at or above this from the lock onset up, in (0, 1)"}
+          locked_slack_max: {type: number, minimum: 0, maximum: 1,
+                             description: "the locked state is read over bands with at most this share slack, in [0, 1]"}
   vibration:
     type: object
     additionalProperties: false

@@ -13,6 +13,8 @@ contact point we measure what section VI of the paper speaks of:
   the contact impulse on the floor nodes within the window, less the weight they rest under, per
   unit time;
 - :func:`airborne_tension`: the tension sigma- on the airborne side, read the same way;
+- :func:`contact_curvature`: the airborne side's curvature at the contact, the slope of its links'
+  angle against arclength over the window;
 - :func:`material_speed`: ds0/dt, the material speed of the contact point, record by record;
   :func:`window_speed`: the same from one smooth fit over a window, for what depends on its
   square.
@@ -106,6 +108,19 @@ def contact_angle(x: np.ndarray, contact: int, direction: int, window: float, h:
     d = x[ks + 1] - x[ks]
     # leaving toward +s the tangent is d, toward -s it is -d; measured from the floor's direction
     return _finite_out(float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0])))), "the contact angle")
+
+
+def contact_curvature(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
+    """The curvature (1/length, positive where the airborne side bends away from the floor) at
+    node ``contact``: the least-squares slope of the airborne side's link angles, measured as in
+    :func:`contact_angle`, against their midpoints' arclength within ``window``.  A catenary of
+    parameter a touching down smoothly reads 1/a as the window shrinks."""
+    x = _array("x", x, 2, columns=2)
+    ks = _window_links(contact, direction, window, h, len(x) - 1)
+    d = x[ks + 1] - x[ks]
+    angle = np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))
+    s = (np.arange(ks.size) + 0.5) * h
+    return _finite_out(float(np.polyfit(s, angle, 1)[0]), "the contact curvature")
 
 
 def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: float,

@@ -15,6 +15,12 @@ kinked (:func:`rising_crossing` over a grid of speeds); the criterion's threshol
 which half have c > 1.  Both are measurements of the discrete chain; sqrt(3)/2 sqrt(g a) at
 a/h = 1 (``replicate.continuum.admissibility.lowering_critical_speed``) is this project's
 quasi-static estimate, not the paper's.
+
+A smooth touchdown cannot meet the criterion (:func:`smooth_touchdown_balance`): there
+(sigma- - mu ds0/dt^2) kappa = mu g, so c^2 = 1 - mu g/(sigma- kappa) < 1.  Each run's band is
+therefore also read as one state (:func:`band_state`: the touchdown's material speed as one slope
+over the band, sigma- as its median), and a line's ``lock_onset`` is the speed from which that
+state's criterion stays near 1 (:func:`lock_onset`).
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from replicate.chain_scenes import kink_records, touchdown
+from replicate.chain_scenes import contact_points, kink_records, touchdown
 from replicate.infra.validate import positive
 
 TouchdownError = touchdown.TouchdownError
@@ -140,3 +146,53 @@ def quasi_static_threshold(height: float) -> float:
 
     h = positive("height", height, TouchdownError)
     return float(lowering_critical_speed(1.0 / h) * math.sqrt(h))
+
+
+def band_state(series: dict, mask: np.ndarray, slack_tension: float) -> dict:
+    """The touchdown's state over the records ``mask`` (the measuring band) as one reading:
+    ``touchdown_speed``, ds0/dt as one least-squares slope of s0(t) over the band (a record's own
+    speed hops with the nodes, and its square biases the criterion upward), ``sigma``, the median
+    sigma- over the band, and ``criterion``, |ds0/dt| / sqrt(sigma), None where the band is slack
+    (sigma at or below ``slack_tension``) or has fewer than three records with a touchdown."""
+    slack_tension = positive("slack_tension", slack_tension, TouchdownError)
+    m = np.asarray(mask, bool) & np.isfinite(series["touchdown_s"]) & np.isfinite(series["sigma"])
+    if m.sum() < 3:
+        return {"touchdown_speed": None, "sigma": None, "criterion": None, "records": int(m.sum())}
+    speed = float(contact_points.window_speed(series["t"][m], series["touchdown_s"][m], degree=1)[0])
+    sigma = float(np.median(series["sigma"][m]))
+    crit = abs(speed) / math.sqrt(sigma) if sigma > slack_tension else None
+    return {"touchdown_speed": speed, "sigma": sigma, "criterion": crit, "records": int(m.sum())}
+
+
+def smooth_touchdown_balance(curvature, sigma, speed):
+    """kappa (sigma- - mu ds0/dt^2) / (mu g) (mu = g = 1): 1 at any smooth touchdown, steady or not.
+
+    Where the tangent is continuous the material velocity is too, so a point at arclength xi
+    above the touchdown sits at y = kappa xi^2/2 + O(xi^3) with xi = s - s0(t); at xi = 0 its
+    vertical acceleration is kappa ds0/dt^2 (the terms in d/dt of kappa and in s0'' vanish with
+    y and its slope there), and the vertical balance mu y'' = d/ds(sigma dy/ds) - mu g reads
+    mu kappa ds0/dt^2 = sigma- kappa - mu g.  This is the paper's steady catenary
+    sigma = mu T2^2 - g.n/kappa at the touchdown, where n points up, and it holds unsteady because
+    the laid part accelerates only along the floor.  Hence sigma- > mu ds0/dt^2: a smooth
+    touchdown never meets the kink criterion.  Elementwise; NaN where an input is."""
+    k, s, v = (np.asarray(a, float) for a in (curvature, sigma, speed))
+    return k * (s - v * v)
+
+
+def lock_onset(speeds: Sequence[float], criteria: Sequence[float | None], level: float) -> float | None:
+    """The lowering speed from which the band's criterion stays at or above ``level`` at every
+    faster speed (a slack band, None, counts as above: the touchdown has passed the lock), read
+    linearly between the last speed below ``level`` and the next; the slowest speed if none is
+    below; None if the fastest taut one is below."""
+    level = positive("level", level, TouchdownError)
+    xs, ys = [float(x) for x in speeds], [None if y is None else float(y) for y in criteria]
+    below = [i for i, y in enumerate(ys) if y is not None and y < level]
+    if not below:
+        return xs[0] if xs else None
+    i = below[-1]
+    if i == len(xs) - 1:
+        return None
+    a, b = ys[i], ys[i + 1]
+    if b is None:  # the next speed is slack: the lock starts no later than there
+        return xs[i + 1]
+    return float(xs[i] + (level - a) * (xs[i + 1] - xs[i]) / (b - a))

@@ -13,8 +13,8 @@ at a fixed x, is moved:
 
 Units: lengths a, times sqrt(a/g), forces mu g a; so a = g = mu = 1 at the start.  Measured at
 every record at the touchdown (:mod:`replicate.chain_scenes.contact_points`): the tangent jump over a fixed
-window, the floor's concentrated reaction, sigma- on the suspended side, ds0/dt, and the kink
-criterion |ds0/dt| / sqrt(sigma-/mu).
+window, the curvature there, the floor's concentrated reaction, sigma- on the suspended side, ds0/dt,
+and the kink criterion |ds0/dt| / sqrt(sigma-/mu).
 """
 
 from __future__ import annotations
@@ -185,7 +185,7 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
     h = m.h
     weight = m.mass * m.gravity
     interval = float(t[1] - t[0]) if len(t) > 1 else 1.0
-    keys = ("touchdown_x", "touchdown_s", "jump", "bend", "force", "sigma")
+    keys = ("touchdown_x", "touchdown_s", "jump", "bend", "curvature", "force", "sigma")
     out = {k: np.full(len(t), np.nan) for k in keys}
     for k in range(len(t)):
         air = np.nonzero(x[k, :, 1] > 1e-9)[0]
@@ -196,6 +196,7 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
         out["touchdown_s"][k] = node * h
         out["jump"][k] = contact_points.contact_angle(x[k], node, 1, window, h)
         out["bend"][k] = contact_points.bend_length_or_nan(x[k], node, 1, window, h)
+        out["curvature"][k] = contact_points.contact_curvature(x[k], node, 1, window, h)
         out["force"][k] = contact_points.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
         out["sigma"][k] = contact_points.airborne_tension(tension[k], node, 1, window, h)
     out["t"] = np.asarray(t, float)

@@ -3,7 +3,10 @@
 - ``threshold``: the lines' thresholds (kinks, the criterion, slack) against N, dt and the
   protocol's axes (initial height, length, ramp time), with this project's quasi-static estimate;
 - ``records``: every measuring record's floor reaction against the criterion
-  |s0'|/sqrt(sigma-/mu), with ``reaction_min`` and c = 1 (the test of ``projection_momentum``).
+  |s0'|/sqrt(sigma-/mu), with ``reaction_min`` and c = 1 (the test of ``projection_momentum``);
+- ``state``: each line's band state against the lowering speed (from the tally): its criterion,
+  with c = 1, ``lock_level`` and this project's quasi-static estimate c = V (h + a)/L_s, and the
+  smooth-touchdown balance kappa (sigma- - mu s0'^2)/(mu g), 1 where the touchdown is smooth.
 """
 
 from __future__ import annotations
@@ -18,7 +21,8 @@ from replicate.infra.provenance import read_csv, read_json
 from .common import plt, save
 
 KEYS = (("threshold", "kinks (reaction)", "o"), ("criterion_threshold", "criterion c > 1", "s"),
-        ("slack_threshold", "slack touchdown", "^"))
+        ("slack_threshold", "slack touchdown", "^"), ("lock_onset", "lock onset", "D"))
+SHORT = {"initial_height": "h0", "length": "L", "ramp_time": "T", "N": "N", "dt": "dt"}
 XLIM, YLIM = (1e-2, 1e2), (1e-5, 10.0)  # the records' criterion and |P.N| drawn within these
 AXES = (("N", "N (links)"), ("dt", r"dt / $\sqrt{a/g}$"), ("initial_height", "initial height h0 / a"),
         ("length", "length L / a"), ("ramp_time", r"ramp time / $\sqrt{a/g}$"))
@@ -26,7 +30,8 @@ AXES = (("N", "N (links)"), ("dt", r"dt / $\sqrt{a/g}$"), ("initial_height", "in
 
 def plot_all(inputs, figures: Mapping[str, str | Path]) -> list[Path]:
     summary = read_json(inputs.summary)
-    return [_thresholds(summary, figures["threshold"]), _records(inputs.records, summary, figures["records"])]
+    return [_thresholds(summary, figures["threshold"]), _records(inputs.records, summary, figures["records"]),
+            _state(inputs.tally, summary, figures["state"])]
 
 
 def _thresholds(s: dict, path) -> Path:
@@ -72,5 +77,42 @@ def _records(records_csv, s: dict, path) -> Path:
     ax.set_xlabel(r"$|\dot s_0| / \sqrt{\sigma^-/\mu}$")
     ax.set_ylabel(r"$|P\cdot N|$ / $\mu g a$")
     ax.legend(fontsize=7)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def _state(tally_csv, s: dict, path) -> Path:
+    cfg = s["provenance"]["config"]
+    th = cfg["thresholds"]
+    fixed = {**{a: cfg[a]["fixed"] for a in ("initial_height", "length", "ramp_time")}, "N": cfg["n_fixed"],
+             "dt": cfg["dt_fixed"]}
+    c, _, _ = read_csv(tally_csv)
+    band = np.array([r == "band" for r in c["records"]])
+    keys = ("initial_height", "length", "ramp_time", "N", "dt")
+    lines = sorted({tuple(float(c[k][i]) for k in keys) for i in np.nonzero(band)[0]})
+    fig, axs = plt.subplots(1, 2, figsize=(10.0, 3.4))
+    for j, line in enumerate(lines):
+        rows = [i for i in np.nonzero(band)[0] if tuple(float(c[k][i]) for k in keys) == line]
+        rows.sort(key=lambda i: c["speed"][i])
+        v = np.array([c["speed"][i] for i in rows], float)
+        off = [f"{SHORT[k]} = {x:g}" for k, x in zip(keys, line, strict=True) if x != fixed[k]]
+        label = ", ".join(off) or "the fixed line"
+        style = dict(marker="o", ms=3, lw=0.9, color=plt.cm.tab20(j % 20), label=label)
+        axs[0].plot(v, np.array([c["band_criterion"][i] for i in rows], float), **style)
+        axs[1].plot(v, np.array([c["balance"][i] for i in rows], float), **style)
+    vq = np.linspace(0.0, max(cfg["speeds"]), 50)
+    h = cfg["measure_height"]
+    axs[0].plot(vq, vq * (h + 1.0) / np.sqrt(h * (h + 2.0)), "k--", lw=0.8, label="quasi-static estimate")
+    axs[0].axhline(1.0, color="k", lw=0.8)
+    axs[0].axhline(th["lock_level"], color="k", ls=":", lw=0.8, label="lock_level")
+    axs[0].set_ylim(0.0, 1.6)
+    axs[0].set_ylabel(r"band's $|\dot s_0| / \sqrt{\sigma^-/\mu}$")
+    axs[1].axhline(1.0, color="k", lw=0.8, label="smooth touchdown")
+    axs[1].axhline(0.0, color="k", ls=":", lw=0.8)
+    axs[1].set_ylim(-0.6, 1.6)
+    axs[1].set_ylabel(r"$\kappa(\sigma^- - \mu \dot s_0^2)/\mu g$, band median")
+    for ax in axs:
+        ax.set_xlabel(r"lowering speed / $\sqrt{g a}$")
+    axs[0].legend(fontsize=6, ncol=2)
     fig.tight_layout()
     return save(fig, path)

@@ -35,6 +35,12 @@ THRESHOLD_COLUMNS = {
     "noise_floor": FORCE + " (99 % of |P.N| on the slowly lowered line; empty off the fixed line)",
     "sigma_median": FORCE + " (sigma- over the measuring records, median over the speeds; H = 1)",
     "surge_period_at_measuring_height": "sqrt(a/g) (the laid part's surge on the catenary, this project's estimate)",
+    "lock_onset": SPEED + " (the band's criterion at or above lock_level from here up; measured)",
+    "criterion_locked": "1 (the band's criterion, median over the speeds from the lock onset up, slack bands apart)",
+    "sigma_locked": FORCE + " (the band's sigma-, median over the same speeds)",
+    "touchdown_speed_locked": SPEED + " (the band's |ds0/dt|, median over the same speeds)",
+    "balance_smooth": "1 (kappa (sigma- - mu s0'^2) / mu g, median over the speeds below the lock: 1 if smooth)",
+    "balance_locked": "1 (the same over the speeds from the lock onset up)",
     "wall_time_s": "s",
 }
 TALLY_COLUMNS = {
@@ -42,7 +48,12 @@ TALLY_COLUMNS = {
     "speed": SPEED, "records": "1 (band: the measuring records; all: every record of the run)",
     **{k: "1 (records)" for k in COUNTS},
     "kinked_fraction": "1 (of taut records)", "criterion_fraction": "1 (of taut records)",
+    "band_touchdown_speed": SPEED + " (ds0/dt, one slope over the band; band rows only)",
+    "band_sigma": FORCE + " (sigma-, the band's median; band rows only)",
+    "band_criterion": "1 (|ds0/dt| / sqrt(sigma-/mu) of the band's state; empty if slack; band rows only)",
+    "balance": "1 (kappa (sigma- - mu s0'^2) / mu g, the band's median; 1 at a smooth touchdown; band rows only)",
 }
+BAND_KEYS = {"band_touchdown_speed": "touchdown_speed", "band_sigma": "sigma", "band_criterion": "criterion"}
 
 
 def sweep(params: dict):
@@ -81,7 +92,11 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
         r = lt.lower(line, n_links, dt, v, ramp_time, params["measure_height"], params["band"],
                      params["record_dt"], params["max_halvings"])
         s, wall = r["series"], wall + r["wall_time_s"]
-        row = {"speed": v, "control": v == params["slow_speed"] and fixed, "wall_time_s": r["wall_time_s"],
+        state = lt.band_state(s, s["in_band"], th["slack_tension"])
+        speed = np.nan if state["touchdown_speed"] is None else state["touchdown_speed"]
+        row = {"band_state": state,
+               "balance": _median(lt.smooth_touchdown_balance(s["curvature"], s["sigma"], speed)[s["in_band"]]),
+               "speed": v, "control": v == params["slow_speed"] and fixed, "wall_time_s": r["wall_time_s"],
                "band": lt.tally_of(s, s["in_band"], th["reaction_min"], th["slack_tension"]),
                "all": lt.tally_of(s, np.ones(len(s["t"]), bool), th["reaction_min"], th["slack_tension"]),
                "criterion_median": _median(s["criterion"][s["in_band"]]),
@@ -105,7 +120,8 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
            "noise_floor": next((p["noise_floor"] for p in per if p["control"]), None),
            "sigma_median": _median([p["sigma_median"] for p in grid if p["sigma_median"] is not None]),
            "surge_period_at_measuring_height": lt.surge_period(params["measure_height"], length),
-           "surge_period_at_start": lt.surge_period(h0, length)}
+           "surge_period_at_start": lt.surge_period(h0, length),
+           **_lock(grid, per, th["lock_level"], th["locked_slack_max"])}
     cols = {k: np.concatenate([r[k] for r in rec]) for k in RECORD_COLUMNS if k not in LINE_KEYS}
     n = len(cols["speed"])
     cols.update({k: np.full(n, out[k], float) for k in LINE_KEYS})
@@ -113,6 +129,25 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
 
 
 LINE_KEYS = ("N", "dt", "initial_height", "length", "ramp_time")
+
+
+def _lock(grid: list[dict], per: list[dict], level: float, slack_max: float) -> dict:
+    """The lock onset over the grid (:func:`lt.lock_onset` of the bands' criteria), the locked
+    state (medians over the grid's bands from the onset up with at most ``slack_max`` of their
+    records slack) and the smooth-touchdown balance below the onset (the slow control included)
+    and over the locked bands."""
+    onset = lt.lock_onset([p["speed"] for p in grid], [p["band_state"]["criterion"] for p in grid], level)
+    locked = [p for p in grid if onset is not None and p["speed"] >= onset and p["band_state"]["criterion"] is not None
+              and (_slack(p["band"]) or 0.0) <= slack_max]
+    smooth = [p for p in per if p["band_state"]["criterion"] is not None and p["band_state"]["criterion"] < level
+              and (onset is None or p["speed"] < onset)]
+    def med(rows, key):
+        return _median([abs(p["band_state"][key]) for p in rows])
+    return {"lock_onset": onset, "criterion_locked": med(locked, "criterion"), "sigma_locked": med(locked, "sigma"),
+            "touchdown_speed_locked": med(locked, "touchdown_speed"),
+            "balance_smooth": _median([p["balance"] for p in smooth if p["balance"] is not None]),
+            "balance_locked": _median([p["balance"] for p in locked if p["balance"] is not None]),
+            "smooth_speeds": [p["speed"] for p in smooth], "locked_speeds": [p["speed"] for p in locked]}
 
 
 def threshold_runs(params: dict, records_csv, out_json) -> dict:
@@ -129,6 +164,19 @@ def threshold_runs(params: dict, records_csv, out_json) -> dict:
     write_csv(records_csv, cols, RECORD_COLUMNS, prov)
     write_json(out_json, {"lines": lines, "wall_time_s": wall}, prov)
     return {"lines": lines}
+
+
+def _resolution(st) -> float | None:
+    """The larger of the last changes in N and in dt relative to the finest value: how finely the
+    numerics pin it (None without a finest value or a change)."""
+    ch = [abs(c) for c in (st.change_in_n, st.change_in_dt) if c is not None]
+    return max(ch) / abs(st.finest) if ch and st.finest else None
+
+
+def _spread_of(values) -> dict:
+    """The median, least and largest of the lines' values that exist, and how many there are."""
+    v = [x for x in values if x is not None]
+    return {"median": _median(v), "min": min(v) if v else None, "max": max(v) if v else None, "lines": len(v)}
 
 
 def _slack(t: dict) -> float | None:
@@ -168,13 +216,15 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     write_csv(out_csv, {k: [qs if k == "quasi_static_threshold" else x[k] for x in lines]
                         for k in THRESHOLD_COLUMNS}, THRESHOLD_COLUMNS, prov)
     rows = [{**{a: x[a] for a in ("initial_height", "length", "ramp_time", "N", "dt")}, "speed": p["speed"],
-             "records": which, **{k: p[which][k] for k in (*COUNTS, "kinked_fraction", "criterion_fraction")}}
+             "records": which, **{k: p[which][k] for k in (*COUNTS, "kinked_fraction", "criterion_fraction")},
+             **{k: p["band_state"][v] if which == "band" else None for k, v in BAND_KEYS.items()},
+             "balance": p["balance"] if which == "band" else None}
             for x in lines for p in x["speeds"] for which in ("band", "all")]
     write_csv(tally_csv, {k: [r[k] for r in rows] for k in TALLY_COLUMNS}, TALLY_COLUMNS, prov)
     sw, gate = sweep(params), Gate(**params["refinement"])
     out = {"quasi_static_threshold": qs, "wall_time_s": wall, "lines": len(lines),
            "runs": sum(len(x["speeds"]) for x in lines)}
-    for key in ("threshold", "criterion_threshold", "slack_threshold"):
+    for key in ("threshold", "criterion_threshold", "slack_threshold", "lock_onset", "criterion_locked"):
         def q(x, key=key):
             return x[key]
 
@@ -187,10 +237,14 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
                     "by_n": {str(x["N"]): x[key] for x in sw.along(lines, "N")},
                     "by_dt": {str(x["dt"]): x[key] for x in sw.along(lines, "dt")},
                     "across": across,
-                    "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES}}
+                    "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES},
+                    "resolution": _resolution(st)}
     fixed_line = sw.along(lines, "N")[[x["N"] for x in sw.along(lines, "N")].index(params["n_fixed"])]
     out["fixed_line"] = {k: fixed_line[k] for k in (*LINE_KEYS, "sigma_median", "surge_period_at_measuring_height",
-                                                    "surge_period_at_start", "kinked_fraction_max")}
+                                                    "surge_period_at_start", "kinked_fraction_max", "lock_onset",
+                                                    "criterion_locked", "sigma_locked", "touchdown_speed_locked",
+                                                    "balance_smooth", "balance_locked", "smooth_speeds",
+                                                    "locked_speeds")}
     out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
                                      default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
@@ -198,6 +252,8 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["fixed_line"]["fastest"] = {k: fastest[k] for k in ("speed", "jump_deg_median", "sigma_median")}
     out["fixed_line"]["fastest"]["slack_fraction"] = _slack(fastest["band"])
     out["sigma_median_across"] = {a: {f"{x[a]:g}": x["sigma_median"] for x in sw.along(lines, a)} for a in AXES}
+    out["sigma_locked_across"] = {a: {f"{x[a]:g}": x["sigma_locked"] for x in sw.along(lines, a)} for a in AXES}
+    out["balance"] = {w: _spread_of([x[f"balance_{w}"] for x in lines]) for w in ("smooth", "locked")}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
     out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
@@ -228,21 +284,29 @@ def _verdict(records: dict, spreads: dict, found: bool, th: dict, claim_th: dict
 def threshold_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> dict:
     """The lowering-threshold claim (``claim_th``: config ``claims.lowering_threshold``) and its
     control, the line lowered slowly at ``slow_speed``."""
-    t = s["threshold"]
-    call, flags = _verdict(s["records"]["band"], t["spread"], t["finest"] is not None and
+    t, lock = s["threshold"], s["lock_onset"]
+    call, flags = _verdict(s["records"]["band"], lock["spread"], lock["finest"] is not None and
                            s["noise_floor"]["below_reaction_min"], th, claim_th)
-    ctrl_call, ctrl_flags = _verdict(s["control"], t["spread"], False, th, claim_th)
+    ctrl_call, ctrl_flags = _verdict(s["control"], lock["spread"], False, th, claim_th)
     measured = {"threshold": t["finest"], "criterion_threshold": s["criterion_threshold"]["finest"],
                 "N": t["N"], "dt": t["dt"], "quasi_static_threshold": s["quasi_static_threshold"],
                 "slack_threshold": s["slack_threshold"]["finest"],
                 "spread": t["spread"], "criterion_spread": s["criterion_threshold"]["spread"],
                 "slack_spread": s["slack_threshold"]["spread"],
-                "records": s["records"]["band"], "noise_floor": s["noise_floor"]["max"], **flags}
+                "records": s["records"]["band"], "noise_floor": s["noise_floor"]["max"],
+                "lock_onset": s["lock_onset"]["finest"], "lock_onset_spread": s["lock_onset"]["spread"],
+                "lock_onset_resolution": s["lock_onset"]["resolution"],
+                "criterion_locked": s["criterion_locked"]["finest"],
+                "criterion_locked_by_n": s["criterion_locked"]["by_n"],
+                "criterion_locked_spread": s["criterion_locked"]["spread"],
+                "smooth_touchdown_balance": s["balance"], **flags}
     keys = {"claims.lowering_threshold.independence_rel": claim_th["independence_rel"],
             "claims.lowering_threshold.violation_max": claim_th["violation_max"],
             "lowering_threshold.thresholds.reaction_min": th["reaction_min"],
             "lowering_threshold.thresholds.slack_tension": th["slack_tension"],
-            "lowering_threshold.thresholds.kinked_level": th["kinked_level"]}
+            "lowering_threshold.thresholds.kinked_level": th["kinked_level"],
+            "lowering_threshold.thresholds.lock_level": th["lock_level"],
+            "lowering_threshold.thresholds.locked_slack_max": th["locked_slack_max"]}
     ctrl = cl.control(f"the line lowered slowly (V = {s['control']['speed']:g} sqrt(g a)), where no kink can form",
                       {**s["control"], **ctrl_flags}, ctrl_call)
     return {"lowering-threshold": cl.entry(measured, keys, call, ctrl, inputs)}
