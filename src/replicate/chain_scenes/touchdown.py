@@ -181,24 +181,39 @@ def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, recor
 
 
 def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
-    """The touchdown (the floor node before the first airborne one) at every record."""
+    """The touchdown (the floor node before the first airborne one) at every record: the
+    readings of :mod:`replicate.chain_scenes.contact_points` (airborne side toward +s), all
+    records at once where the windows lie inside the chain (:func:`_readings`), one at a time
+    through the scalar functions elsewhere and wherever a reading is not finite (they raise)."""
     h = m.h
     weight = m.mass * m.gravity
     interval = float(t[1] - t[0]) if len(t) > 1 else 1.0
     keys = ("touchdown_x", "touchdown_s", "jump", "bend", "curvature", "force", "sigma")
     out = {k: np.full(len(t), np.nan) for k in keys}
-    for k in range(len(t)):
-        air = np.nonzero(x[k, :, 1] > 1e-9)[0]
-        if air.size == 0 or air[0] == 0:
-            continue  # no touchdown: all on the floor, or the tensioned end lifted
-        node = int(air[0]) - 1  # the last floor node
-        out["touchdown_x"][k] = x[k, node, 0]
-        out["touchdown_s"][k] = node * h
-        out["jump"][k] = contact_points.contact_angle(x[k], node, 1, window, h)
-        out["bend"][k] = contact_points.bend_length_or_nan(x[k], node, 1, window, h)
-        out["curvature"][k] = contact_points.contact_curvature(x[k], node, 1, window, h)
-        out["force"][k] = contact_points.floor_reaction(impulse[k], interval, node, 1, window, h, weight)
-        out["sigma"][k] = contact_points.airborne_tension(tension[k], node, 1, window, h)
+    x, tension, impulse = np.asarray(x, float), np.asarray(tension, float), np.asarray(impulse, float)
+    air = x[:, :, 1] > 1e-9
+    first = np.argmax(air, axis=1)  # the first airborne node (0 if none, or the tensioned end lifted)
+    has = air.any(axis=1) & (first > 0)
+    node = first - 1
+    rows = np.nonzero(has)[0]
+    out["touchdown_x"][rows] = x[rows, node[rows], 0]
+    out["touchdown_s"][rows] = node[rows] * h
+    n_links = x.shape[1] - 1
+    m_win, m_bend, m_floor = max(2, round(window / h)), max(2, round(2.0 * window / h)), max(1, round(window / h))
+    inside = has & (node + m_bend <= n_links) & (node >= m_floor)
+    fast = np.nonzero(inside)[0]
+    if fast.size:
+        r = _readings(x[fast], tension[fast], impulse[fast], node[fast], h, m_win, m_bend, m_floor, weight, interval)
+        for k, v in r.items():
+            out[k][fast] = v
+    finite = np.logical_and.reduce([np.isfinite(out[k]) for k in ("jump", "curvature", "force", "sigma")])
+    for k in np.nonzero(has & ~(inside & finite))[0]:
+        nd = int(node[k])
+        out["jump"][k] = contact_points.contact_angle(x[k], nd, 1, window, h)
+        out["bend"][k] = contact_points.bend_length_or_nan(x[k], nd, 1, window, h)
+        out["curvature"][k] = contact_points.contact_curvature(x[k], nd, 1, window, h)
+        out["force"][k] = contact_points.floor_reaction(impulse[k], interval, nd, 1, window, h, weight)
+        out["sigma"][k] = contact_points.airborne_tension(tension[k], nd, 1, window, h)
     out["t"] = np.asarray(t, float)
     out["speed"] = contact_points.material_speed(out["t"], out["touchdown_s"], span=3)
     sig = np.maximum(out["sigma"], 0.0)
@@ -206,3 +221,39 @@ def measure(m: ChainModel, t, x, tension, impulse, window: float) -> dict:
         out["criterion"] = np.abs(out["speed"]) / np.sqrt(sig)
     out["force_predicted"] = -(sig - out["speed"] ** 2) * np.sin(out["jump"])
     return out
+
+
+def _line_fit(s: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Least-squares slope and intercept of each row of ``y`` against ``s``."""
+    ds = s - s.mean()
+    slope = (y - y.mean(axis=1, keepdims=True)) @ ds / (ds @ ds)
+    return slope, y.mean(axis=1) - slope * s.mean()
+
+
+def _readings(x, tension, impulse, node, h, m_win, m_bend, m_floor, weight, interval, min_angle=0.035) -> dict:
+    """The contact_points readings at ``node`` of each record, for records whose windows lie
+    inside the chain: the same arithmetic as contact_angle, bend_length, contact_curvature,
+    airborne_tension and floor_reaction, over all records at once (NaN where bend_length finds no
+    bend or no finite length)."""
+    rows = np.arange(len(node))[:, None]
+    ks = node[:, None] + np.arange(m_bend)
+    d = x[rows, ks + 1] - x[rows, ks]
+    angle = np.unwrap(np.arctan2(d[:, :, 1], d[:, :, 0]), axis=1)
+    s_mid = (np.arange(m_bend) + 0.5) * h
+    jump = angle[:, :m_win].mean(axis=1)
+    curvature, _ = _line_fit(s_mid[:m_win], angle[:, :m_win])
+    _, sigma = _line_fit(s_mid[:m_win], tension[rows, ks[:, :m_win]])
+    floor = node[:, None] - np.arange(m_floor + 1)
+    force = (impulse[rows, floor].sum(axis=1) - weight[floor].sum(axis=1) * interval) / interval
+    bend = np.full(len(node), np.nan)
+    if m_bend > m_win:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            beyond = angle[:, m_win:].mean(axis=1)
+            frac = np.column_stack([np.zeros(len(node)), angle / beyond[:, None]])
+            s = np.r_[0.0, s_mid]
+            i = np.argmax(frac >= 0.5, axis=1)
+            fi, fj = frac[np.arange(len(node)), i - 1], frac[np.arange(len(node)), i]
+            val = s[i - 1] + (0.5 - fi) * (s[i] - s[i - 1]) / (fj - fi)
+        ok = (np.abs(beyond) >= min_angle) & np.isfinite(val)
+        bend[ok] = val[ok]
+    return {"jump": jump, "bend": bend, "curvature": curvature, "force": force, "sigma": sigma}
