@@ -206,6 +206,22 @@ lt_lock_length: {source: lowering/threshold_summary.json#lock_onset.across.lengt
 lt_lock_ramp: {source: lowering/threshold_summary.json#lock_onset.across.ramp_time, format: .3f}
 lt_lock_spread: {source: lowering/threshold_summary.json#lock_onset.spread, format: .3f}
 lt_lock_resolution: {source: lowering/threshold_summary.json#lock_onset.resolution, format: .3f}
+lt_lock_resolution_grid: {source: lowering/threshold_summary.json#lock_onset.resolution_with_grid, format: .3f}
+lt_lock_bracket_half: {source: lowering/threshold_summary.json#lock_onset.bracket_half_rel, format: .3f}
+lt_lock_rise: {source: lowering/threshold_summary.json#lock_onset.rise.median, format: .2f}
+lt_lock_rise_min: {source: lowering/threshold_summary.json#lock_onset.rise.min, format: .2f}
+lt_lock_rise_max: {source: lowering/threshold_summary.json#lock_onset.rise.max, format: .2f}
+lt_above_one: lowering/threshold_summary.json#lock_onset.taut_bands_above_one
+lt_above_one_lines: lowering/threshold_summary.json#lock_onset.lines_with_taut_bands_above_one
+lt_crit_locked_resolution: {source: lowering/threshold_summary.json#criterion_locked.resolution, format: .3f}
+lt_bal_bands_p10: {source: lowering/threshold_summary.json#balance.smooth.bands.p10, format: .2f}
+lt_bal_bands_p50: {source: lowering/threshold_summary.json#balance.smooth.bands.p50, format: .2f}
+lt_bal_bands_p90: {source: lowering/threshold_summary.json#balance.smooth.bands.p90, format: .2f}
+lt_bal_bands_count: lowering/threshold_summary.json#balance.smooth.bands.count
+lt_bal_locked_bands_p10: {source: lowering/threshold_summary.json#balance.locked.bands.p10, format: .2f}
+lt_bal_locked_bands_p50: {source: lowering/threshold_summary.json#balance.locked.bands.p50, format: .2f}
+lt_bal_locked_bands_p90: {source: lowering/threshold_summary.json#balance.locked.bands.p90, format: .2f}
+lt_bal_locked_bands_count: lowering/threshold_summary.json#balance.locked.bands.count
 lt_crit_resolution: {source: lowering/threshold_summary.json#criterion_threshold.resolution, format: .3f}
 lt_lock_level: {source: lowering/threshold_summary.json#provenance.config.thresholds.lock_level, format: g}
 lt_locked_slack_max: {source: lowering/threshold_summary.json#provenance.config.thresholds.locked_slack_max, format: g}
@@ -216,13 +232,8 @@ lt_crit_locked_spread: {source: lowering/threshold_summary.json#criterion_locked
 lt_sigma_locked: {source: lowering/threshold_summary.json#fixed_line.sigma_locked, format: .2f}
 lt_sigma_locked_length: {source: lowering/threshold_summary.json#sigma_locked_across.length, format: .2f}
 lt_sdot_locked: {source: lowering/threshold_summary.json#fixed_line.touchdown_speed_locked, format: .2f}
-lt_bal_smooth: {source: lowering/threshold_summary.json#balance.smooth.median, format: .2f}
 lt_bal_smooth_min: {source: lowering/threshold_summary.json#balance.smooth.min, format: .2f}
 lt_bal_smooth_max: {source: lowering/threshold_summary.json#balance.smooth.max, format: .2f}
-lt_bal_locked: {source: lowering/threshold_summary.json#balance.locked.median, format: .2f}
-lt_bal_locked_min: {source: lowering/threshold_summary.json#balance.locked.min, format: .2f}
-lt_bal_locked_max: {source: lowering/threshold_summary.json#balance.locked.max, format: .2f}
-lt_bal_lines: lowering/threshold_summary.json#balance.smooth.lines
 lt_above: lowering/threshold_summary.json#records.band.above
 lt_below: lowering/threshold_summary.json#records.band.below
 lt_slack_records: lowering/threshold_summary.json#records.band.slack
@@ -245,6 +256,7 @@ lt_tol: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thre
 lt_violation_max: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.violation_max]', format: g}
 cl_lt2_independent: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independent, style: yesno}
 cl_lt2_follows: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.reactions_follow_criterion, style: yesno}
+cl_lt2_resolved: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independence_resolved, style: yesno}
 bubble_smooth_narrowing: {source: bubble/summary.json#provenance.config.thresholds.smooth_narrowing, format: .2f}
 vsw_length: {source: vibration/sweep.json#provenance.config.line.length, format: g}
 vsw_height: {source: vibration/sweep.json#provenance.config.line.height, format: g}
@@ -493,7 +505,7 @@ cl_lt_above: {source: lowering/threshold_summary.json#claims.lowering-threshold.
 cl_lt_below: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.records.reaction_given_below, format: .3f}
 cl_lt_lock: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset, format: .3f}
 cl_lt_lock_spread: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset_spread, format: .3f}
-cl_lt_lock_resolution: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset_resolution, format: .3f}
+cl_lt_lock_resolution_grid: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.lock_onset_resolution_with_grid, format: .3f}
 cl_lt_crit_locked: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.criterion_locked, format: .3f}
 cl_lt_bal_smooth: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.smooth_touchdown_balance.smooth.median, format: .2f}
 cl_lt_bal_locked: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.smooth_touchdown_balance.locked.median, format: .2f}

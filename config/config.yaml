@@ -103,7 +103,7 @@ lowering_threshold:            # the line lowered from rest, its speed ramped to
   line: {fairlead: 2.0, window: 0.05}   # the fairlead's x; the touchdown's window (arclength)
   measure_height: 1.0          # the touchdown is measured as the fairlead passes a/h = 1 ...
   band: 0.1                    # ... within this of that height, long after the ramp has ended
-  speeds: [0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8, 0.9, 1.0, 1.1]   # the grid of lowering speeds, sqrt(g a), rising
+  speeds: [0.4, 0.5, 0.52, 0.54, 0.56, 0.58, 0.6, 0.62, 0.64, 0.66, 0.7, 0.8, 0.9, 1.0, 1.1]   # rising, sqrt(g a); finer where the lock sets in
   slow_speed: 0.3              # the slowly lowered line: the reaction's noise floor and the claim's control
   # the protocol's axes, each a series through the fixed line (values, fixed)
   initial_height: {values: [2.6, 3.0, 3.4], fixed: 3.0}   # the fairlead's height at rest, a
@@ -114,7 +114,7 @@ lowering_threshold:            # the line lowered from rest, its speed ramped to
                                # (99 % of |P.N| on the slowly lowered line: 0.020 at N = 225, 0.011 at 450, 0.007 at 900)
     slack_tension: 0.05        # a record with sigma- at or below this (mu g a) is slack: apart, never a kink
     kinked_level: 0.5          # a line's threshold: the speed at which this fraction of its taut measuring records is kinked
-    lock_level: 0.8            # a line's lock onset: the speed from which its band's criterion stays at or above this
+    lock_level: 0.8            # a line's lock onset: the speed at which its band's criterion first rises through this
     locked_slack_max: 0.05     # the locked state: read over the bands from the onset up with at most this share slack
 
 vibration:                     # a line's fairlead moved up and down (Gobat & Grosenbaugh 2001)

@@ -92,7 +92,7 @@ headlines:
 - id: lowering-smooth-touchdown-balance
   description: >-
     kappa (sigma- - mu s0'^2) / mu g at the lowered line's touchdown below the lock, median over the lines: 1 at
-    any smooth touchdown (replicate.chain_scenes.lowering_threshold.smooth_touchdown_balance; measured 0.95 at ci)
+    any smooth touchdown (replicate.chain_scenes.lowering_threshold.smooth_touchdown_balance; measured 0.98 at ci)
   source: lowering/threshold_summary.json#balance.smooth.median
   expected: 1.0
   tolerance: {abs: 0.2}

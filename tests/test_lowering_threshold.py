@@ -150,19 +150,37 @@ def test_the_band_state_reads_one_slope_and_the_median_tension():
     assert st["criterion"] == pytest.approx(st["touchdown_speed"] / 0.7)
     slack = {**s, "sigma": np.full(21, 0.01)}
     assert lt.band_state(slack, np.ones(21, bool), 0.05)["criterion"] is None
+    assert lt.band_state(slack, np.ones(21, bool), 0.05)["slack"] is True
+    assert st["slack"] is False
     few = lt.band_state(s, np.arange(21) < 2, 0.05)
     assert few["criterion"] is None
+    assert few["slack"] is None
     assert few["records"] == 2
 
 
-def test_the_lock_onset_is_read_below_the_last_speed_under_the_level():
-    assert lt.lock_onset([0.4, 0.5, 0.6, 0.7], [0.5, 0.2, 0.9, 0.95], 0.8) == pytest.approx(0.5 + 0.1 * 0.6 / 0.7)
-    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.9, None], 0.8) == 0.4  # never below: locked from the start
-    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.5, None], 0.8) == 0.6  # slack next: no later than there
-    assert lt.lock_onset([0.4, 0.5, 0.6], [0.85, 0.9, 0.7], 0.8) is None  # the fastest below: no lock
-    assert lt.lock_onset([0.4, 0.5, 0.6, 0.7], [0.2, 0.9, 0.5, 0.9], 0.8) == pytest.approx(0.6 + 0.1 * 0.3 / 0.4)
+def _states(*cs):
+    """Band states from criteria: a number, "slack", or None (no state)."""
+    return [{"criterion": None, "slack": None} if c is None else {"criterion": None, "slack": True} if c == "slack"
+            else {"criterion": c, "slack": False} for c in cs]
+
+
+def test_the_lock_onset_is_where_the_criterion_first_rises_through_the_level():
+    got = lt.lock_onset([0.4, 0.5, 0.6, 0.7], _states(0.5, 0.2, 0.9, 0.75), 0.8)  # a dip on the plateau
+    assert got["onset"] == pytest.approx(0.5 + 0.1 * 0.6 / 0.7)
+    assert got["bracket"] == [0.5, 0.6]
+    assert got["rise"] == pytest.approx(0.7)
+    broken = lt.lock_onset([0.4, 0.5, 0.6, 0.7], _states(0.5, "slack", 0.9, 0.95), 0.8)  # slack breaks the grid
+    assert broken["onset"] is None
+    late = lt.lock_onset([0.4, 0.5, 0.6, 0.7], _states(0.5, None, 0.6, 0.9), 0.8)
+    assert late["onset"] == pytest.approx(0.6 + 0.1 * 0.2 / 0.3)
+    for cs, words in (((0.85, 0.5, 0.9), "slowest"), ((0.5, 0.6, 0.7), "rises"), ((0.5, "slack", "slack"), "rises")):
+        got = lt.lock_onset([0.4, 0.5, 0.6], _states(*cs), 0.8)
+        assert got["onset"] is None
+        assert words in got["reason"]
     with pytest.raises(touchdown.TouchdownError, match="level"):
-        lt.lock_onset([0.4], [0.5], 0.0)
+        lt.lock_onset([0.4], _states(0.5), 0.0)
+    with pytest.raises(touchdown.TouchdownError, match="rise"):
+        lt.lock_onset([0.5, 0.4], _states(0.5, 0.9), 0.8)
 
 
 def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
@@ -172,7 +190,8 @@ def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
             "slack_threshold": {"finest": 1.05, "spread": spreads}, "quasi_static_threshold": 0.866,
             "records": {"band": rec}, "noise_floor": {"max": 0.01, "below_reaction_min": floor_ok},
             "control": {"speed": 0.3, "reaction_given_below": 0.0, "reaction_given_above": None},
-            "lock_onset": {"finest": 0.6 if found else None, "spread": spreads, "resolution": 0.01},
+            "lock_onset": {"finest": 0.6 if found else None, "spread": spreads, "resolution": 0.01,
+                           "resolution_with_grid": 0.04},
             "criterion_locked": {"finest": 0.95, "by_n": {}, "spread": spreads},
             "balance": {"smooth": {"median": 1.0}, "locked": {"median": 0.0}}}
 
@@ -194,6 +213,8 @@ def test_the_claim_is_reproduced_only_with_an_independent_threshold_and_reaction
     assert noisy["lowering-threshold"]["call"] == "partly"  # a reaction cut inside the noise decides nothing
     broken = task.threshold_claims(_summary(0.2, 0.6, SPREAD_OK), TH, CLAIM, [])
     assert broken["lowering-threshold"]["call"] == "not reproduced"  # reactions below the criterion
+    flat = task.threshold_claims(_summary(0.03, 0.02, SPREAD_OK), TH, CLAIM, [])  # no more often above than below
+    assert flat["lowering-threshold"]["call"] == "not reproduced"
     assert set(c["thresholds"]) == {"claims.lowering_threshold.independence_rel",
                                     "claims.lowering_threshold.violation_max",
                                     "lowering_threshold.thresholds.reaction_min",
@@ -219,7 +240,7 @@ def _fake_line(run, crit, slack):
               "below_without_reaction": 10, "slack": 2, "no_contact": 0, "taut": 20,
               "kinked_fraction": 0.15, "criterion_fraction": 0.5}
     fixed = (run["initial_height"], run["length"], run["ramp_time"]) == (3.0, 4.5, 2.0)
-    state = {"touchdown_speed": 0.7, "sigma": 0.5, "criterion": 0.99, "records": 20}
+    state = {"touchdown_speed": 0.7, "sigma": 0.5, "criterion": 0.99, "slack": False, "records": 20}
     speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts,
                "jump_deg_median": 70.0, "sigma_median": 0.0, "band_state": state, "balance": 0.05}]
     if fixed:
@@ -270,7 +291,10 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     assert len(tally["speed"]) == 2 * sum(len(x["speeds"]) for x in lines)
     assert tally["band_criterion"][0] == pytest.approx(0.99)
     assert math.isnan(tally["band_criterion"][1])  # band rows only
-    assert task._lock([lines[0]["speeds"][0]], lines[0]["speeds"], 0.8, 0.2)["lock_onset"] == 0.9  # above the level
-    assert s["fixed_line"]["locked_speeds"] == [0.9]
+    lock = task._lock([lines[0]["speeds"][0]], lines[0]["speeds"], 0.8, 0.2)
+    assert lock["lock_onset"] is None  # above the level at the one grid speed: not measured
+    assert "slowest" in lock["lock_reason"]
+    assert s["fixed_line"]["locked_speeds"] == []
+    assert s["balance"]["smooth"]["bands"]["count"] == 5  # the slow control of each line through the fixed protocol
     assert s["fixed_line"]["balance_smooth"] == pytest.approx(0.98)  # the slow control, below the level
-    assert s["balance"]["locked"]["median"] == pytest.approx(0.05)
+    assert s["balance"]["locked"]["median"] is None  # no locked band

@@ -602,7 +602,7 @@ properties:
           slack_tension: {$ref: "#/$defs/positive_number", description: "sigma- at or below this is slack, mu g a"}
           kinked_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a fraction in (0, 1)"}
           lock_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1,
-                       description: "the band's criterion at or above this from the lock onset up, in (0, 1)"}
+                       description: "the lock onset: the band's criterion first rises through this, in (0, 1)"}
           locked_slack_max: {type: number, minimum: 0, maximum: 1,
                              description: "the locked state is read over bands with at most this share slack, in [0, 1]"}
   vibration:

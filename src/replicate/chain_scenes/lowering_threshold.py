@@ -19,12 +19,13 @@ quasi-static estimate, not the paper's.
 A smooth touchdown cannot meet the criterion (:func:`smooth_touchdown_balance`): there
 (sigma- - mu ds0/dt^2) kappa = mu g, so c^2 = 1 - mu g/(sigma- kappa) < 1.  Each run's band is
 therefore also read as one state (:func:`band_state`: the touchdown's material speed as one slope
-over the band, sigma- as its median), and a line's ``lock_onset`` is the speed from which that
-state's criterion stays near 1 (:func:`lock_onset`).
+over the band, sigma- as its median), and a line's ``lock_onset`` is the speed at which that
+state's criterion first rises through a level, onto a plateau just under 1 (:func:`lock_onset`).
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 
@@ -152,16 +153,18 @@ def band_state(series: dict, mask: np.ndarray, slack_tension: float) -> dict:
     """The touchdown's state over the records ``mask`` (the measuring band) as one reading:
     ``touchdown_speed``, ds0/dt as one least-squares slope of s0(t) over the band (a record's own
     speed hops with the nodes, and its square biases the criterion upward), ``sigma``, the median
-    sigma- over the band, and ``criterion``, |ds0/dt| / sqrt(sigma), None where the band is slack
-    (sigma at or below ``slack_tension``) or has fewer than three records with a touchdown."""
+    sigma- over the band, and ``criterion``, |ds0/dt| / sqrt(sigma).  ``slack`` is True where
+    sigma is at or below ``slack_tension`` (the criterion is then None: no wave speed); a band
+    with fewer than three records with a touchdown has no state (all None, ``slack`` None)."""
     slack_tension = positive("slack_tension", slack_tension, TouchdownError)
     m = np.asarray(mask, bool) & np.isfinite(series["touchdown_s"]) & np.isfinite(series["sigma"])
     if m.sum() < 3:
-        return {"touchdown_speed": None, "sigma": None, "criterion": None, "records": int(m.sum())}
+        return {"touchdown_speed": None, "sigma": None, "criterion": None, "slack": None, "records": int(m.sum())}
     speed = float(contact_points.window_speed(series["t"][m], series["touchdown_s"][m], degree=1)[0])
     sigma = float(np.median(series["sigma"][m]))
-    crit = abs(speed) / math.sqrt(sigma) if sigma > slack_tension else None
-    return {"touchdown_speed": speed, "sigma": sigma, "criterion": crit, "records": int(m.sum())}
+    slack = not sigma > slack_tension
+    crit = None if slack else abs(speed) / math.sqrt(sigma)
+    return {"touchdown_speed": speed, "sigma": sigma, "criterion": crit, "slack": slack, "records": int(m.sum())}
 
 
 def smooth_touchdown_balance(curvature, sigma, speed):
@@ -179,20 +182,25 @@ def smooth_touchdown_balance(curvature, sigma, speed):
     return k * (s - v * v)
 
 
-def lock_onset(speeds: Sequence[float], criteria: Sequence[float | None], level: float) -> float | None:
-    """The lowering speed from which the band's criterion stays at or above ``level`` at every
-    faster speed (a slack band, None, counts as above: the touchdown has passed the lock), read
-    linearly between the last speed below ``level`` and the next; the slowest speed if none is
-    below; None if the fastest taut one is below."""
+def lock_onset(speeds: Sequence[float], states: Sequence[dict], level: float) -> dict:
+    """Where the bands' criterion (``states``: :func:`band_state`, one per speed, rising) first
+    rises through ``level``: ``onset``, read linearly between the two grid speeds that bracket the
+    crossing, ``bracket``, those two speeds (the onset lies between them; the criterion may jump
+    there), and ``rise``, the criterion's change across them.  A slack band, or one without a
+    state, breaks the grid where it lies.  ``onset`` is None, with a ``reason``, where the grid
+    does not show the crossing: the slowest band already at or above ``level`` (not measured), or
+    no band rising through it."""
     level = positive("level", level, TouchdownError)
-    xs, ys = [float(x) for x in speeds], [None if y is None else float(y) for y in criteria]
-    below = [i for i, y in enumerate(ys) if y is not None and y < level]
-    if not below:
-        return xs[0] if xs else None
-    i = below[-1]
-    if i == len(xs) - 1:
-        return None
-    a, b = ys[i], ys[i + 1]
-    if b is None:  # the next speed is slack: the lock starts no later than there
-        return xs[i + 1]
-    return float(xs[i] + (level - a) * (xs[i + 1] - xs[i]) / (b - a))
+    xs = [float(x) for x in speeds]
+    if len(xs) != len(states) or any(b <= a for a, b in itertools.pairwise(xs)):
+        raise TouchdownError(f"speeds must rise and come with one band state each, got {xs} and {len(states)} states")
+    crit = [st["criterion"] for st in states]
+    if crit and crit[0] is not None and crit[0] >= level:
+        return {"onset": None, "bracket": None, "rise": None,
+                "reason": "at or above the level at the slowest speed: not measured"}
+    for i in range(len(xs) - 1):
+        a, b = crit[i], crit[i + 1]
+        if a is not None and b is not None and a < level <= b:
+            onset = float(xs[i] + (level - a) * (xs[i + 1] - xs[i]) / (b - a))
+            return {"onset": onset, "bracket": [xs[i], xs[i + 1]], "rise": float(b - a), "reason": None}
+    return {"onset": None, "bracket": None, "rise": None, "reason": "no band's criterion rises through the level"}

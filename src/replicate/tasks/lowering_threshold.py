@@ -35,7 +35,8 @@ THRESHOLD_COLUMNS = {
     "noise_floor": FORCE + " (99 % of |P.N| on the slowly lowered line; empty off the fixed line)",
     "sigma_median": FORCE + " (sigma- over the measuring records, median over the speeds; H = 1)",
     "surge_period_at_measuring_height": "sqrt(a/g) (the laid part's surge on the catenary, this project's estimate)",
-    "lock_onset": SPEED + " (the band's criterion at or above lock_level from here up; measured)",
+    "lock_onset": SPEED + " (the band's criterion first rises through lock_level here; measured)",
+    "lock_bracket_half_rel": "1 (half the grid interval holding the onset, over the onset)",
     "criterion_locked": "1 (the band's criterion, median over the speeds from the lock onset up, slack bands apart)",
     "sigma_locked": FORCE + " (the band's sigma-, median over the same speeds)",
     "touchdown_speed_locked": SPEED + " (the band's |ds0/dt|, median over the same speeds)",
@@ -132,21 +133,35 @@ LINE_KEYS = ("N", "dt", "initial_height", "length", "ramp_time")
 
 
 def _lock(grid: list[dict], per: list[dict], level: float, slack_max: float) -> dict:
-    """The lock onset over the grid (:func:`lt.lock_onset` of the bands' criteria), the locked
-    state (medians over the grid's bands from the onset up with at most ``slack_max`` of their
-    records slack) and the smooth-touchdown balance below the onset (the slow control included)
-    and over the locked bands."""
-    onset = lt.lock_onset([p["speed"] for p in grid], [p["band_state"]["criterion"] for p in grid], level)
-    locked = [p for p in grid if onset is not None and p["speed"] >= onset and p["band_state"]["criterion"] is not None
-              and (_slack(p["band"]) or 0.0) <= slack_max]
+    """The lock onset over the grid (:func:`lt.lock_onset` of the bands' states), the locked
+    state (medians over the grid's taut bands from the onset up with at most ``slack_max`` of
+    their records slack), and the smooth-touchdown balance of each band below the onset (the slow
+    control included) and of the locked bands."""
+    lock = lt.lock_onset([p["speed"] for p in grid], [p["band_state"] for p in grid], level)
+    onset = lock["onset"]
+
+    def taut(p):
+        share = _slack(p["band"])
+        return p["band_state"]["criterion"] is not None and share is not None and share <= slack_max
+
+    locked = [p for p in grid if onset is not None and p["speed"] >= onset and taut(p)]
     smooth = [p for p in per if p["band_state"]["criterion"] is not None and p["band_state"]["criterion"] < level
               and (onset is None or p["speed"] < onset)]
+
     def med(rows, key):
         return _median([abs(p["band_state"][key]) for p in rows])
-    return {"lock_onset": onset, "criterion_locked": med(locked, "criterion"), "sigma_locked": med(locked, "sigma"),
+
+    bracket = lock["bracket"]
+    above_one = [p["speed"] for p in grid if taut(p) and p["band_state"]["criterion"] > 1.0]
+    return {"lock_onset": onset, "lock_bracket": bracket, "lock_reason": lock["reason"], "lock_rise": lock["rise"],
+            "taut_bands_above_one": above_one,
+            "lock_bracket_half_rel": (bracket[1] - bracket[0]) / 2 / onset if bracket else None,
+            "criterion_locked": med(locked, "criterion"), "sigma_locked": med(locked, "sigma"),
             "touchdown_speed_locked": med(locked, "touchdown_speed"),
             "balance_smooth": _median([p["balance"] for p in smooth if p["balance"] is not None]),
             "balance_locked": _median([p["balance"] for p in locked if p["balance"] is not None]),
+            "balance_smooth_bands": [p["balance"] for p in smooth if p["balance"] is not None],
+            "balance_locked_bands": [p["balance"] for p in locked if p["balance"] is not None],
             "smooth_speeds": [p["speed"] for p in smooth], "locked_speeds": [p["speed"] for p in locked]}
 
 
@@ -171,6 +186,15 @@ def _resolution(st) -> float | None:
     numerics pin it (None without a finest value or a change)."""
     ch = [abs(c) for c in (st.change_in_n, st.change_in_dt) if c is not None]
     return max(ch) / abs(st.finest) if ch and st.finest else None
+
+
+def _quantiles(values) -> dict:
+    """The 10th, 50th and 90th percentiles of the values, and how many there are."""
+    v = np.asarray([x for x in values if x is not None], float)
+    if not v.size:
+        return {"p10": None, "p50": None, "p90": None, "count": 0}
+    p10, p50, p90 = (float(q) for q in np.percentile(v, [10, 50, 90]))
+    return {"p10": p10, "p50": p50, "p90": p90, "count": int(v.size)}
 
 
 def _spread_of(values) -> dict:
@@ -239,12 +263,18 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
                     "across": across,
                     "spread": {a: lt.relative_spread(list(across[a].values()), at_fixed[a]) for a in AXES},
                     "resolution": _resolution(st)}
+    half = out["lock_onset"]["bracket_half_rel"] = sw.along(lines, "N")[-1]["lock_bracket_half_rel"]
+    out["lock_onset"]["rise"] = _spread_of([x["lock_rise"] for x in lines])
+    out["lock_onset"]["taut_bands_above_one"] = sum(len(x["taut_bands_above_one"]) for x in lines)
+    out["lock_onset"]["lines_with_taut_bands_above_one"] = sum(bool(x["taut_bands_above_one"]) for x in lines)
+    res = out["lock_onset"]["resolution"]
+    out["lock_onset"]["resolution_with_grid"] = None if res is None or half is None else max(res, half)
     fixed_line = sw.along(lines, "N")[[x["N"] for x in sw.along(lines, "N")].index(params["n_fixed"])]
     out["fixed_line"] = {k: fixed_line[k] for k in (*LINE_KEYS, "sigma_median", "surge_period_at_measuring_height",
                                                     "surge_period_at_start", "kinked_fraction_max", "lock_onset",
                                                     "criterion_locked", "sigma_locked", "touchdown_speed_locked",
                                                     "balance_smooth", "balance_locked", "smooth_speeds",
-                                                    "locked_speeds")}
+                                                    "locked_speeds", "lock_bracket", "lock_reason")}
     out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
                                      default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
@@ -253,7 +283,9 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["fixed_line"]["fastest"]["slack_fraction"] = _slack(fastest["band"])
     out["sigma_median_across"] = {a: {f"{x[a]:g}": x["sigma_median"] for x in sw.along(lines, a)} for a in AXES}
     out["sigma_locked_across"] = {a: {f"{x[a]:g}": x["sigma_locked"] for x in sw.along(lines, a)} for a in AXES}
-    out["balance"] = {w: _spread_of([x[f"balance_{w}"] for x in lines]) for w in ("smooth", "locked")}
+    out["balance"] = {w: {**_spread_of([x[f"balance_{w}"] for x in lines]),
+                          "bands": _quantiles([b for x in lines for b in x[f"balance_{w}_bands"]])}
+                      for w in ("smooth", "locked")}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
     out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
@@ -271,11 +303,12 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
 def _verdict(records: dict, spreads: dict, found: bool, th: dict, claim_th: dict) -> tuple[str, dict]:
     """The lowering-threshold test on a set of records: reproduced if a threshold is found,
     independent of every protocol axis within ``independence_rel``, and reactions follow the
-    criterion (a reaction on at most ``violation_max`` of the records below 1, on more than it
-    above 1); partly if the per-record test alone passes."""
+    criterion (a reaction on at most ``violation_max`` of the records below 1, and on a larger
+    share of those above 1: the criterion allows a kink, it does not make one); partly if the
+    per-record test alone passes."""
     tol, vmax = claim_th["independence_rel"], claim_th["violation_max"]
     below, above = records["reaction_given_below"], records["reaction_given_above"]
-    follows = below is not None and above is not None and below <= vmax < above
+    follows = below is not None and above is not None and below <= vmax and above > below
     independent = found and all(s is not None and s <= tol for s in spreads.values())
     return cl.verdict(follows and independent, follows), {"reactions_follow_criterion": follows,
                                                          "independent": independent}
@@ -296,6 +329,9 @@ def threshold_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> di
                 "records": s["records"]["band"], "noise_floor": s["noise_floor"]["max"],
                 "lock_onset": s["lock_onset"]["finest"], "lock_onset_spread": s["lock_onset"]["spread"],
                 "lock_onset_resolution": s["lock_onset"]["resolution"],
+                "lock_onset_resolution_with_grid": s["lock_onset"]["resolution_with_grid"],
+                "independence_resolved": (s["lock_onset"]["resolution_with_grid"] is not None
+                                          and s["lock_onset"]["resolution_with_grid"] <= claim_th["independence_rel"]),
                 "criterion_locked": s["criterion_locked"]["finest"],
                 "criterion_locked_by_n": s["criterion_locked"]["by_n"],
                 "criterion_locked_spread": s["criterion_locked"]["spread"],
