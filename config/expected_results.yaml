@@ -92,14 +92,14 @@ headlines:
 - id: lowering-smooth-touchdown-balance
   description: >-
     kappa (sigma- - mu s0'^2) / mu g at the lowered line's touchdown below the lock, median over the lines: 1 at
-    any smooth touchdown (replicate.chain_scenes.lowering_threshold.smooth_touchdown_balance; measured 0.98 at ci)
+    any smooth touchdown (replicate.chain_scenes.lowering_threshold.smooth_touchdown_balance; measured 0.98 at ci and at publication)
   source: lowering/threshold_summary.json#balance.smooth.median
   expected: 1.0
   tolerance: {abs: 0.2}
 - id: lowering-locked-touchdown-is-not-smooth
   description: >-
     the same balance over the bands from the lock onset up, median over the lines: sigma- near mu s0'^2 at a
-    curvature of order one, so far below 1 (measured 0.06 at ci); the balance's control
+    curvature of order one, so far below 1 (measured 0.06 at ci, 0.09 at publication); the balance's control
   source: lowering/threshold_summary.json#balance.locked.median
   expected: 0.0
   tolerance: {min: -0.5, max: 0.5}
