@@ -183,6 +183,58 @@ def test_the_lock_onset_is_where_the_criterion_first_rises_through_the_level():
         lt.lock_onset([0.5, 0.4], _states(0.5, 0.9), 0.8)
 
 
+@settings(max_examples=60, deadline=None)
+@given(speeds=st.lists(st.floats(0.01, 5.0), min_size=1, max_size=12, unique=True),
+       crits=st.lists(st.one_of(st.none(), st.just("slack"), st.floats(0.0, 3.0)), min_size=12, max_size=12),
+       level=st.floats(0.05, 0.99))
+def test_the_lock_onset_is_inside_its_bracket_or_none_with_a_reason(speeds, crits, level):
+    xs = sorted(speeds)
+    got = lt.lock_onset(xs, _states(*crits[:len(xs)]), level)
+    if got["onset"] is None:
+        assert got["reason"]
+    else:
+        lo, hi = got["bracket"]
+        assert lo <= got["onset"] <= hi
+        assert got["rise"] > 0
+
+
+@pytest.mark.parametrize(("speeds", "states", "words"), [
+    ([0.5, float("nan")], _states(0.5, 0.9), "finite"),
+    ([0.5, 0.6], _states(0.5), "one band state"),
+    ([[0.5, 0.6]], _states(0.5), "one band state"),
+    (["a", "b"], _states(0.5, 0.9), "speeds"),
+    ([0.5, 0.6], [{"slack": False}, {"slack": False}], "criterion"),
+    ([0.5, 0.6], _states(0.5, float("inf")), "finite or None"),
+])
+def test_a_lock_onset_of_bad_inputs_is_refused_by_name(speeds, states, words):
+    with pytest.raises(touchdown.TouchdownError, match=words):
+        lt.lock_onset(speeds, states, 0.8)
+
+
+def test_a_band_state_of_bad_series_is_refused_by_name():
+    t = np.linspace(0.0, 0.2, 21)
+    s = {"t": t, "touchdown_s": 0.7 * t, "sigma": np.full(21, 0.49)}
+    with pytest.raises(touchdown.TouchdownError, match="mask"):
+        lt.band_state(s, np.ones(20, bool), 0.05)
+    with pytest.raises(touchdown.TouchdownError, match="mask"):
+        lt.band_state(s, np.ones(21), 0.05)  # not boolean
+    with pytest.raises(touchdown.TouchdownError, match="sigma"):
+        lt.band_state({**s, "sigma": ["x"] * 21}, np.ones(21, bool), 0.05)
+    with pytest.raises(touchdown.TouchdownError, match="slack_tension"):
+        lt.band_state(s, np.ones(21, bool), -1.0)
+    clustered = {**s, "t": np.full(21, 0.1)}
+    with pytest.raises(touchdown.TouchdownError, match="touchdown speed"):
+        lt.band_state(clustered, np.ones(21, bool), 0.05)
+
+
+@settings(max_examples=60, deadline=None)
+@given(kappa=st.floats(1e-3, 1e3), speed=st.floats(-10.0, 10.0), g_over=st.floats(1e-3, 1e3))
+def test_the_balance_is_one_on_every_smooth_state(kappa, speed, g_over):
+    sigma = speed**2 + 1.0 / kappa  # (sigma - s0'^2) kappa = 1 (mu = g = 1)
+    assert lt.smooth_touchdown_balance(kappa, sigma, speed) == pytest.approx(1.0, rel=1e-6, abs=1e-9 * speed**2 * kappa)
+    assert np.isfinite(lt.smooth_touchdown_balance(kappa, g_over, speed))
+
+
 def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
     rec = {"reaction_given_below": below_rate, "reaction_given_above": above_rate}
     t = {"finest": 0.9 if found else None, "N": 450, "dt": 2e-3, "spread": spreads}

@@ -25,14 +25,13 @@ state's criterion first rises through a level, onto a plateau just under 1 (:fun
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from replicate.chain_scenes import contact_points, kink_records, touchdown
-from replicate.infra.validate import positive
+from replicate.infra.validate import numbers, positive
 
 TouchdownError = touchdown.TouchdownError
 
@@ -157,11 +156,19 @@ def band_state(series: dict, mask: np.ndarray, slack_tension: float) -> dict:
     sigma is at or below ``slack_tension`` (the criterion is then None: no wave speed); a band
     with fewer than three records with a touchdown has no state (all None, ``slack`` None)."""
     slack_tension = positive("slack_tension", slack_tension, TouchdownError)
-    m = np.asarray(mask, bool) & np.isfinite(series["touchdown_s"]) & np.isfinite(series["sigma"])
+    t, s0, sig = (numbers(k, series[k], TouchdownError) for k in ("t", "touchdown_s", "sigma"))
+    m = np.asarray(mask)
+    if not (t.ndim == 1 and t.shape == s0.shape == sig.shape == m.shape and m.dtype == bool):
+        raise TouchdownError(f"the series' t, touchdown_s and sigma and the mask must be 1-D of one length, the mask "
+                             f"boolean: got {t.shape}, {s0.shape}, {sig.shape} and {m.shape} ({m.dtype})")
+    m = m & np.isfinite(s0) & np.isfinite(sig) & np.isfinite(t)
     if m.sum() < 3:
         return {"touchdown_speed": None, "sigma": None, "criterion": None, "slack": None, "records": int(m.sum())}
-    speed = float(contact_points.window_speed(series["t"][m], series["touchdown_s"][m], degree=1)[0])
-    sigma = float(np.median(series["sigma"][m]))
+    try:
+        speed = float(contact_points.window_speed(t[m], s0[m], degree=1)[0])
+    except contact_points.ContactError as exc:
+        raise TouchdownError(f"the band's touchdown speed cannot be read: {exc}") from exc
+    sigma = float(np.median(sig[m]))
     slack = not sigma > slack_tension
     crit = None if slack else abs(speed) / math.sqrt(sigma)
     return {"touchdown_speed": speed, "sigma": sigma, "criterion": crit, "slack": slack, "records": int(m.sum())}
@@ -191,10 +198,17 @@ def lock_onset(speeds: Sequence[float], states: Sequence[dict], level: float) ->
     does not show the crossing: the slowest band already at or above ``level`` (not measured), or
     no band rising through it."""
     level = positive("level", level, TouchdownError)
-    xs = [float(x) for x in speeds]
-    if len(xs) != len(states) or any(b <= a for a, b in itertools.pairwise(xs)):
-        raise TouchdownError(f"speeds must rise and come with one band state each, got {xs} and {len(states)} states")
-    crit = [st["criterion"] for st in states]
+    xs = numbers("speeds", speeds, TouchdownError)
+    if xs.ndim != 1 or len(xs) != len(states) or not np.all(np.isfinite(xs)) or np.any(np.diff(xs) <= 0):
+        raise TouchdownError(f"speeds must be finite, rise, and come with one band state each, got {speeds!r} and "
+                             f"{len(states)} states")
+    xs = [float(x) for x in xs]
+    try:
+        crit = [None if st["criterion"] is None else float(st["criterion"]) for st in states]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise TouchdownError(f"each state must be a band_state with a criterion (a number or None): {exc!r}") from exc
+    if any(c is not None and not math.isfinite(c) for c in crit):
+        raise TouchdownError(f"a band's criterion must be finite or None, got {crit}")
     if crit and crit[0] is not None and crit[0] >= level:
         return {"onset": None, "bracket": None, "rise": None,
                 "reason": "at or above the level at the slowest speed: not measured"}
