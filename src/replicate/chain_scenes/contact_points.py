@@ -100,14 +100,20 @@ def _read_at_contact(ks: np.ndarray, values: np.ndarray, h: float) -> float:
     return float(np.polyval(np.polyfit(s, values, 1), 0.0))
 
 
+def _link_angles(x: np.ndarray, ks: np.ndarray, direction: int) -> np.ndarray:
+    """The angles (rad, positive upward, unwrapped along the links) of links ``ks`` from the
+    floor, each leaving the contact point on the airborne side: toward +s the tangent is the link
+    d, toward -s it is -d, measured from the floor's direction."""
+    d = x[ks + 1] - x[ks]
+    return np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))
+
+
 def contact_angle(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
     """Mean angle (rad, positive upward) between the floor and the airborne side's links within
     ``window`` of node ``contact``, both leaving the contact point on the airborne side."""
     x = _array("x", x, 2, columns=2)
     ks = _window_links(contact, direction, window, h, len(x) - 1)
-    d = x[ks + 1] - x[ks]
-    # leaving toward +s the tangent is d, toward -s it is -d; measured from the floor's direction
-    return _finite_out(float(np.mean(np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0])))), "the contact angle")
+    return _finite_out(float(np.mean(_link_angles(x, ks, direction))), "the contact angle")
 
 
 def contact_curvature(x: np.ndarray, contact: int, direction: int, window: float, h: float) -> float:
@@ -117,10 +123,8 @@ def contact_curvature(x: np.ndarray, contact: int, direction: int, window: float
     parameter a touching down smoothly reads 1/a as the window shrinks."""
     x = _array("x", x, 2, columns=2)
     ks = _window_links(contact, direction, window, h, len(x) - 1)
-    d = x[ks + 1] - x[ks]
-    angle = np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))
     s = (np.arange(ks.size) + 0.5) * h
-    return _finite_out(float(np.polyfit(s, angle, 1)[0]), "the contact curvature")
+    return _finite_out(float(np.polyfit(s, _link_angles(x, ks, direction), 1)[0]), "the contact curvature")
 
 
 def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: float,
@@ -136,8 +140,7 @@ def bend_length(x: np.ndarray, contact: int, direction: int, window: float, h: f
     m = max(2, round(window / h))
     if ks.size <= m:
         raise ContactError(f"no link beyond the window {window} of node {contact} to read the bend against")
-    d = x[ks + 1] - x[ks]
-    angle = np.unwrap(np.arctan2(direction * d[:, 1], d[:, 0]))
+    angle = _link_angles(x, ks, direction)
     beyond = float(np.mean(angle[m:]))
     if not abs(beyond) >= min_angle:
         raise ContactError(f"no bend at node {contact}: the chain beyond the window lies at {beyond:.3g} rad")

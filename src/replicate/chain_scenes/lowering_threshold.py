@@ -177,14 +177,15 @@ def band_state(series: dict, mask: np.ndarray, slack_tension: float) -> dict:
 def smooth_touchdown_balance(curvature, sigma, speed):
     """kappa (sigma- - mu ds0/dt^2) / (mu g) (mu = g = 1): 1 at any smooth touchdown, steady or not.
 
-    Where the tangent is continuous the material velocity is too, so a point at arclength xi
-    above the touchdown sits at y = kappa xi^2/2 + O(xi^3) with xi = s - s0(t); at xi = 0 its
-    vertical acceleration is kappa ds0/dt^2 (the terms in d/dt of kappa and in s0'' vanish with
-    y and its slope there), and the vertical balance mu y'' = d/ds(sigma dy/ds) - mu g reads
-    mu kappa ds0/dt^2 = sigma- kappa - mu g.  This is the paper's steady catenary
-    sigma = mu T2^2 - g.n/kappa at the touchdown, where n points up, and it holds unsteady because
-    the laid part accelerates only along the floor.  Hence sigma- > mu ds0/dt^2: a smooth
-    touchdown never meets the kink criterion.  Elementwise; NaN where an input is."""
+    On a flat, horizontal floor, a shape twice differentiable above a smooth touchdown puts a
+    point at arclength xi = s - s0(t) at y = kappa xi^2/2 + O(xi^3); at xi = 0 its vertical
+    acceleration is kappa ds0/dt^2 (the terms in d/dt of kappa and in s0'' carry a factor xi),
+    and the vertical balance mu y'' = d/ds(sigma dy/ds) - mu g, from the airborne side, reads
+    mu kappa ds0/dt^2 = sigma- kappa - mu g.  It holds unsteady, for laying and pick-up alike,
+    because y and dy/ds vanish at the touchdown at every instant.  The paper's steady catenary
+    sigma = mu T2^2 - g.n/kappa (written for pick-up) takes this form at a touchdown, n pointing
+    up; that step and the unsteady derivation are this project's.  Hence sigma- > mu ds0/dt^2: a
+    smooth touchdown never meets the kink criterion.  Elementwise; NaN where an input is."""
     k, s, v = (np.asarray(a, float) for a in (curvature, sigma, speed))
     return k * (s - v * v)
 
