@@ -243,6 +243,7 @@ lt_all_rate_above: {source: lowering/threshold_summary.json#records.all.reaction
 lt_all_rate_below: {source: lowering/threshold_summary.json#records.all.reaction_given_below, format: .3f}
 lt_control_below: {source: lowering/threshold_summary.json#control.reaction_given_below, format: .3f}
 lt_control_records: lowering/threshold_summary.json#control.taut
+lt_control_above: lowering/threshold_summary.json#control.above
 lt_fast_speed: {source: lowering/threshold_summary.json#fixed_line.fastest.speed, format: g}
 lt_fast_jump: {source: lowering/threshold_summary.json#fixed_line.fastest.jump_deg_median, format: .0f}
 lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack_fraction, format: .2f}
