@@ -96,7 +96,9 @@ def benchmark(params: dict, out_csv: str | Path, out_json: str | Path) -> dict:
     _warm()
     done.update((j, _one(j)) for j in jobs if j not in done)
     rss = {"main_before_workers_mb": main_mb, "worker_max_mb": _max_rss_mb(resource.RUSAGE_CHILDREN),
-           "workers": workers, "main_mb": _max_rss_mb(resource.RUSAGE_SELF)}
+           # the kernel's peak lags its own current count by a page or so (per-thread counters
+           # synced late): the peak is at least the resident set read before the workers
+           "workers": workers, "main_mb": max(_max_rss_mb(resource.RUSAGE_SELF), main_mb)}
     # the processes that ran at once: this one (as the workers started) and its workers at their
     # peaks, or this one alone at its peak
     rss["peak_rss_mb"] = max(rss["main_before_workers_mb"] + workers * rss["worker_max_mb"], rss["main_mb"])
