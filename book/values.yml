@@ -250,6 +250,8 @@ lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack
 lt_surge_start: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_start, format: .1f}
 lt_surge_measure: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_measuring_height, format: .1f}
 lt_ramp_over_surge: {source: lowering/threshold_summary.json#fixed_line.ramp_over_surge_period, format: .2f}
+lt_descent: {source: lowering/threshold_summary.json#fixed_line.descent_time_at_lock, format: .1f}
+lt_descent_over_surge: {source: lowering/threshold_summary.json#fixed_line.descent_over_surge_period, format: .2f}
 lt_runs: lowering/threshold_summary.json#runs
 lt_lines: lowering/threshold_summary.json#lines
 lt_wall: {source: lowering/threshold_summary.json#wall_time_s, format: .1f}
@@ -258,6 +260,25 @@ lt_violation_max: {source: 'lowering/threshold_summary.json#claims.lowering-thre
 cl_lt2_independent: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independent, style: yesno}
 cl_lt2_follows: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.reactions_follow_criterion, style: yesno}
 cl_lt2_resolved: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.independence_resolved, style: yesno}
+cl_lt2_laid: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.start_enters_through_laid_part, style: yesno}
+lt_laid_tol: {source: 'lowering/threshold_summary.json#claims.lowering-threshold.thresholds[claims.lowering_threshold.laid_balance_max]', scale: 100, format: .0f, style: percent}
+lt_laid_err: {source: lowering/threshold_summary.json#laid_part.smooth.laid.error.p50, scale: 100, format: .2f, style: percent}
+lt_laid_err_p90: {source: lowering/threshold_summary.json#laid_part.smooth.laid.error.p90, scale: 100, format: .1f, style: percent}
+lt_laid_count: lowering/threshold_summary.json#laid_part.smooth.laid.error.count
+lt_massless_err: {source: lowering/threshold_summary.json#laid_part.smooth.massless.error.p50, scale: 100, format: .0f, style: percent}
+lt_massless_p10: {source: lowering/threshold_summary.json#laid_part.smooth.massless.ratio.p10, format: .2f}
+lt_massless_p90: {source: lowering/threshold_summary.json#laid_part.smooth.massless.ratio.p90, format: .2f}
+lt_qs_laid_err: {source: lowering/threshold_summary.json#laid_part.smooth.quasi_static.error.p50, scale: 100, format: .0f, style: percent}
+lt_laid_locked: {source: lowering/threshold_summary.json#laid_part.locked.laid.ratio.p50, format: .2f}
+lt_laid_locked_p10: {source: lowering/threshold_summary.json#laid_part.locked.laid.ratio.p10, format: .2f}
+lt_laid_locked_p90: {source: lowering/threshold_summary.json#laid_part.locked.laid.ratio.p90, format: .2f}
+lt_laid_locked_count: lowering/threshold_summary.json#laid_part.locked.laid.ratio.count
+lt_qs_onset_length: {source: lowering/threshold_summary.json#quasi_static_onset.by_length, format: .3f}
+lt_qs_onset_spread: {source: lowering/threshold_summary.json#quasi_static_onset.spread, scale: 100, format: .1f, style: percent}
+lt_qs_onset_massless: {source: lowering/threshold_summary.json#quasi_static_onset.massless, format: .3f}
+lt_qs_onset_one: {source: lowering/threshold_summary.json#quasi_static_onset.at_level_one, format: .2f}
+cl_lt_laid_err: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.laid_part_balance_error, scale: 100, format: .2f, style: percent}
+cl_lt_massless_err: {source: lowering/threshold_summary.json#claims.lowering-threshold.measured.massless_laid_part_error, scale: 100, format: .0f, style: percent}
 bubble_smooth_narrowing: {source: bubble/summary.json#provenance.config.thresholds.smooth_narrowing, format: .2f}
 vsw_length: {source: vibration/sweep.json#provenance.config.line.length, format: g}
 vsw_height: {source: vibration/sweep.json#provenance.config.line.height, format: g}

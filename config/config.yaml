@@ -154,6 +154,7 @@ claims:
   lowering_threshold:
     independence_rel: 0.02     # lowering-threshold: the threshold independent of h0, L and the ramp time within this
     violation_max: 0.05        # ... and a reaction on at most this fraction of the taut records below the criterion
+    laid_balance_max: 0.02     # ... and sigma- below the lock read as the laid part's balance H + mu s0 x0'' within this (median)
 
 # Numerical parameters, by fidelity preset and scene.
 fidelities:

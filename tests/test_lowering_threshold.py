@@ -235,7 +235,10 @@ def test_the_balance_is_one_on_every_smooth_state(kappa, speed, g_over):
     assert np.isfinite(lt.smooth_touchdown_balance(kappa, g_over, speed))
 
 
-def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
+LAID_OK = {"laid": 0.003, "massless": 0.3, "quasi_static": 0.25}
+
+
+def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True, laid=LAID_OK):
     rec = {"reaction_given_below": below_rate, "reaction_given_above": above_rate}
     t = {"finest": 0.9 if found else None, "N": 450, "dt": 2e-3, "spread": spreads}
     return {"threshold": t, "criterion_threshold": {"finest": 0.93, "spread": spreads},
@@ -245,11 +248,13 @@ def _summary(below_rate, above_rate, spreads, found=True, floor_ok=True):
             "lock_onset": {"finest": 0.6 if found else None, "spread": spreads, "resolution": 0.01,
                            "resolution_with_grid": 0.04},
             "criterion_locked": {"finest": 0.95, "by_n": {}, "spread": spreads},
-            "balance": {"smooth": {"median": 1.0}, "locked": {"median": 0.0}}}
+            "balance": {"smooth": {"median": 1.0}, "locked": {"median": 0.0}},
+            "laid_part": {"smooth": {k: {"error": {"p50": e}} for k, e in laid.items()}},
+            "quasi_static_onset": {"by_length": {"4.5": 0.80}, "spread": 0.07}}
 
 
 TH = {"reaction_min": 0.02, "slack_tension": 0.05, "kinked_level": 0.5, "lock_level": 0.8, "locked_slack_max": 0.05}
-CLAIM = {"independence_rel": 0.02, "violation_max": 0.05}
+CLAIM = {"independence_rel": 0.02, "violation_max": 0.05, "laid_balance_max": 0.02}
 SPREAD_OK = {"initial_height": 0.01, "length": 0.015, "ramp_time": 0.0}
 
 
@@ -267,8 +272,13 @@ def test_the_claim_is_reproduced_only_with_an_independent_threshold_and_reaction
     assert broken["lowering-threshold"]["call"] == "not reproduced"  # reactions below the criterion
     flat = task.threshold_claims(_summary(0.03, 0.02, SPREAD_OK), TH, CLAIM, [])  # no more often above than below
     assert flat["lowering-threshold"]["call"] == "not reproduced"
+    assert c["measured"]["start_enters_through_laid_part"] is True
+    for off in ({"laid": 0.05}, {"massless": 0.01}, {"laid": None}):  # the balance misses; the control agrees too
+        m = task.threshold_claims(_summary(0.01, 0.6, SPREAD_OK, laid={**LAID_OK, **off}), TH, CLAIM, [])
+        assert m["lowering-threshold"]["measured"]["start_enters_through_laid_part"] is False
     assert set(c["thresholds"]) == {"claims.lowering_threshold.independence_rel",
                                     "claims.lowering_threshold.violation_max",
+                                    "claims.lowering_threshold.laid_balance_max",
                                     "lowering_threshold.thresholds.reaction_min",
                                     "lowering_threshold.thresholds.slack_tension",
                                     "lowering_threshold.thresholds.kinked_level",
@@ -293,13 +303,15 @@ def _fake_line(run, crit, slack):
               "kinked_fraction": 0.15, "criterion_fraction": 0.5}
     fixed = (run["initial_height"], run["length"], run["ramp_time"]) == (3.0, 4.5, 2.0)
     state = {"touchdown_speed": 0.7, "sigma": 0.5, "criterion": 0.99, "slack": False, "records": 20}
+    laid = {"sigma_laid": 0.45, "laid_ratio": 0.9, "massless_ratio": 2.0, "quasi_static_ratio": 2.4}
     speeds = [{"speed": 0.9, "control": False, "wall_time_s": 0.1, "band": counts, "all": counts,
-               "jump_deg_median": 70.0, "sigma_median": 0.0, "band_state": state, "balance": 0.05}]
+               "jump_deg_median": 70.0, "sigma_median": 0.0, "band_state": state, "balance": 0.05, **laid}]
     if fixed:
         quiet = {**counts, "above_with_reaction": 0, "above_without_reaction": 0, "below_with_reaction": 0,
                  "below_without_reaction": 20}
         speeds.append({"speed": 0.3, "control": True, "wall_time_s": 0.1, "band": quiet, "all": quiet,
-                       "noise_floor": 0.01, "band_state": {**state, "criterion": 0.4}, "balance": 0.98})
+                       "noise_floor": 0.01, "band_state": {**state, "criterion": 0.4}, "balance": 0.98,
+                       **laid, "laid_ratio": 1.004, "massless_ratio": 1.3})
     return {**run, "speeds": speeds, "wall_time_s": 0.2, "threshold": None, "criterion_threshold": crit,
             "slack_threshold": slack, "kinked_fraction_max": 0.15, "noise_floor": 0.01 if fixed else None,
             "sigma_median": 0.7, "surge_period_at_measuring_height": 4.2, "surge_period_at_start": 3.6,
@@ -311,7 +323,7 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
 
     p = {"n_values": [225, 450, 900], "n_fixed": 450, "dt_values": [4e-3, 2e-3, 1e-3], "dt_fixed": 2e-3,
          "initial_height": {"values": [2.6, 3.0, 3.4], "fixed": 3.0}, "length": {"values": [4.5, 5.0], "fixed": 4.5},
-         "ramp_time": {"values": [1.5, 2.0], "fixed": 2.0}, "measure_height": 1.0, "slow_speed": 0.3,
+         "ramp_time": {"values": [1.5, 2.0], "fixed": 2.0}, "measure_height": 1.0, "band": 0.1, "slow_speed": 0.3,
          "thresholds": TH, "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
     lines = []
     for run in task.sweep(p).runs():
@@ -350,3 +362,85 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     assert s["balance"]["smooth"]["bands"]["count"] == 5  # the slow control of each line through the fixed protocol
     assert s["fixed_line"]["balance_smooth"] == pytest.approx(0.98)  # the slow control, below the level
     assert s["balance"]["locked"]["median"] is None  # no locked band
+    assert s["laid_part"]["smooth"]["laid"]["error"]["p50"] == pytest.approx(0.004)  # the slow controls' bands
+    assert s["laid_part"]["smooth"]["massless"]["ratio"]["p50"] == pytest.approx(1.3)
+    assert s["laid_part"]["locked"]["laid"]["ratio"]["count"] == 0
+    qs = s["quasi_static_onset"]
+    assert qs["by_length"]["4.5"] == pytest.approx(lt.quasi_static_onset(0.8, 1.0, 4.5))
+    assert qs["spread"] == pytest.approx(qs["by_length"]["5"] / qs["by_length"]["4.5"] - 1)
+    assert qs["massless"] == pytest.approx(0.8 * math.sqrt(3) / 2)
+    assert tally["band_sigma_laid"][0] == pytest.approx(0.45)
+    assert s["fixed_line"]["descent_time_at_lock"] == pytest.approx(2.0 / 0.6 + 1.0)  # (h0 - h)/V + T/2
+    assert s["fixed_line"]["descent_over_surge_period"] == pytest.approx((2.0 / 0.6 + 1.0) / 4.2)
+
+
+# The laid part's balance --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("cubic", [0.0, 0.7])
+def test_the_laid_tension_reads_the_floor_end_acceleration_exactly_on_a_cubic(cubic):
+    t = np.arange(0.0, 1.0, 0.01)
+    x0 = 3.0 + 0.5 * t - 0.35 * t**2 + cubic * t**3  # x0'' = -0.7 + 6 cubic t
+    s0 = 2.0 + 0.3 * t
+    got = lt.laid_part_tension(t, x0, s0, hold=1.0, half=5)
+    assert np.all(np.isnan(got[:5]))
+    assert np.all(np.isnan(got[-5:]))
+    assert np.allclose(got[5:-5], (1.0 + s0 * (-0.7 + 6 * cubic * t))[5:-5], atol=1e-9)
+
+
+def test_the_laid_tension_refuses_what_it_cannot_read():
+    t = np.arange(0.0, 1.0, 0.01)
+    x = np.zeros_like(t)
+    for args, match in [((t**2, x, x), "even steps"), ((t, x[:-1], x), "one length"), ((t[:5], x[:5], x[:5]), "fit"),
+                        ((t, np.where(t > 0.5, np.nan, x), x), "finite")]:
+        with pytest.raises(touchdown.TouchdownError, match=match):
+            lt.laid_part_tension(*args)
+    with pytest.raises(touchdown.TouchdownError, match="half"):
+        lt.laid_part_tension(t, x, x, half=0)
+    with pytest.raises(touchdown.TouchdownError, match="hold"):
+        lt.laid_part_tension(t, x, x, hold=float("inf"))
+
+
+@settings(max_examples=40, deadline=None)
+@given(amp=st.floats(-1.0, 1.0), omega=st.floats(0.1, 5.0), laid=st.floats(0.0, 10.0), hold=st.floats(-5.0, 5.0))
+def test_the_laid_tension_is_finite_and_second_order_in_the_record_step(amp, omega, laid, hold):
+    t = np.arange(0.0, 2.0, 0.01)
+    got = lt.laid_part_tension(t, amp * np.sin(omega * t), np.full_like(t, laid), hold=hold)[5:-5]
+    exact = hold - laid * amp * omega**2 * np.sin(omega * t[5:-5])
+    assert np.all(np.isfinite(got))
+    assert np.max(np.abs(got - exact)) <= 0.01 * laid * abs(amp) * omega**4 + 1e-9
+
+
+def _laid_speed(height, speed=1.0):
+    """The laid part's x velocity (node 0) of touchdown.lowering_velocity: an independent route."""
+    return float(touchdown.lowering_velocity(40, 8.0, height, speed)[0, 0])
+
+
+@pytest.mark.parametrize("height", [0.3, 1.0, 2.5])
+def test_the_quasi_static_laid_tension_is_the_laid_part_slowing_along_the_path(height):
+    v, length, dh = 0.6, 8.0, 1e-5
+    slope = (_laid_speed(height + dh) - _laid_speed(height - dh)) / (2 * dh)  # du/dh per unit V (u < 0)
+    laid = length - math.sqrt(height * (height + 2))
+    # u = V f(h), dh/dt = -V: du/dt = -V^2 f'(h), and the laid part's balance sigma- = H + mu laid du/dt
+    assert lt.quasi_static_laid_tension(height, v, length) == pytest.approx(1.0 - laid * v * v * slope, rel=1e-8)
+    assert lt.quasi_static_laid_tension(height, v, length) > 1.0  # slowing: it pulls back on the touchdown
+
+
+@settings(max_examples=40, deadline=None)
+@given(level=st.floats(0.1, 2.0), height=st.floats(0.05, 5.0), extra=st.floats(0.01, 10.0))
+def test_the_quasi_static_onset_meets_its_level(level, height, extra):
+    length = math.sqrt(height * (height + 2)) + extra
+    v = lt.quasi_static_onset(level, height, length)
+    k = (height + 1) / math.sqrt(height * (height + 2))
+    if v is None:  # the laid part's pull keeps up with the touchdown's speed: no onset at any speed
+        slope = 1 / ((height + 2) ** 2 * math.sqrt(height / (height + 2)))  # d/dh (h/L_s)
+        assert k * k <= level * level * extra * slope * (1 + 1e-12)
+    else:
+        assert v * k / math.sqrt(lt.quasi_static_laid_tension(height, v, length)) == pytest.approx(level, rel=1e-9)
+        assert v >= level / k  # the laid part's inertia raises sigma-: a later onset than the massless one
+
+
+def test_the_quasi_static_estimates_refuse_a_line_that_cannot_reach_the_floor():
+    with pytest.raises(touchdown.TouchdownError, match="cannot reach"):
+        lt.quasi_static_onset(0.8, 1.0, 1.5)
+    with pytest.raises(touchdown.TouchdownError, match="speed"):
+        lt.quasi_static_laid_tension(1.0, 0.0, 4.5)

@@ -1,7 +1,7 @@
 # The lowering threshold from rest (replicate.tasks.lowering_threshold): every line of the study
 # (N, dt, initial height, length, ramp time) over the grid of lowering speeds in one job (the
 # lines are short: one job spares a process start per line); the summary, its figures.
-LOWERING_THRESHOLD_FIGURES = ["threshold", "records", "state"]
+LOWERING_THRESHOLD_FIGURES = ["threshold", "records", "state", "laid"]
 
 
 rule lowering_threshold_run:

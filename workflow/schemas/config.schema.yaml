@@ -688,10 +688,11 @@ properties:
       lowering_threshold:
         type: object
         additionalProperties: false
-        required: [independence_rel, violation_max]
+        required: [independence_rel, violation_max, laid_balance_max]
         properties:
           independence_rel: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
           violation_max: {type: number, minimum: 0, exclusiveMaximum: 1, description: "a fraction in [0, 1)"}
+          laid_balance_max: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "a relative tolerance in (0, 0.5]"}
   fidelities:
     type: object
     additionalProperties: false

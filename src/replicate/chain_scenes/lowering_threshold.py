@@ -139,6 +139,69 @@ def surge_period(height: float, length: float) -> float:
     return 2 * math.pi * math.sqrt((length - suspended) * (dspan - height / suspended))
 
 
+def laid_part_tension(t, floor_end_x, laid_length, hold: float = 1.0, half: int = 5) -> np.ndarray:
+    """The tension the laid part's momentum balance puts at the touchdown, H + mu s0 x0'' (mu = 1).
+
+    On a smooth, flat floor the laid part is straight and inextensible: it slides as one body with
+    the floor end x0, of mass mu s0 (``laid_length``, the touchdown's material coordinate), held
+    back by the tensioner ``hold`` = H and pulled by the tension sigma+ on its side of the
+    touchdown.  Where the touchdown is smooth the landing material already moves with the laid
+    part (no momentum crosses it) and sigma+ = sigma-, so sigma- = H + mu s0 x0''.  Measured apart
+    from sigma- (the links' impulses), from the positions alone: x0'' is the second derivative of
+    the least-squares quadratic through the 2 ``half`` + 1 records about each record (Savitzky-
+    Golay), NaN within ``half`` records of either end.  The records must be evenly spaced in t."""
+    from scipy.signal import savgol_filter
+
+    t, x0, s0 = (numbers(k, v, TouchdownError) for k, v in (("t", t), ("floor_end_x", floor_end_x),
+                                                               ("laid_length", laid_length)))
+    hold = float(numbers("hold", hold, TouchdownError))
+    if not math.isfinite(hold):
+        raise TouchdownError(f"hold must be a finite tension, got {hold!r}")
+    if isinstance(half, bool) or not isinstance(half, (int, np.integer)) or half < 1:
+        raise TouchdownError(f"half must be an integer >= 1 (records each side), got {half!r}")
+    if not (t.ndim == 1 and t.shape == x0.shape == s0.shape):
+        raise TouchdownError(f"t, floor_end_x and laid_length must be 1-D of one length, got {t.shape}, {x0.shape} "
+                             f"and {s0.shape}")
+    if t.size < 2 * half + 1:
+        raise TouchdownError(f"{t.size} records cannot hold a fit over 2 half + 1 = {2 * half + 1} of them")
+    step = np.diff(t)
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x0)) and step[0] > 0
+            and np.allclose(step, step[0], rtol=1e-6, atol=0.0)):
+        raise TouchdownError("t must rise in even steps and t and floor_end_x be finite")
+    acc = savgol_filter(x0, 2 * half + 1, 2, deriv=2, delta=float(step[0]), mode="interp")
+    acc[:half] = acc[-half:] = np.nan
+    return hold + s0 * acc
+
+
+def _laid_speed_slope(height: float) -> float:
+    """d/dh of the laid part's speed over the lowering speed, h/L_s = sqrt(h/(h + 2)) (a = 1)."""
+    g = math.sqrt(height / (height + 2.0))
+    return 1.0 / ((height + 2.0) ** 2 * g)
+
+
+def quasi_static_laid_tension(height: float, speed: float, length: float) -> float:
+    """This project's estimate of sigma- with the laid part's inertia on the quasi-static path
+    (a = 1, the fairlead at ``height`` lowered at ``speed``): the laid part slides toward the
+    tensioner at V h/L_s, which slows as h falls, so sigma- = H + mu (L - L_s) V^2 d/dh(h/L_s)
+    (``lowering_velocity``'s laid speed differentiated along the path)."""
+    _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
+    speed = positive("speed", speed, TouchdownError)
+    return 1.0 + (length - suspended) * speed * speed * _laid_speed_slope(height)
+
+
+def quasi_static_onset(level: float, height: float, length: float) -> float | None:
+    """This project's estimate of the lowering speed at which the quasi-static criterion
+    V (h + 1)/L_s / sqrt(sigma-) reaches ``level``, with sigma- of
+    :func:`quasi_static_laid_tension`: V = level / sqrt(k^2 - level^2 (L - L_s) g'), k = (h + 1)/L_s;
+    None where the laid part's inertia raises sigma- as fast as the touchdown's speed (no onset).
+    With a massless laid part it is level L_s/(h + 1), :func:`quasi_static_threshold` at level 1."""
+    level = positive("level", level, TouchdownError)
+    _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
+    k = (height + 1.0) / suspended
+    rest = k * k - level * level * (length - suspended) * _laid_speed_slope(height)
+    return float(level / math.sqrt(rest)) if rest > 0 else None
+
+
 def quasi_static_threshold(height: float) -> float:
     """This project's quasi-static estimate of the threshold at the fairlead height ``height``
     (a = 1): V_c = sqrt(h) sqrt(q (1 + q)), q = 1/(1 + h) (``lowering_critical_speed``)."""

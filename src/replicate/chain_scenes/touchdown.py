@@ -176,6 +176,7 @@ def run(line: Line, path: Callable, n_links: int, dt: float, t_end: float, recor
     fair = path(r.t)
     series = measure(m, r.t, r.x, r.tension, r.contact_impulse, line.window)
     series["fairlead_x"], series["fairlead_y"] = fair[:, 0], fair[:, 1]
+    series["floor_end_x"] = np.asarray(r.x)[:, 0, 0]  # the laid part's end (the tensioner's node)
     series["fairlead_vy"] = np.gradient(fair[:, 1], r.t)
     return contact_points.run_summary(r, series, start)
 

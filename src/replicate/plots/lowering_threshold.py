@@ -6,7 +6,10 @@
   |s0'|/sqrt(sigma-/mu), with ``reaction_min`` and c = 1 (the test of ``projection_momentum``);
 - ``state``: each line's band state against the lowering speed (from the tally): its criterion,
   with c = 1, ``lock_level`` and this project's quasi-static estimate c = V (h + a)/L_s, and the
-  smooth-touchdown balance kappa (sigma- - mu s0'^2)/(mu g), 1 where the touchdown is smooth.
+  smooth-touchdown balance kappa (sigma- - mu s0'^2)/(mu g), 1 where the touchdown is smooth;
+- ``laid``: each band's sigma- against the laid part's balance H + mu s0 x0'' (read from the floor
+  end's motion), with H alone; and the lock onset across the lengths against this project's
+  quasi-static estimate with the laid part's inertia.
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ AXES = (("N", "N (links)"), ("dt", r"dt / $\sqrt{a/g}$"), ("initial_height", "in
 def plot_all(inputs, figures: Mapping[str, str | Path]) -> list[Path]:
     summary = read_json(inputs.summary)
     return [_thresholds(summary, figures["threshold"]), _records(inputs.records, summary, figures["records"]),
-            _state(inputs.tally, summary, figures["state"])]
+            _state(inputs.tally, summary, figures["state"]), _laid(inputs.tally, summary, figures["laid"])]
 
 
 def _thresholds(s: dict, path) -> Path:
@@ -114,5 +117,36 @@ def _state(tally_csv, s: dict, path) -> Path:
     for ax in axs:
         ax.set_xlabel(r"lowering speed / $\sqrt{g a}$")
     axs[0].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def _laid(tally_csv, s: dict, path) -> Path:
+    cfg = s["provenance"]["config"]
+    level = cfg["thresholds"]["lock_level"]
+    c, _, _ = read_csv(tally_csv)
+    band = np.array([r == "band" for r in c["records"]])
+    sig, laid, crit = (np.array(c[k], float)[band] for k in ("band_sigma", "band_sigma_laid", "band_criterion"))
+    ok = np.isfinite(sig) & np.isfinite(laid) & np.isfinite(crit)
+    below = ok & (crit < level)
+    fig, axs = plt.subplots(1, 2, figsize=(10.0, 3.6))
+    top = float(np.nanmax(np.concatenate([sig[ok], laid[ok], [1.5]])))
+    axs[0].plot([0.0, top], [0.0, top], "k-", lw=0.8, label=r"$\sigma^- = H + \mu s_0 \ddot x_0$")
+    axs[0].axhline(1.0, color="k", ls="--", lw=0.8, label=r"$\sigma^- = H$ (massless laid part)")
+    axs[0].plot(laid[below], sig[below], "o", ms=3, color="C0", label=f"bands below the lock level ({level:g})")
+    axs[0].plot(laid[ok & ~below], sig[ok & ~below], "x", ms=4, color="C3", label="bands at or above it")
+    axs[0].set_xlabel(r"$H + \mu s_0 \ddot x_0$ (the floor end's motion) / $\mu g a$")
+    axs[0].set_ylabel(r"$\sigma^-$ (the links' impulses) / $\mu g a$")
+    axs[0].legend(fontsize=7)
+    qs, lock = s["quasi_static_onset"], s["lock_onset"]["across"]["length"]
+    ls = sorted(float(k) for k in lock)
+    axs[1].plot(ls, [lock[f"{x:g}"] for x in ls], "D-", ms=4, label="lock onset, measured")
+    axs[1].plot(ls, [qs["by_length"][f"{x:g}"] for x in ls], "ks--", ms=3, lw=0.9,
+                label="quasi-static, with the laid part's inertia (estimate)")
+    axs[1].axhline(qs["massless"], color="k", ls=":", lw=0.8, label="quasi-static, massless laid part (estimate)")
+    axs[1].set_ylim(min(0.45, *lock.values()) - 0.02, max(qs["by_length"].values()) + 0.1)
+    axs[1].set_xlabel("length L / a")
+    axs[1].set_ylabel(r"speed at the lock level / $\sqrt{g a}$")
+    axs[1].legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     return save(fig, path)

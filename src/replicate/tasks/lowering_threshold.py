@@ -53,6 +53,8 @@ TALLY_COLUMNS = {
     "band_sigma": FORCE + " (sigma-, the band's median; band rows only)",
     "band_criterion": "1 (|ds0/dt| / sqrt(sigma-/mu) of the band's state; empty if slack; band rows only)",
     "balance": "1 (kappa (sigma- - mu s0'^2) / mu g, the band's median; 1 at a smooth touchdown; band rows only)",
+    "band_sigma_laid": FORCE + " (H + mu s0 x0'', the laid part's balance from its end's motion, the band's median; "
+                               "band rows only)",
 }
 BAND_KEYS = {"band_touchdown_speed": "touchdown_speed", "band_sigma": "sigma", "band_criterion": "criterion"}
 
@@ -95,7 +97,12 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
         s, wall = r["series"], wall + r["wall_time_s"]
         state = lt.band_state(s, s["in_band"], th["slack_tension"])
         speed = np.nan if state["touchdown_speed"] is None else state["touchdown_speed"]
-        row = {"band_state": state,
+        laid = _median(lt.laid_part_tension(s["t"], s["floor_end_x"], s["touchdown_s"])[s["in_band"]])
+        row = {"band_state": state, "sigma_laid": laid,
+               "laid_ratio": None if laid is None or state["slack"] in (None, True) else laid / state["sigma"],
+               "massless_ratio": None if state["slack"] in (None, True) else 1.0 / state["sigma"],
+               "quasi_static_ratio": None if state["slack"] in (None, True) else
+               lt.quasi_static_laid_tension(params["measure_height"], v, length) / state["sigma"],
                "balance": _median(lt.smooth_touchdown_balance(s["curvature"], s["sigma"], speed)[s["in_band"]]),
                "speed": v, "control": v == params["slow_speed"] and fixed, "wall_time_s": r["wall_time_s"],
                "band": lt.tally_of(s, s["in_band"], th["reaction_min"], th["slack_tension"]),
@@ -130,6 +137,8 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
 
 
 LINE_KEYS = ("N", "dt", "initial_height", "length", "ramp_time")
+# sigma- read as the laid part's balance, as H alone, and as H plus the laid part's quasi-static pull
+LAID_KEYS = ("laid", "massless", "quasi_static")
 
 
 def _lock(grid: list[dict], per: list[dict], level: float, slack_max: float) -> dict:
@@ -162,6 +171,8 @@ def _lock(grid: list[dict], per: list[dict], level: float, slack_max: float) -> 
             "balance_locked": _median([p["balance"] for p in locked if p["balance"] is not None]),
             "balance_smooth_bands": [p["balance"] for p in smooth if p["balance"] is not None],
             "balance_locked_bands": [p["balance"] for p in locked if p["balance"] is not None],
+            **{f"{k}_{w}_bands": [p[f"{k}_ratio"] for p in rows if p[f"{k}_ratio"] is not None]
+               for k in LAID_KEYS for w, rows in (("smooth", smooth), ("locked", locked))},
             "smooth_speeds": [p["speed"] for p in smooth], "locked_speeds": [p["speed"] for p in locked]}
 
 
@@ -195,6 +206,11 @@ def _quantiles(values) -> dict:
         return {"p10": None, "p50": None, "p90": None, "count": 0}
     p10, p50, p90 = (float(q) for q in np.percentile(v, [10, 50, 90]))
     return {"p10": p10, "p50": p50, "p90": p90, "count": int(v.size)}
+
+
+def _ratios(values) -> dict:
+    """The percentiles of the ratios (``ratio``) and of their distances from 1 (``error``)."""
+    return {"ratio": _quantiles(values), "error": _quantiles([abs(v - 1.0) for v in values])}
 
 
 def _spread_of(values) -> dict:
@@ -242,7 +258,8 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     rows = [{**{a: x[a] for a in ("initial_height", "length", "ramp_time", "N", "dt")}, "speed": p["speed"],
              "records": which, **{k: p[which][k] for k in (*COUNTS, "kinked_fraction", "criterion_fraction")},
              **{k: p["band_state"][v] if which == "band" else None for k, v in BAND_KEYS.items()},
-             "balance": p["balance"] if which == "band" else None}
+             "balance": p["balance"] if which == "band" else None,
+             "band_sigma_laid": p["sigma_laid"] if which == "band" else None}
             for x in lines for p in x["speeds"] for which in ("band", "all")]
     write_csv(tally_csv, {k: [r[k] for r in rows] for k in TALLY_COLUMNS}, TALLY_COLUMNS, prov)
     sw, gate = sweep(params), Gate(**params["refinement"])
@@ -278,6 +295,11 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
                                      default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
+    if fixed_line["lock_onset"] is not None:  # the descent from the start to the measuring height, at the lock onset
+        descent = lt.measuring_time(fixed_line["initial_height"], fixed_line["lock_onset"], fixed_line["ramp_time"],
+                                    params["measure_height"], params["band"])
+        out["fixed_line"]["descent_time_at_lock"] = descent
+        out["fixed_line"]["descent_over_surge_period"] = descent / fixed_line["surge_period_at_measuring_height"]
     fastest = max((p for p in fixed_line["speeds"] if not p["control"]), key=lambda p: p["speed"])
     out["fixed_line"]["fastest"] = {k: fastest[k] for k in ("speed", "jump_deg_median", "sigma_median")}
     out["fixed_line"]["fastest"]["slack_fraction"] = _slack(fastest["band"])
@@ -286,6 +308,18 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["balance"] = {w: {**_spread_of([x[f"balance_{w}"] for x in lines]),
                           "bands": _quantiles([b for x in lines for b in x[f"balance_{w}_bands"]])}
                       for w in ("smooth", "locked")}
+    out["laid_part"] = {w: {k: _ratios([b for x in lines for b in x[f"{k}_{w}_bands"]]) for k in LAID_KEYS}
+                        for w in ("smooth", "locked")}
+    lock_level, hm = params["thresholds"]["lock_level"], params["measure_height"]
+    lengths = [x["length"] for x in sw.along(lines, "length")]
+    by_length = {f"{x:g}": lt.quasi_static_onset(lock_level, hm, x) for x in lengths}
+    at_level_one = {f"{x:g}": lt.quasi_static_onset(1.0, hm, x) for x in lengths}
+    fixed_length = f"{params['length']['fixed']:g}"
+    out["quasi_static_onset"] = {
+        "level": lock_level, "massless": lock_level * lt.quasi_static_threshold(hm), "by_length": by_length,
+        "spread": lt.relative_spread(list(by_length.values()), by_length[fixed_length]),
+        "at_level_one": at_level_one,
+        "at_level_one_spread": lt.relative_spread(list(at_level_one.values()), at_level_one[fixed_length])}
     grid = [p for x in lines for p in x["speeds"] if not p["control"]]
     control = [p for x in lines for p in x["speeds"] if p["control"]]
     out["records"] = {w: {**_pool(grid, w), **_rates(_pool(grid, w))} for w in ("band", "all")}
@@ -314,6 +348,17 @@ def _verdict(records: dict, spreads: dict, found: bool, th: dict, claim_th: dict
                                                          "independent": independent}
 
 
+def _laid_flags(laid: dict, claim_th: dict) -> dict:
+    """Where the start enters: below the lock, sigma- is the laid part's balance H + mu s0 x0''
+    within ``laid_balance_max`` (median over the bands), and the massless laid part (sigma- = H,
+    the quasi-static estimate's assumption: the check's control) is off by more."""
+    tol, smooth = claim_th["laid_balance_max"], laid["smooth"]
+    err, ctrl = smooth["laid"]["error"]["p50"], smooth["massless"]["error"]["p50"]
+    return {"laid_part_balance_error": err, "massless_laid_part_error": ctrl,
+            "quasi_static_laid_part_error": smooth["quasi_static"]["error"]["p50"],
+            "start_enters_through_laid_part": err is not None and ctrl is not None and err <= tol < ctrl}
+
+
 def threshold_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> dict:
     """The lowering-threshold claim (``claim_th``: config ``claims.lowering_threshold``) and its
     control, the line lowered slowly at ``slow_speed``."""
@@ -335,9 +380,11 @@ def threshold_claims(s: dict, th: dict, claim_th: dict, inputs: list[str]) -> di
                 "criterion_locked": s["criterion_locked"]["finest"],
                 "criterion_locked_by_n": s["criterion_locked"]["by_n"],
                 "criterion_locked_spread": s["criterion_locked"]["spread"],
-                "smooth_touchdown_balance": s["balance"], **flags}
+                "smooth_touchdown_balance": s["balance"], **flags, **_laid_flags(s["laid_part"], claim_th),
+                "quasi_static_onset": s["quasi_static_onset"]}
     keys = {"claims.lowering_threshold.independence_rel": claim_th["independence_rel"],
             "claims.lowering_threshold.violation_max": claim_th["violation_max"],
+            "claims.lowering_threshold.laid_balance_max": claim_th["laid_balance_max"],
             "lowering_threshold.thresholds.reaction_min": th["reaction_min"],
             "lowering_threshold.thresholds.slack_tension": th["slack_tension"],
             "lowering_threshold.thresholds.kinked_level": th["kinked_level"],
