@@ -103,6 +103,21 @@ headlines:
   source: lowering/threshold_summary.json#balance.locked.median
   expected: 0.0
   tolerance: {min: -0.5, max: 0.5}
+- id: lowering-laid-part-balance
+  description: >-
+    |(H + mu s0 x0'')/sigma- - 1| below the lock, median over the bands of every line: sigma- read from the floor
+    end's motion as the laid part's balance (replicate.chain_scenes.lowering_threshold.laid_part_tension) against
+    sigma- from the links' impulses (measured 0.0023 at ci)
+  source: lowering/threshold_summary.json#laid_part.smooth.laid.error.p50
+  expected: 0.0
+  tolerance: {min: 0.0, max: 0.02}
+- id: lowering-laid-part-massless
+  description: >-
+    the same with a massless laid part, |H/sigma- - 1| (the quasi-static estimate's sigma- = H), over the same
+    bands: the balance's control, far from 0 (measured 0.48 at ci)
+  source: lowering/threshold_summary.json#laid_part.smooth.massless.error.p50
+  expected: 0.5
+  tolerance: {min: 0.1, max: 5.0}
 - id: chain-hanging-order-in-n
   description: discrete mode frequencies converge to the Bessel values at second order in 1/N
   source: chain_validation/summary.json#hanging.order_in_n.1
