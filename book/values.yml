@@ -247,11 +247,18 @@ lt_control_above: lowering/threshold_summary.json#control.above
 lt_fast_speed: {source: lowering/threshold_summary.json#fixed_line.fastest.speed, format: g}
 lt_fast_jump: {source: lowering/threshold_summary.json#fixed_line.fastest.jump_deg_median, format: .0f}
 lt_fast_slack: {source: lowering/threshold_summary.json#fixed_line.fastest.slack_fraction, format: .2f}
-lt_surge_start: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_start, format: .1f}
-lt_surge_measure: {source: lowering/threshold_summary.json#fixed_line.surge_period_at_measuring_height, format: .1f}
 lt_ramp_over_surge: {source: lowering/threshold_summary.json#fixed_line.ramp_over_surge_period, format: .2f}
 lt_descent: {source: lowering/threshold_summary.json#fixed_line.descent_time_at_lock, format: .1f}
-lt_descent_over_surge: {source: lowering/threshold_summary.json#fixed_line.descent_over_surge_period, format: .2f}
+lt_descent_over_measured: {source: lowering/threshold_summary.json#fixed_line.descent_over_measured_surge, format: .2f}
+lt_surge_period: {source: lowering/threshold_summary.json#surge.period, format: .2f}
+lt_surge_estimate: {source: lowering/threshold_summary.json#surge.estimate, format: .2f}
+lt_surge_decay: {source: lowering/threshold_summary.json#surge.decay, format: .3f}
+lt_surge_sigma_min: {source: lowering/threshold_summary.json#surge.sigma_min, format: .2f}
+lt_surge_sigma_max: {source: lowering/threshold_summary.json#surge.sigma_max, format: .2f}
+lt_surge_duration: {source: lowering/threshold_summary.json#surge.duration, format: g}
+lt_surge_kick: {source: lowering/threshold_summary.json#surge.kick, format: g}
+lt_surge_n: lowering/threshold_summary.json#surge.N
+lt_surge_amp: {source: lowering/threshold_summary.json#surge.amplitude_first, format: .3f}
 lt_runs: lowering/threshold_summary.json#runs
 lt_lines: lowering/threshold_summary.json#lines
 lt_wall: {source: lowering/threshold_summary.json#wall_time_s, format: .1f}
@@ -273,6 +280,11 @@ lt_laid_locked: {source: lowering/threshold_summary.json#laid_part.locked.laid.r
 lt_laid_locked_p10: {source: lowering/threshold_summary.json#laid_part.locked.laid.ratio.p10, format: .2f}
 lt_laid_locked_p90: {source: lowering/threshold_summary.json#laid_part.locked.laid.ratio.p90, format: .2f}
 lt_laid_locked_count: lowering/threshold_summary.json#laid_part.locked.laid.ratio.count
+lt_turn_needed: {source: lowering/threshold_summary.json#laid_part.locked_turn_deg.needed.p50, format: .0f}
+lt_turn_needed_p10: {source: lowering/threshold_summary.json#laid_part.locked_turn_deg.needed.p10, format: .0f}
+lt_turn_needed_p90: {source: lowering/threshold_summary.json#laid_part.locked_turn_deg.needed.p90, format: .0f}
+lt_turn_needed_count: lowering/threshold_summary.json#laid_part.locked_turn_deg.needed.count
+lt_turn_measured: {source: lowering/threshold_summary.json#laid_part.locked_turn_deg.measured.p50, format: .1f}
 lt_qs_onset_length: {source: lowering/threshold_summary.json#quasi_static_onset.by_length, format: .3f}
 lt_qs_onset_spread: {source: lowering/threshold_summary.json#quasi_static_onset.spread, scale: 100, format: .1f, style: percent}
 lt_qs_onset_massless: {source: lowering/threshold_summary.json#quasi_static_onset.massless, format: .3f}

@@ -105,6 +105,7 @@ lowering_threshold:            # the line lowered from rest, its speed ramped to
   band: 0.1                    # ... within this of that height, long after the ramp has ended
   speeds: [0.4, 0.5, 0.52, 0.54, 0.56, 0.58, 0.6, 0.62, 0.64, 0.66, 0.7, 0.8, 0.9, 1.0, 1.1]   # rising, sqrt(g a); finer where the lock sets in
   slow_speed: 0.3              # the slowly lowered line: the reaction's noise floor and the claim's control
+  surge: {kick: 0.05, duration: 40.0}   # the surge measured: held at a/h = 1, pushed by the lowering's velocities at kick, run this long
   # the protocol's axes, each a series through the fixed line (values, fixed)
   initial_height: {values: [2.6, 3.0, 3.4], fixed: 3.0}   # the fairlead's height at rest, a
   length: {values: [4.5, 5.0, 5.5], fixed: 4.5}           # the line's length, a

@@ -324,6 +324,7 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     p = {"n_values": [225, 450, 900], "n_fixed": 450, "dt_values": [4e-3, 2e-3, 1e-3], "dt_fixed": 2e-3,
          "initial_height": {"values": [2.6, 3.0, 3.4], "fixed": 3.0}, "length": {"values": [4.5, 5.0], "fixed": 4.5},
          "ramp_time": {"values": [1.5, 2.0], "fixed": 2.0}, "measure_height": 1.0, "band": 0.1, "slow_speed": 0.3,
+         "surge": {"kick": 0.05, "duration": 40.0},
          "thresholds": TH, "refinement": {"order_min": 0.3, "order_max": 10.0, "error_fraction": 0.5}}
     lines = []
     for run in task.sweep(p).runs():
@@ -370,8 +371,21 @@ def test_the_summary_reads_each_axis_against_the_fixed_line(tmp_path):
     assert qs["spread"] == pytest.approx(qs["by_length"]["5"] / qs["by_length"]["4.5"] - 1)
     assert qs["massless"] == pytest.approx(0.8 * math.sqrt(3) / 2)
     assert tally["band_sigma_laid"][0] == pytest.approx(0.45)
+    assert s["laid_part"]["locked_turn_deg"]["needed"]["count"] == 0  # no locked band
+    assert s["surge"]["period"] == {}  # no surge runs in this study
     assert s["fixed_line"]["descent_time_at_lock"] == pytest.approx(2.0 / 0.6 + 1.0)  # (h0 - h)/V + T/2
     assert s["fixed_line"]["descent_over_surge_period"] == pytest.approx((2.0 / 0.6 + 1.0) / 4.2)
+
+
+def test_the_turn_the_jump_condition_needs_carries_the_measured_shortfall():
+    c, theta = 0.9, math.radians(40.0)
+    ratio = math.cos(theta) + c * c * (1 - math.cos(theta))  # momentum_jump_modified, P vertical
+    p = {"laid_ratio": ratio, "band_state": {"criterion": c}}
+    assert task._turn_needed(p) == pytest.approx(40.0)
+    assert task._turn_needed({**p, "laid_ratio": 1.0}) == pytest.approx(0.0)
+    assert task._turn_needed({**p, "laid_ratio": 1.01}) is None  # more than sigma-: no turn gives it
+    assert task._turn_needed({**p, "band_state": {"criterion": 1.2}}) is None
+    assert task._turn_needed({**p, "laid_ratio": None}) is None
 
 
 # The laid part's balance --------------------------------------------------------------------------
@@ -396,8 +410,19 @@ def test_the_laid_tension_refuses_what_it_cannot_read():
             lt.laid_part_tension(*args)
     with pytest.raises(touchdown.TouchdownError, match="half"):
         lt.laid_part_tension(t, x, x, half=0)
-    with pytest.raises(touchdown.TouchdownError, match="hold"):
-        lt.laid_part_tension(t, x, x, hold=float("inf"))
+    for hold in (float("inf"), [1.0], "1"):
+        with pytest.raises(touchdown.TouchdownError, match="hold"):
+            lt.laid_part_tension(t, x, x, hold=hold)
+    for laid in (np.full_like(t, np.inf), np.full_like(t, -1.0)):
+        with pytest.raises(touchdown.TouchdownError, match="laid_length"):
+            lt.laid_part_tension(t, x, laid)
+    with pytest.raises(touchdown.TouchdownError, match="not representable"):  # a step whose square underflows
+        lt.laid_part_tension(np.arange(100) * 1e-200, np.arange(100.0) ** 2, np.ones(100))
+    gap = lt.laid_part_tension(t, x, np.where(t > 0.5, np.nan, 1.0))  # no touchdown there: NaN, not an error
+    assert np.all(np.isnan(gap[t > 0.5]))
+    assert np.all(np.isfinite(gap[5:50]))
+    late = 1e12 + t  # far from t = 0 the spacing's roundoff is not unevenness
+    assert np.allclose(lt.laid_part_tension(late, x, np.ones_like(t))[5:-5], 1.0)
 
 
 @settings(max_examples=40, deadline=None)
@@ -439,8 +464,40 @@ def test_the_quasi_static_onset_meets_its_level(level, height, extra):
         assert v >= level / k  # the laid part's inertia raises sigma-: a later onset than the massless one
 
 
+@settings(max_examples=60, deadline=None)
+@given(height=st.floats(5e-324, 1e4), extra=st.floats(1e-9, 1e4), level=st.floats(1e-3, 10.0),
+       speed=st.floats(1e-3, 1e3))
+def test_the_quasi_static_estimates_are_finite_over_their_domain(height, extra, level, speed):
+    length = math.sqrt(height) * math.sqrt(height + 2) + extra
+    if length > touchdown.MAX_SPAN:
+        with pytest.raises(touchdown.TouchdownError, match="length"):
+            lt.quasi_static_onset(level, height, length)
+        return
+    v = lt.quasi_static_onset(level, height, length)
+    assert v is None or (math.isfinite(v) and v > 0)
+    assert math.isfinite(lt.quasi_static_laid_tension(height, speed, length))
+
+
 def test_the_quasi_static_estimates_refuse_a_line_that_cannot_reach_the_floor():
     with pytest.raises(touchdown.TouchdownError, match="cannot reach"):
         lt.quasi_static_onset(0.8, 1.0, 1.5)
     with pytest.raises(touchdown.TouchdownError, match="speed"):
         lt.quasi_static_laid_tension(1.0, 0.0, 4.5)
+    with pytest.raises(touchdown.TouchdownError, match="speed"):
+        lt.quasi_static_laid_tension(1.0, 1e160, 4.5)  # beyond floating point
+    with pytest.raises(touchdown.TouchdownError, match="height"):
+        lt.quasi_static_onset(0.8, 2e154, 3e154)
+
+
+def test_the_surge_is_slower_than_its_lower_bound_and_undamped():
+    line = touchdown.Line(length=4.5, height=1.0, fairlead=2.0, window=0.05)
+    r = lt.surge(line, 90, 4e-3, 30.0, 0.05)
+    assert r["reason"] is None
+    assert r["crossings"] >= 5
+    assert r["estimate"] < r["period"] < 2 * r["estimate"]  # the estimate leaves out the suspended part's inertia
+    assert 0.9 < r["decay"] <= 1.05  # nothing on a smooth floor damps it
+    short = lt.surge(line, 90, 4e-3, 2.0, 0.05)
+    assert short["period"] is None
+    assert "too few" in short["reason"]
+    with pytest.raises(touchdown.TouchdownError, match="kick"):
+        lt.surge(line, 90, 4e-3, 2.0, 0.0)

@@ -572,7 +572,7 @@ properties:
   lowering_threshold:
     type: object
     additionalProperties: false
-    required: [line, measure_height, band, speeds, slow_speed, initial_height, length, ramp_time, thresholds]
+    required: [line, measure_height, band, speeds, slow_speed, surge, initial_height, length, ramp_time, thresholds]
     description: the line lowered from rest, its speed ramped (replicate.chain_scenes.lowering_threshold)
     properties:
       line:
@@ -590,6 +590,13 @@ properties:
         items: {$ref: "#/$defs/positive_number"}
         description: the grid of lowering speeds, rising; a threshold is read between them
       slow_speed: {$ref: "#/$defs/positive_number"}
+      surge:
+        type: object
+        additionalProperties: false
+        required: [kick, duration]
+        properties:
+          kick: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "the push, a lowering speed in (0, 0.5] sqrt(g a)"}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "the run's length, sqrt(a/g)"}
       initial_height: {$ref: "#/$defs/span_axis"}
       length: {$ref: "#/$defs/span_axis"}
       ramp_time: {$ref: "#/$defs/protocol_axis"}

@@ -142,64 +142,124 @@ def surge_period(height: float, length: float) -> float:
 def laid_part_tension(t, floor_end_x, laid_length, hold: float = 1.0, half: int = 5) -> np.ndarray:
     """The tension the laid part's momentum balance puts at the touchdown, H + mu s0 x0'' (mu = 1).
 
-    On a smooth, flat floor the laid part is straight and inextensible: it slides as one body with
-    the floor end x0, of mass mu s0 (``laid_length``, the touchdown's material coordinate), held
-    back by the tensioner ``hold`` = H and pulled by the tension sigma+ on its side of the
-    touchdown.  Where the touchdown is smooth the landing material already moves with the laid
-    part (no momentum crosses it) and sigma+ = sigma-, so sigma- = H + mu s0 x0''.  Measured apart
-    from sigma- (the links' impulses), from the positions alone: x0'' is the second derivative of
-    the least-squares quadratic through the 2 ``half`` + 1 records about each record (Savitzky-
-    Golay), NaN within ``half`` records of either end.  The records must be evenly spaced in t."""
+    On a smooth, flat floor the laid part is straight, taut and inextensible: it slides as one body
+    with the floor end x0, of mass mu s0 (``laid_length``, the touchdown's material coordinate),
+    held back by the tensioner ``hold`` = H and pulled by the tension sigma+ on its side of the
+    touchdown.  The material it gains lands with the laid part's own velocity (velocity is
+    continuous across the touchdown), so the momentum it brings, mu ds0/dt dx0/dt, cancels the
+    growth of the mass and sigma+ = H + mu s0 x0'', at a kink too.  Where the touchdown is also
+    smooth (no turn, no concentrated reaction) sigma+ = sigma-.  Read apart from sigma- (the links'
+    impulses), from the positions alone: x0'' is the second derivative of the least-squares
+    quadratic through the 2 ``half`` + 1 records about each record (Savitzky-Golay), NaN within
+    ``half`` records of either end and where ``laid_length`` is NaN (no touchdown).  The records
+    must be evenly spaced in t; the lumped end node's half mass is left out (a bias of h/(2 s0))."""
     from scipy.signal import savgol_filter
 
     t, x0, s0 = (numbers(k, v, TouchdownError) for k, v in (("t", t), ("floor_end_x", floor_end_x),
                                                                ("laid_length", laid_length)))
-    hold = float(numbers("hold", hold, TouchdownError))
-    if not math.isfinite(hold):
-        raise TouchdownError(f"hold must be a finite tension, got {hold!r}")
+    hold = touchdown._finite("hold", hold)
     if isinstance(half, bool) or not isinstance(half, (int, np.integer)) or half < 1:
         raise TouchdownError(f"half must be an integer >= 1 (records each side), got {half!r}")
     if not (t.ndim == 1 and t.shape == x0.shape == s0.shape):
         raise TouchdownError(f"t, floor_end_x and laid_length must be 1-D of one length, got {t.shape}, {x0.shape} "
                              f"and {s0.shape}")
+    if np.any(np.isinf(s0)) or np.any(s0 < 0):
+        raise TouchdownError("laid_length must be >= 0 and finite (NaN where there is no touchdown)")
     if t.size < 2 * half + 1:
         raise TouchdownError(f"{t.size} records cannot hold a fit over 2 half + 1 = {2 * half + 1} of them")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x0))):
+        raise TouchdownError("t and floor_end_x must be finite")
     step = np.diff(t)
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x0)) and step[0] > 0
-            and np.allclose(step, step[0], rtol=1e-6, atol=0.0)):
-        raise TouchdownError("t must rise in even steps and t and floor_end_x be finite")
-    acc = savgol_filter(x0, 2 * half + 1, 2, deriv=2, delta=float(step[0]), mode="interp")
-    acc[:half] = acc[-half:] = np.nan
-    return hold + s0 * acc
+    even = 64 * np.finfo(float).eps * float(np.max(np.abs(t)))  # the spacing's roundoff far from t = 0
+    if not (step[0] > 0 and np.allclose(step, step[0], rtol=1e-6, atol=even)):
+        raise TouchdownError("t must rise in even steps")
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        acc = savgol_filter(x0, 2 * half + 1, 2, deriv=2, delta=1.0, mode="interp") / float(step[0]) ** 2
+        out = hold + s0 * acc
+    out[:half] = out[-half:] = np.nan
+    inner = np.isfinite(s0[half:-half])
+    if not np.all(np.isfinite(out[half:-half][inner])):
+        raise TouchdownError(f"the floor end's acceleration is not representable at a record step of {step[0]:.3g}")
+    return out
+
+
+def _quasi_static_line(height: float, length: float) -> tuple[float, float, float]:
+    """The checked (height, length) of a quasi-static estimate, each at most ``touchdown.MAX_SPAN``,
+    and the suspended length L_s = sqrt(h (h + 2)) (a = 1)."""
+    _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
+    for name, v in (("height", height), ("length", length)):
+        if v > touchdown.MAX_SPAN:
+            raise TouchdownError(f"{name} must be at most {touchdown.MAX_SPAN:g} (units of a), got {v!r}")
+    return height, length, suspended
 
 
 def _laid_speed_slope(height: float) -> float:
-    """d/dh of the laid part's speed over the lowering speed, h/L_s = sqrt(h/(h + 2)) (a = 1)."""
-    g = math.sqrt(height / (height + 2.0))
-    return 1.0 / ((height + 2.0) ** 2 * g)
+    """d/dh of the laid part's speed over the lowering speed, d/dh (h/L_s) = 1/(sqrt(h) (h + 2)^(3/2))
+    (a = 1)."""
+    return 1.0 / (math.sqrt(height) * (height + 2.0) * math.sqrt(height + 2.0))
 
 
 def quasi_static_laid_tension(height: float, speed: float, length: float) -> float:
     """This project's estimate of sigma- with the laid part's inertia on the quasi-static path
     (a = 1, the fairlead at ``height`` lowered at ``speed``): the laid part slides toward the
     tensioner at V h/L_s, which slows as h falls, so sigma- = H + mu (L - L_s) V^2 d/dh(h/L_s)
-    (``lowering_velocity``'s laid speed differentiated along the path)."""
-    _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
+    (``lowering_velocity``'s laid speed differentiated along the path).  Not self-consistent: it
+    keeps the catenary of a = 1 and leaves out the suspended part's inertia."""
+    height, length, suspended = _quasi_static_line(height, length)
     speed = positive("speed", speed, TouchdownError)
-    return 1.0 + (length - suspended) * speed * speed * _laid_speed_slope(height)
+    out = 1.0 + (length - suspended) * speed * speed * _laid_speed_slope(height)
+    if not math.isfinite(out):
+        raise TouchdownError(f"speed = {speed!r} puts the estimate beyond floating point")
+    return out
 
 
 def quasi_static_onset(level: float, height: float, length: float) -> float | None:
     """This project's estimate of the lowering speed at which the quasi-static criterion
-    V (h + 1)/L_s / sqrt(sigma-) reaches ``level``, with sigma- of
-    :func:`quasi_static_laid_tension`: V = level / sqrt(k^2 - level^2 (L - L_s) g'), k = (h + 1)/L_s;
-    None where the laid part's inertia raises sigma- as fast as the touchdown's speed (no onset).
-    With a massless laid part it is level L_s/(h + 1), :func:`quasi_static_threshold` at level 1."""
+    c = V k / sqrt(sigma-), k = (h + 1)/L_s, reaches ``level``, with sigma- of
+    :func:`quasi_static_laid_tension`: c^2 = V^2 k^2 / (1 + (L - L_s) g' V^2), so
+    V = level (L_s/(h + 1)) / sqrt(1 - level^2 (L - L_s) g/(h + 1)^2), g = h/L_s.  None where the
+    criterion never reaches ``level`` (sqrt(sigma-) grows as fast as V: c tends to k/sqrt((L - L_s) g')
+    from below).  With a massless laid part it is level L_s/(h + 1), :func:`quasi_static_threshold`
+    at level 1."""
     level = positive("level", level, TouchdownError)
-    _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
-    k = (height + 1.0) / suspended
-    rest = k * k - level * level * (length - suspended) * _laid_speed_slope(height)
-    return float(level / math.sqrt(rest)) if rest > 0 else None
+    height, length, suspended = _quasi_static_line(height, length)
+    g = math.sqrt(height / (height + 2.0))
+    rest = 1.0 - level * level * (length - suspended) * g / (height + 1.0) ** 2
+    return float(level * (suspended / (height + 1.0)) / math.sqrt(rest)) if rest > 0 else None
+
+
+def surge(line: touchdown.Line, n_links: int, dt: float, duration: float, kick: float,
+          record_dt: float = 0.01) -> dict:
+    """The laid part's surge, measured: the line at rest as the static catenary with its fairlead
+    held at ``line.height``, started with the velocities of the quasi-static lowering at speed
+    ``kick`` (small: a push along the slow mode, which the held fairlead then leaves free), run
+    for ``duration``.  ``period`` is twice the mean time between the sign changes of the floor
+    end's offset from its mean (None, with a ``reason``, under three of them); ``amplitude_first``
+    and ``amplitude_last``, the offset's largest size over the first and the last period, and
+    ``decay`` their ratio (1 if nothing damps it); ``estimate``, :func:`surge_period` (a lower
+    bound: it leaves out the suspended part's inertia); the run's cost."""
+    kick = positive("kick", kick, TouchdownError)
+    duration = positive("duration", duration, TouchdownError)
+    fair = np.array([line.fairlead, line.height])
+
+    def held(t):
+        return np.broadcast_to(fair, (np.asarray(t, float).size, 2)).copy()
+
+    r = touchdown.run(line, held, n_links, dt, duration, record_dt=record_dt, lowering_speed=kick)
+    t, x0 = r["series"]["t"], r["series"]["floor_end_x"]
+    off = x0 - x0.mean()
+    cross = t[:-1][np.diff(np.sign(off)) != 0]
+    out = {"estimate": surge_period(line.height, line.length), "crossings": int(cross.size),
+           "sigma_min": float(np.nanmin(r["series"]["sigma"])), "sigma_max": float(np.nanmax(r["series"]["sigma"])),
+           "wall_time_s": r["wall_time_s"], "period": None, "amplitude_first": None, "amplitude_last": None,
+           "decay": None, "reason": None}
+    if cross.size < 3:
+        out["reason"] = f"{cross.size} sign changes of the floor end's offset in {duration:g}: too few for a period"
+        return out
+    period = 2.0 * float(np.mean(np.diff(cross)))
+    first, last = np.abs(off[t <= t[0] + period]).max(), np.abs(off[t >= t[-1] - period]).max()
+    return {**out, "period": period, "amplitude_first": float(first), "amplitude_last": float(last),
+            "decay": float(last / first) if first > 0 else None}
 
 
 def quasi_static_threshold(height: float) -> float:

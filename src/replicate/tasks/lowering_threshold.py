@@ -173,7 +173,21 @@ def _lock(grid: list[dict], per: list[dict], level: float, slack_max: float) -> 
             "balance_locked_bands": [p["balance"] for p in locked if p["balance"] is not None],
             **{f"{k}_{w}_bands": [p[f"{k}_ratio"] for p in rows if p[f"{k}_ratio"] is not None]
                for k in LAID_KEYS for w, rows in (("smooth", smooth), ("locked", locked))},
+            "turn_needed_locked_bands": [x for x in (_turn_needed(p) for p in locked) if x is not None],
+            "turn_measured_locked_bands": [p["jump_deg_median"] for p in locked if p["jump_deg_median"] is not None],
             "smooth_speeds": [p["speed"] for p in smooth], "locked_speeds": [p["speed"] for p in locked]}
+
+
+def _turn_needed(p: dict) -> float | None:
+    """The turn (deg) at which the paper's jump condition, ``momentum_jump_modified`` with a
+    vertical reaction, puts the laid side's tension at the band's measured H + mu s0 x0'':
+    sigma+/sigma- = cos theta + c^2 (1 - cos theta), c the band's criterion; None where no turn
+    gives it (c >= 1, or the ratio outside [2 c^2 - 1, 1])."""
+    r, c = p["laid_ratio"], p["band_state"]["criterion"]
+    if r is None or c is None or not c < 1.0:
+        return None
+    cos = (r - c * c) / (1.0 - c * c)
+    return math.degrees(math.acos(cos)) if -1.0 <= cos <= 1.0 else None
 
 
 def threshold_runs(params: dict, records_csv, out_json) -> dict:
@@ -184,12 +198,16 @@ def threshold_runs(params: dict, records_csv, out_json) -> dict:
         out, cols = line_study(run["N"], run["dt"], run["initial_height"], run["length"], run["ramp_time"], params)
         lines.append(out)
         recs.append(cols)
-    wall = sum(x["wall_time_s"] for x in lines)
+    surges = [{"length": length, "N": params["n_fixed"], "dt": params["dt_fixed"],
+               **lt.surge(_line(params, params["measure_height"], length), params["n_fixed"], params["dt_fixed"],
+                          params["surge"]["duration"], params["surge"]["kick"], params["record_dt"])}
+              for length in params["length"]["values"]]
+    wall = sum(x["wall_time_s"] for x in lines) + sum(x["wall_time_s"] for x in surges)
     prov = provenance(params, wall)
     cols = {k: [finite_or_none(v) for v in np.concatenate([r[k] for r in recs])] for k in RECORD_COLUMNS}
     write_csv(records_csv, cols, RECORD_COLUMNS, prov)
-    write_json(out_json, {"lines": lines, "wall_time_s": wall}, prov)
-    return {"lines": lines}
+    write_json(out_json, {"lines": lines, "surge": surges, "wall_time_s": wall}, prov)
+    return {"lines": lines, "surge": surges}
 
 
 def _resolution(st) -> float | None:
@@ -248,8 +266,9 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     """The thresholds of every line (``threshold.csv``), the per-speed tallies (``tally.csv``),
     their studies in N and dt and across the initial height, the length and the ramp time,
     the pooled per-record table of ``projection_momentum`` and the claims block."""
-    lines = list(read_json(lines_json)["lines"])
-    wall = sum(x["wall_time_s"] for x in lines)
+    runs = read_json(lines_json)
+    lines, surges = list(runs["lines"]), list(runs.get("surge", []))
+    wall = sum(x["wall_time_s"] for x in lines) + sum(x["wall_time_s"] for x in surges)
     qs = lt.quasi_static_threshold(params["measure_height"])
     prov = provenance(params, wall, quasi_static_threshold=qs)
     lines.sort(key=lambda x: (x["initial_height"], x["length"], x["ramp_time"], -x["dt"], x["N"]))
@@ -295,11 +314,18 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
     out["kinked_fraction_max"] = max((x["kinked_fraction_max"] for x in lines if x["kinked_fraction_max"] is not None),
                                      default=None)
     out["fixed_line"]["ramp_over_surge_period"] = fixed_line["ramp_time"] / fixed_line["surge_period_at_start"]
+    # the surge held at the measuring height, per length: each reading a {length: value} map
+    out["surge"] = {k: {f"{x['length']:g}": x[k] for x in surges}
+                    for k in ("period", "estimate", "decay", "amplitude_first", "amplitude_last", "sigma_min",
+                              "sigma_max", "reason")}
+    out["surge"].update(N=params["n_fixed"], dt=params["dt_fixed"], **params["surge"])
+    fixed_surge = out["surge"]["period"].get(f"{fixed_line['length']:g}")
     if fixed_line["lock_onset"] is not None:  # the descent from the start to the measuring height, at the lock onset
         descent = lt.measuring_time(fixed_line["initial_height"], fixed_line["lock_onset"], fixed_line["ramp_time"],
                                     params["measure_height"], params["band"])
         out["fixed_line"]["descent_time_at_lock"] = descent
         out["fixed_line"]["descent_over_surge_period"] = descent / fixed_line["surge_period_at_measuring_height"]
+        out["fixed_line"]["descent_over_measured_surge"] = descent / fixed_surge if fixed_surge else None
     fastest = max((p for p in fixed_line["speeds"] if not p["control"]), key=lambda p: p["speed"])
     out["fixed_line"]["fastest"] = {k: fastest[k] for k in ("speed", "jump_deg_median", "sigma_median")}
     out["fixed_line"]["fastest"]["slack_fraction"] = _slack(fastest["band"])
@@ -310,6 +336,8 @@ def threshold_summary(lines_json: str | Path, params: dict, out_csv, tally_csv, 
                       for w in ("smooth", "locked")}
     out["laid_part"] = {w: {k: _ratios([b for x in lines for b in x[f"{k}_{w}_bands"]]) for k in LAID_KEYS}
                         for w in ("smooth", "locked")}
+    out["laid_part"]["locked_turn_deg"] = {k: _quantiles([b for x in lines for b in x[f"turn_{k}_locked_bands"]])
+                                           for k in ("needed", "measured")}
     lock_level, hm = params["thresholds"]["lock_level"], params["measure_height"]
     lengths = [x["length"] for x in sw.along(lines, "length")]
     by_length = {f"{x:g}": lt.quasi_static_onset(lock_level, hm, x) for x in lengths}
