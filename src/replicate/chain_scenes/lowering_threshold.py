@@ -31,7 +31,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from replicate.chain_scenes import contact_points, kink_records, touchdown
-from replicate.infra.validate import numbers, positive
+from replicate.infra.validate import count, numbers, positive
 
 TouchdownError = touchdown.TouchdownError
 
@@ -158,8 +158,7 @@ def laid_part_tension(t, floor_end_x, laid_length, hold: float = 1.0, half: int 
     t, x0, s0 = (numbers(k, v, TouchdownError) for k, v in (("t", t), ("floor_end_x", floor_end_x),
                                                                ("laid_length", laid_length)))
     hold = touchdown._finite("hold", hold)
-    if isinstance(half, bool) or not isinstance(half, (int, np.integer)) or half < 1:
-        raise TouchdownError(f"half must be an integer >= 1 (records each side), got {half!r}")
+    half = count("half (records each side)", half, 1, TouchdownError)
     if not (t.ndim == 1 and t.shape == x0.shape == s0.shape):
         raise TouchdownError(f"t, floor_end_x and laid_length must be 1-D of one length, got {t.shape}, {x0.shape} "
                              f"and {s0.shape}")
@@ -187,10 +186,7 @@ def _quasi_static_line(height: float, length: float) -> tuple[float, float, floa
     """The checked (height, length) of a quasi-static estimate, each at most ``touchdown.MAX_SPAN``,
     and the suspended length L_s = sqrt(h (h + 2)) (a = 1)."""
     _, length, height, _, suspended = touchdown._suspended(2, length, height, 1.0)
-    for name, v in (("height", height), ("length", length)):
-        if v > touchdown.MAX_SPAN:
-            raise TouchdownError(f"{name} must be at most {touchdown.MAX_SPAN:g} (units of a), got {v!r}")
-    return height, length, suspended
+    return touchdown.at_most("height", height), touchdown.at_most("length", length), suspended
 
 
 def _laid_speed_slope(height: float) -> float:

@@ -130,6 +130,13 @@ def vibration_path(fairlead: float, h0: float, amplitude: float, omega: float, t
 MAX_SPAN = 1.0e4  # a line's length, height and fairlead, in units of a: the schema's bound too
 
 
+def at_most(name: str, v: float, most: float = MAX_SPAN) -> float:
+    """``v``, refused unless at most ``most`` in size (units of a)."""
+    if abs(v) > most:
+        raise TouchdownError(f"{name} must be at most {most:g} in size (units of a), got {v!r}")
+    return v
+
+
 @dataclass(frozen=True)
 class Line:
     """The line, in units a = g = mu = 1; its length, height and |fairlead| at most ``MAX_SPAN``
@@ -146,9 +153,7 @@ class Line:
             object.__setattr__(self, name, positive(name, getattr(self, name), TouchdownError))
         object.__setattr__(self, "fairlead", _finite("fairlead", self.fairlead))
         for name, most in (("length", MAX_SPAN), ("height", MAX_SPAN), ("fairlead", MAX_SPAN), ("window", 0.5)):
-            if abs(getattr(self, name)) > most:
-                got = getattr(self, name)
-                raise TouchdownError(f"{name} must be at most {most:g} in size (units of a), got {got!r}")
+            at_most(name, getattr(self, name), most)
         if not isinstance(self.anchored, bool):
             raise TouchdownError(f"anchored must be True or False, got {self.anchored!r}")
         catenary_line(2, self.length, self.height, self.fairlead)  # the line must reach the fairlead

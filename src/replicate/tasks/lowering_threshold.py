@@ -98,11 +98,12 @@ def line_study(n_links: int, dt: float, h0: float, length: float, ramp_time: flo
         state = lt.band_state(s, s["in_band"], th["slack_tension"])
         speed = np.nan if state["touchdown_speed"] is None else state["touchdown_speed"]
         laid = _median(lt.laid_part_tension(s["t"], s["floor_end_x"], s["touchdown_s"])[s["in_band"]])
+        taut = state["slack"] is False  # sigma- of a band with a state, above slack_tension
         row = {"band_state": state, "sigma_laid": laid,
-               "laid_ratio": None if laid is None or state["slack"] in (None, True) else laid / state["sigma"],
-               "massless_ratio": None if state["slack"] in (None, True) else 1.0 / state["sigma"],
-               "quasi_static_ratio": None if state["slack"] in (None, True) else
-               lt.quasi_static_laid_tension(params["measure_height"], v, length) / state["sigma"],
+               "laid_ratio": laid / state["sigma"] if taut and laid is not None else None,
+               "massless_ratio": 1.0 / state["sigma"] if taut else None,
+               "quasi_static_ratio": lt.quasi_static_laid_tension(params["measure_height"], v, length) / state["sigma"]
+               if taut else None,
                "balance": _median(lt.smooth_touchdown_balance(s["curvature"], s["sigma"], speed)[s["in_band"]]),
                "speed": v, "control": v == params["slow_speed"] and fixed, "wall_time_s": r["wall_time_s"],
                "band": lt.tally_of(s, s["in_band"], th["reaction_min"], th["slack_tension"]),
